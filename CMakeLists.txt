@@ -5,6 +5,7 @@ project(centric VERSION 0.1.0 LANGUAGES CXX
 option(CENTRIC_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(CENTRIC_BUILD_BENCH "Build the benchmark programs" ON)
 option(CENTRIC_BUILD_EXAMPLES "Build the examples" ON)
+option(CENTRIC_BUILD_APPS "Build the centric command (needs CLI11, nlohmann-json, three.js in viewer/)" ON)
 option(CENTRIC_SANITIZE_ADDRESS "Build with -fsanitize=address,undefined" OFF)
 option(CENTRIC_SANITIZE_THREAD "Build with -fsanitize=thread" OFF)
 option(CENTRIC_WERROR "Treat warnings as errors" ON)
@@ -38,6 +39,9 @@ find_package(urdfdom REQUIRED)
 include(GNUInstallDirs)
 
 add_subdirectory(src)
+if(CENTRIC_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
 
 if(CENTRIC_BUILD_TESTS)
   enable_testing()

@@ -59,6 +59,17 @@ add_library(centric
   command/resting_strategy.cpp
   command/robot_strategy.cpp
   command/transformation.cpp
+  scene/scene_cell.cpp
+  scene/scene_error.cpp
+  scene/scene_names.cpp
+  scene/scene_object_readers.cpp
+  scene/scene_parser.cpp
+  scene/scene_pose_reader.cpp
+  scene/scene_robot_readers.cpp
+  scene/task_reader.cpp
+  scene/yaml_document.cpp
+  scene/yaml_reader.cpp
+  scene/scene_task.cpp
 )
 add_library(centric::centric ALIAS centric)
 target_include_directories(centric PUBLIC

@@ -1,0 +1,53 @@
+// centric: runs work cells described in scene files.
+//
+//   centric run scenes/stacking.yaml [--out DIR] [--realtime] [--rate HZ] [--quiet]
+//   centric check scenes/stacking.yaml
+//   centric frames scenes/stacking.yaml [--dot]
+#include "centric/check_scene.hpp"
+#include "centric/run_scene.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <unistd.h>
+
+int main(int argc, char** argv) {
+  using namespace centric::app;
+  CLI::App app{"centric: object-centric robot programs from scene files"};
+  app.require_subcommand(1);
+
+  RunOptions run;
+  auto* run_cmd = app.add_subcommand("run", "validate a scene, run its task in the simulated control, write the outputs");
+  run_cmd->add_option("scene", run.scene, "scene file (YAML)")->required();
+  run_cmd->add_option("--out", run.out, "output folder (default: out/<scene name>)");
+  run_cmd->add_flag("--realtime", run.realtime, "pace the control at wall time instead of as fast as possible");
+  run_cmd->add_option("--rate", run.rate, "control rate [Hz] (default: the scene's, 1000)");
+  run_cmd->add_flag("--quiet", run.quiet, "no progress output");
+  run_cmd->add_option("--trace-every", run.trace_every, "trace.csv: a row every N control cycles (default 1)")
+      ->check(CLI::PositiveNumber);
+  run_cmd->add_option("--replay-hz", run.replay_hz, "replay.html: samples per second (default 50)")
+      ->check(CLI::PositiveNumber);
+
+  std::string check_path;
+  auto* check_cmd = app.add_subcommand("check", "validate a scene without running it");
+  check_cmd->add_option("scene", check_path, "scene file (YAML)")->required();
+
+  std::string frames_path;
+  bool dot = false;
+  auto* frames_cmd = app.add_subcommand("frames", "print the scene's frame tree");
+  frames_cmd->add_option("scene", frames_path, "scene file (YAML)")->required();
+  frames_cmd->add_flag("--dot", dot, "Graphviz DOT instead of text");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : exit_bad_scene;
+  }
+
+  if (*run_cmd) {
+    run.terminal = isatty(STDOUT_FILENO) != 0;
+    return run_scene(run, std::cout, std::cerr);
+  }
+  if (*check_cmd) return check_scene(check_path, std::cout, std::cerr);
+  return print_frames(frames_path, dot, std::cout, std::cerr);
+}

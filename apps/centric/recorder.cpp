@@ -1,0 +1,187 @@
+#include "centric/recorder.hpp"
+
+#include <cmath>
+
+namespace centric::app {
+namespace {
+
+PoseSample sample_of(const Pose& X) {
+  const auto& p = X.translation();
+  const auto& q = X.rotation();
+  return {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()};
+}
+
+std::vector<ShapeSample> shapes_of(const std::vector<Geometry>& geometry) {
+  std::vector<ShapeSample> shapes;
+  for (const Geometry& g : geometry) {
+    ShapeSample s;
+    s.pose = sample_of(g.X_BG);
+    if (const auto* b = std::get_if<Box>(&g.shape)) {
+      s.type = ShapeSample::Type::box;
+      s.size = {b->size.x(), b->size.y(), b->size.z()};
+    } else if (const auto* c = std::get_if<Cylinder>(&g.shape)) {
+      s.type = ShapeSample::Type::cylinder;
+      s.size = {c->radius, c->radius, c->length};
+    } else if (const auto* sp = std::get_if<Sphere>(&g.shape)) {
+      s.type = ShapeSample::Type::sphere;
+      s.size = {sp->radius, sp->radius, sp->radius};
+    } else {
+      continue;  // meshes are not drawn yet
+    }
+    shapes.push_back(s);
+  }
+  return shapes;
+}
+
+const char* kind_of(scene::SceneObjectRole role) {
+  switch (role) {
+    case scene::SceneObjectRole::gripper: return "gripper";
+    case scene::SceneObjectRole::workpiece: return "workpiece";
+    case scene::SceneObjectRole::fixture: return "fixture";
+    case scene::SceneObjectRole::obstacle: return "obstacle";
+    case scene::SceneObjectRole::frame: return "frame";
+    case scene::SceneObjectRole::robot: return "link";
+  }
+  return "frame";
+}
+
+// A relative tolerance on limits: the motion layer plans to the limit, and a sample exactly at
+// it must not count.
+bool exceeds(double value, double limit) { return std::abs(value) > limit * (1 + 1e-9) + 1e-12; }
+
+}  // namespace
+
+Recorder::Recorder(scene::SceneCell& scene, int every) : scene_(&scene), every_(every < 1 ? 1 : every) {
+  World& world = scene.world();
+  recording_.scene = scene.description().name;
+  recording_.cycle = scene.control().cycle();
+  recording_.decimation = every_;
+  const auto add_body = [&](FrameId f, std::string kind, std::vector<ShapeSample> shapes, bool fixed) {
+    BodyTrack b;
+    b.name = world.frames().name(f);
+    b.kind = std::move(kind);
+    b.shapes = std::move(shapes);
+    b.fixed = fixed;
+    recording_.bodies.push_back(std::move(b));
+    body_frames_.push_back(f);
+    return static_cast<int>(recording_.bodies.size()) - 1;
+  };
+  for (const auto& robot : scene.robots()) {
+    RobotTrack track;
+    track.name = robot->name();
+    track.model = robot->model().name;
+    for (const JointModel& j : robot->model().joints) {
+      JointTrack jt;
+      jt.name = j.name;
+      jt.lower = j.limits.lower;
+      jt.upper = j.limits.upper;
+      jt.max_velocity = j.limits.velocity;
+      jt.max_acceleration = j.limits.acceleration;
+      track.joints.push_back(std::move(jt));
+    }
+    track.chain.push_back(add_body(robot->base(), "link", {}, false));
+    for (int i = 1; i <= robot->dof(); ++i) track.chain.push_back(add_body(robot->link(i), "link", {}, false));
+    track.chain.push_back(add_body(robot->flange(), "link", {}, false));
+    recording_.robots.push_back(std::move(track));
+  }
+  for (const auto& e : scene.objects()) {
+    if (e.role == scene::SceneObjectRole::robot) continue;
+    const bool on_world = world.parent_object(*e.object) == nullptr &&
+                          world.frames().parent(e.object->base()) == world.frames().world();
+    const bool fixed = on_world && (e.role == scene::SceneObjectRole::fixture ||
+                                    e.role == scene::SceneObjectRole::obstacle || e.role == scene::SceneObjectRole::frame);
+    add_body(e.object->base(), kind_of(e.role), shapes_of(e.object->description().geometry), fixed);
+  }
+}
+
+Recorder::~Recorder() {
+  if (observer_ >= 0) scene_->control().remove_cycle_observer(observer_);
+}
+
+void Recorder::start() {
+  sample(scene_->control().now());
+  observer_ = scene_->control().on_cycle([this](double t) { on_cycle(t); });
+}
+
+void Recorder::stop() {
+  if (observer_ < 0) return;
+  scene_->control().remove_cycle_observer(observer_);
+  observer_ = -1;
+  // The last state, unless the last cycle was sampled already.
+  const double t = scene_->control().now();
+  if (recording_.t.empty() || recording_.t.back() < t) sample(t);
+}
+
+void Recorder::on_cycle(double t) {
+  check_limits(t);
+  if (++cycles_ % every_ == 0) sample(t);
+}
+
+void Recorder::sample(double t) {
+  recording_.t.push_back(t);
+  recording_.command_at.push_back(step_.load());
+  for (std::size_t r = 0; r < scene_->robots().size(); ++r) {
+    const RobotState s = scene_->control().state(*scene_->robots()[r]);
+    auto& joints = recording_.robots[r].joints;
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      const auto i = static_cast<Eigen::Index>(j);
+      joints[j].q.push_back(s.q[i]);
+      joints[j].qd.push_back(s.qd.size() > i ? s.qd[i] : 0.0);
+      joints[j].qdd.push_back(s.qdd.size() > i ? s.qdd[i] : 0.0);
+    }
+  }
+  const FrameGraph& frames = scene_->world().frames();
+  for (std::size_t b = 0; b < body_frames_.size(); ++b) {
+    BodyTrack& body = recording_.bodies[b];
+    if (body.fixed && !body.poses.empty()) continue;
+    body.poses.push_back(sample_of(frames.world_pose(body_frames_[b])));
+  }
+}
+
+void Recorder::check_limits(double t) {
+  for (const auto& robot : scene_->robots()) {
+    const RobotState s = scene_->control().state(*robot);
+    const auto& joints = robot->model().joints;
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      const auto i = static_cast<Eigen::Index>(j);
+      const JointLimits& l = joints[j].limits;
+      const auto report = [&](const char* quantity, double value, double limit) {
+        ++violation_count_;
+        if (violations_.size() < 20) violations_.push_back({t, robot->name(), joints[j].name, quantity, value, limit});
+      };
+      if (!l.contains(s.q[i], 1e-9)) report("position", s.q[i], s.q[i] < l.lower ? l.lower : l.upper);
+      if (l.velocity > 0 && s.qd.size() > i && exceeds(s.qd[i], l.velocity)) report("velocity", s.qd[i], l.velocity);
+      if (l.acceleration > 0 && s.qdd.size() > i && exceeds(s.qdd[i], l.acceleration))
+        report("acceleration", s.qdd[i], l.acceleration);
+    }
+  }
+}
+
+Recording decimate(const Recording& in, int factor) {
+  if (factor <= 1 || in.t.size() < 2) return in;
+  const auto f = static_cast<std::size_t>(factor);
+  std::vector<std::size_t> keep;
+  for (std::size_t i = 0; i < in.t.size(); i += f) keep.push_back(i);
+  if (keep.back() != in.t.size() - 1) keep.push_back(in.t.size() - 1);
+  const auto pick = [&](const auto& v) {
+    std::decay_t<decltype(v)> out;
+    out.reserve(keep.size());
+    for (std::size_t i : keep) out.push_back(v[i]);
+    return out;
+  };
+  Recording out = in;
+  out.decimation = in.decimation * factor;
+  out.t = pick(in.t);
+  out.command_at = pick(in.command_at);
+  for (auto& r : out.robots)
+    for (auto& j : r.joints) {
+      j.q = pick(j.q);
+      j.qd = pick(j.qd);
+      j.qdd = pick(j.qdd);
+    }
+  for (auto& b : out.bodies)
+    if (!b.fixed) b.poses = pick(b.poses);
+  return out;
+}
+
+}  // namespace centric::app

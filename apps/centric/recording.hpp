@@ -1,0 +1,60 @@
+// Recording: what a run of a scene leaves behind for its outputs (trace.csv, joints.svg,
+// replay.html): samples of every robot's joint state and of every body's world pose, taken every
+// `decimation` control cycles, plus what each body looks like. Filled on the control thread by
+// the run's cycle observer, read after the run.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace centric::app {
+
+/// x, y, z [m], then the unit quaternion w, x, y, z.
+using PoseSample = std::array<double, 7>;
+
+struct JointTrack {
+  std::string name;
+  double lower = 0, upper = 0;               // position limits [rad or m] (may be +-inf)
+  double max_velocity = 0, max_acceleration = 0;  // 0: not given
+  std::vector<double> q, qd, qdd;            // one value per sample
+};
+
+struct RobotTrack {
+  std::string name;
+  std::string model;
+  std::vector<JointTrack> joints;
+  /// The bodies (indices into Recording::bodies) of its chain in order: base, link1 .. linkN,
+  /// flange; a viewer draws the arm as segments between consecutive origins.
+  std::vector<int> chain;
+};
+
+struct ShapeSample {
+  enum class Type { box, cylinder, sphere } type = Type::box;
+  std::array<double, 3> size{};  // box: edge lengths; cylinder: radius, radius, length; sphere: r, r, r
+  PoseSample pose{0, 0, 0, 1, 0, 0, 0};  // in the body's frame
+};
+
+struct BodyTrack {
+  std::string name;  // frame name: "ur10e/link3", "gripper", "box1", "table"
+  /// "link", "gripper", "workpiece", "fixture", "obstacle", "frame"
+  std::string kind;
+  std::vector<ShapeSample> shapes;
+  bool fixed = false;            // a body that never moves has one pose sample
+  std::vector<PoseSample> poses;  // one per sample (or one if fixed)
+};
+
+struct Recording {
+  std::string scene;
+  double cycle = 1e-3;  // control cycle [s]
+  int decimation = 1;   // a sample every `decimation` cycles
+  std::vector<double> t;  // sample times [s]
+  std::vector<RobotTrack> robots;
+  std::vector<BodyTrack> bodies;
+  /// Task progress for a viewer's caption: the command running at each sample (index into
+  /// `commands`, -1: none).
+  std::vector<std::string> commands;
+  std::vector<int> command_at;
+};
+
+}  // namespace centric::app

@@ -1,0 +1,8 @@
+# Running scenes: the command's own logic (the output writers add themselves in replay.cmake
+# and plots.cmake).
+target_sources(centric_app PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_scene.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/progress.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/recorder.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/run_scene.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/summary_json.cpp)

@@ -1,0 +1,42 @@
+// RunReport: the outcome of running a scene's task, step by step: what summary.json holds.
+#pragma once
+
+#include "centric/command/command.hpp"
+#include "centric/math/pose.hpp"
+#include "centric/scene/scene_description.hpp"
+
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace centric::app {
+
+struct StepReport {
+  std::string text;
+  scene::SourceLocation where;
+  int depth = 0;
+  bool is_block = false;
+  CommandStatus status = CommandStatus::created;
+  std::string reason;                // why it failed or was cancelled
+  std::vector<std::string> robots;   // robots that executed it (or its children)
+  std::string chain;                 // "box1/bottom -> box1 -> gripper -> ur10e"
+  double start_s = std::numeric_limits<double>::quiet_NaN();  // control time
+  double end_s = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct RunReport {
+  std::string scene;
+  std::string file;
+  bool succeeded = false;
+  std::string error;
+  std::vector<StepReport> steps;
+  std::vector<std::string> robots_used;
+  double sim_duration_s = 0;
+  double wall_s = 0;
+  std::map<std::string, Pose> final_poses;  // every object but the robots
+  std::size_t limit_violations = 0;
+  std::string first_violation;  // described, if any
+};
+
+}  // namespace centric::app

@@ -1,0 +1,30 @@
+// `centric run`: loads a scene, builds its cell, runs the task in SimControl while showing
+// progress, and writes what the run leaves behind into the output folder: summary.json,
+// trace.csv, joints.svg and replay.html.
+#pragma once
+
+#include "centric/run_report.hpp"
+
+#include <ostream>
+#include <string>
+
+namespace centric::app {
+
+struct RunOptions {
+  std::string scene;       // path of the scene file
+  std::string out;         // output folder; empty: out/<scene name>
+  bool realtime = false;   // pace the control at wall time
+  double rate = 0;         // control rate [Hz]; 0: the scene's cycle
+  bool quiet = false;      // no progress output
+  bool terminal = false;   // redraw a status line (stdout is a terminal)
+  int trace_every = 1;     // trace.csv: a row every this many control cycles
+  double replay_hz = 50;   // replay.html: samples per second of control time
+};
+
+/// Exit codes of `centric run` and `centric check`.
+enum ExitCode { exit_ok = 0, exit_task_failed = 1, exit_bad_scene = 2, exit_io = 3 };
+
+/// Runs the scene; progress goes to `out`, errors to `err`. Returns an ExitCode.
+int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, RunReport* report = nullptr);
+
+}  // namespace centric::app

@@ -1,0 +1,59 @@
+#include "centric/summary_json.hpp"
+
+#include "centric/error.hpp"
+
+#include <cmath>
+#include <fstream>
+
+namespace centric::app {
+namespace {
+
+// NaN (a step that never ran) is not JSON: null.
+nlohmann::json time_or_null(double t) { return std::isfinite(t) ? nlohmann::json(t) : nlohmann::json(); }
+
+}  // namespace
+
+nlohmann::json summary_json(const RunReport& r) {
+  nlohmann::json j;
+  j["scene"] = r.scene;
+  j["file"] = r.file;
+  j["status"] = r.succeeded ? "succeeded" : "failed";
+  if (!r.succeeded) j["error"] = r.error;
+  nlohmann::json commands = nlohmann::json::array();
+  for (const StepReport& s : r.steps) {
+    nlohmann::json c;
+    c["text"] = s.text;
+    c["status"] = to_string(s.status);
+    c["robots"] = s.robots;
+    c["start_s"] = time_or_null(s.start_s);
+    c["end_s"] = time_or_null(s.end_s);
+    c["where"] = s.where.to_string();
+    c["depth"] = s.depth;
+    if (!s.chain.empty()) c["chain"] = s.chain;
+    if (!s.reason.empty()) c["reason"] = s.reason;
+    commands.push_back(std::move(c));
+  }
+  j["commands"] = std::move(commands);
+  j["robots_used"] = r.robots_used;
+  j["sim_duration_s"] = r.sim_duration_s;
+  j["wall_s"] = r.wall_s;
+  nlohmann::json poses = nlohmann::json::object();
+  for (const auto& [name, X] : r.final_poses) {
+    const auto& p = X.translation();
+    const auto& q = X.rotation();
+    poses[name] = {{"xyz", {p.x(), p.y(), p.z()}}, {"quat_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+  }
+  j["final_poses"] = std::move(poses);
+  j["limit_violations"] = r.limit_violations;
+  if (!r.first_violation.empty()) j["first_limit_violation"] = r.first_violation;
+  return j;
+}
+
+void write_summary_json(const RunReport& report, const std::string& path) {
+  std::ofstream out(path);
+  out << summary_json(report).dump(2) << '\n';
+  out.close();
+  if (!out) throw Error("cannot write '" + path + "'");
+}
+
+}  // namespace centric::app

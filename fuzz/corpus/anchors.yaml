@@ -1,0 +1,6 @@
+frames:
+  - &f {name: f1, xyz: [1, 2, 3]}
+  - *f
+task:
+  - &s {wait: 1}
+  - sequence: [*s, *s]

@@ -1,0 +1,1 @@
+{scene: x, task: [{sequence: [{parallel: [{wait: 0}, {sequence: [{grip: a}]}]}]}]}

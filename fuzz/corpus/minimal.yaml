@@ -1,0 +1,3 @@
+scene: minimal
+robots:
+  - {name: r, model: ur10e}

@@ -1,0 +1,23 @@
+grippers:
+  - {name: g, kind: parallel_jaw, mount: r, mount_pose: {rpy: [0, 0, 1]}, tcp: {xyz: [0, 0, 0.2]}, mass: 1, size: [0.1, 0.1, 0.1], max_payload: 5, grip_force: 100, stroke: 0.05, actuation_time: 0.2}
+workpieces:
+  - name: box1
+    size: [0.2, 0.2, 0.2]
+    mass: 1
+    held_by: {gripper: g, site: grip_top}
+    frames:
+      - {name: handle, xyz: [0, 0, 0.1]}
+      - {name: tip, parent: handle, rpy: [3.14, 0, 0]}
+fixtures:
+  - name: table
+    pose: {parent: world, xyz: [1, 0, 0], rpy_deg: [0, 0, 45]}
+    shapes:
+      - {box: [1, 1, 0.05]}
+      - cylinder: {radius: 0.05, length: 0.7}
+        xyz: [0.4, 0.4, -0.35]
+obstacles:
+  - name: ball
+    shapes: [{sphere: {radius: 0.3}}]
+frames:
+  - {name: drop, parent: table, xyz: [0, 0, 0.5]}
+control: {cycle: 0.004, following_error_limit: 0.05}

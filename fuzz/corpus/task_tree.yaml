@@ -1,0 +1,11 @@
+task:
+  - move: {frame: g/tcp, to: box1/grip_top, motion: ptp, speed: 0.5, with: r}
+  - grip: box1
+  - parallel:
+      - sequence:
+          - wait: 0.25
+          - move: {frame: box1/bottom, onto: drop, motion: circ, via: mid, offset: {xyz: [0, 0, 0.01], rpy_deg: [0, 0, 90]}}
+      - wait: 1
+  - release: {object: box1, onto: drop}
+  - grip: {gripper: g, object: box2, site: grip_px}
+  - release: g

@@ -1,0 +1,92 @@
+// SceneCell: a work cell built from a SceneDescription: the World with its robots, grippers,
+// workpieces, fixtures, obstacles and scene frames, the SimControl that runs the robots and the
+// Cell that gives every object its processing strategy. The task becomes commands (make_task):
+// the same object-level commands a C++ program would build, so a scene file and a program are
+// two spellings of one task.
+//
+// Building checks what the parser cannot: that every frame named (parents, mounts, task
+// frames) exists, that placements do not form a cycle, that model names and URDF files load,
+// that initial joint values are within limits and that a held workpiece fits its gripper. All
+// problems found are reported together as one SceneError, each at its place in the file.
+//
+//   auto description = scene::load_scene("scenes/stacking.yaml");
+//   scene::SceneCell cell(description);
+//   scene::Task task = cell.make_task();
+//   task.root->execute().get();
+#pragma once
+
+#include "centric/command/cell.hpp"
+#include "centric/command/command.hpp"
+#include "centric/control/sim_control.hpp"
+#include "centric/robot/gripper.hpp"
+#include "centric/robot/robot.hpp"
+#include "centric/scene/scene_description.hpp"
+#include "centric/world/world.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace centric::scene {
+
+/// One step of the task as a command, in file order (sequences and parallel blocks included).
+struct TaskEntry {
+  CommandPtr command;
+  std::string text;       // the step as written: "move box1/bottom onto box2/top (lin)"
+  SourceLocation where;
+  int depth = 0;          // nesting: 0 for the task's own steps
+  int parent = -1;        // index of the enclosing sequence / parallel entry, -1 at the top
+  bool is_block = false;  // a sequence or parallel
+  std::string with;       // a move's robot hint, if any
+};
+
+struct Task {
+  CommandPtr root;               // a Sequence of the task's steps (an empty one if there are none)
+  std::vector<TaskEntry> steps;  // every step, depth first
+};
+
+/// What a scene object is, for outputs (replay colours, the summary's final poses).
+enum class SceneObjectRole { robot, gripper, workpiece, fixture, obstacle, frame };
+const char* to_string(SceneObjectRole role);
+
+class SceneCell {
+ public:
+  /// Builds the cell; SceneError lists every problem with its file position.
+  explicit SceneCell(SceneDescription description, Pacing pacing = Pacing::as_fast_as_possible);
+  ~SceneCell();
+  SceneCell(const SceneCell&) = delete;
+  SceneCell& operator=(const SceneCell&) = delete;
+
+  const SceneDescription& description() const { return description_; }
+  World& world() { return world_; }
+  const World& world() const { return world_; }
+  SimControl& control() { return *control_; }
+  Cell& cell() { return *cell_; }
+
+  const std::vector<std::unique_ptr<Robot>>& robots() const { return robots_; }
+  const std::vector<std::unique_ptr<Gripper>>& grippers() const { return grippers_; }
+  /// Every object of the scene with its role, in the order they were built.
+  struct Entry {
+    const PhysicalObject* object;
+    SceneObjectRole role;
+  };
+  const std::vector<Entry>& objects() const { return objects_; }
+
+  /// The task as new (not yet executed) commands; built afresh on every call. SceneError for a
+  /// step that names a frame, object or robot the cell does not have (all of them at once).
+  Task make_task();
+
+ private:
+  void build();
+
+  SceneDescription description_;
+  World world_;
+  std::vector<std::unique_ptr<Robot>> robots_;
+  std::vector<std::unique_ptr<Gripper>> grippers_;
+  std::vector<Entry> objects_;
+  std::unique_ptr<SimControl> control_;
+  std::unique_ptr<Cell> cell_;
+  Pacing pacing_;
+};
+
+}  // namespace centric::scene

@@ -1,0 +1,181 @@
+// SceneDescription: a work cell and its task as read from a scene file, before anything is
+// built. Plain values; every element keeps where it was written (file, line, column) so that
+// the checks that run later (unknown frames, cycles, unreachable targets) can point at it.
+// parse_scene() fills it in, SceneCell builds a World, robots, grippers, objects, a SimControl
+// and a Cell from it and turns the task into commands. docs/scene-format.md describes the file.
+#pragma once
+
+#include "centric/math/pose.hpp"
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace centric::scene {
+
+/// Where something was written; line and column count from 1 (0: not from a file).
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+  int column = 0;
+  /// "file:line:col" (or just the file when line is 0).
+  std::string to_string() const;
+};
+
+/// A pose relative to a frame: `parent` is a frame name ("world", "box2", "box2/top",
+/// "ur10e/flange", a scene frame); empty means the world.
+struct Placement {
+  std::string parent;
+  Pose pose;  // X_parent,this
+  SourceLocation where;
+};
+
+struct RobotDescription {
+  std::string name;
+  std::string model;  // built-in model name, or empty when `urdf` is given
+  std::string urdf;   // path as written (relative paths are relative to the scene file)
+  std::string urdf_resolved;  // absolute or relative to the working directory
+  Placement base;
+  std::optional<std::vector<double>> joints;  // initial positions [rad or m]; default: home
+  SourceLocation where, model_where, joints_where;
+};
+
+enum class GripperKindName { vacuum, parallel_jaw };
+
+struct GripperDescription {
+  std::string name;
+  GripperKindName kind = GripperKindName::vacuum;
+  std::string mount;  // robot name (its flange) or a frame name
+  Pose mount_pose;    // X_mount,gripper base
+  Pose tcp = Pose::from_translation(0, 0, 0.1);  // X_base,tcp
+  double mass = 0.5;                                // [kg]
+  Eigen::Vector3d size{0.08, 0.08, 0.1};            // tool body, a box from the mount face [m]
+  double max_payload = 10.0;                        // [kg]
+  double grip_force = 200.0;                        // [N]
+  double stroke = 0.0;                              // parallel jaw opening [m]
+  double actuation_time = -1.0;                     // [s]; negative: the kind's default
+  SourceLocation where, mount_where;
+};
+
+/// A shape of a fixture or obstacle, placed in its base frame.
+struct ShapeDescription {
+  enum class Type { box, cylinder, sphere } type = Type::box;
+  Eigen::Vector3d size{1, 1, 1};  // box: full edge lengths
+  double radius = 0.5, length = 1.0;
+  Pose pose;  // X_base,shape
+  SourceLocation where;
+};
+
+/// An extra named frame of an object: "<object>/<name>", placed relative to the object's base
+/// or to another of its frames (`parent`, a frame name of the same object, empty: the base).
+struct ObjectFrameDescription {
+  std::string name;
+  std::string parent;
+  Pose pose;
+  SourceLocation where;
+};
+
+/// Starts in a gripper: the object's grip frame `site` is put on the gripper's TCP.
+struct HeldBy {
+  std::string gripper;
+  std::string site;  // empty: the first grip site the gripper fits
+  SourceLocation where;
+};
+
+struct WorkpieceDescription {
+  std::string name;
+  Eigen::Vector3d size{0.2, 0.2, 0.2};  // box edge lengths [m]
+  double mass = 1.0;                    // [kg]
+  std::optional<Placement> pose;        // exactly one of pose and held_by
+  std::optional<HeldBy> held_by;
+  std::vector<ObjectFrameDescription> frames;
+  SourceLocation where;
+};
+
+/// Fixtures (tables, pallets, conveyors) and obstacles: static objects with shapes. Obstacles
+/// are what later collision checking keeps robots away from; fixtures are where things stand.
+struct FixtureDescription {
+  std::string name;
+  bool obstacle = false;
+  Placement pose;
+  std::vector<ShapeDescription> shapes;
+  std::vector<ObjectFrameDescription> frames;
+  SourceLocation where;
+};
+
+/// A frame of the scene itself (a drop point, a via point): object "<name>" with no shape.
+struct FrameDescription {
+  std::string name;
+  Placement pose;
+  SourceLocation where;
+};
+
+// --- the task --------------------------------------------------------------------------------
+
+enum class MotionKindName { lin, ptp, circ };
+
+struct MoveStep {
+  std::string frame;   // the moved frame: "box1/bottom", "box1" (its base), "gripper/tcp"
+  std::string target;  // `onto:` / `to:` — the frame the moved frame is made to coincide with
+  std::string via;     // circ only: the arc passes through this frame's origin
+  MotionKindName motion = MotionKindName::lin;
+  Pose offset;         // goal = target * offset
+  double speed = 1.0;  // (0, 1]
+  std::string with;    // optional robot hint (empty: none)
+  SourceLocation frame_where, target_where, via_where, with_where;
+};
+
+struct GripStep {
+  std::string object;   // the workpiece (its gripper is found), or
+  std::string gripper;  // a gripper (then `object` is what it takes; may be empty)
+  std::string site;     // grip frame; empty: found
+  SourceLocation object_where, gripper_where;
+};
+
+struct ReleaseStep {
+  std::string object;   // a held workpiece, or
+  std::string gripper;  // a gripper
+  std::string onto;     // frame it then hangs from; empty: the world
+  SourceLocation object_where, gripper_where, onto_where;
+};
+
+struct WaitStep {
+  double seconds = 0.0;
+};
+
+struct TaskStep;
+struct SequenceStep {
+  std::vector<TaskStep> steps;
+};
+struct ParallelStep {
+  std::vector<TaskStep> steps;
+};
+
+struct TaskStep {
+  std::variant<MoveStep, GripStep, ReleaseStep, WaitStep, SequenceStep, ParallelStep> step;
+  SourceLocation where;
+};
+
+struct ControlDescription {
+  double cycle = 1e-3;                   // [s]
+  double following_error_limit = 0.01;   // [rad or m]
+};
+
+struct SceneDescription {
+  std::string name;         // `scene:`; default: the file's stem
+  std::string description;  // free text
+  std::string file;         // as given to load_scene
+  ControlDescription control;
+  std::vector<RobotDescription> robots;
+  std::vector<GripperDescription> grippers;
+  std::vector<WorkpieceDescription> workpieces;
+  std::vector<FixtureDescription> fixtures;  // fixtures and obstacles, in file order
+  std::vector<FrameDescription> frames;
+  std::vector<TaskStep> task;
+};
+
+}  // namespace centric::scene

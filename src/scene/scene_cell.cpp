@@ -1,0 +1,271 @@
+#include "centric/scene/scene_cell.hpp"
+
+#include "centric/robot/robot_model.hpp"
+#include "centric/robot/urdf_import.hpp"
+#include "centric/scene/scene_error.hpp"
+#include "centric/world/frame_errors.hpp"
+#include "centric/world/workpiece.hpp"
+#include "internal/concat.hpp"
+#include "scene/scene_problems.hpp"
+#include "world/closest_name.hpp"
+
+#include <functional>
+#include <map>
+
+namespace centric::scene {
+
+const char* to_string(SceneObjectRole role) {
+  switch (role) {
+    case SceneObjectRole::robot: return "robot";
+    case SceneObjectRole::gripper: return "gripper";
+    case SceneObjectRole::workpiece: return "workpiece";
+    case SceneObjectRole::fixture: return "fixture";
+    case SceneObjectRole::obstacle: return "obstacle";
+    case SceneObjectRole::frame: return "frame";
+  }
+  return "?";
+}
+
+namespace {
+
+bool is_world(const std::string& frame) { return frame.empty() || frame == "world"; }
+
+/// The object a frame name belongs to: "box2" for "box2/top".
+std::string owner_of(const std::string& frame) { return frame.substr(0, frame.find('/')); }
+
+/// One thing the scene places, with the object it hangs from; built once that one is.
+struct Node {
+  std::string name;
+  std::string depends_on;  // object name; empty: the world
+  SourceLocation where;    // of the reference to depends_on (or of the node)
+  std::function<void()> build;
+  enum class State { unvisited, visiting, done } state = State::unvisited;
+  bool built = false;
+};
+
+Shape shape_of(const ShapeDescription& s) {
+  switch (s.type) {
+    case ShapeDescription::Type::box: return Box{s.size};
+    case ShapeDescription::Type::cylinder: return Cylinder{s.radius, s.length};
+    case ShapeDescription::Type::sphere: return Sphere{s.radius};
+  }
+  return Box{s.size};
+}
+
+void add_frames(ObjectDescription& d, const std::vector<ObjectFrameDescription>& frames) {
+  for (const auto& f : frames) d.frames.emplace_back(f.name, f.pose, f.parent == "base" ? std::string() : f.parent);
+}
+
+}  // namespace
+
+SceneCell::SceneCell(SceneDescription description, Pacing pacing)
+    : description_(std::move(description)), pacing_(pacing) {
+  build();
+  make_task();  // reports unknown frames and robots in the task before anything runs
+}
+
+SceneCell::~SceneCell() = default;
+
+void SceneCell::build() {
+  Problems problems;
+  std::vector<Node> nodes;
+  std::map<std::string, std::size_t> index;  // object name -> node
+  const auto add_node = [&](Node n) {
+    index.emplace(n.name, nodes.size());
+    nodes.push_back(std::move(n));
+  };
+
+  // The frame a placement names, or null with a diagnostic.
+  const auto resolve = [&](const std::string& name, const SourceLocation& where) -> std::optional<FrameId> {
+    if (is_world(name)) return world_.frames().world();
+    try {
+      return world_.frames().id(name);
+    } catch (const UnknownFrame& e) {
+      problems.add(where, e.what());
+      return std::nullopt;
+    }
+  };
+
+  for (const RobotDescription& r : description_.robots) {
+    add_node({r.name, is_world(r.base.parent) ? "" : owner_of(r.base.parent), r.base.where, [&, r] {
+                const auto parent = resolve(r.base.parent, r.base.where);
+                if (!parent) return;
+                RobotModel model;
+                try {
+                  model = r.urdf.empty() ? RobotModel::builtin(r.model) : import_urdf_file(r.urdf_resolved);
+                } catch (const Error& e) {
+                  problems.add(r.model_where, internal::cat("robot '", r.name, "': ", e.what()));
+                  return;
+                }
+                auto robot = std::make_unique<Robot>(world_, r.name, std::move(model), *parent, r.base.pose);
+                if (r.joints) {
+                  const auto& q = *r.joints;
+                  if (static_cast<int>(q.size()) != robot->dof()) {
+                    problems.add(r.joints_where, internal::cat("robot '", r.name, "' has ", std::to_string(robot->dof()),
+                                                               " joints, 'joints' gives ", std::to_string(q.size()), " values"));
+                  } else {
+                    try {
+                      robot->set_joint_positions(Eigen::Map<const Eigen::VectorXd>(q.data(), robot->dof()));
+                    } catch (const Error& e) {
+                      problems.add(r.joints_where, internal::cat("robot '", r.name, "': ", e.what()));
+                    }
+                  }
+                }
+                objects_.push_back({&robot->object(), SceneObjectRole::robot});
+                robots_.push_back(std::move(robot));
+              }});
+  }
+
+  for (const GripperDescription& g : description_.grippers) {
+    add_node({g.name, owner_of(g.mount), g.mount_where, [&, g] {
+                // A robot's name mounts on its flange; anything else is a frame.
+                std::optional<FrameId> mount;
+                for (const auto& r : robots_)
+                  if (r->name() == g.mount) mount = r->flange();
+                if (!mount) mount = resolve(g.mount, g.mount_where);
+                if (!mount) return;
+                GripperSpec spec;
+                spec.name = g.name;
+                spec.kind = g.kind == GripperKindName::vacuum ? GripperKind::Vacuum : GripperKind::ParallelJaw;
+                spec.X_BT = g.tcp;
+                spec.mass = MassProperties::solid_box(g.mass, g.size);
+                spec.mass.p_BCom = Eigen::Vector3d(0, 0, g.size.z() / 2);
+                spec.geometry = {Geometry{Box{g.size}, Pose::from_translation(0, 0, g.size.z() / 2)}};
+                spec.grip_force = g.grip_force;
+                spec.max_payload = g.max_payload;
+                spec.stroke = g.stroke;
+                spec.actuation_time = g.actuation_time;
+                auto gripper = std::make_unique<Gripper>(world_, spec, *mount, g.mount_pose);
+                objects_.push_back({&gripper->object(), SceneObjectRole::gripper});
+                grippers_.push_back(std::move(gripper));
+              }});
+  }
+
+  for (const WorkpieceDescription& w : description_.workpieces) {
+    const bool held = w.held_by.has_value();
+    const std::string depends = held ? w.held_by->gripper : (is_world(w.pose->parent) ? "" : owner_of(w.pose->parent));
+    add_node({w.name, depends, held ? w.held_by->where : w.pose->where, [&, w, held] {
+                ObjectDescription d = Workpiece::box(w.name, w.size, w.mass);
+                add_frames(d, w.frames);
+                if (!held) {
+                  const auto parent = resolve(w.pose->parent, w.pose->where);
+                  if (!parent) return;
+                  objects_.push_back({&world_.add_object(std::move(d), *parent, w.pose->pose), SceneObjectRole::workpiece});
+                  return;
+                }
+                Gripper* gripper = nullptr;
+                for (const auto& g : grippers_)
+                  if (g->name() == w.held_by->gripper) gripper = g.get();
+                if (!gripper) {
+                  problems.add(w.held_by->where, internal::cat("workpiece '", w.name, "' is held by '", w.held_by->gripper,
+                                                               "', which is not a gripper of this scene"));
+                  return;
+                }
+                auto& object = world_.add_object(std::move(d), Pose::identity());
+                objects_.push_back({&object, SceneObjectRole::workpiece});
+                // The grip site: the one named, else the first this gripper fits.
+                std::string site = w.held_by->site;
+                for (const GripSite& s : object.grip_sites())
+                  if (site.empty() && gripper->fits(object, s)) site = s.frame;
+                if (site.empty()) {
+                  problems.add(w.held_by->where,
+                               internal::cat("gripper '", gripper->name(), "' fits no grip site of '", w.name, "'"));
+                  return;
+                }
+                try {
+                  world_.place(object, gripper->tcp(), world_.frames().lookup(object.frame(site), object.base()));
+                  gripper->grip(object, site);
+                } catch (const Error& e) {
+                  problems.add(w.held_by->where, e.what());
+                }
+              }});
+  }
+
+  // Fixtures, obstacles and scene frames: static objects (a scene frame has no shape).
+  const auto add_static = [&](const FixtureDescription& f, SceneObjectRole role) {
+    add_node({f.name, is_world(f.pose.parent) ? "" : owner_of(f.pose.parent), f.pose.where, [&, f, role] {
+                const auto parent = resolve(f.pose.parent, f.pose.where);
+                if (!parent) return;
+                ObjectDescription d;
+                d.name = f.name;
+                d.kind = ObjectKind::Fixture;
+                for (const auto& s : f.shapes) d.geometry.push_back({shape_of(s), s.pose});
+                add_frames(d, f.frames);
+                objects_.push_back({&world_.add_object(std::move(d), *parent, f.pose.pose), role});
+              }});
+  };
+  for (const FixtureDescription& f : description_.fixtures)
+    add_static(f, f.obstacle ? SceneObjectRole::obstacle : SceneObjectRole::fixture);
+  for (const FrameDescription& f : description_.frames) {
+    FixtureDescription frame;
+    frame.name = f.name;
+    frame.pose = f.pose;
+    frame.where = f.where;
+    add_static(frame, SceneObjectRole::frame);
+  }
+
+  // Build in dependency order; a reference to something undefined or a cycle is reported once,
+  // and what depends on a node that failed is skipped (its own problem is that one).
+  std::vector<std::string_view> names;
+  for (const Node& n : nodes) names.push_back(n.name);
+  std::vector<std::size_t> path;
+  std::function<bool(std::size_t)> visit = [&](std::size_t i) -> bool {
+    Node& n = nodes[i];
+    if (n.state == Node::State::done) return n.built;
+    if (n.state == Node::State::visiting) {
+      std::string cycle;
+      bool on = false;
+      for (std::size_t p : path) {
+        on = on || p == i;
+        if (on) cycle += nodes[p].name + " -> ";
+      }
+      cycle += n.name;
+      problems.add(n.where, internal::cat("placements form a cycle: ", cycle));
+      return false;
+    }
+    n.state = Node::State::visiting;
+    path.push_back(i);
+    bool ready = true;
+    if (!n.depends_on.empty()) {
+      const auto it = index.find(n.depends_on);
+      if (it == index.end()) {
+        problems.add(n.where, internal::cat("'", n.name, "' refers to '", n.depends_on, "', which is not defined",
+                                            internal::did_you_mean(n.depends_on, names)));
+        ready = false;
+      } else {
+        ready = visit(it->second);
+      }
+    }
+    path.pop_back();
+    if (n.state == Node::State::done) return n.built;  // finished while reporting a cycle through it
+    n.state = Node::State::done;
+    if (!ready) return false;
+    const std::size_t before = problems.size();
+    try {
+      n.build();
+    } catch (const Error& e) {
+      problems.add(n.where, e.what());
+    }
+    n.built = problems.size() == before;
+    return n.built;
+  };
+  for (std::size_t i = 0; i < nodes.size(); ++i) visit(i);
+  problems.throw_if_any();
+
+  SimControlOptions options;
+  options.cycle = description_.control.cycle;
+  options.following_error_limit = description_.control.following_error_limit;
+  options.pacing = pacing_;
+  control_ = std::make_unique<SimControl>(world_, options);
+  cell_ = std::make_unique<Cell>(world_, *control_);
+  for (const auto& r : robots_) {
+    control_->add(*r);
+    cell_->add(*r);
+  }
+  for (const auto& g : grippers_) {
+    control_->add(*g);
+    cell_->add(*g);
+  }
+}
+
+}  // namespace centric::scene

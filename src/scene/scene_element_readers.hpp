@@ -1,0 +1,26 @@
+// Readers of the elements listed in a scene file: robots, grippers, workpieces, fixtures and
+// obstacles, and scene frames. Each reads one list item, reports what is wrong and returns what
+// it could read (the caller throws at the end when anything was reported).
+#pragma once
+
+#include "scene/scene_names.hpp"
+#include "scene/yaml_reader.hpp"
+
+#include <cstddef>
+#include <string>
+
+namespace centric::scene::detail {
+
+struct ElementContext {
+  Diagnostics& diagnostics;
+  NameRegistry& names;          // the scene's one namespace
+  std::string scene_directory;  // relative URDF paths are relative to it; empty: the working directory
+};
+
+RobotDescription read_robot(ElementContext& c, const YAML::Node& node, std::size_t index);
+GripperDescription read_gripper(ElementContext& c, const YAML::Node& node, std::size_t index);
+FrameDescription read_frame(ElementContext& c, const YAML::Node& node, std::size_t index);
+WorkpieceDescription read_workpiece(ElementContext& c, const YAML::Node& node, std::size_t index);
+FixtureDescription read_fixture(ElementContext& c, const YAML::Node& node, std::size_t index, bool obstacle);
+
+}  // namespace centric::scene::detail

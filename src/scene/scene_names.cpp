@@ -1,0 +1,55 @@
+#include "scene/scene_names.hpp"
+
+#include "internal/concat.hpp"
+
+namespace centric::scene::detail {
+
+using internal::cat;
+
+NameRegistry::NameRegistry(std::string noun, std::string scope, std::vector<std::string_view> reserved,
+                           std::string reserved_note)
+    : noun_(std::move(noun)),
+      scope_(std::move(scope)),
+      reserved_(std::move(reserved)),
+      reserved_note_(std::move(reserved_note)) {}
+
+bool NameRegistry::add(Diagnostics& diagnostics, const std::string& name, const SourceLocation& where) {
+  for (std::string_view r : reserved_) {
+    if (r == name) {
+      diagnostics.error(where, cat(noun_, " ", quoted(name), scope_, " is reserved (", reserved_note_, ")"));
+      return false;
+    }
+  }
+  const auto [it, inserted] = first_.emplace(name, where);
+  if (inserted) return true;
+  diagnostics.error(
+      where, cat("duplicate ", noun_, " ", quoted(name), scope_, " (first defined at ", it->second.to_string(), ")"));
+  return false;
+}
+
+std::optional<std::string> read_name(const MapReader& m, SourceLocation& where) {
+  where = m.value_where("name");
+  if (!m.require("name")) return std::nullopt;
+  std::optional<std::string> name = m.string("name");
+  if (!name) return std::nullopt;
+  if (name->empty()) {
+    m.diagnostics().error(where, cat("'name' of ", m.what(), " must not be empty"));
+    return std::nullopt;
+  }
+  if (name->find('/') != std::string::npos) {
+    m.diagnostics().error(
+        where, cat("'name' of ", m.what(), " must not contain '/' (it separates object and frame in frame names)"));
+    return std::nullopt;
+  }
+  return name;
+}
+
+void read_and_register_name(const MapReader& m, NameRegistry& names, std::string& name) {
+  SourceLocation where;
+  if (auto n = read_name(m, where)) {
+    name = *n;
+    names.add(m.diagnostics(), name, where);
+  }
+}
+
+}  // namespace centric::scene::detail

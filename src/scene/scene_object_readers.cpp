@@ -1,0 +1,122 @@
+// Workpieces, fixtures and obstacles, with their shapes and extra frames.
+#include "scene/scene_element_readers.hpp"
+#include "scene/scene_pose_reader.hpp"
+
+#include "internal/concat.hpp"
+
+namespace centric::scene::detail {
+
+using internal::cat;
+
+namespace {
+
+// `frames:` of an object; `local` holds the object's own frame names (built-ins reserved).
+std::vector<ObjectFrameDescription> read_object_frames(const MapReader& object, NameRegistry& local) {
+  std::vector<ObjectFrameDescription> frames;
+  const auto items = object.list("frames");
+  if (!items) return frames;
+  Diagnostics& d = object.diagnostics();
+  for (std::size_t i = 0; i < items->size(); ++i) {
+    const YAML::Node& node = (*items)[i];
+    ObjectFrameDescription f;
+    f.where = d.at(node);
+    const MapReader m(d, node, f.where, cat(element_label(node, "frame", i), " of ", object.what()),
+                      {"name", "parent", kPoseKeys[0], kPoseKeys[1], kPoseKeys[2]});
+    if (!m.is_map()) continue;
+    SourceLocation name_where;
+    if (auto name = read_name(m, name_where)) {
+      f.name = *name;
+      local.add(d, f.name, name_where);
+    }
+    f.parent = m.string("parent").value_or("");
+    f.pose = read_pose_keys(m);
+    frames.push_back(std::move(f));
+  }
+  return frames;
+}
+
+// box: [sx, sy, sz] | cylinder: {radius, length} | sphere: {radius}, plus the shape's pose.
+ShapeDescription read_shape(const MapReader& object, const YAML::Node& node, std::size_t index) {
+  Diagnostics& d = object.diagnostics();
+  ShapeDescription s;
+  s.where = d.at(node);
+  const MapReader m(d, node, s.where, cat("shape at index ", std::to_string(index), " of ", object.what()),
+                    {"box", "cylinder", "sphere", kPoseKeys[0], kPoseKeys[1], kPoseKeys[2]});
+  if (!m.is_map()) return s;
+  const int kinds = int{m.has("box")} + int{m.has("cylinder")} + int{m.has("sphere")};
+  if (kinds != 1) {
+    d.error(m.where(), cat(m.what(), kinds == 0 ? " has no shape" : " has more than one shape",
+                           " (give exactly one of: box, cylinder, sphere)"));
+  }
+  if (m.has("box")) {
+    s.type = ShapeDescription::Type::box;
+    s.size = m.vector3("box", Range::positive).value_or(s.size);
+  } else if (m.has("cylinder")) {
+    s.type = ShapeDescription::Type::cylinder;
+    const MapReader c(d, *m.find("cylinder"), m.value_where("cylinder"), cat("'cylinder' of ", m.what()),
+                      {"radius", "length"});
+    if (c.require("radius")) s.radius = c.number("radius", Range::positive).value_or(s.radius);
+    if (c.require("length")) s.length = c.number("length", Range::positive).value_or(s.length);
+  } else if (m.has("sphere")) {
+    s.type = ShapeDescription::Type::sphere;
+    const MapReader c(d, *m.find("sphere"), m.value_where("sphere"), cat("'sphere' of ", m.what()), {"radius"});
+    if (c.require("radius")) s.radius = c.number("radius", Range::positive).value_or(s.radius);
+  }
+  s.pose = read_pose_keys(m);
+  return s;
+}
+
+}  // namespace
+
+WorkpieceDescription read_workpiece(ElementContext& c, const YAML::Node& node, std::size_t index) {
+  WorkpieceDescription w;
+  w.where = c.diagnostics.at(node);
+  const MapReader m(c.diagnostics, node, w.where, element_label(node, "workpiece", index),
+                    {"name", "size", "mass", "pose", "held_by", "frames"});
+  if (!m.is_map()) return w;
+  read_and_register_name(m, c.names, w.name);
+  if (m.require("size")) w.size = m.vector3("size", Range::positive).value_or(w.size);
+  if (m.require("mass")) w.mass = m.number("mass", Range::positive).value_or(w.mass);
+  if (!m.has("pose") && !m.has("held_by"))
+    c.diagnostics.error(m.where(), cat(m.what(), " has neither 'pose' nor 'held_by' (give one)"));
+  if (m.exclusive("pose", "held_by")) {
+    w.pose = read_placement(m, "pose");
+    if (const YAML::Node* held = m.find("held_by")) {
+      const MapReader h(c.diagnostics, *held, m.value_where("held_by"), cat("'held_by' of ", m.what()),
+                        {"gripper", "site"});
+      if (h.is_map()) {
+        HeldBy by;
+        if (h.require("gripper")) by.gripper = h.string("gripper").value_or("");
+        by.site = h.string("site").value_or("");
+        by.where = h.value_where("gripper");
+        w.held_by = by;
+      }
+    }
+  }
+  NameRegistry local("frame", cat(" in ", m.what()), kWorkpieceBuiltinFrames,
+                     cat("built-in frames of a workpiece: ", join(kWorkpieceBuiltinFrames)));
+  w.frames = read_object_frames(m, local);
+  return w;
+}
+
+FixtureDescription read_fixture(ElementContext& c, const YAML::Node& node, std::size_t index, bool obstacle) {
+  FixtureDescription f;
+  f.obstacle = obstacle;
+  f.where = c.diagnostics.at(node);
+  const MapReader m(c.diagnostics, node, f.where, element_label(node, obstacle ? "obstacle" : "fixture", index),
+                    {"name", "pose", "shapes", "frames"});
+  if (!m.is_map()) return f;
+  read_and_register_name(m, c.names, f.name);
+  if (auto pose = read_placement(m, "pose"))
+    f.pose = *pose;
+  else
+    f.pose.where = f.where;
+  if (const auto shapes = m.list("shapes")) {
+    for (std::size_t i = 0; i < shapes->size(); ++i) f.shapes.push_back(read_shape(m, (*shapes)[i], i));
+  }
+  NameRegistry local("frame", cat(" in ", m.what()), {"base"}, "the object's base frame");
+  f.frames = read_object_frames(m, local);
+  return f;
+}
+
+}  // namespace centric::scene::detail

@@ -1,0 +1,141 @@
+// parse_scene and load_scene: YAML text to a SceneDescription, every problem reported at once.
+#include "centric/scene/scene_parser.hpp"
+
+#include "centric/scene/scene_error.hpp"
+#include "internal/concat.hpp"
+#include "scene/scene_element_readers.hpp"
+#include "scene/task_reader.hpp"
+#include "scene/yaml_document.hpp"
+
+#include <yaml-cpp/depthguard.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+
+namespace centric::scene {
+
+using detail::Diagnostics;
+using detail::MapReader;
+using detail::Range;
+using internal::cat;
+
+namespace {
+
+const std::vector<std::string_view> kTopLevelKeys = {"scene",      "description", "control",   "robots", "grippers",
+                                                     "workpieces", "fixtures",    "obstacles", "frames", "task"};
+
+void read_control(const MapReader& top, ControlDescription& control) {
+  const YAML::Node* node = top.find("control");
+  if (!node || node->IsNull()) return;
+  const MapReader m(top.diagnostics(), *node, top.value_where("control"), "'control'",
+                    {"cycle", "following_error_limit"});
+  control.cycle = m.number("cycle", Range::positive).value_or(control.cycle);
+  control.following_error_limit =
+      m.number("following_error_limit", Range::positive).value_or(control.following_error_limit);
+}
+
+// Calls read(item, index) for each item of the list `key`.
+template <class Read>
+void for_each_item(const MapReader& top, std::string_view key, Read read) {
+  const auto items = top.list(key);
+  if (!items) return;
+  for (std::size_t i = 0; i < items->size(); ++i) read((*items)[i], i);
+}
+
+void read_top_level(const MapReader& top, const std::string& file, SceneDescription& scene) {
+  Diagnostics& d = top.diagnostics();
+  detail::NameRegistry names("name", "", {"world"}, "the world frame");
+  detail::ElementContext c{d, names, std::filesystem::path(file).parent_path().string()};
+  // Sections in file order, so that "first defined at" points up the file.
+  for (std::string_view key : top.keys()) {
+    if (key == "scene") {
+      if (auto name = top.string("scene")) scene.name = *name;
+    } else if (key == "description") {
+      if (auto text = top.string("description")) scene.description = *text;
+    } else if (key == "control") {
+      read_control(top, scene.control);
+    } else if (key == "robots") {
+      for_each_item(top, key, [&](const YAML::Node& n, std::size_t i) { scene.robots.push_back(read_robot(c, n, i)); });
+    } else if (key == "grippers") {
+      for_each_item(top, key,
+                    [&](const YAML::Node& n, std::size_t i) { scene.grippers.push_back(read_gripper(c, n, i)); });
+    } else if (key == "workpieces") {
+      for_each_item(top, key,
+                    [&](const YAML::Node& n, std::size_t i) { scene.workpieces.push_back(read_workpiece(c, n, i)); });
+    } else if (key == "fixtures" || key == "obstacles") {
+      const bool obstacle = key == "obstacles";
+      for_each_item(top, key, [&](const YAML::Node& n, std::size_t i) {
+        scene.fixtures.push_back(read_fixture(c, n, i, obstacle));
+      });
+    } else if (key == "frames") {
+      for_each_item(top, key, [&](const YAML::Node& n, std::size_t i) { scene.frames.push_back(read_frame(c, n, i)); });
+    } else if (key == "task") {
+      scene.task = detail::read_task(d, *top.find("task"), top.value_where("task"));
+    }
+  }
+}
+
+void read_scene(Diagnostics& d, std::string_view text, const std::string& file, SceneDescription& scene) {
+  detail::YamlDocument document;
+  try {
+    document = detail::load_yaml_document(std::string(text));
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp 0.7 bounds its own recursion (500 levels), so deep input needs no pre-scan here.
+    d.error(d.at(e.mark), "YAML nested too deeply");
+    return;
+  } catch (const YAML::ParserException& e) {
+    d.error(d.at(e.mark), cat("YAML syntax error: ", e.msg));
+    return;
+  }
+  if (document.documents == 0) {
+    d.error(d.whole_file(),
+            cat("the scene file is empty (expected a mapping with keys: ", detail::join(kTopLevelKeys), ")"));
+    return;
+  }
+  if (document.documents > 1) {
+    d.error(d.at(document.second),
+            "a second YAML document or stray text after the first (a scene file holds one document)");
+  }
+  const MapReader top(d, document.root, d.at(document.root), "the scene", kTopLevelKeys);
+  if (top.is_map()) read_top_level(top, file, scene);
+}
+
+}  // namespace
+
+SceneDescription parse_scene(std::string_view text, const std::string& file) {
+  Diagnostics d(file);
+  SceneDescription scene;
+  scene.file = file;
+  scene.name = std::filesystem::path(file).stem().string();
+  try {
+    read_scene(d, text, file, scene);
+  } catch (const detail::TooManyErrors&) {
+    // the diagnostics say why
+  } catch (const YAML::Exception& e) {  // the readers use no throwing accessors; a safety net
+    d.final_error(d.at(e.mark), cat("internal error reading YAML: ", e.msg));
+  }
+  if (d.any()) throw SceneError(d.take());
+  return scene;
+}
+
+SceneDescription load_scene(const std::string& path) {
+  const auto cannot_read = [&](int err) {
+    std::vector<Diagnostic> diagnostics(1);
+    diagnostics[0].where.file = path;
+    diagnostics[0].message = cat("cannot read scene file: ", std::strerror(err));
+    return SceneError(std::move(diagnostics));
+  };
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!f) throw cannot_read(errno);
+  std::string text;
+  char buffer[1 << 14];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, f.get())) > 0) text.append(buffer, n);
+  if (std::ferror(f.get())) throw cannot_read(errno);
+  return parse_scene(text, path);
+}
+
+}  // namespace centric::scene

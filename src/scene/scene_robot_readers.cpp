@@ -1,0 +1,89 @@
+// Robots, grippers and scene frames.
+#include "scene/scene_element_readers.hpp"
+#include "scene/scene_pose_reader.hpp"
+
+#include "internal/concat.hpp"
+
+#include <filesystem>
+
+namespace centric::scene::detail {
+
+using internal::cat;
+
+namespace {
+
+std::string resolve_relative_to(const std::string& directory, const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.is_absolute() || directory.empty()) return path;
+  return (std::filesystem::path(directory) / p).string();
+}
+
+}  // namespace
+
+RobotDescription read_robot(ElementContext& c, const YAML::Node& node, std::size_t index) {
+  RobotDescription r;
+  r.where = c.diagnostics.at(node);
+  const MapReader m(c.diagnostics, node, r.where, element_label(node, "robot", index),
+                    {"name", "model", "urdf", "base", "joints"});
+  if (!m.is_map()) return r;
+  read_and_register_name(m, c.names, r.name);
+  if (m.exclusive("model", "urdf") && !m.has("model") && !m.has("urdf"))
+    c.diagnostics.error(m.where(), cat(m.what(), " has neither 'model' nor 'urdf' (give one)"));
+  r.model = m.string("model").value_or("");
+  r.urdf = m.string("urdf").value_or("");
+  if (!r.urdf.empty()) r.urdf_resolved = resolve_relative_to(c.scene_directory, r.urdf);
+  r.model_where = m.value_where(m.has("urdf") ? "urdf" : "model");
+  if (auto base = read_placement(m, "base"))
+    r.base = *base;
+  else
+    r.base.where = r.where;
+  r.joints = m.numbers("joints");
+  r.joints_where = m.value_where("joints");
+  return r;
+}
+
+GripperDescription read_gripper(ElementContext& c, const YAML::Node& node, std::size_t index) {
+  GripperDescription g;
+  g.where = c.diagnostics.at(node);
+  const MapReader m(c.diagnostics, node, g.where, element_label(node, "gripper", index),
+                    {"name", "kind", "mount", "mount_pose", "tcp", "mass", "size", "max_payload", "grip_force",
+                     "stroke", "actuation_time"});
+  if (!m.is_map()) return g;
+  read_and_register_name(m, c.names, g.name);
+  if (auto kind = m.string("kind")) {
+    if (*kind == "vacuum")
+      g.kind = GripperKindName::vacuum;
+    else if (*kind == "parallel_jaw")
+      g.kind = GripperKindName::parallel_jaw;
+    else
+      c.diagnostics.error(
+          m.value_where("kind"),
+          cat("'kind' of ", m.what(), " must be one of: vacuum, parallel_jaw, got ", describe(*m.find("kind"))));
+  }
+  if (m.require("mount")) g.mount = m.string("mount").value_or("");
+  g.mount_where = m.value_where("mount");
+  g.mount_pose = read_pose(m, "mount_pose").value_or(g.mount_pose);
+  g.tcp = read_pose(m, "tcp").value_or(g.tcp);
+  g.mass = m.number("mass", Range::positive).value_or(g.mass);
+  g.size = m.vector3("size", Range::positive).value_or(g.size);
+  g.max_payload = m.number("max_payload", Range::non_negative).value_or(g.max_payload);
+  g.grip_force = m.number("grip_force", Range::non_negative).value_or(g.grip_force);
+  g.stroke = m.number("stroke", Range::non_negative).value_or(g.stroke);
+  g.actuation_time = m.number("actuation_time", Range::non_negative).value_or(g.actuation_time);
+  return g;
+}
+
+FrameDescription read_frame(ElementContext& c, const YAML::Node& node, std::size_t index) {
+  FrameDescription f;
+  f.where = c.diagnostics.at(node);
+  const MapReader m(c.diagnostics, node, f.where, element_label(node, "frame", index),
+                    {"name", "parent", kPoseKeys[0], kPoseKeys[1], kPoseKeys[2]});
+  if (!m.is_map()) return f;
+  read_and_register_name(m, c.names, f.name);
+  f.pose.parent = m.string("parent").value_or("");
+  f.pose.pose = read_pose_keys(m);
+  f.pose.where = m.value_where("parent");
+  return f;
+}
+
+}  // namespace centric::scene::detail

@@ -1,0 +1,4 @@
+# trace.csv and joints.svg writers.
+centric_app_test(app_output_tests
+  ${CMAKE_CURRENT_SOURCE_DIR}/trace_csv_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/joints_svg_test.cpp)

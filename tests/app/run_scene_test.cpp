@@ -1,0 +1,127 @@
+// `centric run` end to end on the shipped stacking scene: it succeeds, box1 ends on box2, the
+// summary names the robot of every step, the four outputs are written; a malformed scene fails
+// before anything runs with file:line:col.
+#include "centric/run_scene.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <Eigen/Geometry>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace centric::app {
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+const std::string kSource = CENTRIC_SOURCE_DIR;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("centric_run_test_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+Pose pose_of(const nlohmann::json& p) {
+  const auto& x = p.at("xyz");
+  const auto& q = p.at("quat_wxyz");
+  return Pose::unchecked(Eigen::Quaterniond(q[0].get<double>(), q[1].get<double>(), q[2].get<double>(), q[3].get<double>()),
+                         Eigen::Vector3d(x[0].get<double>(), x[1].get<double>(), x[2].get<double>()));
+}
+
+TEST(CentricRun, StackingSceneSucceedsAndWritesItsOutputs) {
+  const fs::path out = fresh_dir("stacking");
+  RunOptions options;
+  options.scene = kSource + "/scenes/stacking.yaml";
+  options.out = out.string();
+  std::ostringstream progress, errors;
+  ASSERT_EQ(run_scene(options, progress, errors), exit_ok) << errors.str();
+  EXPECT_EQ(errors.str(), "");
+  EXPECT_THAT(progress.str(), HasSubstr("[1/3] move box1/bottom onto box2/top (lin)"));
+  EXPECT_THAT(progress.str(), HasSubstr("by ur10e, delegated box1/bottom -> box1 -> gripper -> ur10e"));
+
+  for (const char* f : {"summary.json", "trace.csv", "joints.svg", "replay.html"}) {
+    ASSERT_TRUE(fs::exists(out / f)) << f;
+    EXPECT_GT(fs::file_size(out / f), 100u) << f;
+  }
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_EQ(s.at("scene"), "stacking");
+  EXPECT_EQ(s.at("status"), "succeeded");
+  EXPECT_FALSE(s.contains("error"));
+  ASSERT_EQ(s.at("commands").size(), 3u);
+  double previous_end = 0;
+  for (const auto& c : s.at("commands")) {
+    EXPECT_EQ(c.at("status"), "succeeded") << c.dump();
+    EXPECT_EQ(c.at("robots"), nlohmann::json::array({"ur10e"})) << c.dump();
+    EXPECT_GE(c.at("start_s").get<double>(), previous_end - 1e-12);
+    EXPECT_GT(c.at("end_s").get<double>(), c.at("start_s").get<double>());
+    previous_end = c.at("end_s").get<double>();
+  }
+  EXPECT_EQ(s.at("robots_used"), nlohmann::json::array({"ur10e"}));
+  EXPECT_NEAR(s.at("sim_duration_s").get<double>(), previous_end, 2e-3);
+  EXPECT_EQ(s.at("limit_violations"), 0);
+  // box1's bottom on box2's top: box centres 0.1 + 0.15 apart along box2's z, same yaw.
+  const Pose box1 = pose_of(s.at("final_poses").at("box1"));
+  const Pose box2 = pose_of(s.at("final_poses").at("box2"));
+  const Pose bottom_on_top = (box2 * Pose::from_translation(0, 0, 0.15)).inverse() * (box1 * Pose::from_translation(0, 0, -0.1));
+  EXPECT_LE(bottom_on_top.translation().norm(), 1e-6);
+  EXPECT_LE(angular_distance(bottom_on_top, Pose::identity()), 1e-6);
+
+  // trace.csv: a row per control cycle (plus the start).
+  std::ifstream trace(out / "trace.csv");
+  std::size_t rows = 0;
+  for (std::string line; std::getline(trace, line);)
+    if (!line.empty() && line[0] != '#') ++rows;
+  EXPECT_NEAR(static_cast<double>(rows - 1), previous_end / 1e-3 + 1, 2.0);  // minus the header
+}
+
+TEST(CentricRun, MalformedSceneFailsBeforeAnythingRunsWithItsPosition) {
+  const fs::path dir = fresh_dir("bad");
+  fs::create_directories(dir);
+  const fs::path scene = dir / "bad.yaml";
+  std::ofstream(scene) << "robots:\n  - name: r1\n    model: ur5e\n    colour: red\n";
+  RunOptions options;
+  options.scene = scene.string();
+  options.out = (dir / "out").string();
+  std::ostringstream progress, errors;
+  EXPECT_EQ(run_scene(options, progress, errors), exit_bad_scene);
+  EXPECT_THAT(errors.str(), HasSubstr(scene.string() + ":4:5: error: unknown key 'colour'"));
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(CentricRun, FailingTaskExitsNonZeroAndSaysWhichStepAndWhy) {
+  const fs::path dir = fresh_dir("unreachable");
+  fs::create_directories(dir);
+  const fs::path scene = dir / "far.yaml";
+  std::ifstream stacking(kSource + "/scenes/stacking.yaml");
+  std::stringstream text;
+  text << stacking.rdbuf();
+  std::string yaml = text.str();
+  // box2 out of reach: 5 m away.
+  yaml.replace(yaml.find("[0.7, -0.35, 0.15]"), 18, "[5.0, -0.35, 0.15]");
+  std::ofstream(scene) << yaml;
+  RunOptions options;
+  options.scene = scene.string();
+  options.out = (dir / "out").string();
+  std::ostringstream progress, errors;
+  EXPECT_EQ(run_scene(options, progress, errors), exit_task_failed);
+  EXPECT_THAT(errors.str(), HasSubstr(scene.string() + ":33:"));
+  EXPECT_THAT(errors.str(), HasSubstr("step 'move box1/bottom onto box2/top (lin)' failed"));
+  std::ifstream in(dir / "out" / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_EQ(s.at("status"), "failed");
+  EXPECT_THAT(s.at("error").get<std::string>(), HasSubstr("ur10e"));
+  EXPECT_EQ(s.at("commands")[0].at("status"), "failed");
+  EXPECT_EQ(s.at("commands")[1].at("status"), "cancelled");
+  // Nothing moved: box1 is still in the gripper where it started.
+  EXPECT_EQ(s.at("sim_duration_s").get<double>(), 0.0);
+}
+
+}  // namespace
+}  // namespace centric::app

@@ -1,0 +1,20 @@
+centric_app_test(app_run_tests ${CMAKE_CURRENT_SOURCE_DIR}/run_scene_test.cpp)
+target_link_libraries(app_run_tests PRIVATE GTest::gmock)
+target_compile_definitions(app_run_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The command itself, as a user types it.
+add_test(NAME app.cli_run_stacking
+         COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_stacking)
+set_tests_properties(app.cli_run_stacking PROPERTIES PASS_REGULAR_EXPRESSION "succeeded: 3 step\\(s\\) by ur10e")
+add_test(NAME app.cli_check_stacking COMMAND centric_cli check ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml)
+set_tests_properties(app.cli_check_stacking PROPERTIES PASS_REGULAR_EXPRESSION "stacking.yaml: ok: scene 'stacking'")
+add_test(NAME app.cli_frames_stacking COMMAND centric_cli frames ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml)
+set_tests_properties(app.cli_frames_stacking PROPERTIES PASS_REGULAR_EXPRESSION "box1/bottom")
+set_tests_properties(app.cli_run_stacking PROPERTIES FIXTURES_SETUP stacking_replay)
+
+# The real run's replay draws in a browser: ur10e's chain (base, 6 links, flange), the gripper
+# and the two boxes.
+add_test(NAME app.replay_browser_stacking
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_replay.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_stacking/replay.html 11)
+set_tests_properties(app.replay_browser_stacking PROPERTIES
+  FIXTURES_REQUIRED stacking_replay SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -1,0 +1,5 @@
+centric_test(scene_cell_tests ${CMAKE_CURRENT_SOURCE_DIR}/scene_cell_test.cpp)
+target_link_libraries(scene_cell_tests PRIVATE GTest::gmock)
+target_compile_definitions(scene_cell_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+centric_test(scene_docs_tests ${CMAKE_CURRENT_SOURCE_DIR}/scene_docs_test.cpp)
+target_compile_definitions(scene_docs_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
