@@ -7,6 +7,7 @@
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_error.hpp"
 #include "centric/scene/scene_parser.hpp"
+#include "centric/step_tracker.hpp"
 #include "centric/summary_json.hpp"
 #include "centric/trace_csv.hpp"
 
@@ -15,9 +16,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <map>
-#include <mutex>
-#include <set>
 
 namespace centric::app {
 namespace {
@@ -29,126 +27,6 @@ std::string format(const char* fmt, double a, double b = 0) {
   std::snprintf(buf, sizeof buf, fmt, a, b);
   return buf;
 }
-
-std::string join(const std::vector<std::string>& parts, const char* sep) {
-  std::string s;
-  for (const auto& p : parts) {
-    if (!s.empty()) s += sep;
-    s += p;
-  }
-  return s;
-}
-
-/// Tracks the steps of a running task: when each started and ended, who executed it. Its
-/// observers run on the control thread; the main thread reads under the same lock.
-class StepTracker {
- public:
-  StepTracker(scene::SceneCell& scene, const scene::Task& task, Recorder& recorder, Progress& progress)
-      : scene_(scene), recorder_(recorder), progress_(progress) {
-    for (const auto& r : scene.robots()) robot_names_.insert(r->name());
-    for (const auto& g : scene.grippers())
-      if (const PhysicalObject* p = scene.world().parent_object(g->object())) gripper_robot_[g->name()] = p->name();
-    for (const auto& e : task.steps) {
-      StepReport s;
-      s.text = e.text;
-      s.where = e.where;
-      s.depth = e.depth;
-      s.is_block = e.is_block;
-      steps_.push_back(std::move(s));
-      parents_.push_back(e.parent);
-      if (!e.is_block) ++leaves_;
-    }
-    for (std::size_t i = 0; i < task.steps.size(); ++i)
-      task.steps[i].command->observe([this, i](const Command& c) { changed(i, c); });
-  }
-
-  std::vector<StepReport> reports() const {
-    std::lock_guard lock(mutex_);
-    std::vector<StepReport> out = steps_;
-    // A block was executed by the robots of its steps.
-    for (std::size_t i = out.size(); i-- > 0;) {
-      const int p = parents_[i];
-      if (p < 0) continue;
-      auto& robots = out[static_cast<std::size_t>(p)].robots;
-      for (const auto& r : out[i].robots)
-        if (std::find(robots.begin(), robots.end(), r) == robots.end()) robots.push_back(r);
-    }
-    return out;
-  }
-
-  std::string current() const {
-    std::lock_guard lock(mutex_);
-    return current_;
-  }
-
- private:
-  void changed(std::size_t i, const Command& c) {
-    const CommandStatus status = c.status();
-    std::lock_guard lock(mutex_);
-    StepReport& s = steps_[i];
-    const double now = scene_.control().now();
-    if (status == CommandStatus::running && std::isnan(s.start_s)) {
-      s.start_s = now;
-      s.status = status;
-      if (!s.is_block) {
-        ++started_;
-        current_ = s.text;
-        recorder_.set_step(static_cast<int>(i));
-        progress_.line(internal_line(s, started_));
-      }
-    }
-    if (is_final(status) && std::isnan(s.end_s)) {
-      s.end_s = now;
-      s.status = status;
-      s.reason = c.reason();
-      if (std::isnan(s.start_s)) s.start_s = now;
-      if (!s.is_block) describe_executor(s, c);
-      if (!s.is_block || status != CommandStatus::succeeded) progress_.line(result_line(s));
-    }
-  }
-
-  std::string internal_line(const StepReport& s, int n) const {
-    char head[32];
-    std::snprintf(head, sizeof head, "[%d/%d] ", n, leaves_);
-    return std::string(static_cast<std::size_t>(2 * s.depth), ' ') + head + s.text + "  (" + s.where.to_string() + ")";
-  }
-
-  std::string result_line(const StepReport& s) const {
-    std::string l(static_cast<std::size_t>(2 * s.depth) + 6, ' ');
-    l += to_string(s.status);
-    l += format(" at %.3f s (%.3f s)", s.end_s, s.end_s - s.start_s);
-    if (!s.robots.empty()) l += " by " + join(s.robots, " + ");
-    if (!s.chain.empty()) l += ", delegated " + s.chain;
-    if (!s.reason.empty()) l += ": " + s.reason;
-    return l;
-  }
-
-  // Who executed the step, read off its delegation trace: the robots on the chain, and for a
-  // grip or release the robot that carries the gripper.
-  void describe_executor(StepReport& s, const Command& c) {
-    std::vector<std::string> chain;
-    for (const DelegationStep& d : c.trace().steps()) {
-      if (chain.empty() || chain.back() != d.object) chain.push_back(d.object);
-      std::string robot;
-      if (robot_names_.count(d.object)) robot = d.object;
-      else if (const auto it = gripper_robot_.find(d.object); it != gripper_robot_.end()) robot = it->second;
-      if (!robot.empty() && std::find(s.robots.begin(), s.robots.end(), robot) == s.robots.end())
-        s.robots.push_back(robot);
-    }
-    if (chain.size() > 1) s.chain = join(chain, " -> ");
-  }
-
-  scene::SceneCell& scene_;
-  Recorder& recorder_;
-  Progress& progress_;
-  std::set<std::string> robot_names_;
-  std::map<std::string, std::string> gripper_robot_;
-  mutable std::mutex mutex_;
-  std::vector<StepReport> steps_;
-  std::vector<int> parents_;
-  std::string current_;
-  int leaves_ = 0, started_ = 0;
-};
 
 std::string describe(const LimitViolation& v) {
   char buf[200];
@@ -209,7 +87,7 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
   task.root->execute();
   while (!task.root->wait_for(0.05)) {
     const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
-    progress.poll(task.root->progress(), tracker.current(), scene->control().now() - t0, wall);
+    progress.poll(tracker.fraction(), tracker.current(), scene->control().now() - t0, wall);
   }
   scene->control().wait_idle();
   recorder.stop();
