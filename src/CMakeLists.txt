@@ -52,11 +52,13 @@ add_library(centric
   command/delegation_trace.cpp
   command/device_commands.cpp
   command/gripper_strategy.cpp
+  command/load_sharing_strategy.cpp
   command/macro_commands.cpp
   command/motion_command.cpp
   command/object_command.cpp
   command/processing_strategy.cpp
   command/resting_strategy.cpp
+  command/shared_hold.cpp
   command/robot_strategy.cpp
   command/transformation.cpp
   scene/scene_cell.cpp
@@ -70,6 +72,11 @@ add_library(centric
   scene/yaml_document.cpp
   scene/yaml_reader.cpp
   scene/scene_task.cpp
+  task/manipulator.cpp
+  task/pick_steps.cpp
+  task/pick_strategy.cpp
+  task/selection.cpp
+  task/service_directory.cpp
 )
 add_library(centric::centric ALIAS centric)
 target_include_directories(centric PUBLIC

@@ -2,8 +2,10 @@
 
 #include "centric/command/delegation_strategy.hpp"
 #include "centric/command/gripper_strategy.hpp"
+#include "centric/command/load_sharing_strategy.hpp"
 #include "centric/command/resting_strategy.hpp"
 #include "centric/command/robot_strategy.hpp"
+#include "centric/command/shared_hold.hpp"
 #include "centric/world/object_errors.hpp"
 
 #include <algorithm>
@@ -18,6 +20,7 @@ Cell::Cell(World& world, RobotControl& control)
       gripper_strategy_(std::make_shared<GripperStrategy>()),
       delegation_(std::make_shared<DelegationStrategy>()),
       resting_(std::make_shared<RestingStrategy>()),
+      load_sharing_(std::make_shared<LoadSharingStrategy>()),
       geometric_(std::make_shared<GeometricTransformation>()) {}
 
 void Cell::add(Robot& robot) {
@@ -43,9 +46,8 @@ Gripper* Cell::gripper(const PhysicalObject& object) const {
 }
 
 Gripper* Cell::holder(const PhysicalObject& object) const {
-  for (Gripper* g : grippers_)
-    if (g->held() == &object) return g;
-  return nullptr;
+  const SharedHold hold = shared_hold(*this, object);
+  return hold.holders.empty() ? nullptr : hold.holders.front();
 }
 
 CommandableObject Cell::object(std::string_view name) { return object(world_->object(name)); }
@@ -70,8 +72,10 @@ std::shared_ptr<ProcessingStrategy> Cell::strategy(const CommandableObject& hand
   }
   if (!handle.is_object()) return delegation_;
   const PhysicalObject& o = handle.object();
-  if (robot(o)) return robot_strategy_;
+  // A shared load, and the robots carrying it, move only together.
+  if (const Robot* r = robot(o)) return shared_piece_of(*this, *r) ? load_sharing_ : robot_strategy_;
   if (gripper(o)) return gripper_strategy_;
+  if (o.kind() == ObjectKind::Workpiece && shared_hold(*this, o).shared()) return load_sharing_;
   // A workpiece held by a manipulator (a tool or a robot) delegates; one that rests, on the
   // floor, a fixture or another box, waits for a manipulator.
   if (const PhysicalObject* p = world_->parent_object(o))

@@ -15,6 +15,7 @@ struct CommandReporter {
   static void succeed(Command& c) { c.succeed(); }
   static void fail(Command& c, std::exception_ptr e) { c.fail(std::move(e)); }
   static void cancelled(Command& c, const std::string& why) { c.cancelled(why); }
+  static void set_canceller(Command& c, std::function<void()> canceller) { c.set_canceller(std::move(canceller)); }
 
   /// Ties `command` to `execution` of `control`; `on_success` runs (on the control's thread)
   /// before the command is marked succeeded, and what it throws fails the command instead.

@@ -2,6 +2,7 @@
 
 #include "centric/command/cell.hpp"
 #include "centric/command/device_commands.hpp"
+#include "centric/command/shared_hold.hpp"
 #include "command_reporter.hpp"
 #include "delegation.hpp"
 #include "internal/concat.hpp"
@@ -53,7 +54,13 @@ void GripperStrategy::process(const CommandableObject& object, Command& command)
     record.object = piece->name();
     record.site = site;
     record.previous_parent = frames.parent(piece->base());
-    command.shared_trace()->add({object.name(), name(), internal::cat("grips ", piece->name(), " at ", site), command.text()});
+    // Held by another manipulator already: this grip closes the chain (Gripper::grip).
+    const PhysicalObject* carrier = cell.world().parent_object(*piece);
+    const bool shares = carrier && (carrier->kind() == ObjectKind::Tool || carrier->kind() == ObjectKind::Robot);
+    command.shared_trace()->add({object.name(), name(),
+                                 internal::cat("grips ", piece->name(), " at ", site,
+                                               shares ? internal::cat(", sharing it with ", carrier->name()) : ""),
+                                 command.text()});
     RobotControl& control = cell.control();
     ControlHold hold = control.hold();  // bound before it can start
     CommandReporter::bind(command, control, control.actuate(*g, GripperAction::grip, piece, site));
@@ -69,8 +76,10 @@ void GripperStrategy::process(const CommandableObject& object, Command& command)
     command.shared_trace()->add({object.name(), name(), internal::cat("releases ", record.object), command.text()});
     RobotControl& control = cell.control();
     ControlHold hold = control.hold();  // bound before it can start
-    CommandReporter::bind(command, control,
-                          control.actuate(*g, GripperAction::release, g->held(), {}, release->onto()));
+    // If another gripper still holds the piece when its pose parent lets go, it takes it over.
+    const PhysicalObject* piece = g->held();
+    CommandReporter::bind(command, control, control.actuate(*g, GripperAction::release, piece, {}, release->onto()),
+                          [&cell, piece] { settle_after_release(cell, *piece); });
     return;
   }
   delegate_to_parent(object, command, *this);

@@ -28,6 +28,12 @@ MotionGoal MotionGoal::with_speed(double fraction) const {
   return g;
 }
 
+MotionGoal MotionGoal::with_robot(std::string robot) const {
+  MotionGoal g = *this;
+  g.robot_hint = std::move(robot);
+  return g;
+}
+
 MotionGoal MotionGoal::with_offset(const Pose& X_target_goal) const {
   MotionGoal g = *this;
   g.offset = X_target_goal;

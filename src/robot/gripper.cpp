@@ -80,16 +80,25 @@ void Gripper::grip(const PhysicalObject& object, const std::string& site) {
        << site << "' (tolerance " << spec_.position_tolerance << " m, " << spec_.orientation_tolerance << " rad)";
     throw InvalidArgument(os.str());
   }
-  world_->attach(object, tcp_);
+  // Held by another manipulator already: re-hanging it here would tear it from that one, so
+  // this grip closes the chain instead (the grasp below is the constraint).
+  const PhysicalObject* parent = world_->parent_object(object);
+  const bool shared =
+      parent && parent != object_ && (parent->kind() == ObjectKind::Tool || parent->kind() == ObjectKind::Robot);
+  if (!shared) world_->attach(object, tcp_);
   held_ = &object;
   held_site_ = site;
+  grasp_ = world_->frames().lookup(tcp_, object.base());
 }
 
 void Gripper::release(FrameId frame) {
   if (!held_) throw InvalidArgument("gripper '" + name() + "' holds nothing to release");
-  world_->attach(*held_, frame.valid() ? frame : world_->frames().world());
+  if (!constrained()) world_->attach(*held_, frame.valid() ? frame : world_->frames().world());
   held_ = nullptr;
   held_site_.clear();
+  grasp_ = Pose::identity();
 }
+
+bool Gripper::constrained() const { return held_ && world_->frames().parent(held_->base()) != tcp_; }
 
 }  // namespace centric

@@ -3,6 +3,7 @@
 #include "centric/robot/robot_model.hpp"
 #include "centric/robot/urdf_import.hpp"
 #include "centric/scene/scene_error.hpp"
+#include "centric/task/pick_strategy.hpp"
 #include "centric/world/frame_errors.hpp"
 #include "centric/world/workpiece.hpp"
 #include "internal/concat.hpp"
@@ -266,6 +267,11 @@ void SceneCell::build() {
     control_->add(*g);
     cell_->add(*g);
   }
+  directory_ = std::make_shared<ServiceDirectory>(world_, *control_);
+  for (const auto& g : grippers_)
+    for (const auto& r : robots_)
+      if (world_.parent_object(g->object()) == &r->object()) directory_->add(*r, *g);
+  cell_->set_resting_strategy(std::make_shared<PickStrategy>(directory_));
 }
 
 }  // namespace centric::scene

@@ -25,7 +25,8 @@ using internal::cat;
 namespace {
 
 const std::vector<std::string_view> kTopLevelKeys = {"scene",      "description", "control",   "robots", "grippers",
-                                                     "workpieces", "fixtures",    "obstacles", "frames", "task"};
+                                                     "workpieces", "fixtures",    "obstacles", "frames", "task",
+                                                     "task_file"};
 
 void read_control(const MapReader& top, ControlDescription& control) {
   const YAML::Node* node = top.find("control");
@@ -73,7 +74,15 @@ void read_top_level(const MapReader& top, const std::string& file, SceneDescript
     } else if (key == "frames") {
       for_each_item(top, key, [&](const YAML::Node& n, std::size_t i) { scene.frames.push_back(read_frame(c, n, i)); });
     } else if (key == "task") {
+      top.exclusive("task", "task_file");
       scene.task = detail::read_task(d, *top.find("task"), top.value_where("task"));
+    } else if (key == "task_file") {
+      if (auto path = top.string("task_file")) {
+        scene.task_file = *path;
+        scene.task_file_where = top.value_where("task_file");
+        const std::filesystem::path p(*path);
+        scene.task_file_resolved = p.is_absolute() ? p.string() : (std::filesystem::path(c.scene_directory) / p).string();
+      }
     }
   }
 }
@@ -121,6 +130,30 @@ SceneDescription parse_scene(std::string_view text, const std::string& file) {
   return scene;
 }
 
+namespace {
+
+// The task of `scene.task_file`: a file of the scene format that holds only a task.
+std::vector<TaskStep> load_task_file(const SceneDescription& scene) {
+  SceneDescription tasks;
+  try {
+    tasks = load_scene(scene.task_file_resolved);
+  } catch (const SceneError& e) {
+    // Say which scene asked for it when the file itself cannot be read.
+    std::vector<Diagnostic> diagnostics = e.diagnostics();
+    if (diagnostics.size() == 1 && diagnostics[0].where.line == 0)
+      diagnostics[0] = {scene.task_file_where, cat("task_file '", scene.task_file, "': ", diagnostics[0].message)};
+    throw SceneError(std::move(diagnostics));
+  }
+  const bool only_task = tasks.robots.empty() && tasks.grippers.empty() && tasks.workpieces.empty() &&
+                         tasks.fixtures.empty() && tasks.frames.empty() && tasks.task_file.empty();
+  if (!only_task)
+    throw SceneError({{scene.task_file_where, cat("task_file '", scene.task_file,
+                                                  "' must hold only 'task' (and 'description'), not a cell")}});
+  return tasks.task;
+}
+
+}  // namespace
+
 SceneDescription load_scene(const std::string& path) {
   const auto cannot_read = [&](int err) {
     std::vector<Diagnostic> diagnostics(1);
@@ -135,7 +168,9 @@ SceneDescription load_scene(const std::string& path) {
   std::size_t n = 0;
   while ((n = std::fread(buffer, 1, sizeof buffer, f.get())) > 0) text.append(buffer, n);
   if (std::ferror(f.get())) throw cannot_read(errno);
-  return parse_scene(text, path);
+  SceneDescription scene = parse_scene(text, path);
+  if (!scene.task_file.empty()) scene.task = load_task_file(scene);
+  return scene;
 }
 
 }  // namespace centric::scene

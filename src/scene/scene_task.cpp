@@ -111,7 +111,7 @@ class TaskBuilder {
     MotionGoal goal = m.motion == MotionKindName::lin   ? lin(*target, m.offset)
                       : m.motion == MotionKindName::ptp ? ptp(*target, m.offset)
                                                         : circ(*via, *target, m.offset);
-    return MotionCommand::make(*point, goal.with_speed(m.speed));
+    return MotionCommand::make(*point, goal.with_speed(m.speed).with_robot(m.with));
   }
 
   CommandPtr make(const GripStep& g, std::vector<TaskEntry>& entries, std::size_t me) {

@@ -1,1 +1,2 @@
 centric_test(command_tests command_test.cpp)
+include(${CMAKE_CURRENT_LIST_DIR}/load_sharing.cmake)

@@ -365,7 +365,7 @@ TEST(SceneParserErrors, UnknownKeyNamesTheKeyTheElementAndTheAllowedKeys) {
 TEST(SceneParserErrors, UnknownKeysAtTheTopAndInNestedMappings) {
   EXPECT_THAT(errors_of("scene: a\nrobts: []\n"),
               HasSubstr("t.yaml:2:1: error: unknown key 'robts' in the scene (expected one of: scene, description, "
-                        "control, robots, grippers, workpieces, fixtures, obstacles, frames, task)"));
+                        "control, robots, grippers, workpieces, fixtures, obstacles, frames, task, task_file)"));
   EXPECT_THAT(errors_of(workpiece("    size: [1, 1, 1]\n    mass: 1\n    pose: {xzy: [0, 0, 1]}\n")),
               HasSubstr("t.yaml:5:12: error: unknown key 'xzy' in 'pose' of workpiece 'box1' "
                         "(expected one of: parent, xyz, rpy, rpy_deg)"));
@@ -744,6 +744,60 @@ TEST(SceneParserErrors, ManyErrorsStopAtTheLimit) {
   ASSERT_EQ(d.size(), 101u);
   EXPECT_EQ(d.back().to_string(), "t.yaml: error: too many errors (100), stopping");
   EXPECT_THAT(d.front().message, Not(HasSubstr("too many")));
+}
+
+}  // namespace
+}  // namespace centric::scene
+
+// A task kept in its own file, so that one task runs unchanged against several cells.
+namespace centric::scene {
+namespace {
+
+std::filesystem::path write_file(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / "centric_task_file_test";
+  std::filesystem::create_directories(dir);
+  const auto path = dir / name;
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  std::fputs(text.c_str(), f);
+  std::fclose(f);
+  return path;
+}
+
+TEST(SceneTaskFile, LoadsTheTaskWithItsOwnFilePositions) {
+  write_file("task.yaml", "# one task\ntask:\n  - wait: 0.5\n  - release: box1\n");
+  const auto scene = write_file("cell.yaml", "scene: c\ntask_file: task.yaml\n");
+  const SceneDescription d = load_scene(scene.string());
+  EXPECT_EQ(d.task_file, "task.yaml");
+  ASSERT_EQ(d.task.size(), 2u);
+  EXPECT_EQ(d.task[1].where.file, (scene.parent_path() / "task.yaml").string());
+  EXPECT_EQ(d.task[1].where.line, 4);
+  EXPECT_EQ(d.task[1].where.column, 5);
+}
+
+TEST(SceneTaskFile, TaskAndTaskFileTogetherAreAnError) {
+  EXPECT_THAT(errors_of("task_file: t2.yaml\ntask: []\n"), HasSubstr("t.yaml:"));
+  EXPECT_THAT(errors_of("task_file: t2.yaml\ntask: []\n"), HasSubstr("task_file"));
+}
+
+TEST(SceneTaskFile, AMissingTaskFileIsReportedWhereItIsNamed) {
+  const auto scene = write_file("cell2.yaml", "scene: c\ntask_file: nowhere.yaml\n");
+  try {
+    load_scene(scene.string());
+    FAIL() << "expected a SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(scene.string() + ":2:12: error: task_file 'nowhere.yaml': cannot read scene file"));
+  }
+}
+
+TEST(SceneTaskFile, ATaskFileWithACellInItIsRefused) {
+  write_file("not_a_task.yaml", "robots:\n  - {name: r, model: ur5e}\ntask: []\n");
+  const auto scene = write_file("cell3.yaml", "scene: c\ntask_file: not_a_task.yaml\n");
+  try {
+    load_scene(scene.string());
+    FAIL() << "expected a SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(":2:12: error: task_file 'not_a_task.yaml' must hold only 'task'"));
+  }
 }
 
 }  // namespace

@@ -2,8 +2,9 @@
 // basic motions, the robots and grippers in it, and the processing strategy of every object and
 // frame. Strategies follow the context: a robot gets RobotMotionStrategy, a gripper
 // GripperStrategy, a frame and a held workpiece DelegationStrategy, a workpiece that rests
-// RestingStrategy; grips and releases swap them; set_strategy() overrides any of them at run
-// time (thread-safe).
+// RestingStrategy, a workpiece held by several grippers and the robots carrying it
+// LoadSharingStrategy (see shared_hold.hpp); grips and releases swap them; set_strategy()
+// overrides any of them at run time (thread-safe).
 #pragma once
 
 #include "centric/command/commandable_object.hpp"
@@ -37,7 +38,7 @@ class Cell {
   Robot* robot(const PhysicalObject& object) const;
   Gripper* gripper(const PhysicalObject& object) const;
   const std::vector<Gripper*>& grippers() const { return grippers_; }
-  /// The gripper holding `object`, or null.
+  /// The gripper holding `object` (of several sharing it, its pose parent first), or null.
   Gripper* holder(const PhysicalObject& object) const;
 
   /// Handles; UnknownObject / UnknownFrame (with the closest names) if there is no such thing.
@@ -72,7 +73,7 @@ class Cell {
   mutable std::mutex mutex_;
   std::map<Key, std::shared_ptr<ProcessingStrategy>> strategies_;
   std::map<Key, std::shared_ptr<Transformation>> transformations_;
-  std::shared_ptr<ProcessingStrategy> robot_strategy_, gripper_strategy_, delegation_, resting_;
+  std::shared_ptr<ProcessingStrategy> robot_strategy_, gripper_strategy_, delegation_, resting_, load_sharing_;
   std::shared_ptr<Transformation> geometric_;
   CartesianLimits cartesian_limits_;
 };

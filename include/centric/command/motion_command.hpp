@@ -12,6 +12,7 @@
 #include "centric/command/object_command.hpp"
 
 #include <optional>
+#include <string>
 
 namespace centric {
 
@@ -25,9 +26,13 @@ struct MotionGoal {
   Pose offset;               // ... times this offset: X_W,goal = X_W,target * offset
   std::optional<CommandableObject> via;  // circ: the arc passes through this frame's origin
   double speed = 1.0;  // fraction (0, 1] of the robot's Cartesian (lin, circ) or joint (ptp) limits
+  /// A robot the issuer wants to do it (a scene's `with:`); manipulator selection keeps only
+  /// that robot's manipulators. Empty: any.
+  std::string robot_hint;
 
   MotionGoal with_speed(double fraction) const;
   MotionGoal with_offset(const Pose& X_target_goal) const;
+  MotionGoal with_robot(std::string robot) const;
 };
 
 MotionGoal lin(const CommandableObject& target, const Pose& offset = Pose::identity());

@@ -2,6 +2,11 @@
 // "<gripper>/tcp" whose z axis is the approach direction, out of the tool. Gripping makes the
 // workpiece a child of the TCP (it keeps its world pose and moves with the robot from then on);
 // releasing hangs it from the world or the frame it is put on.
+//
+// Load sharing (a closed chain): a piece that another manipulator holds already stays that
+// one's child (its pose parent); a second gripper holds it as a constraint, the grasp X_tcp,piece
+// it recorded at its grip, and reports it as held. The command layer (Cell, SharedHold) moves
+// such a piece only with all holders together and hands it over when its pose parent lets go.
 #pragma once
 
 #include "centric/world/world.hpp"
@@ -56,16 +61,25 @@ class Gripper {
 
   /// Takes `object` at its grip site `site` (a frame name). The TCP must coincide with the grip
   /// frame within the spec's tolerances, the gripper must be empty and the tool must fit;
-  /// otherwise InvalidArgument names the object, the site and the distance found.
+  /// otherwise InvalidArgument names the object, the site and the distance found. If the object
+  /// hangs from another manipulator (a tool or a robot), the frame graph is left as it is and
+  /// this gripper holds it as a constraint (see constrained()).
   void grip(const PhysicalObject& object, const std::string& site);
   /// Lets go of the held object, which stays where it is and hangs from `frame` (world if
-  /// invalid). Throws InvalidArgument if nothing is held.
+  /// invalid). A constraint just ends (the object stays with its pose parent; `frame` is not
+  /// used). Throws InvalidArgument if nothing is held.
   void release(FrameId frame = {});
 
   bool holding() const { return held_ != nullptr; }
   const PhysicalObject* held() const { return held_; }
   /// Grip site of the held object, empty if none.
   const std::string& held_site() const { return held_site_; }
+  /// Whether the held object hangs from something other than this TCP: the gripper holds it as
+  /// a constraint of a closed chain. Read from the frame graph, so a hand-over that hangs the
+  /// object from this TCP makes this gripper its pose parent.
+  bool constrained() const;
+  /// X_tcp,object at the grip (identity if nothing is held): the pose a constraint keeps.
+  const Pose& grasp() const { return grasp_; }
 
  private:
   World* world_;
@@ -74,6 +88,7 @@ class Gripper {
   FrameId tcp_;
   const PhysicalObject* held_ = nullptr;
   std::string held_site_;
+  Pose grasp_;
 };
 
 }  // namespace centric

@@ -4,6 +4,9 @@
 // the same object-level commands a C++ program would build, so a scene file and a program are
 // two spellings of one task.
 //
+// A workpiece that rests and is told to move finds its manipulator in the scene's service
+// directory (every robot with each gripper on its flange) and is picked (PickStrategy).
+//
 // Building checks what the parser cannot: that every frame named (parents, mounts, task
 // frames) exists, that placements do not form a cycle, that model names and URDF files load,
 // that initial joint values are within limits and that a held workpiece fits its gripper. All
@@ -21,6 +24,7 @@
 #include "centric/robot/gripper.hpp"
 #include "centric/robot/robot.hpp"
 #include "centric/scene/scene_description.hpp"
+#include "centric/task/service_directory.hpp"
 #include "centric/world/world.hpp"
 
 #include <memory>
@@ -62,6 +66,9 @@ class SceneCell {
   const World& world() const { return world_; }
   SimControl& control() { return *control_; }
   Cell& cell() { return *cell_; }
+  /// Every robot with each gripper mounted on it; resting workpieces find their manipulators
+  /// here (the cell's resting strategy is a PickStrategy on it).
+  ServiceDirectory& directory() { return *directory_; }
 
   const std::vector<std::unique_ptr<Robot>>& robots() const { return robots_; }
   const std::vector<std::unique_ptr<Gripper>>& grippers() const { return grippers_; }
@@ -86,6 +93,7 @@ class SceneCell {
   std::vector<Entry> objects_;
   std::unique_ptr<SimControl> control_;
   std::unique_ptr<Cell> cell_;
+  std::shared_ptr<ServiceDirectory> directory_;
   Pacing pacing_;
 };
 

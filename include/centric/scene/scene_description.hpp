@@ -176,6 +176,11 @@ struct SceneDescription {
   std::vector<FixtureDescription> fixtures;  // fixtures and obstacles, in file order
   std::vector<FrameDescription> frames;
   std::vector<TaskStep> task;
+  /// `task_file:` instead of `task:` — a file holding the task (so that one task runs unchanged
+  /// against several cells). As written, and resolved relative to the scene file; load_scene
+  /// reads it into `task`.
+  std::string task_file, task_file_resolved;
+  SourceLocation task_file_where;
 };
 
 }  // namespace centric::scene

@@ -1,0 +1,64 @@
+// PickStrategy: the strategy of workpieces that rest (it takes Cell::set_resting_strategy's
+// slot). A grip is handled as RestingStrategy does. A motion of the piece (or of one of its
+// frames) asks the ServiceDirectory for a manipulator, reserves the best one and expands the
+// command into the steps a programmer would have written for that robot:
+//
+//   approach  ptp of the TCP to the grip frame, backed off along the frame's -z
+//   grip      lin onto the grip frame, then the grip itself
+//   lift      lin straight up (world z)
+//   move      the command's own motion kind, to above the place pose
+//   place     lin down onto the place pose
+//   release   onto the target's object (it rests there from then on)
+//   retreat   lin of the TCP back along the grip frame's -z
+//
+// The piece's strategy changes on its own: held (delegation) after the grip, resting (this
+// one again) after the release. No manipulator can do it: the command fails before any motion
+// with NoHandlerError naming the piece and why every candidate was rejected. Only busy ones
+// could (another piece has them, e.g. in a Parallel block with more pieces than robots): the
+// command waits, running, and tries again when a manipulator is released. The manipulator
+// stays reserved until the expanded sequence is final.
+//
+// The lift and the move go to poses computed when the command is processed (the place pose
+// raised along world z, the target being static while the piece is picked); the place itself
+// looks the target up again, so a target that moved meanwhile is honoured. A target that
+// moves with the piece or the manipulator is frozen where it was at that moment.
+#pragma once
+
+#include "centric/command/processing_strategy.hpp"
+#include "centric/command/resting_strategy.hpp"
+#include "centric/task/service_directory.hpp"
+
+#include <memory>
+
+namespace centric {
+
+class MotionCommand;
+
+struct PickOptions {
+  double approach = 0.1;  // distance [m] along the grip frame's -z to approach and retreat
+  double lift = 0.1;      // height [m] lifted after the grip and lowered before the release
+};
+
+class PickStrategy final : public ProcessingStrategy {
+ public:
+  explicit PickStrategy(std::shared_ptr<ServiceDirectory> directory, PickOptions options = {});
+  std::string name() const override { return "Pick"; }
+  std::string accepts() const override { return "Lin, Ptp, Circ (picks the piece first), Grip"; }
+  void process(const CommandableObject& object, Command& command) override;
+
+  ServiceDirectory& directory() const { return *directory_; }
+
+ private:
+  /// Selects, reserves and starts the pick steps, or waits for a busy manipulator.
+  void pick(const CommandableObject& object, MotionCommand& command);
+  /// The command runs, waiting: the next release in the directory tries the pick again;
+  /// cancelling it stops the wait.
+  void wait_for_manipulator(const CommandableObject& object, MotionCommand& command, std::uint64_t seen,
+                            const Selection& selection);
+
+  std::shared_ptr<ServiceDirectory> directory_;
+  PickOptions options_;
+  RestingStrategy resting_;  // handles grips
+};
+
+}  // namespace centric

@@ -1,0 +1,54 @@
+// Manipulator selection: what a workpiece asks the service directory for, and the answer. A
+// request names the piece, where it is to go and an optional robot hint; the answer ranks the
+// manipulators that can do it (shortest estimated execution time first) and says for every
+// other one why not: "ur5e+cup: payload 4.6 kg < 6 kg", "ur10e+gripper: cannot reach box1 at
+// grip_top at the place pose", "panda+jaws: no grip site of box1 fits a parallel-jaw gripper".
+#pragma once
+
+#include "centric/math/pose.hpp"
+#include "centric/robot/kinematics.hpp"
+#include "centric/task/manipulator.hpp"
+
+#include <string>
+#include <vector>
+
+namespace centric {
+
+class PhysicalObject;
+
+struct PickRequest {
+  const PhysicalObject* object = nullptr;
+  Pose X_W_place;    // where the object's base is to be put (world)
+  std::string hint;  // a robot name the user asked for (`with:`); empty: any
+  /// Distances [m] of the approach and retreat (along the grip frame's -z) and of the lift
+  /// (world z) at both ends: those poses must be reachable too.
+  double approach = 0.1;
+  double lift = 0.1;
+};
+
+/// One manipulator that can do it, with the plan it was judged by.
+struct Candidate {
+  Manipulator manipulator;
+  std::string site;        // the grip frame it would take the piece at
+  JointVector q_pick;      // TCP on the grip frame where the piece is now
+  JointVector q_place;     // TCP on the grip frame at the place pose
+  double estimated_s = 0;  // PTP durations start -> pick -> place [s], the ranking key
+};
+
+struct Rejection {
+  std::string manipulator;  // "ur5e+cup"
+  std::string reason;       // "payload 4.6 kg < 6 kg"
+  bool busy = false;        // only because it works on another piece now (it will be free)
+};
+
+struct Selection {
+  std::vector<Candidate> ranked;  // best first
+  std::vector<Rejection> rejected;
+  bool ok() const { return !ranked.empty(); }
+  /// No one can do it now, but a busy manipulator might when it is free.
+  bool worth_waiting() const;
+  /// "ur10e+gripper (est. 3.2 s); rejected: ur5e+cup: payload 4.6 kg < 6 kg".
+  std::string describe() const;
+};
+
+}  // namespace centric

@@ -1,0 +1,70 @@
+// ServiceDirectory: the cell's manipulators and what they offer (the paper's Section II.C: a
+// workpiece "can find matching manipulators"). A workpiece that is not held and receives a
+// motion asks select() for the manipulators that can carry it from where it is to where it is
+// to go: payload, a tool that fits one of its grip sites, both poses (and their approach poses)
+// reachable within the joint limits, and not busy with another piece. Reservations make sure
+// two robots never take the same piece and one robot does one thing at a time.
+//
+// Thread-safe once set up: selections and reservations may come from several commands at once
+// (a Parallel block moving different pieces); add() the manipulators before the first select().
+#pragma once
+
+#include "centric/task/selection.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace centric {
+
+class RobotControl;
+class World;
+
+class ServiceDirectory {
+ public:
+  /// `control` gives the robots' current joints (the start of every estimate).
+  ServiceDirectory(World& world, RobotControl& control);
+
+  /// Offers `robot` with `gripper` (mounted on its flange; InvalidArgument otherwise).
+  void add(Robot& robot, Gripper& gripper);
+  const std::vector<Manipulator>& manipulators() const { return manipulators_; }
+
+  /// Ranks the free manipulators that can do `request`; says why the others cannot. A hint
+  /// that names a robot keeps only that robot's manipulators (the others are rejected as "not
+  /// the robot asked for").
+  Selection select(const PickRequest& request) const;
+
+  /// Reserves the manipulator for `object`: false if it is reserved already or the object is
+  /// reserved by another manipulator.
+  bool reserve(const Manipulator& manipulator, const PhysicalObject& object);
+  /// Frees the manipulator (and its object); `wake`: call the waiters (see when_released).
+  void release(const Manipulator& manipulator, bool wake = true);
+  /// Who has `object` reserved ("" if nobody).
+  std::string reserved_by(const PhysicalObject& object) const;
+
+  /// How many releases there were so far: read it before select(), hand it to when_released().
+  std::uint64_t releases() const;
+  /// Calls `waiter` once, after the next release (on the releasing thread, with no lock held),
+  /// or at once if a release happened since `seen` releases. Returns an id for forget(), or -1
+  /// if it was called at once.
+  int when_released(std::uint64_t seen, std::function<void()> waiter);
+  /// The waiter will not be called (if it was not yet).
+  void forget(int id);
+
+ private:
+  std::optional<Candidate> judge(const Manipulator& m, const PickRequest& request, Rejection* why) const;
+
+  World* world_;
+  RobotControl* control_;
+  std::vector<Manipulator> manipulators_;
+  mutable std::mutex mutex_;
+  std::vector<const PhysicalObject*> reserved_;  // per manipulator, null if free
+  std::uint64_t releases_ = 0;
+  int next_waiter_ = 0;
+  std::vector<std::pair<int, std::function<void()>>> waiters_;
+};
+
+}  // namespace centric

@@ -1,0 +1,202 @@
+#include "centric/command/load_sharing_strategy.hpp"
+
+#include "centric/command/cell.hpp"
+#include "centric/command/device_commands.hpp"
+#include "centric/command/macro_commands.hpp"
+#include "centric/command/motion_command.hpp"
+#include "centric/command/robot_strategy.hpp"
+#include "centric/command/shared_hold.hpp"
+#include "centric/motion/synchronize.hpp"
+#include "command_reporter.hpp"
+#include "delegation.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+#include "internal/concat.hpp"
+
+namespace centric {
+
+namespace {
+
+std::string holder_names(const SharedHold& hold) {
+  std::string out;
+  for (const Gripper* g : hold.holders) {
+    if (!out.empty()) out += ", ";
+    out += g->name();
+  }
+  return out;
+}
+
+std::string kg(double m) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g kg", m);
+  return buf;
+}
+
+// What the gripper on this robot may carry: the tool's rating, and the robot's rated payload
+// less the tool (0: unrated, the tool alone decides).
+double capacity(const Robot& robot, const Gripper& gripper) {
+  const double tool = gripper.spec().max_payload;
+  const double rated = robot.model().payload;
+  return rated > 0.0 ? std::min(tool, rated - gripper.spec().mass.mass) : tool;
+}
+
+CartesianLimits tightest(const CartesianLimits& a, const CartesianLimits& b) {
+  CartesianLimits l;
+  l.velocity = std::min(a.velocity, b.velocity);
+  l.acceleration = std::min(a.acceleration, b.acceleration);
+  l.jerk = std::min(a.jerk, b.jerk);
+  l.angular_velocity = std::min(a.angular_velocity, b.angular_velocity);
+  l.angular_acceleration = std::min(a.angular_acceleration, b.angular_acceleration);
+  l.angular_jerk = std::min(a.angular_jerk, b.angular_jerk);
+  return l;
+}
+
+// The command's speed fraction f as path_parameter_limits applies it: v f, a f^2, j f^3.
+CartesianLimits scaled(CartesianLimits l, double f) {
+  l.velocity *= f;
+  l.acceleration *= f * f;
+  l.jerk *= f * f * f;
+  l.angular_velocity *= f;
+  l.angular_acceleration *= f * f;
+  l.angular_jerk *= f * f * f;
+  return l;
+}
+
+void release_by_all(const CommandableObject& object, ReleaseCommand& release, const SharedHold& hold,
+                    const ProcessingStrategy& by) {
+  Cell& cell = object.cell();
+  std::vector<CommandPtr> releases;
+  for (const Gripper* g : hold.holders)
+    releases.push_back(ReleaseCommand::make(cell.object(g->object()), release.onto()));
+  release.shared_trace()->add(
+      {object.name(), by.name(), internal::cat("released by all holders in parallel: ", holder_names(hold)),
+       release.text()});
+  auto all = Parallel::make(std::move(releases));
+  release.follow(all);
+  if (!all->started()) all->execute();  // not if cancelled meanwhile
+}
+
+void move_together(const CommandableObject& object, MotionCommand& motion, const SharedHold& hold,
+                   const ProcessingStrategy& by) {
+  Cell& cell = object.cell();
+  const PhysicalObject& piece = object.object();
+  const FrameGraph& frames = cell.world().frames();
+  const MotionGoal& goal = motion.goal();
+  if (goal.kind != MotionKind::lin)
+    refuse(object, by, motion,
+           internal::cat("held by ", holder_names(hold), ", it moves on lines only (", to_string(goal.kind),
+                         " would move the grippers apart); use lin"));
+  if (!rigidly_below(frames, motion.moved_frame(), piece.base()))
+    refuse(object, by, motion, internal::cat(frames.name(motion.moved_frame()), " is not rigidly attached to it"));
+  // Every holder is a constraint: the piece hangs from something that would not move along.
+  if (hold.holders.front()->constrained())
+    refuse(object, by, motion,
+           internal::cat("it hangs from ", frames.name(frames.parent(piece.base())),
+                         ", which is no gripper holding it"));
+  const double share = piece.mass().mass / static_cast<double>(hold.holders.size());
+  RobotControl& control = cell.control();
+  const Pose X_piece_point = frames.lookup(piece.base(), motion.moved_frame()) * motion.X_moved_point();
+  std::vector<HeldObjectArm> arms;
+  std::vector<const Robot*> robots;
+  CartesianLimits limits;
+  for (const Gripper* g : hold.holders) {
+    const Robot* robot = robot_of(cell, *g);
+    if (!robot || !rigidly_below(frames, g->tcp(), robot->flange()))
+      refuse(object, by, motion, internal::cat(g->name(), " is not mounted on the flange of a robot of this cell"));
+    if (share > capacity(*robot, *g))
+      refuse(object, by, motion,
+             internal::cat(g->name(), " on ", robot->name(), " would carry ", kg(share), " of ", piece.name(), "'s ",
+                           kg(piece.mass().mass), " but can carry ", kg(capacity(*robot, *g))));
+    // Two holders on one robot: its chain is rigid, one part of the motion is enough.
+    if (std::find(robots.begin(), robots.end(), robot) != robots.end()) continue;
+    HeldObjectArm arm;
+    arm.kinematics = &robot->kinematics();
+    arm.X_WB = frames.world_pose(robot->base());
+    arm.q0 = control.state(*robot).q;
+    arm.X_FO = frames.lookup(robot->flange(), g->tcp()) * holder_grasp(frames, *g) * X_piece_point;
+    arm.name = robot->name();
+    limits = robots.empty() ? cell.cartesian_limits(*robot) : tightest(limits, cell.cartesian_limits(*robot));
+    arms.push_back(arm);
+    robots.push_back(robot);
+  }
+  const Pose X_W_point = frames.world_pose(motion.moved_frame()) * motion.X_moved_point();
+  const Pose X_W_goal = motion.goal_pose();
+  if (translation_distance(X_W_point, X_W_goal) <= 1e-12 && angular_distance(X_W_point, X_W_goal) <= 1e-12) {
+    motion.shared_trace()->add({object.name(), by.name(), "already there: nothing to move", motion.text()});
+    CommandReporter::running(motion);
+    CommandReporter::succeed(motion);
+    return;
+  }
+  CartesianOptions options;
+  options.cycle = control.cycle();
+  // Throws MotionError naming the robot that cannot follow: nothing has moved yet.
+  SynchronizedCartesianMotion planned = plan_object_lin(arms, X_W_goal, scaled(limits, goal.speed), options);
+  std::vector<RobotMotion> motions;
+  std::string who;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    motions.push_back({robots[i], std::move(planned.trajectories[i])});
+    if (!who.empty()) who += " and ";
+    who += robots[i]->name();
+  }
+  char buf[64];
+  std::snprintf(buf, sizeof buf, ", %.3f s: ", planned.duration);
+  motion.shared_trace()->add(
+      {object.name(), by.name(),
+       internal::cat("executes lin with ", who, " as one execution", buf, "held by ", holder_names(hold), ", ",
+                     motion.point_name(), " to ", describe_pose(X_W_goal), " in the world"),
+       motion.text()});
+  // Held until the command is bound, so that no cycle of the motion runs before it can be
+  // cancelled or report progress.
+  ControlHold control_hold = control.hold();
+  CommandReporter::bind(motion, control, control.execute(motions));
+}
+
+}  // namespace
+
+void LoadSharingStrategy::process(const CommandableObject& object, Command& command) {
+  Cell& cell = object.cell();
+  // A frame (set explicitly): its piece moves it. Not shared (any more): as Delegation.
+  if (!object.is_object()) {
+    delegate_to_parent(object, command, *this);
+    return;
+  }
+  if (const Robot* robot = cell.robot(object.object())) {
+    const PhysicalObject* piece = shared_piece_of(cell, *robot);
+    if (!piece || !dynamic_cast<MotionCommand*>(&command)) {
+      RobotMotionStrategy().process(object, command);  // free again (or not a motion): as usual
+      return;
+    }
+    // Moving alone would tear the closed chain.
+    std::string mine, others;
+    for (const Gripper* g : shared_hold(cell, *piece).holders) {
+      std::string& list = robot_of(cell, *g) == robot ? mine : others;
+      if (!list.empty()) list += ", ";
+      list += g->name();
+    }
+    refuse(object, *this, command,
+           internal::cat(mine, " holds ", piece->name(), " together with ", others, "; move ", piece->name(),
+                         " (all of them together), or release it first"));
+  }
+  const SharedHold hold = shared_hold(cell, object.object());
+  if (!hold.shared()) {
+    delegate_to_parent(object, command, *this);
+    return;
+  }
+  if (auto* motion = dynamic_cast<MotionCommand*>(&command)) {
+    move_together(object, *motion, hold, *this);
+    return;
+  }
+  if (auto* release = dynamic_cast<ReleaseCommand*>(&command)) {
+    release_by_all(object, *release, hold, *this);
+    return;
+  }
+  if (dynamic_cast<GripCommand*>(&command))
+    refuse(object, *this, command,
+           internal::cat("held by ", holder_names(hold),
+                         " already; address a further grip to the gripper that is to take it"));
+  refuse(object, *this, command, internal::cat("shared load; it accepts ", accepts(), ", not '", command.text(), "'"));
+}
+
+}  // namespace centric

@@ -1,0 +1,74 @@
+#include "pick_steps.hpp"
+
+#include "centric/command/cell.hpp"
+#include "centric/command/device_commands.hpp"
+
+#include <vector>
+
+namespace centric {
+
+namespace {
+
+// Whether f is (or hangs below) the piece or the manipulator: such a target moves once the
+// piece is picked, so the goal is taken where it is now.
+bool moves_with_the_pick(const FrameGraph& frames, FrameId f, const PhysicalObject& piece, const Manipulator& m) {
+  for (FrameId g = f; g.valid(); g = frames.parent(g))
+    if (g == piece.base() || g == m.robot->base() || g == m.gripper->object().base()) return true;
+  return false;
+}
+
+// The handle of the point the issuer moved: the piece itself or one of its frames.
+CommandableObject moved_point(Cell& cell, const MotionCommand& motion, const PhysicalObject& piece) {
+  const CommandableObject point = cell.frame(motion.point_name());
+  return point.frame_id() == piece.base() ? cell.object(piece) : point;
+}
+
+}  // namespace
+
+std::shared_ptr<Sequence> make_pick_steps(Cell& cell, const MotionCommand& motion, const PhysicalObject& piece,
+                                          const Manipulator& m, const std::string& site, const PickOptions& options) {
+  const FrameGraph& frames = cell.world().frames();
+  const CommandableObject tcp(cell, m.gripper->tcp(), false);
+  const CommandableObject gripper = cell.object(m.gripper->object());
+  const CommandableObject grip_frame = cell.object(piece).frame(site);
+  const CommandableObject world(cell, frames.world(), false);
+  const CommandableObject point = moved_point(cell, motion, piece);
+  const Pose back_off = Pose::from_translation(0, 0, -options.approach);
+  const Pose up = Pose::from_translation(0, 0, options.lift);
+  std::string site_name = site;  // as the piece's grip sites name it: "grip_top"
+  if (site_name.starts_with(piece.name() + "/")) site_name.erase(0, piece.name().size() + 1);
+
+  const MotionGoal& goal = motion.goal();
+  const bool frozen = moves_with_the_pick(frames, goal.target.frame_id(), piece, m);
+  // Move: to the place pose raised along world z, relative to the target (X_W,target * offset' =
+  // up * X_W,target * offset), at the issuer's speed. The transfer of a picked piece has no path
+  // the task asked for (its line starts only once it is held), so it is the robot's joint move,
+  // as a programmer would teach it; an arc keeps its via point. The place is the asked-for kind
+  // of approach, a line.
+  MotionGoal above_place = goal;
+  if (above_place.kind == MotionKind::lin) above_place.kind = MotionKind::ptp;
+  MotionGoal place = lin(goal.target, goal.offset).with_speed(goal.speed);
+  FrameId onto{};
+  if (frozen) {
+    above_place.target = world;
+    above_place.offset = up * motion.goal_pose();
+    place = lin(world, motion.goal_pose()).with_speed(goal.speed);
+  } else {
+    const Pose X_WT = goal.target.pose();
+    above_place.offset = X_WT.inverse() * up * X_WT * goal.offset;
+    if (const PhysicalObject* o = cell.world().owner(goal.target.frame_id())) onto = o->base();
+  }
+
+  std::vector<CommandPtr> steps;
+  steps.push_back(MotionCommand::make(tcp, ptp(grip_frame, back_off)));       // approach
+  steps.push_back(MotionCommand::make(tcp, lin(grip_frame)));                 // onto the grip frame
+  steps.push_back(GripCommand::make(gripper, piece.name(), site_name));       // grip
+  steps.push_back(MotionCommand::make(tcp, lin(world, up * grip_frame.pose())));  // lift
+  steps.push_back(MotionCommand::make(point, above_place));                   // move (held: delegated)
+  steps.push_back(MotionCommand::make(point, place));                         // place
+  steps.push_back(ReleaseCommand::make(gripper, onto));                       // release
+  steps.push_back(MotionCommand::make(tcp, lin(grip_frame, back_off)));       // retreat
+  return Sequence::make(std::move(steps));
+}
+
+}  // namespace centric

@@ -1,0 +1,21 @@
+// The commands a pick expands into (see pick_strategy.hpp): approach, onto, grip, lift, move,
+// place, release, retreat, as one Sequence for the chosen manipulator.
+#pragma once
+
+#include "centric/command/macro_commands.hpp"
+#include "centric/command/motion_command.hpp"
+#include "centric/task/manipulator.hpp"
+#include "centric/task/pick_strategy.hpp"
+
+#include <memory>
+#include <string>
+
+namespace centric {
+
+/// `motion` is the command as it reached `piece` (moving the piece's base or one of its
+/// frames); `site` the grip frame the manipulator takes it at.
+std::shared_ptr<Sequence> make_pick_steps(Cell& cell, const MotionCommand& motion, const PhysicalObject& piece,
+                                          const Manipulator& manipulator, const std::string& site,
+                                          const PickOptions& options);
+
+}  // namespace centric

@@ -1,0 +1,133 @@
+#include "centric/task/pick_strategy.hpp"
+
+#include "centric/command/cell.hpp"
+#include "centric/command/device_commands.hpp"
+#include "centric/command/motion_command.hpp"
+#include "centric/error.hpp"
+#include "command/command_reporter.hpp"
+#include "pick_steps.hpp"
+
+#include <atomic>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include "internal/concat.hpp"
+
+namespace centric {
+
+PickStrategy::PickStrategy(std::shared_ptr<ServiceDirectory> directory, PickOptions options)
+    : directory_(std::move(directory)), options_(options) {
+  if (!directory_) throw InvalidArgument("PickStrategy: null service directory");
+  if (!(options_.approach >= 0.0) || !(options_.lift >= 0.0))
+    throw InvalidArgument("PickStrategy: approach and lift must be distances >= 0 m");
+}
+
+namespace {
+
+std::string seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f s", s);
+  return buf;
+}
+
+}  // namespace
+
+void PickStrategy::process(const CommandableObject& object, Command& command) {
+  if (dynamic_cast<GripCommand*>(&command)) {
+    resting_.process(object, command);
+    return;
+  }
+  auto* motion = dynamic_cast<MotionCommand*>(&command);
+  if (!motion) refuse(object, *this, command, internal::cat("resting; it accepts ", accepts(), ", not '", command.text(), "'"));
+  pick(object, *motion);
+}
+
+void PickStrategy::pick(const CommandableObject& object, MotionCommand& command) {
+  MotionCommand* motion = &command;
+  Cell& cell = object.cell();
+  const PhysicalObject& piece = object.object();
+  const FrameGraph& frames = cell.world().frames();
+  // X_W,base at the goal = X_W,goal * X_point,base (the point rigid on the piece).
+  const Pose X_base_point = frames.lookup(piece.base(), motion->moved_frame()) * motion->X_moved_point();
+  PickRequest request;
+  request.object = &piece;
+  request.X_W_place = motion->goal_pose() * X_base_point.inverse();
+  request.hint = motion->goal().robot_hint;
+  request.approach = options_.approach;
+  request.lift = options_.lift;
+  const std::uint64_t seen = directory_->releases();  // before selecting: no release is missed
+  const Selection selection = directory_->select(request);
+  const std::string asked = request.hint.empty() ? std::string() : internal::cat(" (asked for ", request.hint, ")");
+  if (selection.worth_waiting()) {
+    wait_for_manipulator(object, command, seen, selection);
+    return;
+  }
+  if (!selection.ok())
+    refuse(object, *this, command, internal::cat("no manipulator can carry ", piece.name(), asked, ": ", selection.describe()));
+
+  // Best first; one taken since the selection (a parallel pick) gives way to the next.
+  const Candidate* chosen = nullptr;
+  for (const Candidate& c : selection.ranked) {
+    if (directory_->reserve(c.manipulator, piece)) {
+      chosen = &c;
+      break;
+    }
+  }
+  if (!chosen) {
+    // Taken by a parallel pick since the selection: wait for it to be free again.
+    wait_for_manipulator(object, command, seen, selection);
+    return;
+  }
+  const Manipulator m = chosen->manipulator;
+
+  std::shared_ptr<Sequence> steps;
+  try {
+    steps = make_pick_steps(cell, *motion, piece, m, chosen->site, options_);
+  } catch (...) {
+    directory_->release(m);
+    throw;
+  }
+  // Freed when the steps end, before the issuer is told. Only a pick that succeeded wakes the
+  // picks waiting for a manipulator: after a failure the gripper may still hold the piece, and
+  // the issuer (a Parallel) cancels the waiting siblings rather than have them fail on it.
+  auto directory = directory_;
+  auto released = std::make_shared<std::atomic<bool>>(false);  // a running report may see it final too
+  steps->observe([directory, m, released](const Command& c) {
+    if (c.done() && !released->exchange(true)) directory->release(m, c.status() == CommandStatus::succeeded);
+  });
+  command.shared_trace()->add({piece.name(), name(),
+                               internal::cat("selected ", m.name(), " at ", chosen->site, ": ", selection.describe()),
+                               command.text()});
+  command.shared_trace()->add({m.robot->name(), "Selection",
+                               internal::cat("chosen for ", piece.name(), " (est. ", seconds(chosen->estimated_s), ")"),
+                               command.text()});
+  command.follow(steps);
+  if (!steps->started()) steps->execute();  // not if cancelled meanwhile
+}
+
+void PickStrategy::wait_for_manipulator(const CommandableObject& object, MotionCommand& command, std::uint64_t seen,
+                                        const Selection& selection) {
+  CommandReporter::running(command);
+  command.shared_trace()->add({object.object().name(), name(),
+                               internal::cat("waiting for a manipulator: ", selection.describe()), command.text()});
+  // The waiter keeps the command alive and tries again on the releasing thread; what it throws
+  // fails the command as a refusal here would.
+  auto self = std::static_pointer_cast<MotionCommand>(command.shared_from_this());
+  const int id = directory_->when_released(seen, [this, object, self] {
+    if (self->done()) return;
+    try {
+      pick(object, *self);
+    } catch (...) {
+      CommandReporter::fail(*self, std::current_exception());
+    }
+  });
+  if (id < 0) return;  // tried again already
+  auto directory = directory_;
+  std::weak_ptr<MotionCommand> weak = self;
+  CommandReporter::set_canceller(command, [directory, id, weak] {
+    directory->forget(id);
+    if (auto c = weak.lock()) CommandReporter::cancelled(*c, "cancelled while waiting for a manipulator");
+  });
+}
+
+}  // namespace centric

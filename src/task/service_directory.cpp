@@ -1,0 +1,214 @@
+#include "centric/task/service_directory.hpp"
+
+#include "centric/control/robot_control.hpp"
+#include "centric/error.hpp"
+#include "centric/motion/joint_trajectory.hpp"
+#include "centric/world/physical_object.hpp"
+#include "centric/world/world.hpp"
+#include "internal/concat.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace centric {
+namespace {
+
+std::string kg(double m) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g kg", m);
+  return buf;
+}
+
+std::vector<JointLimits> limits_of(const Robot& robot) {
+  std::vector<JointLimits> limits;
+  for (const JointModel& j : robot.model().joints) limits.push_back(j.limits);
+  return limits;
+}
+
+}  // namespace
+
+ServiceDirectory::ServiceDirectory(World& world, RobotControl& control) : world_(&world), control_(&control) {}
+
+void ServiceDirectory::add(Robot& robot, Gripper& gripper) {
+  const PhysicalObject* mount = world_->parent_object(gripper.object());
+  if (mount != &robot.object())
+    throw InvalidArgument(internal::cat("service directory: gripper '", gripper.name(), "' is not mounted on robot '",
+                                        robot.name(), "'"));
+  Manipulator m;
+  m.robot = &robot;
+  m.gripper = &gripper;
+  m.reach = std::make_shared<Reach>(robot.kinematics());
+  m.X_FT = world_->frames().lookup(robot.flange(), gripper.tcp());
+  std::lock_guard lock(mutex_);
+  manipulators_.push_back(std::move(m));
+  reserved_.push_back(nullptr);
+}
+
+Selection ServiceDirectory::select(const PickRequest& request) const {
+  if (!request.object) throw InvalidArgument("service directory: a pick request needs an object");
+  Selection selection;
+  for (const Manipulator& m : manipulators_) {
+    Rejection why{m.name(), {}, false};
+    if (auto candidate = judge(m, request, &why)) {
+      selection.ranked.push_back(std::move(*candidate));
+    } else {
+      selection.rejected.push_back(std::move(why));
+    }
+  }
+  std::stable_sort(selection.ranked.begin(), selection.ranked.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.estimated_s < b.estimated_s; });
+  return selection;
+}
+
+std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const PickRequest& request,
+                                                 Rejection* why) const {
+  const PhysicalObject& piece = *request.object;
+  // What rules it out for good comes first: a busy manipulator that could never do it is not
+  // worth waiting for.
+  if (!request.hint.empty() && m.robot->name() != request.hint) {
+    why->reason = internal::cat("not the robot asked for (with: ", request.hint, ")");
+    return std::nullopt;
+  }
+  const double mass = piece.description().mass.mass;
+  if (mass > m.payload()) {
+    why->reason = internal::cat("payload ", kg(m.payload()), " < ", kg(mass));
+    return std::nullopt;
+  }
+  {
+    std::lock_guard lock(mutex_);
+    for (std::size_t i = 0; i < manipulators_.size(); ++i)
+      if (manipulators_[i].robot == m.robot && reserved_[i]) {
+        why->reason = internal::cat("busy with ", reserved_[i]->name());
+        why->busy = true;
+        return std::nullopt;
+      }
+  }
+  if (m.gripper->holding()) {
+    why->reason = internal::cat(m.gripper->name(), " holds ", m.gripper->held()->name());
+    return std::nullopt;
+  }
+
+  // A grip site the tool fits, whose pick and place poses (and the approaches to them along the
+  // grip frame's -z) the robot reaches within its joint limits.
+  const FrameGraph& frames = world_->frames();
+  const Pose X_WB = frames.world_pose(m.robot->base());
+  const Pose X_BW = X_WB.inverse();
+  const JointVector q_now = control_->state(*m.robot).q;
+  const Pose back = Pose::from_translation(0, 0, -request.approach);
+  const Pose up = Pose::from_translation(0, 0, request.lift);  // in the world
+  std::string reasons;
+  const auto note = [&](const std::string& r) {
+    if (!reasons.empty()) reasons += "; ";
+    reasons += r;
+  };
+  for (const GripSite& site : piece.grip_sites()) {
+    std::string unfit;
+    if (!m.gripper->fits(piece, site, &unfit)) {
+      note(unfit);
+      continue;
+    }
+    const Pose X_W_pick = frames.world_pose(piece.frame(site.frame));
+    const Pose X_W_place = request.X_W_place * frames.lookup(piece.base(), piece.frame(site.frame));
+    const IkResult pick = m.reach->solve(X_BW * X_W_pick, q_now, m.X_FT);
+    if (!pick.ok()) {
+      note(internal::cat("cannot reach ", piece.name(), " at ", site.frame, " where it is"));
+      continue;
+    }
+    if (!m.reach->solve(X_BW * X_W_pick * back, pick.q, m.X_FT).ok()) {
+      note(internal::cat("cannot reach the approach to ", piece.name(), " at ", site.frame));
+      continue;
+    }
+    if (!m.reach->solve(X_BW * up * X_W_pick, pick.q, m.X_FT).ok()) {
+      note(internal::cat("cannot lift ", piece.name(), " at ", site.frame));
+      continue;
+    }
+    const IkResult place = m.reach->solve(X_BW * X_W_place, pick.q, m.X_FT);
+    if (!place.ok()) {
+      note(internal::cat("cannot reach ", piece.name(), " at ", site.frame, " at the place pose"));
+      continue;
+    }
+    if (!m.reach->solve(X_BW * up * X_W_place, place.q, m.X_FT).ok()) {
+      note(internal::cat("cannot reach above the place pose of ", piece.name(), " at ", site.frame));
+      continue;
+    }
+    if (!m.reach->solve(X_BW * X_W_place * back, place.q, m.X_FT).ok()) {
+      note(internal::cat("cannot reach the retreat from ", piece.name(), " at ", site.frame, " at the place pose"));
+      continue;
+    }
+    const auto limits = limits_of(*m.robot);
+    Candidate c;
+    c.manipulator = m;
+    c.site = site.frame;
+    c.q_pick = pick.q;
+    c.q_place = place.q;
+    try {
+      c.estimated_s = plan_ptp(q_now, pick.q, limits).duration() + plan_ptp(pick.q, place.q, limits).duration();
+    } catch (const Error& e) {
+      note(internal::cat("no joint motion to ", site.frame, ": ", e.what()));
+      continue;
+    }
+    return c;
+  }
+  why->reason = reasons.empty() ? internal::cat(piece.name(), " has no grip sites") : reasons;
+  return std::nullopt;
+}
+
+bool ServiceDirectory::reserve(const Manipulator& manipulator, const PhysicalObject& object) {
+  std::lock_guard lock(mutex_);
+  std::size_t mine = manipulators_.size();
+  for (std::size_t i = 0; i < manipulators_.size(); ++i) {
+    if (reserved_[i] == &object) return false;  // another manipulator has it (or this one already)
+    if (manipulators_[i].robot == manipulator.robot && reserved_[i]) return false;  // the robot is busy
+    if (manipulators_[i].robot == manipulator.robot && manipulators_[i].gripper == manipulator.gripper) mine = i;
+  }
+  if (mine == manipulators_.size())
+    throw InvalidArgument(internal::cat("service directory: '", manipulator.name(), "' is not registered"));
+  reserved_[mine] = &object;
+  return true;
+}
+
+void ServiceDirectory::release(const Manipulator& manipulator, bool wake) {
+  std::vector<std::pair<int, std::function<void()>>> waiters;
+  {
+    std::lock_guard lock(mutex_);
+    for (std::size_t i = 0; i < manipulators_.size(); ++i)
+      if (manipulators_[i].robot == manipulator.robot && manipulators_[i].gripper == manipulator.gripper)
+        reserved_[i] = nullptr;
+    if (wake) {
+      ++releases_;
+      waiters.swap(waiters_);
+    }
+  }
+  for (auto& [id, waiter] : waiters) waiter();
+}
+
+std::uint64_t ServiceDirectory::releases() const {
+  std::lock_guard lock(mutex_);
+  return releases_;
+}
+
+int ServiceDirectory::when_released(std::uint64_t seen, std::function<void()> waiter) {
+  {
+    std::lock_guard lock(mutex_);
+    if (releases_ == seen) {
+      waiters_.emplace_back(next_waiter_, std::move(waiter));
+      return next_waiter_++;
+    }
+  }
+  waiter();
+  return -1;
+}
+
+void ServiceDirectory::forget(int id) {
+  std::lock_guard lock(mutex_);
+  std::erase_if(waiters_, [id](const auto& w) { return w.first == id; });
+}
+
+std::string ServiceDirectory::reserved_by(const PhysicalObject& object) const {
+  std::lock_guard lock(mutex_);
+  for (std::size_t i = 0; i < manipulators_.size(); ++i)
+    if (reserved_[i] == &object) return manipulators_[i].name();
+  return "";
+}
+
+}  // namespace centric

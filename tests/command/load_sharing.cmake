@@ -1,0 +1,1 @@
+centric_test(load_sharing_tests load_sharing_test.cpp)

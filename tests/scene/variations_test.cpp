@@ -1,0 +1,83 @@
+// The paper's claim as a test: one task file (scenes/variations/task.yaml) runs unchanged
+// against every cell of the variation matrix. Each cell but the last succeeds with every box
+// where the task says, within 1e-6 m; the last fails before anything moves, naming the box and
+// why no manipulator can carry it.
+#include "centric/scene/scene_cell.hpp"
+#include "centric/scene/scene_parser.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace centric::scene {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kCells = std::string(CENTRIC_SOURCE_DIR) + "/scenes/variations/";
+
+// bottom of `a` on top of `b`: position and orientation error.
+void expect_stacked(const World& world, const std::string& a, const std::string& b) {
+  const Pose e = world.frames().lookup(world.object(b).frame("top"), world.object(a).frame("bottom"));
+  EXPECT_LE(e.translation().norm(), 1e-6) << a << " on " << b;
+  EXPECT_LE(angular_distance(e, Pose::identity()), 1e-6) << a << " on " << b;
+  EXPECT_EQ(world.parent_object(world.object(a)), &world.object(b)) << a << " rests on " << b;
+}
+
+class VariationMatrix : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(VariationMatrix, TheOneTaskSucceeds) {
+  SceneCell cell(load_scene(kCells + GetParam() + ".yaml"));
+  const Task task = cell.make_task();
+  ASSERT_EQ(task.steps.size(), 3u);  // the parallel block and its two moves
+  task.root->execute();
+  ASSERT_EQ(task.root->wait(), CommandStatus::succeeded) << task.root->reason();
+  expect_stacked(cell.world(), "box1", "box2");
+  expect_stacked(cell.world(), "box3", "box4");
+  for (const auto& g : cell.grippers()) EXPECT_FALSE(g->holding()) << g->name();
+}
+
+INSTANTIATE_TEST_SUITE_P(Cells, VariationMatrix, ::testing::Values("base", "moved", "resized", "two-robots"),
+                         [](const auto& param_info) {
+                           std::string n = param_info.param;
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
+
+TEST(VariationMatrixTwoRobots, BothRobotsWorkAndAtTheSameTime) {
+  SceneCell cell(load_scene(kCells + "two-robots.yaml"));
+  const Task task = cell.make_task();
+  std::string first, second;
+  task.root->execute();
+  ASSERT_EQ(task.root->wait(), CommandStatus::succeeded) << task.root->reason();
+  // Each move names the robot it was given to in its trace.
+  const auto robot_of = [&](const Command& c) {
+    for (const DelegationStep& s : c.trace().steps())
+      if (s.strategy == "Selection") return s.object;
+    return std::string();
+  };
+  first = robot_of(*task.steps[1].command);
+  second = robot_of(*task.steps[2].command);
+  EXPECT_EQ(first, "left");
+  EXPECT_EQ(second, "right");
+}
+
+TEST(VariationMatrixNoCapableRobot, FailsBeforeAnyMotionNamingTheBoxAndTheReason) {
+  SceneCell cell(load_scene(kCells + "no-capable-robot.yaml"));
+  const Pose box1_before = cell.world().pose(cell.world().object("box1"));
+  const Pose box3_before = cell.world().pose(cell.world().object("box3"));
+  const Task task = cell.make_task();
+  task.root->execute();
+  ASSERT_EQ(task.root->wait(), CommandStatus::failed);
+  EXPECT_THAT(task.root->reason(), HasSubstr("box1"));
+  EXPECT_THAT(task.root->reason(), HasSubstr("payload 11.7 kg < 40 kg"));
+  cell.control().wait_idle();
+  EXPECT_EQ(cell.control().now(), 0.0);
+  EXPECT_TRUE(cell.world().pose(cell.world().object("box1")).is_approx(box1_before, 1e-12, 1e-12));
+  EXPECT_TRUE(cell.world().pose(cell.world().object("box3")).is_approx(box3_before, 1e-12, 1e-12));
+}
+
+}  // namespace
+}  // namespace centric::scene
