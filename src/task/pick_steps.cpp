@@ -71,4 +71,43 @@ std::shared_ptr<Sequence> make_pick_steps(Cell& cell, const MotionCommand& motio
   return Sequence::make(std::move(steps));
 }
 
+std::shared_ptr<Sequence> make_team_pick_steps(Cell& cell, const MotionCommand& motion, const PhysicalObject& piece,
+                                               const Team& team, const PickOptions& options) {
+  const FrameGraph& frames = cell.world().frames();
+  const CommandableObject world(cell, frames.world(), false);
+  const CommandableObject piece_handle = cell.object(piece);
+  const CommandableObject point = moved_point(cell, motion, piece);
+  const Pose back_off = Pose::from_translation(0, 0, -options.approach);
+  const Pose up = Pose::from_translation(0, 0, options.lift);
+
+  // For every member: its TCP, gripper and grip frame.
+  std::vector<CommandPtr> approach, onto, grips, retreat;
+  for (const Candidate& c : team.members) {
+    const CommandableObject tcp(cell, c.manipulator.gripper->tcp(), false);
+    const CommandableObject grip_frame = piece_handle.frame(c.site);
+    approach.push_back(MotionCommand::make(tcp, ptp(grip_frame, back_off)));
+    onto.push_back(MotionCommand::make(tcp, lin(grip_frame)));
+    grips.push_back(GripCommand::make(cell.object(c.manipulator.gripper->object()), piece.name(), c.site));
+    retreat.push_back(MotionCommand::make(tcp, lin(grip_frame, back_off)));
+  }
+  // Held by all, the piece moves as one motion of every robot (its strategy shares the load):
+  // lines only, so the transfer is a line too. The goal is taken where it is now.
+  const Pose X_W_goal = motion.goal_pose();
+  const Pose X_W_piece = frames.world_pose(piece.base());
+  FrameId onto_frame{};
+  if (const PhysicalObject* o = cell.world().owner(motion.goal().target.frame_id())) onto_frame = o->base();
+  const double speed = motion.goal().speed;
+
+  std::vector<CommandPtr> steps;
+  steps.push_back(Parallel::make(std::move(approach)));
+  steps.push_back(Parallel::make(std::move(onto)));
+  for (auto& g : grips) steps.push_back(std::move(g));  // the first holds the pose, the rest are constraints
+  steps.push_back(MotionCommand::make(piece_handle, lin(world, up * X_W_piece)));       // lift
+  steps.push_back(MotionCommand::make(point, lin(world, up * X_W_goal).with_speed(speed)));  // transfer
+  steps.push_back(MotionCommand::make(point, lin(world, X_W_goal).with_speed(speed)));       // place
+  steps.push_back(ReleaseCommand::make(piece_handle, onto_frame));  // by every holder
+  steps.push_back(Parallel::make(std::move(retreat)));
+  return Sequence::make(std::move(steps));
+}
+
 }  // namespace centric

@@ -18,4 +18,10 @@ std::shared_ptr<Sequence> make_pick_steps(Cell& cell, const MotionCommand& motio
                                           const Manipulator& manipulator, const std::string& site,
                                           const PickOptions& options);
 
+/// The same for a team sharing the load: approaches and grips by every member, then the piece's
+/// own lines (lift, transfer, place) that its load-sharing strategy plans for all robots at
+/// once, the release by all holders, and the retreats.
+std::shared_ptr<Sequence> make_team_pick_steps(Cell& cell, const MotionCommand& motion, const PhysicalObject& piece,
+                                               const Team& team, const PickOptions& options);
+
 }  // namespace centric

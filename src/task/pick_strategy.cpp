@@ -62,8 +62,15 @@ void PickStrategy::pick(const CommandableObject& object, MotionCommand& command)
     wait_for_manipulator(object, command, seen, selection);
     return;
   }
-  if (!selection.ok())
-    refuse(object, *this, command, internal::cat("no manipulator can carry ", piece.name(), asked, ": ", selection.describe()));
+  if (!selection.ok()) {
+    const TeamSelection team = directory_->select_team(request);
+    if (!team.ok())
+      refuse(object, *this, command,
+             internal::cat("no manipulator can carry ", piece.name(), asked, ": ", selection.describe(),
+                           "; no two together: ", team.describe()));
+    pick_together(object, command, team);
+    return;
+  }
 
   // Best first; one taken since the selection (a parallel pick) gives way to the next.
   const Candidate* chosen = nullptr;
@@ -103,6 +110,46 @@ void PickStrategy::pick(const CommandableObject& object, MotionCommand& command)
                                command.text()});
   command.follow(steps);
   if (!steps->started()) steps->execute();  // not if cancelled meanwhile
+}
+
+void PickStrategy::pick_together(const CommandableObject& object, MotionCommand& command, const TeamSelection& teams) {
+  const PhysicalObject& piece = object.object();
+  // The best team whose members are all still free.
+  const Team* chosen = nullptr;
+  for (const Team& t : teams.ranked) {
+    std::vector<Manipulator> members;
+    for (const Candidate& c : t.members) members.push_back(c.manipulator);
+    if (directory_->reserve_team(members, piece)) {
+      chosen = &t;
+      break;
+    }
+  }
+  if (!chosen)
+    refuse(object, *this, command,
+           internal::cat("every team that can carry ", piece.name(), " was reserved meanwhile: ", teams.describe()));
+  const Team team = *chosen;
+  std::shared_ptr<Sequence> steps;
+  try {
+    steps = make_team_pick_steps(object.cell(), command, piece, team, options_);
+  } catch (...) {
+    for (const Candidate& c : team.members) directory_->release(c.manipulator, false);
+    throw;
+  }
+  auto directory = directory_;
+  auto released = std::make_shared<std::atomic<bool>>(false);
+  steps->observe([directory, team, released](const Command& c) {
+    if (!c.done() || released->exchange(true)) return;
+    for (const Candidate& m : team.members) directory->release(m.manipulator, c.status() == CommandStatus::succeeded);
+  });
+  command.shared_trace()->add({piece.name(), name(),
+                               internal::cat("no single manipulator can carry it; shared by ", team.describe()),
+                               command.text()});
+  for (const Candidate& c : team.members)
+    command.shared_trace()->add({c.manipulator.robot->name(), "Selection",
+                                 internal::cat("shares ", piece.name(), " (est. ", seconds(c.estimated_s), ")"),
+                                 command.text()});
+  command.follow(steps);
+  if (!steps->started()) steps->execute();
 }
 
 void PickStrategy::wait_for_manipulator(const CommandableObject& object, MotionCommand& command, std::uint64_t seen,

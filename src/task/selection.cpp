@@ -36,4 +36,34 @@ std::string Selection::describe() const {
   return s;
 }
 
+std::string Team::describe() const {
+  std::string s;
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    if (i > 0) s += " and ";
+    s += members[i].manipulator.name();
+    s += " at ";
+    s += members[i].site;
+  }
+  char est[48];
+  std::snprintf(est, sizeof est, " (est. %.2f s)", estimated_s);
+  return s + est;
+}
+
+std::string TeamSelection::describe() const {
+  std::string s;
+  for (std::size_t i = 0; i < ranked.size(); ++i) {
+    s += i == 0 ? "" : i == 1 ? "; also " : ", ";
+    s += ranked[i].describe();
+  }
+  if (!rejected.empty()) {
+    s += s.empty() ? "for half the load: " : "; for half the load: ";
+    for (std::size_t i = 0; i < rejected.size(); ++i) {
+      if (i > 0) s += "; ";
+      s += rejected[i].manipulator + ": " + rejected[i].reason;
+    }
+  }
+  if (s.empty()) s = "no two manipulators on different robots";
+  return s;
+}
+
 }  // namespace centric

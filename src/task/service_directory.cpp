@@ -60,8 +60,42 @@ Selection ServiceDirectory::select(const PickRequest& request) const {
   return selection;
 }
 
-std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const PickRequest& request,
-                                                 Rejection* why) const {
+TeamSelection ServiceDirectory::select_team(const PickRequest& request) const {
+  if (!request.object) throw InvalidArgument("service directory: a pick request needs an object");
+  TeamSelection selection;
+  std::vector<std::optional<Candidate>> alone(manipulators_.size());
+  for (std::size_t i = 0; i < manipulators_.size(); ++i) {
+    Rejection why{manipulators_[i].name(), {}, false};
+    alone[i] = judge(manipulators_[i], request, &why, 2);
+    if (!alone[i]) selection.rejected.push_back(std::move(why));
+  }
+  for (std::size_t i = 0; i < manipulators_.size(); ++i) {
+    for (std::size_t j = i + 1; j < manipulators_.size(); ++j) {
+      if (!alone[i] || !alone[j] || manipulators_[i].robot == manipulators_[j].robot) continue;
+      // Each at its own site: the first keeps its best one, the second takes another.
+      Rejection why{manipulators_[j].name(), {}, false};
+      std::optional<Candidate> second = judge(manipulators_[j], request, &why, 2, alone[i]->site);
+      Candidate first = *alone[i];
+      if (!second) {
+        second = alone[j];
+        Rejection why_first{manipulators_[i].name(), {}, false};
+        auto other = judge(manipulators_[i], request, &why_first, 2, alone[j]->site);
+        if (!other) continue;
+        first = *other;
+      }
+      Team team;
+      team.members = {first, *second};
+      team.estimated_s = std::max(first.estimated_s, second->estimated_s);
+      selection.ranked.push_back(std::move(team));
+    }
+  }
+  std::stable_sort(selection.ranked.begin(), selection.ranked.end(),
+                   [](const Team& a, const Team& b) { return a.estimated_s < b.estimated_s; });
+  return selection;
+}
+
+std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const PickRequest& request, Rejection* why,
+                                                 int share, const std::string& taken) const {
   const PhysicalObject& piece = *request.object;
   // What rules it out for good comes first: a busy manipulator that could never do it is not
   // worth waiting for.
@@ -69,7 +103,7 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
     why->reason = internal::cat("not the robot asked for (with: ", request.hint, ")");
     return std::nullopt;
   }
-  const double mass = piece.description().mass.mass;
+  const double mass = piece.description().mass.mass / share;
   if (mass > m.payload()) {
     why->reason = internal::cat("payload ", kg(m.payload()), " < ", kg(mass));
     return std::nullopt;
@@ -102,6 +136,7 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
     reasons += r;
   };
   for (const GripSite& site : piece.grip_sites()) {
+    if (site.frame == taken) continue;
     std::string unfit;
     if (!m.gripper->fits(piece, site, &unfit)) {
       note(unfit);
@@ -164,6 +199,24 @@ bool ServiceDirectory::reserve(const Manipulator& manipulator, const PhysicalObj
   if (mine == manipulators_.size())
     throw InvalidArgument(internal::cat("service directory: '", manipulator.name(), "' is not registered"));
   reserved_[mine] = &object;
+  return true;
+}
+
+bool ServiceDirectory::reserve_team(const std::vector<Manipulator>& team, const PhysicalObject& object) {
+  std::lock_guard lock(mutex_);
+  std::vector<std::size_t> slots;
+  for (const Manipulator& member : team) {
+    std::size_t mine = manipulators_.size();
+    for (std::size_t i = 0; i < manipulators_.size(); ++i) {
+      if (reserved_[i] == &object) return false;
+      if (manipulators_[i].robot == member.robot && reserved_[i]) return false;
+      if (manipulators_[i].robot == member.robot && manipulators_[i].gripper == member.gripper) mine = i;
+    }
+    if (mine == manipulators_.size())
+      throw InvalidArgument(internal::cat("service directory: '", member.name(), "' is not registered"));
+    slots.push_back(mine);
+  }
+  for (std::size_t i : slots) reserved_[i] = &object;
   return true;
 }
 

@@ -18,3 +18,18 @@ add_test(NAME app.replay_browser_stacking
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_replay.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_stacking/replay.html 11)
 set_tests_properties(app.replay_browser_stacking PROPERTIES
   FIXTURES_REQUIRED stacking_replay SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# Issue 7's scenes as a user runs them: two robots sharing a 20 kg box; the variation matrix.
+add_test(NAME app.cli_run_load_sharing
+         COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/load_sharing.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_load_sharing)
+set_tests_properties(app.cli_run_load_sharing PROPERTIES PASS_REGULAR_EXPRESSION "succeeded: 1 step\\(s\\) by left, right")
+foreach(cell base moved resized heavy two-robots)
+  add_test(NAME app.cli_run_variations_${cell}
+           COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/variations/${cell}.yaml --quiet
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_variations_${cell})
+endforeach()
+add_test(NAME app.cli_run_variations_no-capable-robot
+         COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/variations/no-capable-robot.yaml --quiet
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_variations_no-capable-robot)
+set_tests_properties(app.cli_run_variations_no-capable-robot PROPERTIES
+  PASS_REGULAR_EXPRESSION "task failed: .*no manipulator can carry box1.*payload 11.7 kg < 40 kg")

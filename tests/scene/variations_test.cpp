@@ -38,7 +38,7 @@ TEST_P(VariationMatrix, TheOneTaskSucceeds) {
   for (const auto& g : cell.grippers()) EXPECT_FALSE(g->holding()) << g->name();
 }
 
-INSTANTIATE_TEST_SUITE_P(Cells, VariationMatrix, ::testing::Values("base", "moved", "resized", "two-robots"),
+INSTANTIATE_TEST_SUITE_P(Cells, VariationMatrix, ::testing::Values("base", "moved", "resized", "heavy", "two-robots"),
                          [](const auto& param_info) {
                            std::string n = param_info.param;
                            for (char& c : n)
@@ -46,7 +46,7 @@ INSTANTIATE_TEST_SUITE_P(Cells, VariationMatrix, ::testing::Values("base", "move
                            return n;
                          });
 
-TEST(VariationMatrixTwoRobots, BothRobotsWorkAndAtTheSameTime) {
+TEST(VariationMatrixTwoRobots, EachRobotTakesTheBoxesNextToIt) {
   SceneCell cell(load_scene(kCells + "two-robots.yaml"));
   const Task task = cell.make_task();
   std::string first, second;
@@ -62,6 +62,24 @@ TEST(VariationMatrixTwoRobots, BothRobotsWorkAndAtTheSameTime) {
   second = robot_of(*task.steps[2].command);
   EXPECT_EQ(first, "left");
   EXPECT_EQ(second, "right");
+}
+
+TEST(VariationMatrixHeavy, TwoRobotsShareBox1AndOneOfThemTakesBox3Afterwards) {
+  SceneCell cell(load_scene(kCells + "heavy.yaml"));
+  const Task task = cell.make_task();
+  task.root->execute();
+  ASSERT_EQ(task.root->wait(), CommandStatus::succeeded) << task.root->reason();
+  int sharing = 0;
+  bool shared = false;
+  for (const DelegationStep& s : task.steps[1].command->trace().steps()) {
+    sharing += s.strategy == "Selection";
+    shared = shared || s.action.find("no single manipulator can carry it; shared by") != std::string::npos;
+  }
+  EXPECT_EQ(sharing, 2);
+  EXPECT_TRUE(shared) << task.steps[1].command->trace().to_text();
+  // box3 waited for a robot: it started its pick when box1's was done.
+  const std::string box3 = task.steps[2].command->trace().to_text();
+  EXPECT_NE(box3.find("waiting for a manipulator"), std::string::npos) << box3;
 }
 
 TEST(VariationMatrixNoCapableRobot, FailsBeforeAnyMotionNamingTheBoxAndTheReason) {

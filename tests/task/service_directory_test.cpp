@@ -6,12 +6,15 @@
 
 #include "centric/control/sim_control.hpp"
 #include "centric/error.hpp"
+#include "centric/scene/scene_cell.hpp"
+#include "centric/scene/scene_parser.hpp"
 #include "centric/world/workpiece.hpp"
 #include "centric/world/world.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 
 namespace centric {
@@ -146,6 +149,30 @@ TEST(ServiceDirectory, ReservationsKeepOneRobotPerPieceAndOnePiecePerRobot) {
   c.directory->release(ma);
   EXPECT_EQ(c.directory->reserved_by(c.box1), "");
   EXPECT_TRUE(c.directory->reserve(mb, c.box1));
+}
+
+TEST(ServiceDirectory, APieceTooHeavyForOneIsSharedByTwoRobotsAtSitesOfTheirOwn) {
+  scene::SceneCell cell(scene::load_scene(std::string(CENTRIC_SOURCE_DIR) + "/scenes/load_sharing.yaml"));
+  const PhysicalObject& box1 = cell.world().object("box1");
+  PickRequest r;
+  r.object = &box1;
+  r.X_W_place = cell.world().pose(box1) * Pose::from_translation(0, 0.3, 0.1);
+  const Selection alone = cell.directory().select(r);
+  EXPECT_FALSE(alone.ok());
+  EXPECT_THAT(alone.describe(), HasSubstr("left+left_cup: payload 11.7 kg < 20 kg"));
+  const TeamSelection teams = cell.directory().select_team(r);
+  ASSERT_TRUE(teams.ok()) << teams.describe();
+  const Team& best = teams.ranked[0];
+  ASSERT_EQ(best.members.size(), 2u);
+  EXPECT_NE(best.members[0].manipulator.robot, best.members[1].manipulator.robot);
+  EXPECT_NE(best.members[0].site, best.members[1].site);
+  EXPECT_EQ(best.estimated_s, std::max(best.members[0].estimated_s, best.members[1].estimated_s));
+  // Reserved together or not at all.
+  std::vector<Manipulator> team{best.members[0].manipulator, best.members[1].manipulator};
+  EXPECT_TRUE(cell.directory().reserve_team(team, box1));
+  EXPECT_FALSE(cell.directory().reserve_team(team, cell.world().object("box2")));
+  for (const Manipulator& m : team) cell.directory().release(m);
+  EXPECT_EQ(cell.directory().reserved_by(box1), "");
 }
 
 TEST(ServiceDirectory, RefusesAGripperThatIsNotOnTheRobot) {

@@ -15,7 +15,10 @@
 // one again) after the release. No manipulator can do it: the command fails before any motion
 // with NoHandlerError naming the piece and why every candidate was rejected. Only busy ones
 // could (another piece has them, e.g. in a Parallel block with more pieces than robots): the
-// command waits, running, and tries again when a manipulator is released. The manipulator
+// command waits, running, and tries again when a manipulator is released. No single one can
+// but two on different robots can together: they share the load — both approach and grip, the
+// piece then moves as one synchronized line of both robots (LoadSharingStrategy), both release
+// and retreat. The manipulator
 // stays reserved until the expanded sequence is final.
 //
 // The lift and the move go to poses computed when the command is processed (the place pose
@@ -51,6 +54,8 @@ class PickStrategy final : public ProcessingStrategy {
  private:
   /// Selects, reserves and starts the pick steps, or waits for a busy manipulator.
   void pick(const CommandableObject& object, MotionCommand& command);
+  /// No single manipulator can: a team shares the load (see make_team_pick_steps).
+  void pick_together(const CommandableObject& object, MotionCommand& command, const TeamSelection& teams);
   /// The command runs, waiting: the next release in the directory tries the pick again;
   /// cancelling it stops the wait.
   void wait_for_manipulator(const CommandableObject& object, MotionCommand& command, std::uint64_t seen,

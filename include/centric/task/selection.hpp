@@ -35,6 +35,14 @@ struct Candidate {
   double estimated_s = 0;  // PTP durations start -> pick -> place [s], the ranking key
 };
 
+/// Manipulators that carry one piece together (load sharing), each at its own grip site.
+struct Team {
+  std::vector<Candidate> members;
+  double estimated_s = 0;  // the slowest member's estimate
+  /// "a+ga at grip_px and b+gb at grip_nx (est. 3.1 s)".
+  std::string describe() const;
+};
+
 struct Rejection {
   std::string manipulator;  // "ur5e+cup"
   std::string reason;       // "payload 4.6 kg < 6 kg"
@@ -48,6 +56,15 @@ struct Selection {
   /// No one can do it now, but a busy manipulator might when it is free.
   bool worth_waiting() const;
   /// "ur10e+gripper (est. 3.2 s); rejected: ur5e+cup: payload 4.6 kg < 6 kg".
+  std::string describe() const;
+};
+
+/// Pairs that could share a piece no single manipulator can carry, best first, with why the
+/// members were rejected when no pair works.
+struct TeamSelection {
+  std::vector<Team> ranked;
+  std::vector<Rejection> rejected;  // per manipulator, judged for half the load
+  bool ok() const { return !ranked.empty(); }
   std::string describe() const;
 };
 

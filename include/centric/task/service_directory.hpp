@@ -37,9 +37,16 @@ class ServiceDirectory {
   /// the robot asked for").
   Selection select(const PickRequest& request) const;
 
+  /// Pairs of free manipulators on different robots that can carry `request`'s piece together:
+  /// each judged as select() does, for half its mass, at a grip site of its own.
+  TeamSelection select_team(const PickRequest& request) const;
+
   /// Reserves the manipulator for `object`: false if it is reserved already or the object is
   /// reserved by another manipulator.
   bool reserve(const Manipulator& manipulator, const PhysicalObject& object);
+  /// Reserves all of them for `object` at once (load sharing), or none: false if any is busy or
+  /// the object is reserved already.
+  bool reserve_team(const std::vector<Manipulator>& team, const PhysicalObject& object);
   /// Frees the manipulator (and its object); `wake`: call the waiters (see when_released).
   void release(const Manipulator& manipulator, bool wake = true);
   /// Who has `object` reserved ("" if nobody).
@@ -55,7 +62,9 @@ class ServiceDirectory {
   void forget(int id);
 
  private:
-  std::optional<Candidate> judge(const Manipulator& m, const PickRequest& request, Rejection* why) const;
+  /// `share`: how many carry the piece; `taken`: a grip site another member uses.
+  std::optional<Candidate> judge(const Manipulator& m, const PickRequest& request, Rejection* why, int share = 1,
+                                 const std::string& taken = {}) const;
 
   World* world_;
   RobotControl* control_;
