@@ -21,6 +21,9 @@ struct StepReport {
   std::string reason;                // why it failed or was cancelled
   std::vector<std::string> robots;   // robots that executed it (or its children)
   std::string chain;                 // "box1/bottom -> box1 -> gripper -> ur10e"
+  /// How its manipulators were chosen: "box1: selected ur10e+gripper at grip_top: ...
+  /// rejected: ur5e+cup: payload 4.2 kg < 6 kg" (for a piece that was picked).
+  std::vector<std::string> selection;
   double start_s = std::numeric_limits<double>::quiet_NaN();  // control time
   double end_s = std::numeric_limits<double>::quiet_NaN();
 };

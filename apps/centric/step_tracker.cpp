@@ -53,13 +53,17 @@ double StepTracker::fraction() const {
 std::vector<StepReport> StepTracker::reports() const {
   std::lock_guard lock(mutex_);
   std::vector<StepReport> out = steps_;
-  // A block was executed by the robots of its steps.
+  // A block was executed by the robots of its steps, in the steps' order. Last step first, so
+  // that a nested block has its robots before its parent takes them: each step's robots go in
+  // front of what the later steps gave.
   for (std::size_t i = out.size(); i-- > 0;) {
     const int p = parents_[i];
     if (p < 0) continue;
     auto& robots = out[static_cast<std::size_t>(p)].robots;
-    for (const auto& r : out[i].robots)
-      if (std::find(robots.begin(), robots.end(), r) == robots.end()) robots.push_back(r);
+    std::vector<std::string> merged = out[i].robots;
+    for (const auto& r : robots)
+      if (std::find(merged.begin(), merged.end(), r) == merged.end()) merged.push_back(r);
+    robots = std::move(merged);
   }
   return out;
 }
@@ -123,6 +127,7 @@ void StepTracker::describe_executor(StepReport& s, const Command& c) {
   std::vector<std::string> chain;
   for (const DelegationStep& d : c.trace().steps()) {
     if (chain.empty() || chain.back() != d.object) chain.push_back(d.object);
+    if (d.strategy == "Pick" || d.strategy == "Selection") s.selection.push_back(d.object + ": " + d.action);
     std::string robot;
     if (robot_names_.count(d.object)) robot = d.object;
     else if (const auto it = gripper_robot_.find(d.object); it != gripper_robot_.end()) robot = it->second;

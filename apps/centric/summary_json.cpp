@@ -30,6 +30,7 @@ nlohmann::json summary_json(const RunReport& r) {
     c["where"] = s.where.to_string();
     c["depth"] = s.depth;
     if (!s.chain.empty()) c["chain"] = s.chain;
+    if (!s.selection.empty()) c["selection"] = s.selection;
     if (!s.reason.empty()) c["reason"] = s.reason;
     commands.push_back(std::move(c));
   }

@@ -123,5 +123,27 @@ TEST(CentricRun, FailingTaskExitsNonZeroAndSaysWhichStepAndWhy) {
   EXPECT_EQ(s.at("sim_duration_s").get<double>(), 0.0);
 }
 
+TEST(CentricRun, SummaryNamesTheRobotsOfEveryCommandAndHowTheyWereChosen) {
+  const fs::path out = fresh_dir("two_robots");
+  RunOptions options;
+  options.scene = kSource + "/scenes/variations/two-robots.yaml";
+  options.out = out.string();
+  options.quiet = true;
+  std::ostringstream progress, errors;
+  ASSERT_EQ(run_scene(options, progress, errors), exit_ok) << errors.str();
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  const auto& commands = s.at("commands");
+  ASSERT_EQ(commands.size(), 3u);  // the parallel block and its two moves
+  EXPECT_EQ(commands[0].at("robots"), nlohmann::json::array({"left", "right"}));
+  EXPECT_EQ(commands[1].at("robots"), nlohmann::json::array({"left"}));
+  EXPECT_EQ(commands[2].at("robots"), nlohmann::json::array({"right"}));
+  // Both moves ran at once.
+  EXPECT_EQ(commands[1].at("start_s"), commands[2].at("start_s"));
+  ASSERT_TRUE(commands[1].contains("selection")) << commands[1].dump();
+  EXPECT_THAT(commands[1].at("selection")[0].get<std::string>(), HasSubstr("box1: selected left+left_cup at "));
+  EXPECT_EQ(s.at("robots_used"), nlohmann::json::array({"left", "right"}));
+}
+
 }  // namespace
 }  // namespace centric::app
