@@ -6,7 +6,7 @@
 //   approach  ptp of the TCP to the grip frame, backed off along the frame's -z
 //   grip      lin onto the grip frame, then the grip itself
 //   lift      lin straight up (world z)
-//   move      the command's own motion kind, to above the place pose
+//   transfer  a joint move (ptp; an arc keeps its via point) to above the place pose
 //   place     lin down onto the place pose
 //   release   onto the target's object (it rests there from then on)
 //   retreat   lin of the TCP back along the grip frame's -z
