@@ -51,7 +51,8 @@ bool exceeds(double value, double limit) { return std::abs(value) > limit * (1 +
 
 }  // namespace
 
-Recorder::Recorder(scene::SceneCell& scene, int every) : scene_(&scene), every_(every < 1 ? 1 : every) {
+Recorder::Recorder(scene::SceneCell& scene, int every)
+    : scene_(&scene), every_(every < 1 ? 1 : every), states_(scene.robots().size()) {
   World& world = scene.world();
   recording_.scene = scene.description().name;
   recording_.cycle = scene.control().cycle();
@@ -99,6 +100,7 @@ Recorder::~Recorder() {
 }
 
 void Recorder::start() {
+  read_states();
   sample(scene_->control().now());
   observer_ = scene_->control().on_cycle([this](double t) { on_cycle(t); });
 }
@@ -109,10 +111,18 @@ void Recorder::stop() {
   observer_ = -1;
   // The last state, unless the last cycle was sampled already.
   const double t = scene_->control().now();
-  if (recording_.t.empty() || recording_.t.back() < t) sample(t);
+  if (recording_.t.empty() || recording_.t.back() < t) {
+    read_states();
+    sample(t);
+  }
+}
+
+void Recorder::read_states() {
+  for (std::size_t r = 0; r < scene_->robots().size(); ++r) states_[r] = scene_->control().state(*scene_->robots()[r]);
 }
 
 void Recorder::on_cycle(double t) {
+  read_states();  // once per cycle, for the limit check and the sample
   check_limits(t);
   if (++cycles_ % every_ == 0) sample(t);
 }
@@ -121,7 +131,7 @@ void Recorder::sample(double t) {
   recording_.t.push_back(t);
   recording_.command_at.push_back(step_.load());
   for (std::size_t r = 0; r < scene_->robots().size(); ++r) {
-    const RobotState s = scene_->control().state(*scene_->robots()[r]);
+    const RobotState& s = states_[r];
     auto& joints = recording_.robots[r].joints;
     for (std::size_t j = 0; j < joints.size(); ++j) {
       const auto i = static_cast<Eigen::Index>(j);
@@ -139,8 +149,9 @@ void Recorder::sample(double t) {
 }
 
 void Recorder::check_limits(double t) {
-  for (const auto& robot : scene_->robots()) {
-    const RobotState s = scene_->control().state(*robot);
+  for (std::size_t r = 0; r < scene_->robots().size(); ++r) {
+    const Robot* robot = scene_->robots()[r].get();
+    const RobotState& s = states_[r];
     const auto& joints = robot->model().joints;
     for (std::size_t j = 0; j < joints.size(); ++j) {
       const auto i = static_cast<Eigen::Index>(j);

@@ -42,6 +42,7 @@ class Recorder {
   const Recording& recording() const { return recording_; }
 
  private:
+  void read_states();
   void on_cycle(double t);
   void sample(double t);
   void check_limits(double t);
@@ -53,6 +54,7 @@ class Recorder {
   std::atomic<int> step_{-1};
   Recording recording_;
   std::vector<FrameId> body_frames_;
+  std::vector<RobotState> states_;  // of the cycle being recorded, one per robot
   std::size_t violation_count_ = 0;
   std::vector<LimitViolation> violations_;
 };
