@@ -41,3 +41,11 @@ set_target_properties(trajectory PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_
 add_executable(control control.cpp)
 target_link_libraries(control PRIVATE centric::centric centric_warnings)
 set_target_properties(control PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")
+
+# `palletizing`: scenes/palletizing.yaml run as fast as possible: planning wall time per box,
+# simulated and wall duration, and the same task with all robots against one (see the file's
+# header); `--summary` prints one JSON object.
+add_executable(palletizing palletizing.cpp)
+target_link_libraries(palletizing PRIVATE centric::centric centric_warnings)
+target_compile_definitions(palletizing PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(palletizing PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")

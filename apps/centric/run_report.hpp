@@ -37,6 +37,7 @@ struct RunReport {
   std::vector<std::string> robots_used;
   double sim_duration_s = 0;
   double wall_s = 0;
+  double planning_wall_s = 0;  // of it, processing commands: selection, IK, trajectory planning
   std::map<std::string, Pose> final_poses;  // every object but the robots
   std::size_t limit_violations = 0;
   std::string first_violation;  // described, if any

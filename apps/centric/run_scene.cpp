@@ -118,6 +118,7 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
         break;
       }
   report.sim_duration_s = scene->control().now() - t0;
+  report.planning_wall_s = scene->cell().planning().wall_s;
   for (const auto& e : scene->objects())
     if (e.role != scene::SceneObjectRole::robot) report.final_poses[e.object->name()] = scene->world().pose(*e.object);
   report.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();

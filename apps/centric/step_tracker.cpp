@@ -83,6 +83,9 @@ void StepTracker::changed(std::size_t i, const Command& c) {
     s.status = status;
     if (!s.is_block) {
       ++started_;
+      if (numbers_.size() <= i) numbers_.resize(steps_.size(), 0);
+      numbers_[i] = started_;
+      last_started_ = i;
       running_.insert(i);
       current_ = s.text;
       recorder_.set_step(static_cast<int>(i));
@@ -99,7 +102,11 @@ void StepTracker::changed(std::size_t i, const Command& c) {
       running_.erase(i);
       ++finished_;
     }
-    if (!s.is_block || status != CommandStatus::succeeded) progress_.line(result_line(s));
+    if (!s.is_block || status != CommandStatus::succeeded) {
+      // Another step started since (a parallel block): say which one this is.
+      const int n = !s.is_block && i != last_started_ && i < numbers_.size() ? numbers_[i] : 0;
+      progress_.line(result_line(s, n));
+    }
   }
 }
 
@@ -109,8 +116,13 @@ std::string StepTracker::start_line(const StepReport& s, int n) const {
   return std::string(static_cast<std::size_t>(2 * s.depth), ' ') + head + s.text + "  (" + s.where.to_string() + ")";
 }
 
-std::string StepTracker::result_line(const StepReport& s) const {
+std::string StepTracker::result_line(const StepReport& s, int n) const {
   std::string l(static_cast<std::size_t>(2 * s.depth) + 6, ' ');
+  if (n > 0) {
+    char head[32];
+    std::snprintf(head, sizeof head, "[%d/%d] ", n, leaves_);
+    l += head;
+  }
   l += to_string(s.status);
   char times[64];
   std::snprintf(times, sizeof times, " at %.3f s (%.3f s)", s.end_s, s.end_s - s.start_s);

@@ -10,6 +10,7 @@
 #include "centric/run_report.hpp"
 #include "centric/scene/scene_cell.hpp"
 
+#include <cstdint>
 #include <map>
 #include <mutex>
 #include <set>
@@ -33,7 +34,8 @@ class StepTracker {
  private:
   void changed(std::size_t i, const Command& c);
   std::string start_line(const StepReport& s, int n) const;
-  std::string result_line(const StepReport& s) const;
+  /// `n` > 0: prefixed with the step's "[n/N]" (its start line is not the last one shown).
+  std::string result_line(const StepReport& s, int n = 0) const;
   void describe_executor(StepReport& s, const Command& c);
 
   scene::SceneCell& scene_;
@@ -48,6 +50,8 @@ class StepTracker {
   std::set<std::size_t> running_;
   std::string current_;
   int leaves_ = 0, started_ = 0, finished_ = 0;
+  std::vector<int> numbers_;           // per step: its "[n/N]" number once started (0 before)
+  std::size_t last_started_ = SIZE_MAX;  // the step whose start line came last
 };
 
 /// "a, b" — the parts joined by `separator`.

@@ -38,6 +38,7 @@ nlohmann::json summary_json(const RunReport& r) {
   j["robots_used"] = r.robots_used;
   j["sim_duration_s"] = r.sim_duration_s;
   j["wall_s"] = r.wall_s;
+  j["planning_wall_s"] = r.planning_wall_s;
   nlohmann::json poses = nlohmann::json::object();
   for (const auto& [name, X] : r.final_poses) {
     const auto& p = X.translation();

@@ -1,9 +1,20 @@
 #include "centric/command/command.hpp"
 
+#include "centric/command/cell.hpp"
+
 #include <chrono>
+#include <utility>
 #include "internal/concat.hpp"
 
 namespace centric {
+
+namespace {
+
+// Wall time of the execute() calls made inside the one running on this thread: execute()
+// subtracts it from its own, so that every command counts only its own processing.
+thread_local double nested_execute_s = 0.0;
+
+}  // namespace
 
 const char* to_string(CommandStatus status) {
   switch (status) {
@@ -31,12 +42,42 @@ Command& Command::execute() {
     }
     started_ = true;
   }
-  try {
-    start();
-  } catch (...) {
-    fail(std::current_exception());
-  }
+  add_planning(own_wall_s([this] {
+    try {
+      start();
+    } catch (...) {
+      fail(std::current_exception());
+    }
+  }));
   return *this;
+}
+
+double Command::own_wall_s(const std::function<void()>& work) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double outer = std::exchange(nested_execute_s, 0.0);
+  try {
+    work();
+  } catch (...) {
+    nested_execute_s = outer;
+    throw;
+  }
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double own = total - nested_execute_s;
+  nested_execute_s = outer + total;
+  return own;
+}
+
+void Command::add_planning(double wall_s) {
+  {
+    std::lock_guard lock(mutex_);
+    planning_wall_s_ += wall_s;
+  }
+  if (Cell* c = cell()) c->add_planning(wall_s);
+}
+
+double Command::planning_wall_s() const {
+  std::lock_guard lock(mutex_);
+  return planning_wall_s_;
 }
 
 void Command::cancel() {

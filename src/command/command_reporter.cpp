@@ -36,4 +36,8 @@ void CommandReporter::bind(Command& command, RobotControl& control, const Execut
   });
 }
 
+void CommandReporter::process_timed(Command& command, const std::function<void()>& work) {
+  command.add_planning(Command::own_wall_s(work));
+}
+
 }  // namespace centric

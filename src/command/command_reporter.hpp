@@ -21,6 +21,11 @@ struct CommandReporter {
   /// before the command is marked succeeded, and what it throws fails the command instead.
   static void bind(Command& command, RobotControl& control, const Execution& execution,
                    std::function<void()> on_success = {});
+
+  /// Runs `work` (processing of `command` outside its execute(), e.g. a retry once a waited-for
+  /// manipulator is free) and adds its wall time to the command's and the cell's planning time,
+  /// less the commands it executes (they count their own).
+  static void process_timed(Command& command, const std::function<void()>& work);
 };
 
 }  // namespace centric

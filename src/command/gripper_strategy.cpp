@@ -2,10 +2,12 @@
 
 #include "centric/command/cell.hpp"
 #include "centric/command/device_commands.hpp"
+#include "centric/command/motion_command.hpp"
 #include "centric/command/shared_hold.hpp"
 #include "command_reporter.hpp"
 #include "delegation.hpp"
 #include "internal/concat.hpp"
+#include "internal/quantity_text.hpp"
 
 namespace centric {
 
@@ -81,6 +83,15 @@ void GripperStrategy::process(const CommandableObject& object, Command& command)
     CommandReporter::bind(command, control, control.actuate(*g, GripperAction::release, piece, {}, release->onto()),
                           [&cell, piece] { settle_after_release(cell, *piece); });
     return;
+  }
+  // Carried alone (a shared piece moves by its own strategy): within what the tool and the arm
+  // may carry.
+  if (dynamic_cast<MotionCommand*>(&command) && g->holding() && !shared_hold(cell, *g->held()).shared()) {
+    const double mass = g->held()->mass().mass;
+    if (const Robot* robot = robot_of(cell, *g); robot && mass > carrying_capacity(*robot, *g))
+      refuse(object, *this, command,
+             internal::cat(g->held()->name(), " weighs ", internal::kg(mass), "; ", g->name(), " on ", robot->name(),
+                           " can carry ", internal::kg(carrying_capacity(*robot, *g))));
   }
   delegate_to_parent(object, command, *this);
 }

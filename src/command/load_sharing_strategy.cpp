@@ -14,10 +14,13 @@
 #include <cstdio>
 #include <vector>
 #include "internal/concat.hpp"
+#include "internal/quantity_text.hpp"
 
 namespace centric {
 
 namespace {
+
+using internal::kg;
 
 std::string holder_names(const SharedHold& hold) {
   std::string out;
@@ -26,20 +29,6 @@ std::string holder_names(const SharedHold& hold) {
     out += g->name();
   }
   return out;
-}
-
-std::string kg(double m) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g kg", m);
-  return buf;
-}
-
-// What the gripper on this robot may carry: the tool's rating, and the robot's rated payload
-// less the tool (0: unrated, the tool alone decides).
-double capacity(const Robot& robot, const Gripper& gripper) {
-  const double tool = gripper.spec().max_payload;
-  const double rated = robot.model().payload;
-  return rated > 0.0 ? std::min(tool, rated - gripper.spec().mass.mass) : tool;
 }
 
 CartesianLimits tightest(const CartesianLimits& a, const CartesianLimits& b) {
@@ -105,10 +94,10 @@ void move_together(const CommandableObject& object, MotionCommand& motion, const
     const Robot* robot = robot_of(cell, *g);
     if (!robot || !rigidly_below(frames, g->tcp(), robot->flange()))
       refuse(object, by, motion, internal::cat(g->name(), " is not mounted on the flange of a robot of this cell"));
-    if (share > capacity(*robot, *g))
+    if (share > carrying_capacity(*robot, *g))
       refuse(object, by, motion,
              internal::cat(g->name(), " on ", robot->name(), " would carry ", kg(share), " of ", piece.name(), "'s ",
-                           kg(piece.mass().mass), " but can carry ", kg(capacity(*robot, *g))));
+                           kg(piece.mass().mass), " but can carry ", kg(carrying_capacity(*robot, *g))));
     // Two holders on one robot: its chain is rigid, one part of the motion is enough.
     if (std::find(robots.begin(), robots.end(), robot) != robots.end()) continue;
     HeldObjectArm arm;

@@ -33,7 +33,10 @@ class JacobianSolver {
     n_ = static_cast<int>(J.cols());
     if (n_ == 6) {
       lu_.compute(J.leftCols<6>());
-      return lu_.rcond() > 1e-12;
+      // Singular when a pivot vanishes against the largest: a bound of the condition number
+      // that costs no solves (rcond() would cost several, at every knot).
+      const auto pivots = lu_.matrixLU().diagonal().cwiseAbs();
+      return pivots.minCoeff() > 1e-12 * pivots.maxCoeff();
     }
     Jt_ = J.transpose();
     llt_.compute(J * Jt_);
@@ -118,7 +121,7 @@ FollowResult follow(const CartesianTask& task, const AxisProfile& profile, int n
   const double h = T / n;
   FollowResult r{SampledTrajectory(dof, h), {}, {}};
   JacobianSolver solver;
-  Jacobian J(6, dof);
+  Jacobian J(6, dof), Jp(6, dof), Jm(6, dof);
   JointVector q = task.q0, qd = JointVector::Zero(dof), qdd = JointVector::Zero(dof);
   JointVector q_prev = q, qd_prev = qd, qdd_prev = qdd, tmp(dof), gp(dof), gm(dof);
   Twist d1, d2;
@@ -178,10 +181,19 @@ FollowResult follow(const CartesianTask& task, const AxisProfile& profile, int n
       return r;
     }
     solver.solve(xd, qd);
-    solver.solve(xdd, qdd);
-    if (sd != 0.0) {
-      // d/dt (J^+(q) xd) along qd by a central difference (exact to ~1e-9 relative).
-      constexpr double eps = 1e-6;
+    constexpr double eps = 1e-6;  // central differences along qd: exact to ~1e-9 relative
+    if (sd != 0.0 && dof == 6) {
+      // qdd = J^-1 (xdd - Jdot qd), with Jdot qd from the Jacobians either side of q along qd:
+      // the factorization at q serves both solves.
+      kin.jacobian(q + eps * qd, Jp, task.X_FT);
+      kin.jacobian(q - eps * qd, Jm, task.X_FT);
+      const Twist bias = (Jp - Jm) * qd / (2.0 * eps);
+      solver.solve(xdd - bias, qdd);
+    } else {
+      solver.solve(xdd, qdd);
+    }
+    if (sd != 0.0 && dof != 6) {
+      // d/dt (J^+(q) xd) along qd (the pseudo-inverse's own change included).
       kin.jacobian(q + eps * qd, J, task.X_FT);
       if (!solver.factor(J)) {
         fail(Reason::singular, s);

@@ -2,6 +2,7 @@
 
 #include "centric/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -45,7 +46,7 @@ Gripper::Gripper(World& world, GripperSpec spec, FrameId mount, const Pose& X_MB
   tcp_ = object_->frame("tcp");
 }
 
-bool Gripper::fits(const PhysicalObject& object, const GripSite& site, std::string* why) const {
+bool Gripper::takes(const PhysicalObject& object, const GripSite& site, std::string* why) const {
   std::ostringstream reason;
   if (!accepts(site.tools, tool_kind(spec_.kind))) {
     reason << "grip site '" << object.name() << "/" << site.frame << "' does not accept a " << to_string(spec_.kind)
@@ -53,13 +54,24 @@ bool Gripper::fits(const PhysicalObject& object, const GripSite& site, std::stri
   } else if (spec_.kind == GripperKind::ParallelJaw && site.jaw_width > spec_.stroke) {
     reason << "grip site '" << object.name() << "/" << site.frame << "' is " << site.jaw_width << " m wide, the jaws of '"
            << name() << "' open " << spec_.stroke << " m";
-  } else if (object.mass().mass > spec_.max_payload) {
-    reason << "'" << object.name() << "' weighs " << object.mass().mass << " kg, '" << name() << "' holds at most "
-           << spec_.max_payload << " kg";
   } else {
     return true;
   }
   if (why) *why = reason.str();
+  return false;
+}
+
+bool Gripper::fits(const PhysicalObject& object, const GripSite& site, std::string* why, int share) const {
+  if (!takes(object, site, why)) return false;
+  const double load = object.mass().mass / std::max(share, 1);
+  if (load <= spec_.max_payload) return true;
+  if (why) {
+    std::ostringstream reason;
+    reason << "'" << object.name() << "' weighs " << object.mass().mass << " kg";
+    if (share > 1) reason << " (" << load << " kg for each of " << share << ")";
+    reason << ", '" << name() << "' holds at most " << spec_.max_payload << " kg";
+    *why = reason.str();
+  }
   return false;
 }
 
@@ -70,7 +82,7 @@ void Gripper::grip(const PhysicalObject& object, const std::string& site) {
     if (g.frame == site) found = &g;
   if (!found) throw InvalidArgument("'" + object.name() + "' has no grip site '" + site + "'");
   std::string why;
-  if (!fits(object, *found, &why)) throw InvalidArgument("gripper '" + name() + "' cannot grip: " + why);
+  if (!takes(object, *found, &why)) throw InvalidArgument("gripper '" + name() + "' cannot grip: " + why);
   const Pose X_TG = world_->frames().lookup(tcp_, object.frame(site));
   const double dp = X_TG.translation().norm();
   const double dr = angular_distance(X_TG, Pose::identity());

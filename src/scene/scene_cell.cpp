@@ -173,6 +173,15 @@ void SceneCell::build() {
                                internal::cat("gripper '", gripper->name(), "' fits no grip site of '", w.name, "'"));
                   return;
                 }
+                std::string unfit;
+                const GripSite* named = nullptr;
+                for (const GripSite& s : object.grip_sites())
+                  if (s.frame == site) named = &s;
+                if (named && !gripper->fits(object, *named, &unfit)) {
+                  problems.add(w.held_by->where, internal::cat("gripper '", gripper->name(), "' cannot hold '", w.name,
+                                                               "': ", unfit));
+                  return;
+                }
                 try {
                   world_.place(object, gripper->tcp(), world_.frames().lookup(object.frame(site), object.base()));
                   gripper->grip(object, site);

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include "internal/concat.hpp"
+#include "internal/quantity_text.hpp"
 
 namespace centric {
 
@@ -22,15 +23,7 @@ PickStrategy::PickStrategy(std::shared_ptr<ServiceDirectory> directory, PickOpti
     throw InvalidArgument("PickStrategy: approach and lift must be distances >= 0 m");
 }
 
-namespace {
-
-std::string seconds(double s) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f s", s);
-  return buf;
-}
-
-}  // namespace
+using internal::seconds;
 
 void PickStrategy::process(const CommandableObject& object, Command& command) {
   if (dynamic_cast<GripCommand*>(&command)) {
@@ -59,16 +52,20 @@ void PickStrategy::pick(const CommandableObject& object, MotionCommand& command)
   const Selection selection = directory_->select(request);
   const std::string asked = request.hint.empty() ? std::string() : internal::cat(" (asked for ", request.hint, ")");
   if (selection.worth_waiting()) {
-    wait_for_manipulator(object, command, seen, selection);
+    wait_for_manipulator(object, command, seen, internal::cat("a manipulator: ", selection.describe()));
     return;
   }
   if (!selection.ok()) {
     const TeamSelection team = directory_->select_team(request);
+    if (team.worth_waiting()) {
+      wait_for_manipulator(object, command, seen, internal::cat("a team to share it: ", team.describe()));
+      return;
+    }
     if (!team.ok())
       refuse(object, *this, command,
              internal::cat("no manipulator can carry ", piece.name(), asked, ": ", selection.describe(),
                            "; no two together: ", team.describe()));
-    pick_together(object, command, team);
+    pick_together(object, command, team, seen);
     return;
   }
 
@@ -82,7 +79,7 @@ void PickStrategy::pick(const CommandableObject& object, MotionCommand& command)
   }
   if (!chosen) {
     // Taken by a parallel pick since the selection: wait for it to be free again.
-    wait_for_manipulator(object, command, seen, selection);
+    wait_for_manipulator(object, command, seen, internal::cat("a manipulator: ", selection.describe()));
     return;
   }
   const Manipulator m = chosen->manipulator;
@@ -112,7 +109,8 @@ void PickStrategy::pick(const CommandableObject& object, MotionCommand& command)
   if (!steps->started()) steps->execute();  // not if cancelled meanwhile
 }
 
-void PickStrategy::pick_together(const CommandableObject& object, MotionCommand& command, const TeamSelection& teams) {
+void PickStrategy::pick_together(const CommandableObject& object, MotionCommand& command, const TeamSelection& teams,
+                                 std::uint64_t seen) {
   const PhysicalObject& piece = object.object();
   // The best team whose members are all still free.
   const Team* chosen = nullptr;
@@ -124,9 +122,11 @@ void PickStrategy::pick_together(const CommandableObject& object, MotionCommand&
       break;
     }
   }
-  if (!chosen)
-    refuse(object, *this, command,
-           internal::cat("every team that can carry ", piece.name(), " was reserved meanwhile: ", teams.describe()));
+  if (!chosen) {
+    // A member was taken by a parallel pick since the selection: wait for it to be free again.
+    wait_for_manipulator(object, command, seen, internal::cat("a team to share it: ", teams.describe()));
+    return;
+  }
   const Team team = *chosen;
   std::shared_ptr<Sequence> steps;
   try {
@@ -153,20 +153,21 @@ void PickStrategy::pick_together(const CommandableObject& object, MotionCommand&
 }
 
 void PickStrategy::wait_for_manipulator(const CommandableObject& object, MotionCommand& command, std::uint64_t seen,
-                                        const Selection& selection) {
+                                        const std::string& why) {
   CommandReporter::running(command);
-  command.shared_trace()->add({object.object().name(), name(),
-                               internal::cat("waiting for a manipulator: ", selection.describe()), command.text()});
+  command.shared_trace()->add({object.object().name(), name(), internal::cat("waiting for ", why), command.text()});
   // The waiter keeps the command alive and tries again on the releasing thread; what it throws
   // fails the command as a refusal here would.
   auto self = std::static_pointer_cast<MotionCommand>(command.shared_from_this());
   const int id = directory_->when_released(seen, [this, object, self] {
     if (self->done()) return;
-    try {
-      pick(object, *self);
-    } catch (...) {
-      CommandReporter::fail(*self, std::current_exception());
-    }
+    CommandReporter::process_timed(*self, [&] {
+      try {
+        pick(object, *self);
+      } catch (...) {
+        CommandReporter::fail(*self, std::current_exception());
+      }
+    });
   });
   if (id < 0) return;  // tried again already
   auto directory = directory_;

@@ -6,6 +6,7 @@
 #include "centric/world/physical_object.hpp"
 #include "centric/world/world.hpp"
 #include "internal/concat.hpp"
+#include "internal/quantity_text.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -13,11 +14,7 @@
 namespace centric {
 namespace {
 
-std::string kg(double m) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g kg", m);
-  return buf;
-}
+using internal::kg;
 
 std::vector<JointLimits> limits_of(const Robot& robot) {
   std::vector<JointLimits> limits;
@@ -64,11 +61,21 @@ TeamSelection ServiceDirectory::select_team(const PickRequest& request) const {
   if (!request.object) throw InvalidArgument("service directory: a pick request needs an object");
   TeamSelection selection;
   std::vector<std::optional<Candidate>> alone(manipulators_.size());
+  std::vector<const Robot*> able, busy;
   for (std::size_t i = 0; i < manipulators_.size(); ++i) {
     Rejection why{manipulators_[i].name(), {}, false};
     alone[i] = judge(manipulators_[i], request, &why, 2);
-    if (!alone[i]) selection.rejected.push_back(std::move(why));
+    const Robot* robot = manipulators_[i].robot;
+    if (alone[i]) {
+      if (std::find(able.begin(), able.end(), robot) == able.end()) able.push_back(robot);
+    } else {
+      if (why.busy && std::find(busy.begin(), busy.end(), robot) == busy.end()) busy.push_back(robot);
+      selection.rejected.push_back(std::move(why));
+    }
   }
+  std::erase_if(busy, [&](const Robot* r) { return std::find(able.begin(), able.end(), r) != able.end(); });
+  selection.able_robots = static_cast<int>(able.size());
+  selection.busy_robots = static_cast<int>(busy.size());
   for (std::size_t i = 0; i < manipulators_.size(); ++i) {
     for (std::size_t j = i + 1; j < manipulators_.size(); ++j) {
       if (!alone[i] || !alone[j] || manipulators_[i].robot == manipulators_[j].robot) continue;
@@ -132,13 +139,14 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
   const Pose up = Pose::from_translation(0, 0, request.lift);  // in the world
   std::string reasons;
   const auto note = [&](const std::string& r) {
+    if (reasons.find(r) != std::string::npos) return;  // the same for several sites
     if (!reasons.empty()) reasons += "; ";
     reasons += r;
   };
   for (const GripSite& site : piece.grip_sites()) {
     if (site.frame == taken) continue;
     std::string unfit;
-    if (!m.gripper->fits(piece, site, &unfit)) {
+    if (!m.gripper->fits(piece, site, &unfit, share)) {
       note(unfit);
       continue;
     }

@@ -310,6 +310,22 @@ TEST(LoadSharing, AShareHeavierThanAnArmCarriesIsRefused) {
       {"left_cup on left would carry 12 kg of box's 24 kg but can carry 11.5 kg"}));
 }
 
+TEST(LoadSharing, ACupGripsAPieceHeavierThanItCarriesButMovesItOnlyShared) {
+  SharingCell c(40.0);  // more than a cup's 25 kg, 20 kg each when shared (too much for the arms)
+  c.cell->object("left_cup").grip();  // gripping is not carrying: the piece still rests
+  ASSERT_EQ(c.left_cup.held(), c.box);
+  const Pose before = c.world.pose(*c.box);
+  const Pose up = c.world.frames().world_pose(c.bottom()) * Pose::from_translation(0, 0, 0.1);
+  EXPECT_TRUE(throws<NoHandlerError>(
+      [&] { c.cell->object("box").frame("bottom").move(lin(c.cell->frame("world"), up)); },
+      {"box weighs 40 kg; left_cup on left can carry 11.5 kg"}));
+  EXPECT_TRUE(poses_near(c.world.pose(*c.box), before, 0.0));  // nothing moved
+  std::string why;
+  EXPECT_FALSE(c.left_cup.fits(*c.box, c.box->grip_sites().front(), &why));
+  EXPECT_NE(why.find("weighs 40 kg, 'left_cup' holds at most 25 kg"), std::string::npos) << why;
+  EXPECT_TRUE(c.left_cup.fits(*c.box, c.box->grip_sites().front(), &why, 2));  // 20 kg each
+}
+
 TEST(LoadSharing, CancelStopsBothRobotsTogether) {
   SharingCell c;
   c.grip_both();

@@ -162,7 +162,14 @@ TEST(Gripper, RefusesWhatItCannotHold) {
   const PhysicalObject& light = world.add_object(Workpiece::box("light", {0.2, 0.2, 0.2}, 1.0), Pose::identity());
   const PhysicalObject& heavy = world.add_object(Workpiece::box("heavy", {0.2, 0.2, 0.2}, 9.0), Pose::identity());
   EXPECT_TRUE(throws<InvalidArgument>([&] { gripper.grip(light, "grip_top"); }, {"TCP is", "light/grip_top"}));
-  EXPECT_TRUE(throws<InvalidArgument>([&] { gripper.grip(heavy, "grip_top"); }, {"heavy", "9 kg", "6 kg"}));
+  // Too heavy to carry alone (6 kg at most), not too heavy to carry as one of two: gripping
+  // takes the site, the load is checked where the piece is carried.
+  std::string heavy_why;
+  EXPECT_FALSE(gripper.fits(heavy, heavy.grip_sites()[0], &heavy_why));
+  EXPECT_NE(heavy_why.find("'heavy' weighs 9 kg, 'suction' holds at most 6 kg"), std::string::npos) << heavy_why;
+  EXPECT_FALSE(gripper.fits(heavy, heavy.grip_sites()[0], &heavy_why, 1));
+  EXPECT_TRUE(gripper.fits(heavy, heavy.grip_sites()[0], &heavy_why, 2));
+  EXPECT_TRUE(gripper.takes(heavy, heavy.grip_sites()[0]));
   EXPECT_TRUE(throws<InvalidArgument>([&] { gripper.grip(light, "handle"); }, {"light", "handle"}));
 
   GripperSpec jaws = vacuum_spec();

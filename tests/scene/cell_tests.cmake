@@ -6,3 +6,6 @@ target_compile_definitions(scene_docs_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJEC
 centric_test(variations_tests ${CMAKE_CURRENT_SOURCE_DIR}/variations_test.cpp)
 target_link_libraries(variations_tests PRIVATE GTest::gmock)
 target_compile_definitions(variations_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+centric_test(palletizing_tests ${CMAKE_CURRENT_SOURCE_DIR}/palletizing_test.cpp)
+target_link_libraries(palletizing_tests PRIVATE GTest::gmock)
+target_compile_definitions(palletizing_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

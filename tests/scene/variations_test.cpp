@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
+#include <variant>
 
 namespace centric::scene {
 namespace {
@@ -80,6 +82,26 @@ TEST(VariationMatrixHeavy, TwoRobotsShareBox1AndOneOfThemTakesBox3Afterwards) {
   // box3 waited for a robot: it started its pick when box1's was done.
   const std::string box3 = task.steps[2].command->trace().to_text();
   EXPECT_NE(box3.find("waiting for a manipulator"), std::string::npos) << box3;
+}
+
+TEST(VariationMatrixHeavy, AShareWaitsForTheRobotThatIsBusyAndThenBothCarryIt) {
+  // The parallel block the other way round: box3 takes a robot first, and box1 (which needs
+  // both) waits for it rather than failing.
+  SceneDescription d = load_scene(kCells + "heavy.yaml");
+  ASSERT_EQ(d.task.size(), 1u);
+  auto& block = std::get<ParallelStep>(d.task.front().step).steps;
+  ASSERT_EQ(block.size(), 2u);
+  std::swap(block[0], block[1]);
+  SceneCell cell(std::move(d));
+  const Task task = cell.make_task();
+  task.root->execute();
+  ASSERT_EQ(task.root->wait(), CommandStatus::succeeded) << task.root->reason();
+  expect_stacked(cell.world(), "box1", "box2");
+  expect_stacked(cell.world(), "box3", "box4");
+  const Command& box1 = *task.steps[2].command;
+  const std::string trace = box1.trace().to_text();
+  EXPECT_NE(trace.find("waiting for a team to share it"), std::string::npos) << trace;
+  EXPECT_NE(trace.find("no single manipulator can carry it; shared by"), std::string::npos) << trace;
 }
 
 TEST(VariationMatrixNoCapableRobot, FailsBeforeAnyMotionNamingTheBoxAndTheReason) {

@@ -13,6 +13,8 @@
 #include "centric/control/robot_control.hpp"
 #include "centric/motion/cartesian_limits.hpp"
 
+#include <atomic>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -58,6 +60,15 @@ class Cell {
   std::shared_ptr<Transformation> transformation(const CommandableObject& child) const;
   void set_transformation(const CommandableObject& child, std::shared_ptr<Transformation> transformation);
 
+  /// What the cell's commands spent processing so far: how many were executed and their
+  /// Command::planning_wall_s() summed [s] (selection, IK and trajectory planning).
+  struct PlanningTotals {
+    std::uint64_t commands = 0;
+    double wall_s = 0.0;
+  };
+  PlanningTotals planning() const;
+  void add_planning(double wall_s);
+
   /// Cartesian limits of lines and arcs (per robot if set, else the cell's default).
   CartesianLimits cartesian_limits(const Robot& robot) const;
   void set_cartesian_limits(CartesianLimits limits) { cartesian_limits_ = limits; }
@@ -76,6 +87,8 @@ class Cell {
   std::shared_ptr<ProcessingStrategy> robot_strategy_, gripper_strategy_, delegation_, resting_, load_sharing_;
   std::shared_ptr<Transformation> geometric_;
   CartesianLimits cartesian_limits_;
+  std::atomic<std::uint64_t> planned_commands_{0};
+  std::atomic<std::int64_t> planning_ns_{0};
 };
 
 }  // namespace centric

@@ -68,6 +68,11 @@ class Command : public std::enable_shared_from_this<Command> {
   void observe(Observer observer);
   /// Whether execute() (or a cancel before it) has been called.
   bool started() const;
+  /// Wall time [s] spent processing this command (strategies, selection, IK, trajectory
+  /// planning) in execute() and in later retries (a pick that waited for a manipulator), without
+  /// the commands it executed meanwhile (each counts its own). The cell adds it up
+  /// (Cell::planning()).
+  double planning_wall_s() const;
 
   /// The cell the command acts in (null for a macro of no commands).
   virtual Cell* cell() const { return nullptr; }
@@ -113,6 +118,9 @@ class Command : public std::enable_shared_from_this<Command> {
  private:
   friend struct CommandReporter;  // lets strategies report on the commands they execute
   bool finish(CommandStatus status, std::exception_ptr error, std::string reason);
+  /// Runs `work`; its wall time less that of the execute() calls inside it [s].
+  static double own_wall_s(const std::function<void()>& work);
+  void add_planning(double wall_s);
   void notify();
 
   mutable std::mutex mutex_;
@@ -124,6 +132,7 @@ class Command : public std::enable_shared_from_this<Command> {
   bool started_ = false;
   bool settled_ = false;  // final, and the observers have run
   bool cancel_requested_ = false;
+  double planning_wall_s_ = 0.0;
   std::function<double()> progress_source_;
   std::function<void()> canceller_;
   std::vector<Observer> observers_;

@@ -55,12 +55,17 @@ class Gripper {
   const PhysicalObject& object() const { return *object_; }
   FrameId tcp() const { return tcp_; }
 
-  /// Whether this tool can take the object at the grip site: the site accepts the tool's kind,
-  /// jaws open wide enough, the object is not heavier than max_payload.
-  bool fits(const PhysicalObject& object, const GripSite& site, std::string* why = nullptr) const;
+  /// Whether this tool can take the object at the grip site and carry it: the site accepts the
+  /// tool's kind, jaws open wide enough (takes()), and the tool's part of the object's mass is
+  /// not more than max_payload: all of it, or 1/`share` when `share` grippers carry it together.
+  bool fits(const PhysicalObject& object, const GripSite& site, std::string* why = nullptr, int share = 1) const;
+  /// Whether the site accepts the tool's kind and the jaws open wide enough, whatever it weighs.
+  bool takes(const PhysicalObject& object, const GripSite& site, std::string* why = nullptr) const;
 
   /// Takes `object` at its grip site `site` (a frame name). The TCP must coincide with the grip
-  /// frame within the spec's tolerances, the gripper must be empty and the tool must fit;
+  /// frame within the spec's tolerances, the gripper must be empty and the tool must take the
+  /// site (takes(): the weight is checked when the object is carried, since a piece gripped to be
+  /// shared weighs on each gripper only in part: GripperStrategy, LoadSharingStrategy);
   /// otherwise InvalidArgument names the object, the site and the distance found. If the object
   /// hangs from another manipulator (a tool or a robot), the frame graph is left as it is and
   /// this gripper holds it as a constraint (see constrained()).

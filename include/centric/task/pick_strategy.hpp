@@ -18,8 +18,8 @@
 // command waits, running, and tries again when a manipulator is released. No single one can
 // but two on different robots can together: they share the load — both approach and grip, the
 // piece then moves as one synchronized line of both robots (LoadSharingStrategy), both release
-// and retreat. The manipulator
-// stays reserved until the expanded sequence is final.
+// and retreat; while a member they need is busy, the command waits for it the same way. The
+// manipulators stay reserved until the expanded sequence is final.
 //
 // The lift and the move go to poses computed when the command is processed (the place pose
 // raised along world z, the target being static while the piece is picked); the place itself
@@ -54,12 +54,14 @@ class PickStrategy final : public ProcessingStrategy {
  private:
   /// Selects, reserves and starts the pick steps, or waits for a busy manipulator.
   void pick(const CommandableObject& object, MotionCommand& command);
-  /// No single manipulator can: a team shares the load (see make_team_pick_steps).
-  void pick_together(const CommandableObject& object, MotionCommand& command, const TeamSelection& teams);
-  /// The command runs, waiting: the next release in the directory tries the pick again;
-  /// cancelling it stops the wait.
+  /// No single manipulator can: a team shares the load (see make_team_pick_steps); if a
+  /// member was taken since the selection (`seen` releases before it), it waits.
+  void pick_together(const CommandableObject& object, MotionCommand& command, const TeamSelection& teams,
+                     std::uint64_t seen);
+  /// The command runs, waiting for `why` ("a manipulator: ..."): the next release in the
+  /// directory tries the pick again; cancelling it stops the wait.
   void wait_for_manipulator(const CommandableObject& object, MotionCommand& command, std::uint64_t seen,
-                            const Selection& selection);
+                            const std::string& why);
 
   std::shared_ptr<ServiceDirectory> directory_;
   PickOptions options_;

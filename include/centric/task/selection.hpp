@@ -64,7 +64,11 @@ struct Selection {
 struct TeamSelection {
   std::vector<Team> ranked;
   std::vector<Rejection> rejected;  // per manipulator, judged for half the load
+  int able_robots = 0;  // robots with a manipulator that could take a share now
+  int busy_robots = 0;  // other robots, only busy with another piece
   bool ok() const { return !ranked.empty(); }
+  /// No team now, but there would be robots enough for one once the busy ones are free.
+  bool worth_waiting() const { return !ok() && busy_robots > 0 && able_robots + busy_robots >= 2; }
   std::string describe() const;
 };
 

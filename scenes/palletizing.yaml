@@ -1,0 +1,111 @@
+# Two KUKA KR 210 R2700-2 palletize 26 boxes from two tables onto a Euro pallet: two 300 kg
+# crates that neither robot carries alone (210 kg rated, less the 40 kg tool) are shared by
+# both and form the bottom layer, then 24 boxes of 15 kg go on top in two layers of twelve,
+# each table's boxes onto its crate, both tables at once. The task names boxes and frames only.
+scene: palletizing
+
+robots:
+  - name: left
+    model: kr210_r2700_2
+    joints: [0.0, -1.5707963267948966, 1.5707963267948966, 0.0, 1.5707963267948966, 0.0]
+  - name: right
+    model: kr210_r2700_2
+    base: {xyz: [2.6, 0, 0], rpy: [0, 0, 3.141592653589793]}
+    joints: [0.0, -1.5707963267948966, 1.5707963267948966, 0.0, 1.5707963267948966, 0.0]
+
+grippers:
+  - {name: left_cup, kind: vacuum, mount: left, tcp: {xyz: [0, 0, 0.3]}, mass: 40, size: [0.18, 0.18, 0.3], max_payload: 200, actuation_time: 0.3}
+  - {name: right_cup, kind: vacuum, mount: right, tcp: {xyz: [0, 0, 0.3]}, mass: 40, size: [0.18, 0.18, 0.3], max_payload: 200, actuation_time: 0.3}
+
+fixtures:
+  - name: pallet
+    pose: {xyz: [1.3, 0, 0.072]}
+    shapes: [{box: [1.2, 0.8, 0.144]}]
+    frames:
+      - {name: left_half, xyz: [0, -0.2, 0.072]}
+      - {name: right_half, xyz: [0, 0.2, 0.072]}
+  - name: table_a
+    pose: {xyz: [1.3, -1.0, 0.38]}
+    shapes: [{box: [1.6, 1.0, 0.04]}, {box: [0.08, 0.08, 0.36000000000000004], xyz: [0, 0, -0.2]}]
+  - name: table_b
+    pose: {xyz: [1.3, 1.0, 0.38]}
+    shapes: [{box: [1.6, 1.0, 0.04]}, {box: [0.08, 0.08, 0.36000000000000004], xyz: [0, 0, -0.2]}]
+
+workpieces:
+  - name: crate_a
+    size: [1.2, 0.4, 0.3]
+    mass: 300.0
+    pose: {xyz: [1.3, -0.7, 0.55]}
+    frames:
+      - {name: slot1, parent: top, xyz: [-0.4, -0.1, 0]}
+      - {name: slot2, parent: top, xyz: [0.0, -0.1, 0]}
+      - {name: slot3, parent: top, xyz: [0.4, -0.1, 0]}
+      - {name: slot4, parent: top, xyz: [-0.4, 0.1, 0]}
+      - {name: slot5, parent: top, xyz: [0.0, 0.1, 0]}
+      - {name: slot6, parent: top, xyz: [0.4, 0.1, 0]}
+  - name: crate_b
+    size: [1.2, 0.4, 0.3]
+    mass: 300.0
+    pose: {xyz: [1.3, 0.7, 0.55]}
+    frames:
+      - {name: slot1, parent: top, xyz: [-0.4, -0.1, 0]}
+      - {name: slot2, parent: top, xyz: [0.0, -0.1, 0]}
+      - {name: slot3, parent: top, xyz: [0.4, -0.1, 0]}
+      - {name: slot4, parent: top, xyz: [-0.4, 0.1, 0]}
+      - {name: slot5, parent: top, xyz: [0.0, 0.1, 0]}
+      - {name: slot6, parent: top, xyz: [0.4, 0.1, 0]}
+  - {name: a1, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [0.85, -1.15, 0.5]}}
+  - {name: a2, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [1.3, -1.15, 0.5]}}
+  - {name: a3, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [1.75, -1.15, 0.5]}}
+  - {name: a4, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [0.85, -1.4, 0.5]}}
+  - {name: a5, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [1.3, -1.4, 0.5]}}
+  - {name: a6, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [1.75, -1.4, 0.5]}}
+  - {name: a7, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [0.85, -1.15, 0.7]}}
+  - {name: a8, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [1.3, -1.15, 0.7]}}
+  - {name: a9, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [1.75, -1.15, 0.7]}}
+  - {name: a10, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [0.85, -1.4, 0.7]}}
+  - {name: a11, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [1.3, -1.4, 0.7]}}
+  - {name: a12, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [1.75, -1.4, 0.7]}}
+  - {name: b1, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [0.85, 1.15, 0.5]}}
+  - {name: b2, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [1.3, 1.15, 0.5]}}
+  - {name: b3, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [1.75, 1.15, 0.5]}}
+  - {name: b4, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [0.85, 1.4, 0.5]}}
+  - {name: b5, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [1.3, 1.4, 0.5]}}
+  - {name: b6, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [1.75, 1.4, 0.5]}}
+  - {name: b7, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [0.85, 1.15, 0.7]}}
+  - {name: b8, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [1.3, 1.15, 0.7]}}
+  - {name: b9, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [1.75, 1.15, 0.7]}}
+  - {name: b10, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [0.85, 1.4, 0.7]}}
+  - {name: b11, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [1.3, 1.4, 0.7]}}
+  - {name: b12, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [1.75, 1.4, 0.7]}}
+
+task:
+  - move: {frame: crate_a/bottom, onto: pallet/left_half}
+  - move: {frame: crate_b/bottom, onto: pallet/right_half}
+  - parallel:
+      - sequence:
+          - move: {frame: a7/bottom, onto: crate_a/slot1}
+          - move: {frame: a8/bottom, onto: crate_a/slot2}
+          - move: {frame: a9/bottom, onto: crate_a/slot3}
+          - move: {frame: a10/bottom, onto: crate_a/slot4}
+          - move: {frame: a11/bottom, onto: crate_a/slot5}
+          - move: {frame: a12/bottom, onto: crate_a/slot6}
+          - move: {frame: a1/bottom, onto: a7/top}
+          - move: {frame: a2/bottom, onto: a8/top}
+          - move: {frame: a3/bottom, onto: a9/top}
+          - move: {frame: a4/bottom, onto: a10/top}
+          - move: {frame: a5/bottom, onto: a11/top}
+          - move: {frame: a6/bottom, onto: a12/top}
+      - sequence:
+          - move: {frame: b7/bottom, onto: crate_b/slot1}
+          - move: {frame: b8/bottom, onto: crate_b/slot2}
+          - move: {frame: b9/bottom, onto: crate_b/slot3}
+          - move: {frame: b10/bottom, onto: crate_b/slot4}
+          - move: {frame: b11/bottom, onto: crate_b/slot5}
+          - move: {frame: b12/bottom, onto: crate_b/slot6}
+          - move: {frame: b1/bottom, onto: b7/top}
+          - move: {frame: b2/bottom, onto: b8/top}
+          - move: {frame: b3/bottom, onto: b9/top}
+          - move: {frame: b4/bottom, onto: b10/top}
+          - move: {frame: b5/bottom, onto: b11/top}
+          - move: {frame: b6/bottom, onto: b12/top}

@@ -1,0 +1,107 @@
+// scenes/palletizing.yaml: two KR 210 build a pallet of 26 boxes from two tables. The crates
+// neither robot carries alone are shared by both; every box ends where the task put it, within
+// 1e-6 m; both robots work, never on the same box, and the whole pallet takes well under what
+// one robot alone would need.
+#include "centric/command/cell.hpp"
+#include "centric/scene/scene_cell.hpp"
+#include "centric/scene/scene_parser.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+
+namespace centric::scene {
+namespace {
+
+const std::string kScene = std::string(CENTRIC_SOURCE_DIR) + "/scenes/palletizing.yaml";
+
+// The robots a step's trace names as chosen ("Selection" entries), in order.
+std::vector<std::string> chosen(const Command& c) {
+  std::vector<std::string> robots;
+  for (const DelegationStep& s : c.trace().steps())
+    if (s.strategy == "Selection") robots.push_back(s.object);
+  return robots;
+}
+
+// Frame `a` of one object on frame `b` of another: position and orientation error within 1e-6.
+void expect_on(const World& world, const std::string& a, const std::string& b) {
+  const FrameGraph& f = world.frames();
+  const Pose e = f.lookup(f.id(b), f.id(a));
+  EXPECT_LE(e.translation().norm(), 1e-6) << a << " on " << b;
+  EXPECT_LE(angular_distance(e, Pose::identity()), 1e-6) << a << " on " << b;
+}
+
+class Palletizing : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scene_ = new SceneCell(load_scene(kScene));
+    task_ = new Task(scene_->make_task());
+    task_->root->execute();
+    task_->root->wait();
+    scene_->control().wait_idle();
+  }
+  static void TearDownTestSuite() {
+    delete task_;
+    delete scene_;
+  }
+  static SceneCell* scene_;
+  static Task* task_;
+};
+SceneCell* Palletizing::scene_ = nullptr;
+Task* Palletizing::task_ = nullptr;
+
+TEST_F(Palletizing, SucceedsWithEveryBoxWhereTheTaskPutIt) {
+  ASSERT_EQ(task_->root->status(), CommandStatus::succeeded) << task_->root->reason();
+  const World& world = scene_->world();
+  ASSERT_EQ(scene_->description().workpieces.size(), 26u);
+  expect_on(world, "crate_a/bottom", "pallet/left_half");
+  expect_on(world, "crate_b/bottom", "pallet/right_half");
+  for (const char* t : {"a", "b"}) {
+    const std::string table = t;
+    // Boxes 7..12 onto the crate's slots, then 1..6 onto them (the file's order).
+    for (int k = 0; k < 6; ++k) {
+      const std::string lower = table + std::to_string(7 + k), upper = table + std::to_string(1 + k);
+      expect_on(world, lower + "/bottom", "crate_" + table + "/slot" + std::to_string(k + 1));
+      expect_on(world, upper + "/bottom", lower + "/top");
+      EXPECT_EQ(world.parent_object(world.object(upper)), &world.object(lower)) << upper << " rests on " << lower;
+    }
+  }
+  for (const auto& g : scene_->grippers()) EXPECT_FALSE(g->holding()) << g->name();
+}
+
+TEST_F(Palletizing, BothRobotsShareEachCrate) {
+  for (int i = 0; i < 2; ++i) {
+    const Command& crate = *task_->steps[static_cast<std::size_t>(i)].command;
+    EXPECT_THAT(chosen(crate), ::testing::UnorderedElementsAre("left", "right")) << crate.trace().to_text();
+    EXPECT_THAT(crate.trace().to_text(), ::testing::HasSubstr("no single manipulator can carry it; shared by"));
+  }
+}
+
+TEST_F(Palletizing, EveryLightBoxIsTakenByOneRobotAndBothWork) {
+  std::map<std::string, int> boxes_per_robot;
+  int moves = 0;
+  for (const TaskEntry& e : task_->steps) {
+    if (e.is_block || e.depth == 0) continue;  // the crates are the top-level moves
+    const auto robots = chosen(*e.command);
+    ASSERT_EQ(robots.size(), 1u) << e.text << ": " << e.command->trace().to_text();
+    ++boxes_per_robot[robots.front()];
+    ++moves;
+  }
+  EXPECT_EQ(moves, 24);
+  EXPECT_GE(boxes_per_robot["left"], 8);
+  EXPECT_GE(boxes_per_robot["right"], 8);
+}
+
+TEST_F(Palletizing, TheTwoTablesAreWorkedAtOnce) {
+  // The parallel block's sequences overlap in time: it takes far less than the sum of its
+  // moves, measured in control time by the cell (about 79 s of 12 x 6.5 s per side).
+  const double total = scene_->control().now();
+  EXPECT_LT(total, 110.0);
+  EXPECT_GT(total, 60.0);
+  EXPECT_GT(scene_->cell().planning().commands, 26u * 8u);  // every pick's steps were planned
+}
+
+}  // namespace
+}  // namespace centric::scene
