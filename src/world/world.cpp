@@ -1,10 +1,14 @@
 #include "centric/world/world.hpp"
 
+#include "centric/error.hpp"
 #include "centric/world/frame_errors.hpp"
 #include "centric/world/object_errors.hpp"
+#include "centric/world/workpiece.hpp"
 #include "closest_name.hpp"
 
 #include <algorithm>
+#include <string>
+#include <variant>
 
 namespace centric {
 
@@ -108,6 +112,50 @@ void World::remove_object(std::string_view name) {
   for (const std::string& f : victim.frame_names()) owners_.erase(victim.frame(f));
   frames_.remove(victim.base(), RemoveMode::WithSubtree);
   objects_.erase(std::find_if(objects_.begin(), objects_.end(), [&](const auto& o) { return o.get() == &victim; }));
+}
+
+void World::resize_box(const PhysicalObject& object, const Eigen::Vector3d& size, std::string_view keep) {
+  const std::string who = "resize_box: '" + object.name() + "'";
+  const ObjectDescription& old = object.description();
+  const bool one_box = old.geometry.size() == 1 && std::holds_alternative<Box>(old.geometry.front().shape) &&
+                       old.geometry.front().X_BG.is_approx(Pose::identity(), 0.0, 0.0);
+  if (old.kind != ObjectKind::Workpiece || !one_box) throw InvalidArgument(who + " is no box workpiece");
+  if (!(size.minCoeff() > 0.0) || !size.allFinite())
+    throw InvalidArgument(who + ": edge lengths must be positive, got [" + std::to_string(size.x()) + ", " +
+                          std::to_string(size.y()) + ", " + std::to_string(size.z()) + "]");
+  const std::optional<FrameId> kept = object.find_frame(keep);
+  if (!kept) throw InvalidArgument(who + " has no frame '" + std::string(keep) + "'");
+  if (const auto hanging = child_objects(object); !hanging.empty())
+    throw InvalidArgument(who + ": '" + hanging.front()->name() + "' hangs from it; move it first");
+
+  const ObjectDescription fresh = Workpiece::box(old.name, size, old.mass.mass);
+  ObjectDescription next = old;
+  next.geometry = fresh.geometry;
+  next.mass = fresh.mass;
+  next.grip_sites = fresh.grip_sites;
+  for (const NamedFrame& f : fresh.frames)
+    for (NamedFrame& n : next.frames)
+      if (n.name == f.name && n.parent.empty()) n.relation = f.relation;
+  next.validate();
+
+  // X_P,base' = X_P,base X_base,keep X_keep',base': the kept frame stays in the world.
+  const auto X_of = [](const ObjectDescription& d, std::string_view name) {
+    for (const NamedFrame& f : d.frames)
+      if (f.name == name) return std::get<FixedRelation>(f.relation).X_PF;
+    return Pose::identity();  // the base
+  };
+  const bool is_base = *kept == object.base();
+  const Pose X_BK_old = is_base ? Pose::identity() : frames_.lookup(object.base(), *kept);
+  const Pose X_BK_new = is_base ? Pose::identity() : X_of(next, keep);
+  const Relation base_relation = frames_.relation(object.base());
+  if (!std::holds_alternative<FixedRelation>(base_relation))
+    throw InvalidArgument(who + " is not fixed in its parent frame");
+  const Pose X_PB = std::get<FixedRelation>(base_relation).X_PF;
+  PhysicalObject& target = const_cast<PhysicalObject&>(object);  // this world's own object
+  for (std::size_t i = 0; i < next.frames.size(); ++i)
+    if (next.frames[i].parent.empty()) frames_.set_relation(target.frames_[i], next.frames[i].relation);
+  frames_.set_fixed_pose(object.base(), X_PB * X_BK_old * X_BK_new.inverse());
+  target.description_ = std::move(next);
 }
 
 }  // namespace centric

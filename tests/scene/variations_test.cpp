@@ -104,6 +104,29 @@ TEST(VariationMatrixHeavy, AShareWaitsForTheRobotThatIsBusyAndThenBothCarryIt) {
   EXPECT_NE(trace.find("no single manipulator can carry it; shared by"), std::string::npos) << trace;
 }
 
+TEST(VariationMatrixResized, SizesMeasuredAtRunTimeNeedNoOtherChange) {
+  // The base cell, its boxes then measured (as a vision sensor would) at the resized cell's
+  // sizes: each stands where it stood, its frames follow, and the same task stacks them.
+  SceneCell cell(load_scene(kCells + "base.yaml"));
+  World& world = cell.world();
+  const SceneDescription measured = load_scene(kCells + "resized.yaml");
+  for (const auto& w : measured.workpieces) {
+    const PhysicalObject& box = world.object(w.name);
+    const double bottom_z = world.frames().world_pose(box.frame("bottom")).translation().z();
+    world.resize_box(box, w.size);
+    EXPECT_NEAR(world.frames().world_pose(box.frame("bottom")).translation().z(), bottom_z, 1e-12) << w.name;
+    EXPECT_NEAR(world.frames().world_pose(box.frame("top")).translation().z(), bottom_z + w.size.z(), 1e-12)
+        << w.name;
+  }
+  const Task task = cell.make_task();
+  task.root->execute();
+  ASSERT_EQ(task.root->wait(), CommandStatus::succeeded) << task.root->reason();
+  expect_stacked(world, "box1", "box2");
+  expect_stacked(world, "box3", "box4");
+  // box1 (now 0.12 m high) stands on box2 (now 0.45 m): its centre 0.51 m up.
+  EXPECT_NEAR(world.pose(world.object("box1")).translation().z(), 0.45 + 0.06, 1e-6);
+}
+
 TEST(VariationMatrixNoCapableRobot, FailsBeforeAnyMotionNamingTheBoxAndTheReason) {
   SceneCell cell(load_scene(kCells + "no-capable-robot.yaml"));
   const Pose box1_before = cell.world().pose(cell.world().object("box1"));

@@ -1,5 +1,6 @@
 // Physical objects in a world: box frames, stacking convention, hierarchy through frames,
 // attach/detach, mass properties and the errors of bad descriptions.
+#include "centric/error.hpp"
 #include "centric/world/frame_errors.hpp"
 #include "centric/world/object_errors.hpp"
 #include "centric/world/workpiece.hpp"
@@ -11,6 +12,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <variant>
 
 namespace centric {
 namespace {
@@ -198,6 +200,52 @@ TEST(World, RemoveObjectIsRefusedWhileOthersHangFromIt) {
   EXPECT_EQ(world.frames().size(), frames_before - 9);  // base + 8 named frames
   EXPECT_NO_THROW(world.remove_object("box2"));
   EXPECT_EQ(world.frames().size(), 1u);  // the world frame
+}
+
+TEST(World, ResizeBoxMovesItsFramesAndKeepsItsBottomInTheWorld) {
+  World world;
+  const Pose X_W = Pose::from_xyz_rpy(0.8, 0.3, 0.15, 0, 0, 0.4);
+  ObjectDescription d = Workpiece::box("box", {0.4, 0.3, 0.3}, 4.0);
+  d.frames.push_back({"label", Pose::from_translation(0.05, 0, 0), "top"});
+  const PhysicalObject& box = world.add_object(std::move(d), X_W);
+  const FrameGraph& f = world.frames();
+  const Pose bottom_before = f.world_pose(box.frame("bottom"));
+
+  world.resize_box(box, {0.5, 0.35, 0.45});  // as measured
+  EXPECT_TRUE(poses_near(f.world_pose(box.frame("bottom")), bottom_before, 1e-12));
+  EXPECT_TRUE(poses_near(f.lookup(box.frame("bottom"), box.frame("top")), Pose::from_translation(0, 0, 0.45), 1e-12));
+  EXPECT_TRUE(poses_near(world.pose(box), bottom_before * Pose::from_translation(0, 0, 0.225), 1e-12));
+  EXPECT_NEAR(f.lookup(box.base(), box.frame("grip_px")).translation().x(), 0.25, 1e-12);
+  EXPECT_NEAR(f.lookup(box.base(), box.frame("grip_ny")).translation().y(), -0.175, 1e-12);
+  EXPECT_TRUE(poses_near(f.lookup(box.frame("top"), box.frame("label")), Pose::from_translation(0.05, 0, 0), 1e-12));
+  EXPECT_DOUBLE_EQ(box.mass().mass, 4.0);
+  EXPECT_NEAR(box.mass().I_Com(2, 2), 4.0 * (0.5 * 0.5 + 0.35 * 0.35) / 12.0, 1e-12);
+  EXPECT_DOUBLE_EQ(box.grip_sites().front().jaw_width, 0.35);
+  EXPECT_DOUBLE_EQ(std::get<Box>(box.geometry().front().shape).size.z(), 0.45);
+
+  // Keeping the top instead: the top stays, the bottom moves.
+  const Pose top_before = f.world_pose(box.frame("top"));
+  world.resize_box(box, {0.5, 0.35, 0.2}, "top");
+  EXPECT_TRUE(poses_near(f.world_pose(box.frame("top")), top_before, 1e-12));
+  EXPECT_NEAR(f.world_pose(box.frame("bottom")).translation().z(), top_before.translation().z() - 0.2, 1e-12);
+}
+
+TEST(World, ResizeBoxRefusesWhatItCannotMeasureAndChangesNothing) {
+  World world;
+  const PhysicalObject& box2 = world.add_object(Workpiece::box("box2", {0.4, 0.3, 0.3}, 4.0), Pose::identity());
+  const PhysicalObject& box1 = world.add_object(Workpiece::box("box1", {0.3, 0.3, 0.2}, 2.0), box2.frame("top"),
+                                                Pose::from_translation(0, 0, 0.1));
+  ObjectDescription table;
+  table.name = "table";
+  table.geometry = {Geometry{Box{{1, 1, 0.04}}, Pose::identity()}};
+  const PhysicalObject& fixture = world.add_object(std::move(table), Pose::identity());
+  const Pose before = world.pose(box1);
+  EXPECT_TRUE(throws<InvalidArgument>([&] { world.resize_box(box2, {0.5, 0.3, 0.3}); }, {"box2", "'box1' hangs from it"}));
+  EXPECT_TRUE(throws<InvalidArgument>([&] { world.resize_box(box1, {0.3, -0.3, 0.2}); }, {"box1", "positive"}));
+  EXPECT_TRUE(throws<InvalidArgument>([&] { world.resize_box(box1, {0.3, 0.3, 0.2}, "side"); }, {"no frame 'side'"}));
+  EXPECT_TRUE(throws<InvalidArgument>([&] { world.resize_box(fixture, {1, 1, 1}); }, {"table", "no box workpiece"}));
+  EXPECT_TRUE(poses_near(world.pose(box1), before, 0.0));
+  EXPECT_DOUBLE_EQ(std::get<Box>(box2.geometry().front().shape).size.x(), 0.4);
 }
 
 TEST(World, BadDescriptionsAreRefusedAndChangeNothing) {

@@ -62,6 +62,15 @@ class World {
   /// Pose of the object's base in the world now.
   Pose pose(const PhysicalObject& object) const { return frames_.world_pose(object.base()); }
 
+  /// A measurement of a box workpiece (one made by Workpiece::box), as a sensor would give it:
+  /// its edge lengths become `size` and its shape, inertia, grip sites and box frames (top,
+  /// bottom, grip_*) follow; its other frames keep their relation to their parents. Its frame
+  /// `keep` keeps its place in the world (the default, "bottom": it stands where it stood), so
+  /// its base moves. Refused with InvalidArgument, changing nothing, for an object that is no
+  /// such box, a size that is not positive, an unknown `keep`, or while objects hang from it.
+  /// Not while commands run on it (selection reads its description unlocked).
+  void resize_box(const PhysicalObject& object, const Eigen::Vector3d& size, std::string_view keep = "bottom");
+
   /// Removes the object and its frames. Refused (InvalidObject) while other objects or frames
   /// hang from it: move or remove them first.
   void remove_object(std::string_view name);
