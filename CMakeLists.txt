@@ -36,6 +36,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(fcl REQUIRED)  # collision geometry (planning/)
 include(GNUInstallDirs)
 
 add_subdirectory(src)

@@ -49,3 +49,9 @@ add_executable(palletizing palletizing.cpp)
 target_link_libraries(palletizing PRIVATE centric::centric centric_warnings)
 target_compile_definitions(palletizing PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(palletizing PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")
+
+# `collision`: CollisionWorld::is_free for a UR10e with tool and held box among 50 boxes, one
+# thread (see the file's header); `--summary` prints one JSON object.
+add_executable(collision collision.cpp)
+target_link_libraries(collision PRIVATE centric::centric centric_warnings)
+set_target_properties(collision PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")

@@ -34,6 +34,7 @@ manufacturer: KUKA
 model: LBR iiwa 14 R820
 payload: 14.0               # [kg] rated payload [1]
 reach: 0.820                # [m] [1]
+collision_radii: [0.1, 0.09, 0.09, 0.08, 0.08, 0.07, 0.07, 0.05]   # [m] capsules along the chain's segments, base first (chosen to cover the links; see models/README.md)
 chain: dh                   # dh: X_prev,i = Rz(theta + q) Tz(d) Tx(a) Rx(alpha)   (classic)
                             # modified_dh: X_prev,i = Rx(alpha) Tx(a) Rz(theta + q) Tz(d)  (Craig)
 joints:

@@ -43,6 +43,7 @@ payload: 210.0              # [kg] rated payload [4]
 reach: 2.700                # [m] nominal, from the designation [4]. The data sheet's "maximum
                             # reach" could not be retrieved here. Geometry [1]: A1 axis to wrist
                             # point, arm stretched, 0.330 + 1.150 + hypot(1.220, 0.115) = 2.7054 m.
+collision_radii: [0.35, 0.3, 0.22, 0.18, 0.15, 0.12, 0.1]   # [m] capsules along the chain's segments, base first (chosen to cover the links; see models/README.md)
 chain: dh                   # dh: X_prev,i = Rz(theta + q) Tz(d) Tx(a) Rx(alpha)   (classic)
                             # modified_dh: X_prev,i = Rx(alpha) Tx(a) Rz(theta + q) Tz(d)  (Craig)
 joints:

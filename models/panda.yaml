@@ -21,6 +21,7 @@ manufacturer: Franka Emika
 model: Panda
 payload: 3.0                # [kg] rated payload [3]
 reach: 0.855                # [m] [3]
+collision_radii: [0.08, 0.07, 0.07, 0.065, 0.065, 0.06, 0.06, 0.05]   # [m] capsules along the chain's segments, base first (chosen to cover the links; see models/README.md)
 chain: modified_dh          # dh: X_prev,i = Rz(theta + q) Tz(d) Tx(a) Rx(alpha)   (classic)
                             # modified_dh: X_prev,i = Rx(alpha) Tx(a) Rz(theta + q) Tz(d)  (Craig)
 joints:

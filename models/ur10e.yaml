@@ -26,6 +26,7 @@ manufacturer: Universal Robots
 model: UR10e
 payload: 12.5               # [kg] rated payload [4] (10.0 on older arms, check the arm's label)
 reach: 1.300                # [m] [4]
+collision_radii: [0.09, 0.09, 0.075, 0.065, 0.055, 0.055, 0.05]   # [m] capsules along the chain's segments, base first (chosen to cover the links; see models/README.md)
 chain: dh                   # dh: X_prev,i = Rz(theta + q) Tz(d) Tx(a) Rx(alpha)   (classic)
                             # modified_dh: X_prev,i = Rx(alpha) Tx(a) Rz(theta + q) Tz(d)  (Craig)
 joints:

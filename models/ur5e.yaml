@@ -25,6 +25,7 @@ manufacturer: Universal Robots
 model: UR5e
 payload: 5.0                # [kg] rated payload [4]
 reach: 0.850                # [m] [4]
+collision_radii: [0.075, 0.075, 0.06, 0.055, 0.045, 0.045, 0.04]   # [m] capsules along the chain's segments, base first (chosen to cover the links; see models/README.md)
 chain: dh                   # dh: X_prev,i = Rz(theta + q) Tz(d) Tx(a) Rx(alpha)   (classic)
                             # modified_dh: X_prev,i = Rx(alpha) Tx(a) Rz(theta + q) Tz(d)  (Craig)
 joints:

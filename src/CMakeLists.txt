@@ -77,6 +77,7 @@ add_library(centric
   task/pick_strategy.cpp
   task/selection.cpp
   task/service_directory.cpp
+  planning/collision_world.cpp
 )
 add_library(centric::centric ALIAS centric)
 target_include_directories(centric PUBLIC
@@ -84,7 +85,7 @@ target_include_directories(centric PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(centric PUBLIC cxx_std_20)
 target_link_libraries(centric PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE yaml-cpp ${urdfdom_LIBRARIES} $<BUILD_INTERFACE:centric_warnings>)
+  PRIVATE yaml-cpp ${urdfdom_LIBRARIES} fcl $<BUILD_INTERFACE:centric_warnings>)
 target_include_directories(centric SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 # Private headers shared by several modules ("internal/concat.hpp").
 target_include_directories(centric PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -174,6 +174,16 @@ RobotModel load_model_file(const std::string& path) {
 
   m.links.push_back({m.name + "_base", {}, std::nullopt});
   for (std::size_t i = 0; i < m.joints.size(); ++i) m.links.push_back({m.name + "_link" + std::to_string(i + 1), {}, std::nullopt});
+  if (const YAML::Node radii = root["collision_radii"]) {
+    if (!radii.IsSequence() || radii.size() != m.links.size())
+      r.fail(radii, "collision_radii must list " + std::to_string(m.links.size()) + " radii (the base, then every link)");
+    std::vector<double> values;
+    for (const YAML::Node& v : radii) {
+      values.push_back(r.number(v, "collision_radii"));
+      if (!(values.back() > 0.0)) r.fail(v, "collision_radii must be > 0");
+    }
+    cover_links_with_capsules(m, values);
+  }
 
   if (chain == "dh") m.ur = detect_ur(rows, X_lastDH_flange);
   if (const YAML::Node o = root["opw"]) {

@@ -1,5 +1,6 @@
 #include "centric/robot/robot_model.hpp"
 
+#include "centric/error.hpp"
 #include "centric/robot/robot_errors.hpp"
 #include "model_file.hpp"
 
@@ -92,5 +93,21 @@ RobotModel RobotModel::builtin(std::string_view id) {
 }
 
 RobotModel RobotModel::load(const std::string& path) { return internal::load_model_file(path); }
+
+void cover_links_with_capsules(RobotModel& model, const std::vector<double>& radii) {
+  if (radii.size() != model.links.size())
+    throw InvalidArgument("cover_links_with_capsules: " + std::to_string(radii.size()) + " radii for " +
+                          std::to_string(model.links.size()) + " links of '" + model.name + "'");
+  for (std::size_t i = 0; i < model.links.size(); ++i) {
+    const Eigen::Vector3d to =
+        i < model.joints.size() ? model.joints[i].X_PJ.translation() : model.X_LF.translation();
+    const double length = to.norm();
+    // The capsule's z along the segment, centred on it.
+    const Eigen::Vector3d z = length > 0.0 ? Eigen::Vector3d(to / length) : Eigen::Vector3d::UnitZ();
+    const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), z);
+    model.links[i].collision = {Geometry{Capsule{radii[i], length}, Pose::from_rotation(q) *
+                                                                        Pose::from_translation(0, 0, 0.5 * length)}};
+  }
+}
 
 }  // namespace centric

@@ -36,6 +36,11 @@ void validate(const Shape& shape, const std::string& what) {
                    require_positive(c.length, what, "cylinder length");
                  },
                  [&](const Sphere& s) { require_positive(s.radius, what, "sphere radius"); },
+                 [&](const Capsule& c) {
+                   require_positive(c.radius, what, "capsule radius");
+                   if (!(c.length >= 0.0) || !std::isfinite(c.length))
+                     throw InvalidArgument(what + ": capsule length must be >= 0, got " + std::to_string(c.length));
+                 },
                  [&](const Mesh& m) {
                    if (m.path.empty()) throw InvalidArgument(what + ": mesh has no file path");
                    require_positive(m.scale.x(), what, "mesh scale x");
@@ -51,6 +56,9 @@ double volume(const Shape& shape) {
                         [](const Box& b) { return b.size.prod(); },
                         [](const Cylinder& c) { return std::numbers::pi * c.radius * c.radius * c.length; },
                         [](const Sphere& s) { return 4.0 / 3.0 * std::numbers::pi * std::pow(s.radius, 3); },
+                        [](const Capsule& c) {
+                          return std::numbers::pi * c.radius * c.radius * (c.length + 4.0 / 3.0 * c.radius);
+                        },
                         [](const Mesh& m) -> double {
                           throw InvalidArgument("volume of mesh '" + m.path + "' is not known without loading it");
                         },
@@ -64,6 +72,7 @@ std::string describe(const Shape& shape) {
                  [&](const Box& b) { os << "box " << b.size.x() << " x " << b.size.y() << " x " << b.size.z(); },
                  [&](const Cylinder& c) { os << "cylinder r " << c.radius << " l " << c.length; },
                  [&](const Sphere& s) { os << "sphere r " << s.radius; },
+                 [&](const Capsule& c) { os << "capsule r " << c.radius << " l " << c.length; },
                  [&](const Mesh& m) { os << "mesh " << m.path; },
              },
              shape);

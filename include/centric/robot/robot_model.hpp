@@ -77,4 +77,11 @@ struct RobotModel {
   static std::string models_directory();
 };
 
+/// Collision geometry for a chain without any: link i gets a capsule of radius radii[i] along
+/// the segment from its origin to the next joint's origin (the last link: to the flange), the
+/// segments the replay draws. A cover of the chain, not of the real arm's offsets (a UR's shoulder
+/// and elbow sit beside these segments): the radii are chosen wide enough in models/*.yaml.
+/// radii.size() must be links.size() (InvalidArgument).
+void cover_links_with_capsules(RobotModel& model, const std::vector<double>& radii);
+
 }  // namespace centric

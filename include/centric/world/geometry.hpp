@@ -25,13 +25,20 @@ struct Sphere {
   double radius = 0.5;  // [m]
 };
 
+/// Cylinder of `length` with hemispherical caps of its radius, centred at its frame, axis along
+/// z (the total extent along z is length + 2 radius) [m]. Robot links are covered by these.
+struct Capsule {
+  double radius = 0.05;
+  double length = 0.1;
+};
+
 /// A triangle mesh loaded from a file (STL, OBJ, DAE), scaled per axis.
 struct Mesh {
   std::string path;
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();
 };
 
-using Shape = std::variant<Box, Cylinder, Sphere, Mesh>;
+using Shape = std::variant<Box, Cylinder, Sphere, Mesh, Capsule>;
 
 /// A shape placed in the object's base frame: X_BG.
 struct Geometry {

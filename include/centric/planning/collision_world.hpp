@@ -1,0 +1,79 @@
+// CollisionWorld: the cell's collision geometry, read off the world model: every link of the
+// robots given (their models' collision geometry), and every other object's shapes (grippers,
+// workpieces, fixtures, obstacles). FCL does the geometry; the world model stays the single
+// source of truth: update() reads the poses again, and which pieces hang from which gripper.
+//
+// Allowed contacts (never reported): a robot's adjacent links and the link pairs that overlap in
+// the configuration the robots are in when the CollisionWorld is built (a capsule cover overlaps
+// at the joints); a gripper and the link it is mounted on; a held piece and its gripper. Touching
+// is not colliding: two bodies collide only when their shapes, each moved inwards by half of
+// CollisionOptions::contact_tolerance, still overlap (they penetrate by more than about the
+// tolerance; a box standing on another touches it).
+//
+// Queries at the current poses (collisions, min_distance) and for one robot at a configuration
+// q with everything else where it is (is_free, first_collision): the robot's links and whatever
+// hangs below its flange move, computed from its kinematics without touching the frame graph,
+// so a planner can ask from any thread while the world is read-only. update() is not
+// thread-safe against queries. Meshes are not loaded yet: objects made only of meshes are
+// skipped (skipped() names them).
+#pragma once
+
+#include "centric/robot/kinematics.hpp"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace centric {
+
+class Robot;
+class World;
+
+struct CollisionOptions {
+  double contact_tolerance = 1e-4;  // [m] penetration up to about this is contact, not collision
+};
+
+/// Two bodies and how far apart they are: `distance` < 0 is a penetration depth. Bodies are
+/// named by object ("box1") or robot link ("ur10e/link3").
+struct CollisionPair {
+  std::string a, b;
+  double distance = 0.0;  // [m]
+  std::string describe() const;  // "ur10e/link3 and wall: 2 mm deep"
+};
+
+class CollisionWorld {
+ public:
+  CollisionWorld(const World& world, std::vector<const Robot*> robots, CollisionOptions options = {});
+  ~CollisionWorld();
+  CollisionWorld(const CollisionWorld&) = delete;
+  CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+  /// Reads every body's pose and what hangs from what again (after attaching, releasing,
+  /// moving or adding objects: bodies of objects added since are added).
+  void update();
+
+  /// Pairs that penetrate deeper than the tolerance now (allowed pairs excluded).
+  std::vector<CollisionPair> collisions() const;
+  /// The closest pair that may not touch, with its distance (negative if they penetrate).
+  std::optional<CollisionPair> min_distance() const;
+
+  /// `robot` at joint values q, everything else where it is: true if nothing collides.
+  bool is_free(const Robot& robot, const JointVector& q) const;
+  /// The first collision found for `robot` at q, if any.
+  std::optional<CollisionPair> first_collision(const Robot& robot, const JointVector& q) const;
+
+  /// Never report contacts between bodies `a` and `b` (object or link names).
+  void allow(std::string_view a, std::string_view b);
+  /// Names of the bodies checked.
+  std::vector<std::string> bodies() const;
+  /// Objects that have no shape FCL can check (only meshes).
+  const std::vector<std::string>& skipped() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace centric

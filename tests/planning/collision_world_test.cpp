@@ -1,0 +1,182 @@
+// CollisionWorld: penetration, touching and distance between primitives; a UR10e with its tool
+// and a held box against a wall at configurations it is put in by joint values; the allowed
+// contacts; and an independent cross-check: is_free at random configurations against the world
+// actually moved there and checked whole.
+#include "centric/planning/collision_world.hpp"
+
+#include "centric/error.hpp"
+
+#include "centric/robot/gripper.hpp"
+#include "centric/robot/robot.hpp"
+#include "centric/world/workpiece.hpp"
+#include "centric/world/world.hpp"
+
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+namespace centric {
+namespace {
+
+ObjectDescription block(const std::string& name, const Eigen::Vector3d& size) {
+  ObjectDescription d;
+  d.name = name;
+  d.kind = ObjectKind::Fixture;
+  d.geometry = {Geometry{Box{size}, Pose::identity()}};
+  return d;
+}
+
+TEST(CollisionWorld, PenetrationTouchingAndDistanceOfBoxes) {
+  World world;
+  world.add_object(block("a", {0.2, 0.2, 0.2}), Pose::identity());
+  const PhysicalObject& b = world.add_object(block("b", {0.2, 0.2, 0.2}), Pose::from_translation(0.19, 0, 0));
+  CollisionWorld cw(world, {});
+  auto hits = cw.collisions();
+  ASSERT_EQ(hits.size(), 1u);
+  EXPECT_EQ(hits[0].a, "a");
+  EXPECT_EQ(hits[0].b, "b");
+  EXPECT_NEAR(hits[0].distance, -0.01, 1e-6);
+  EXPECT_EQ(hits[0].describe(), "a and b: 10.0 mm deep");
+
+  world.place(b, world.frames().world(), Pose::from_translation(0.2, 0, 0));  // face to face
+  cw.update();
+  EXPECT_TRUE(cw.collisions().empty());
+  world.place(b, world.frames().world(), Pose::from_translation(0.25, 0.0, 0));
+  cw.update();
+  const auto closest = cw.min_distance();
+  ASSERT_TRUE(closest);
+  EXPECT_NEAR(closest->distance, 0.05, 1e-9);
+}
+
+// A UR10e (its tool towards -x at the start), a cup on its flange holding a box, and a wall
+// 0.6 m behind it.
+struct ArmCell {
+  World world;
+  Robot robot{world, "ur10e", RobotModel::builtin("ur10e"), Pose::identity()};
+  std::unique_ptr<Gripper> cup;
+  const PhysicalObject* box = nullptr;
+  const PhysicalObject* wall = nullptr;
+  ArmCell() {
+    GripperSpec s;
+    s.name = "cup";
+    s.X_BT = Pose::from_translation(0, 0, 0.12);
+    s.mass = MassProperties::solid_box(0.8, {0.1, 0.1, 0.12});
+    s.max_payload = 10;
+    s.geometry = {Geometry{Box{{0.1, 0.1, 0.12}}, Pose::from_translation(0, 0, 0.06)}};
+    cup = std::make_unique<Gripper>(world, s, robot.flange());
+    JointVector q(6);
+    q << 0.0, -1.9, 1.9, -1.5707963267948966, -1.5707963267948966, 0.0;
+    robot.set_joint_positions(q);
+    box = &world.add_object(Workpiece::box("box", {0.2, 0.2, 0.2}, 2.0), Pose::identity());
+    world.place(*box, cup->tcp(), world.frames().lookup(box->frame("grip_top"), box->base()));
+    cup->grip(*box, "grip_top");
+    wall = &world.add_object(block("wall", {0.05, 2.0, 2.0}), Pose::from_translation(0.6, 0, 1.0));
+  }
+};
+
+TEST(CollisionWorld, TheArmItsToolAndTheHeldBoxAgainstAWall) {
+  ArmCell c;
+  CollisionWorld cw(c.world, {&c.robot});
+  const auto names = cw.bodies();
+  EXPECT_NE(std::find(names.begin(), names.end(), "ur10e/link3"), names.end());
+  EXPECT_TRUE(cw.collisions().empty()) << cw.collisions().front().describe();
+  const JointVector home = c.robot.joint_positions();
+  EXPECT_TRUE(cw.is_free(c.robot, home));
+
+  // Turned round (pan by pi): the box and the tool go into the wall behind the robot.
+  JointVector turned = home;
+  turned[0] = 3.141592653589793;
+  const auto hit = cw.first_collision(c.robot, turned);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->b, "wall") << hit->describe();
+  EXPECT_LT(hit->distance, 0.0);
+  // The query did not move the robot.
+  EXPECT_TRUE(test_support::poses_near(c.world.frames().world_pose(c.robot.flange()),
+                                       c.robot.kinematics().flange_pose(home), 1e-12));
+}
+
+TEST(CollisionWorld, AHeldBoxMovesWithTheArmAndAReleasedOneStays) {
+  ArmCell c;
+  CollisionWorld cw(c.world, {&c.robot});
+  // Pan until only the box (the lowest, farthest part) reaches the wall.
+  JointVector q = c.robot.joint_positions();
+  std::optional<CollisionPair> first;
+  for (double pan = 0.0; pan <= 3.2 && !first; pan += 0.01) {
+    q[0] = pan;
+    first = cw.first_collision(c.robot, q);
+  }
+  ASSERT_TRUE(first);
+  EXPECT_EQ(first->a, "box");
+  EXPECT_EQ(first->b, "wall");
+  // Released where it is: it stays, so the same pan is free of it (the tool is not in the wall).
+  c.cup->release();
+  cw.update();
+  const auto after = cw.first_collision(c.robot, q);
+  EXPECT_TRUE(!after || after->a != "box") << after->describe();
+}
+
+TEST(CollisionWorld, IsFreeAgreesWithTheWorldMovedThereAtRandomConfigurations) {
+  ArmCell c;
+  CollisionWorld cw(c.world, {&c.robot});
+  std::mt19937_64 rng(7);
+  const JointVector lo = c.robot.kinematics().lower_limits(), hi = c.robot.kinematics().upper_limits();
+  int free = 0, blocked = 0;
+  for (int k = 0; k < 300; ++k) {
+    JointVector q(6);
+    for (int i = 0; i < 6; ++i) q[i] = std::uniform_real_distribution<double>(std::max(lo[i], -3.2), std::min(hi[i], 3.2))(rng);
+    const bool quick = cw.is_free(c.robot, q);
+    c.robot.set_joint_positions(q);
+    cw.update();
+    // The whole world as it is now, restricted to pairs with a moving body.
+    bool whole = true;
+    for (const CollisionPair& p : cw.collisions())
+      if (p.a.rfind("ur10e", 0) == 0 || p.a == "cup" || p.a == "box" || p.b.rfind("ur10e", 0) == 0 || p.b == "cup" ||
+          p.b == "box")
+        whole = false;
+    EXPECT_EQ(quick, whole) << "at configuration " << k;
+    (quick ? free : blocked)++;
+  }
+  // Both outcomes occur, so the comparison says something.
+  EXPECT_GT(free, 30);
+  EXPECT_GT(blocked, 30);
+}
+
+TEST(CollisionWorld, TwoRobotsReachingIntoEachOther) {
+  World world;
+  Robot left{world, "left", RobotModel::builtin("ur10e"), Pose::identity()};
+  // Facing each other: left's tool points to -x, right (turned round) to +x.
+  Robot right{world, "right", RobotModel::builtin("ur10e"), Pose::from_xyz_rpy(-1.2, 0, 0, 0, 0, 3.141592653589793)};
+  JointVector q(6);
+  q << 0.0, -1.9, 1.9, -1.5707963267948966, -1.5707963267948966, 0.0;
+  left.set_joint_positions(q);
+  right.set_joint_positions(q);
+  CollisionWorld cw(world, {&left, &right});
+  EXPECT_TRUE(cw.is_free(left, q));
+  JointVector stretched = q;
+  stretched[1] = 0.0;  // the arm straight out, 1.2 m towards the other robot
+  stretched[2] = 0.0;
+  const auto hit = cw.first_collision(left, stretched);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->b.rfind("right", 0), 0u) << hit->describe();
+}
+
+TEST(CollisionWorld, AllowedPairsAndBadInput) {
+  World world;
+  world.add_object(block("a", {0.2, 0.2, 0.2}), Pose::identity());
+  world.add_object(block("b", {0.2, 0.2, 0.2}), Pose::from_translation(0.1, 0, 0));
+  CollisionWorld cw(world, {});
+  EXPECT_EQ(cw.collisions().size(), 1u);
+  cw.allow("a", "b");
+  EXPECT_TRUE(cw.collisions().empty());
+  EXPECT_TRUE(test_support::throws<InvalidArgument>([&] { cw.allow("a", "c"); }, {"no body 'c'"}));
+  EXPECT_THROW(CollisionWorld(world, {nullptr}), InvalidArgument);
+  CollisionOptions bad;
+  bad.contact_tolerance = -1;
+  EXPECT_THROW(CollisionWorld(world, {}, bad), InvalidArgument);
+}
+
+}  // namespace
+}  // namespace centric
