@@ -4,13 +4,17 @@
 #include "centric/command/device_commands.hpp"
 #include "centric/command/motion_command.hpp"
 #include "centric/error.hpp"
+#include "centric/world/world.hpp"
 #include "command/command_reporter.hpp"
 #include "pick_steps.hpp"
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <variant>
 #include "internal/concat.hpp"
 #include "internal/quantity_text.hpp"
 
@@ -19,9 +23,41 @@ namespace centric {
 PickStrategy::PickStrategy(std::shared_ptr<ServiceDirectory> directory, PickOptions options)
     : directory_(std::move(directory)), options_(options) {
   if (!directory_) throw InvalidArgument("PickStrategy: null service directory");
-  if (!(options_.approach >= 0.0) || !(options_.lift >= 0.0))
-    throw InvalidArgument("PickStrategy: approach and lift must be distances >= 0 m");
+  if (!(options_.approach >= 0.0) || !(options_.lift >= 0.0) || !(options_.clearance >= 0.0))
+    throw InvalidArgument("PickStrategy: approach, lift and clearance must be distances >= 0 m");
 }
+
+namespace {
+
+// How far the object extends along the world's z [m]: its shapes' world-aligned bounds.
+double height_of(const World& world, const PhysicalObject& object) {
+  const Pose X_WB = world.pose(object);
+  double lo = 0.0, hi = 0.0;
+  bool any = false;
+  for (const Geometry& g : object.geometry()) {
+    const Pose X_WG = X_WB * g.X_BG;
+    const Eigen::Matrix3d R = X_WG.rotation().toRotationMatrix();
+    double half = 0.0;
+    if (const auto* b = std::get_if<Box>(&g.shape)) {
+      half = 0.5 * (R.row(2).cwiseAbs() * b->size)(0);
+    } else if (const auto* c = std::get_if<Cylinder>(&g.shape)) {
+      half = 0.5 * std::abs(R(2, 2)) * c->length + c->radius;
+    } else if (const auto* s = std::get_if<Sphere>(&g.shape)) {
+      half = s->radius;
+    } else if (const auto* k = std::get_if<Capsule>(&g.shape)) {
+      half = 0.5 * std::abs(R(2, 2)) * k->length + k->radius;
+    } else {
+      continue;
+    }
+    const double z = X_WG.translation().z();
+    lo = any ? std::min(lo, z - half) : z - half;
+    hi = any ? std::max(hi, z + half) : z + half;
+    any = true;
+  }
+  return any ? hi - lo : 0.0;
+}
+
+}  // namespace
 
 using internal::seconds;
 
@@ -46,8 +82,10 @@ void PickStrategy::pick(const CommandableObject& object, MotionCommand& command)
   request.object = &piece;
   request.X_W_place = motion->goal_pose() * X_base_point.inverse();
   request.hint = motion->goal().robot_hint;
-  request.approach = options_.approach;
-  request.lift = options_.lift;
+  PickOptions options = options_;
+  options.lift = std::max(options_.lift, height_of(cell.world(), piece) + options_.clearance);
+  request.approach = options.approach;
+  request.lift = options.lift;
   const std::uint64_t seen = directory_->releases();  // before selecting: no release is missed
   const Selection selection = directory_->select(request);
   const std::string asked = request.hint.empty() ? std::string() : internal::cat(" (asked for ", request.hint, ")");
@@ -65,7 +103,7 @@ void PickStrategy::pick(const CommandableObject& object, MotionCommand& command)
       refuse(object, *this, command,
              internal::cat("no manipulator can carry ", piece.name(), asked, ": ", selection.describe(),
                            "; no two together: ", team.describe()));
-    pick_together(object, command, team, seen);
+    pick_together(object, command, team, seen, options);
     return;
   }
 
@@ -86,7 +124,7 @@ void PickStrategy::pick(const CommandableObject& object, MotionCommand& command)
 
   std::shared_ptr<Sequence> steps;
   try {
-    steps = make_pick_steps(cell, *motion, piece, m, chosen->site, options_);
+    steps = make_pick_steps(cell, *motion, piece, m, chosen->site, options);
   } catch (...) {
     directory_->release(m);
     throw;
@@ -110,7 +148,7 @@ void PickStrategy::pick(const CommandableObject& object, MotionCommand& command)
 }
 
 void PickStrategy::pick_together(const CommandableObject& object, MotionCommand& command, const TeamSelection& teams,
-                                 std::uint64_t seen) {
+                                 std::uint64_t seen, const PickOptions& options) {
   const PhysicalObject& piece = object.object();
   // The best team whose members are all still free.
   const Team* chosen = nullptr;
@@ -130,7 +168,7 @@ void PickStrategy::pick_together(const CommandableObject& object, MotionCommand&
   const Team team = *chosen;
   std::shared_ptr<Sequence> steps;
   try {
-    steps = make_team_pick_steps(object.cell(), command, piece, team, options_);
+    steps = make_team_pick_steps(object.cell(), command, piece, team, options);
   } catch (...) {
     for (const Candidate& c : team.members) directory_->release(c.manipulator, false);
     throw;

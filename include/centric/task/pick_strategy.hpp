@@ -5,7 +5,7 @@
 //
 //   approach  ptp of the TCP to the grip frame, backed off along the frame's -z
 //   grip      lin onto the grip frame, then the grip itself
-//   lift      lin straight up (world z)
+//   lift      lin straight up (world z), by PickOptions::lift or the piece's height plus clearance
 //   transfer  a joint move (ptp; an arc keeps its via point) to above the place pose
 //   place     lin down onto the place pose
 //   release   onto the target's object (it rests there from then on)
@@ -40,6 +40,9 @@ class MotionCommand;
 struct PickOptions {
   double approach = 0.1;  // distance [m] along the grip frame's -z to approach and retreat
   double lift = 0.1;      // height [m] lifted after the grip and lowered before the release
+  /// The lift is at least the piece's own height plus this [m], so that the transfer clears
+  /// neighbours as tall as the piece (boxes side by side on a table).
+  double clearance = 0.05;
 };
 
 class PickStrategy final : public ProcessingStrategy {
@@ -57,7 +60,7 @@ class PickStrategy final : public ProcessingStrategy {
   /// No single manipulator can: a team shares the load (see make_team_pick_steps); if a
   /// member was taken since the selection (`seen` releases before it), it waits.
   void pick_together(const CommandableObject& object, MotionCommand& command, const TeamSelection& teams,
-                     std::uint64_t seen);
+                     std::uint64_t seen, const PickOptions& options);
   /// The command runs, waiting for `why` ("a manipulator: ..."): the next release in the
   /// directory tries the pick again; cancelling it stops the wait.
   void wait_for_manipulator(const CommandableObject& object, MotionCommand& command, std::uint64_t seen,
