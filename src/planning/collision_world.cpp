@@ -8,6 +8,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <variant>
@@ -402,6 +403,24 @@ bool CollisionWorld::is_free(const Robot& robot, const JointVector& q) const {
 
 std::optional<CollisionPair> CollisionWorld::first_collision(const Robot& robot, const JointVector& q) const {
   return impl_->first_for(robot, q, true);
+}
+
+std::optional<CollisionWorld::TrajectoryCollision> CollisionWorld::first_collision(const Robot& robot,
+                                                                                   const Trajectory& trajectory,
+                                                                                   double step) const {
+  if (!(step > 0.0)) throw InvalidArgument("CollisionWorld: the check step must be > 0 s");
+  if (trajectory.dof() != robot.dof())
+    throw InvalidArgument("CollisionWorld: a trajectory of " + std::to_string(trajectory.dof()) + " axes for '" +
+                          robot.name() + "' (" + std::to_string(robot.dof()) + " axes)");
+  const double T = trajectory.duration();
+  JointVector q(robot.dof()), qd(robot.dof()), qdd(robot.dof());
+  const auto steps = static_cast<long long>(std::ceil(T / step - 1e-9));
+  for (long long k = 0; k <= steps; ++k) {
+    const double t = std::min(T, static_cast<double>(k) * step);
+    trajectory.sample(t, q, qd, qdd);
+    if (auto hit = impl_->first_for(robot, q, true)) return TrajectoryCollision{*hit, t};
+  }
+  return std::nullopt;
 }
 
 void CollisionWorld::allow(std::string_view a, std::string_view b) {

@@ -6,6 +6,7 @@
 
 #include "centric/error.hpp"
 
+#include "centric/motion/joint_trajectory.hpp"
 #include "centric/robot/gripper.hpp"
 #include "centric/robot/robot.hpp"
 #include "centric/world/workpiece.hpp"
@@ -142,6 +143,31 @@ TEST(CollisionWorld, IsFreeAgreesWithTheWorldMovedThereAtRandomConfigurations) {
   // Both outcomes occur, so the comparison says something.
   EXPECT_GT(free, 30);
   EXPECT_GT(blocked, 30);
+}
+
+TEST(CollisionWorld, APtpIsCheckedAtEveryCycleAndTheFirstCollisionIsTimed) {
+  ArmCell c;
+  CollisionWorld cw(c.world, {&c.robot});
+  std::vector<JointLimits> limits;
+  for (const JointModel& j : c.robot.model().joints) limits.push_back(j.limits);
+  const JointVector home = c.robot.joint_positions();
+  JointVector aside = home, round = home;
+  aside[0] = 0.5;
+  round[0] = 3.141592653589793;
+  EXPECT_FALSE(cw.first_collision(c.robot, Trajectory(plan_ptp(home, aside, limits)), 1e-3));
+  const Trajectory into_wall(plan_ptp(home, round, limits));
+  const auto hit = cw.first_collision(c.robot, into_wall, 1e-3);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->pair.b, "wall");
+  EXPECT_GT(hit->time, 0.0);
+  EXPECT_LT(hit->time, into_wall.duration());
+  // The earliest: one cycle before, the arm is free.
+  JointVector q(6), qd(6), qdd(6);
+  into_wall.sample(hit->time - 1e-3, q, qd, qdd);
+  EXPECT_TRUE(cw.is_free(c.robot, q));
+  into_wall.sample(hit->time, q, qd, qdd);
+  EXPECT_FALSE(cw.is_free(c.robot, q));
+  EXPECT_TRUE(test_support::throws<InvalidArgument>([&] { cw.first_collision(c.robot, into_wall, 0.0); }, {"> 0 s"}));
 }
 
 TEST(CollisionWorld, TwoRobotsReachingIntoEachOther) {

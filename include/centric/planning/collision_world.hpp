@@ -18,6 +18,7 @@
 // skipped (skipped() names them).
 #pragma once
 
+#include "centric/motion/trajectory.hpp"
 #include "centric/robot/kinematics.hpp"
 
 #include <memory>
@@ -63,6 +64,18 @@ class CollisionWorld {
   bool is_free(const Robot& robot, const JointVector& q) const;
   /// The first collision found for `robot` at q, if any.
   std::optional<CollisionPair> first_collision(const Robot& robot, const JointVector& q) const;
+
+  /// The earliest collision of `robot` moving along `trajectory` (everything else where it is),
+  /// checked at every `step` [s] from its start and at its end: the pair and the time [s] into
+  /// the trajectory. At a 1 ms control cycle the links move a fraction of a millimetre between
+  /// checks, far less than the contact tolerance's effect on a penetration. InvalidArgument for
+  /// a step that is not > 0 or a trajectory of another robot's size.
+  struct TrajectoryCollision {
+    CollisionPair pair;
+    double time = 0.0;
+  };
+  std::optional<TrajectoryCollision> first_collision(const Robot& robot, const Trajectory& trajectory,
+                                                     double step) const;
 
   /// Never report contacts between bodies `a` and `b` (object or link names).
   void allow(std::string_view a, std::string_view b);
