@@ -27,6 +27,13 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   run_cmd->add_option("--replay-hz", run.replay_hz, "replay.html: samples per second (default 50)")
       ->check(CLI::PositiveNumber);
+  bool collisions = false;
+  int collision_every = 10;
+  run_cmd->add_flag("--collisions", collisions,
+                    "check the run for collisions (robot links, tools, held pieces, everything else); a "
+                    "collision fails the run; summary.json gets min_clearance_m");
+  run_cmd->add_option("--collision-every", collision_every, "with --collisions: check every N control cycles (default 10)")
+      ->check(CLI::PositiveNumber);
 
   std::string check_path;
   auto* check_cmd = app.add_subcommand("check", "validate a scene without running it");
@@ -46,6 +53,7 @@ int main(int argc, char** argv) {
 
   if (*run_cmd) {
     run.terminal = isatty(STDOUT_FILENO) != 0;
+    run.collisions_every = collisions ? collision_every : 0;
     return run_scene(run, std::cout, std::cerr);
   }
   if (*check_cmd) return check_scene(check_path, std::cout, std::cerr);

@@ -1,12 +1,14 @@
 // RunReport: the outcome of running a scene's task, step by step: what summary.json holds.
 #pragma once
 
+#include "centric/collision_monitor.hpp"
 #include "centric/command/command.hpp"
 #include "centric/math/pose.hpp"
 #include "centric/scene/scene_description.hpp"
 
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,7 @@ struct RunReport {
   std::map<std::string, Pose> final_poses;  // every object but the robots
   std::size_t limit_violations = 0;
   std::string first_violation;  // described, if any
+  std::optional<CollisionReport> collision_check;  // with --collisions
 };
 
 }  // namespace centric::app

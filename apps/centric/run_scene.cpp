@@ -1,5 +1,6 @@
 #include "centric/run_scene.hpp"
 
+#include "centric/collision_monitor.hpp"
 #include "centric/joints_svg.hpp"
 #include "centric/progress.hpp"
 #include "centric/recorder.hpp"
@@ -16,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 namespace centric::app {
 namespace {
@@ -82,8 +84,12 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
   }
   StepTracker tracker(*scene, task, recorder, progress);
 
+  std::unique_ptr<CollisionMonitor> monitor;
+  if (options.collisions_every > 0) monitor = std::make_unique<CollisionMonitor>(*scene, options.collisions_every);
+
   const double t0 = scene->control().now();
   recorder.start();
+  if (monitor) monitor->start();
   task.root->execute();
   while (!task.root->wait_for(0.05)) {
     const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
@@ -91,6 +97,7 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
   }
   scene->control().wait_idle();
   recorder.stop();
+  if (monitor) monitor->stop();
   recorder.set_step(-1);
 
   RunReport report;
@@ -110,6 +117,16 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
     report.first_violation = describe(recorder.violations().front());
     if (report.succeeded) report.error = "limit violation: " + report.first_violation;
     report.succeeded = false;
+  }
+  if (monitor) {
+    report.collision_check = monitor->report();
+    if (!report.collision_check->collisions.empty()) {
+      const CollisionRecord& c = report.collision_check->collisions.front();
+      const std::string what = c.a + " and " + c.b + format(" collide from %.3f s", c.first_s) +
+                               format(" to %.3f s, %.1f mm deep", c.last_s, 1e3 * c.deepest_m);
+      if (report.succeeded) report.error = "collision: " + what;
+      report.succeeded = false;
+    }
   }
   for (const auto& r : scene->robots())
     for (const StepReport& s : report.steps)

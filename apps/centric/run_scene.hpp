@@ -19,6 +19,7 @@ struct RunOptions {
   bool terminal = false;   // redraw a status line (stdout is a terminal)
   int trace_every = 1;     // trace.csv: a row every this many control cycles
   double replay_hz = 50;   // replay.html: samples per second of control time
+  int collisions_every = 0;  // --collisions: an independent collision check every N cycles (0: off)
 };
 
 /// Exit codes of `centric run` and `centric check`.

@@ -48,6 +48,25 @@ nlohmann::json summary_json(const RunReport& r) {
   j["final_poses"] = std::move(poses);
   j["limit_violations"] = r.limit_violations;
   if (!r.first_violation.empty()) j["first_limit_violation"] = r.first_violation;
+  if (r.collision_check) {
+    const CollisionReport& c = *r.collision_check;
+    nlohmann::json check;
+    check["every_cycles"] = c.every;
+    check["horizon_m"] = c.horizon_m;
+    nlohmann::json hits = nlohmann::json::array();
+    for (const CollisionRecord& h : c.collisions)
+      hits.push_back({{"a", h.a}, {"b", h.b}, {"first_s", h.first_s}, {"last_s", h.last_s}, {"deepest_m", h.deepest_m},
+                      {"samples", h.samples}});
+    check["collisions"] = std::move(hits);
+    if (!std::isnan(c.min_clearance_m)) {
+      check["closest"] = c.closest;
+      check["closest_s"] = c.closest_s;
+      j["min_clearance_m"] = c.min_clearance_m;
+    } else {
+      j["min_clearance_m"] = nullptr;  // nothing came within the horizon
+    }
+    j["collision_check"] = std::move(check);
+  }
   return j;
 }
 

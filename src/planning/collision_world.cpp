@@ -374,12 +374,16 @@ std::vector<CollisionPair> CollisionWorld::collisions() const {
   return out;
 }
 
-std::optional<CollisionPair> CollisionWorld::min_distance() const {
+std::optional<CollisionPair> CollisionWorld::min_distance(double within) const {
   const Impl& m = *impl_;
   std::optional<CollisionPair> best;
   for (std::size_t i = 0; i < m.n(); ++i)
     for (std::size_t j = i + 1; j < m.n(); ++j) {
-      if (m.may_touch(i, j)) continue;
+      if (m.may_touch(i, j) || m.placed[i].empty() || m.placed[j].empty()) continue;
+      Bounds grown = m.bounds[i];
+      grown.lo.array() -= within;
+      grown.hi.array() += within;
+      if (!grown.overlaps(m.bounds[j])) continue;
       for (const Placed& a : m.placed[i])
         for (const Placed& b : m.placed[j]) {
           double d;

@@ -145,5 +145,56 @@ TEST(CentricRun, SummaryNamesTheRobotsOfEveryCommandAndHowTheyWereChosen) {
   EXPECT_EQ(s.at("robots_used"), nlohmann::json::array({"left", "right"}));
 }
 
+TEST(CentricRun, TheCollisionCheckFindsAPlateInTheWayAndPassesTheShippedScene) {
+  // The shipped scene is clear: the boxes touch at the end, nothing penetrates.
+  {
+    const fs::path out = fresh_dir("collisions_stacking");
+    RunOptions options;
+    options.scene = kSource + "/scenes/stacking.yaml";
+    options.out = out.string();
+    options.quiet = true;
+    options.collisions_every = 5;
+    std::ostringstream progress, errors;
+    ASSERT_EQ(run_scene(options, progress, errors), exit_ok) << errors.str();
+    std::ifstream in(out / "summary.json");
+    const nlohmann::json s = nlohmann::json::parse(in);
+    EXPECT_EQ(s.at("collision_check").at("collisions").size(), 0u) << s.at("collision_check").dump();
+    EXPECT_EQ(s.at("collision_check").at("every_cycles"), 5);
+    EXPECT_NEAR(s.at("min_clearance_m").get<double>(), 0.0, 1e-4);  // box1 stands on box2
+  }
+  // The same cell with a plate 10 cm above box2: box1 goes through it on its way down.
+  const fs::path out = fresh_dir("collisions_plate");
+  fs::create_directories(out);
+  std::ifstream shipped(kSource + "/scenes/stacking.yaml");
+  std::stringstream text;
+  text << shipped.rdbuf()
+       << "\nobstacles:\n  - name: plate\n    pose: {xyz: [0.7, -0.35, 0.4], rpy: [0, 0, 0.4]}\n"
+          "    shapes:\n      - box: [0.5, 0.5, 0.02]\n";
+  const fs::path scene = out / "plate.yaml";
+  std::ofstream(scene) << text.str();
+  RunOptions options;
+  options.scene = scene.string();
+  options.out = (out / "run").string();
+  options.quiet = true;
+  options.collisions_every = 1;
+  std::ostringstream progress, errors;
+  ASSERT_EQ(run_scene(options, progress, errors), exit_task_failed);
+  EXPECT_THAT(errors.str(), HasSubstr("collision: "));
+  EXPECT_THAT(errors.str(), HasSubstr("plate"));
+  std::ifstream in(out / "run" / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_EQ(s.at("status"), "failed");
+  bool box_in_plate = false;
+  for (const auto& c : s.at("collision_check").at("collisions")) {
+    const bool pair = (c.at("a") == "box1" && c.at("b") == "plate") || (c.at("a") == "plate" && c.at("b") == "box1");
+    if (!pair) continue;
+    box_in_plate = true;
+    EXPECT_GT(c.at("deepest_m").get<double>(), 1e-3);
+    EXPECT_GT(c.at("last_s").get<double>(), c.at("first_s").get<double>());
+  }
+  EXPECT_TRUE(box_in_plate) << s.at("collision_check").dump();
+  EXPECT_LT(s.at("min_clearance_m").get<double>(), 0.0);
+}
+
 }  // namespace
 }  // namespace centric::app

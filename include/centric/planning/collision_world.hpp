@@ -21,6 +21,7 @@
 #include "centric/motion/trajectory.hpp"
 #include "centric/robot/kinematics.hpp"
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -57,8 +58,9 @@ class CollisionWorld {
 
   /// Pairs that penetrate deeper than the tolerance now (allowed pairs excluded).
   std::vector<CollisionPair> collisions() const;
-  /// The closest pair that may not touch, with its distance (negative if they penetrate).
-  std::optional<CollisionPair> min_distance() const;
+  /// The closest pair that may not touch, with its distance (negative if they penetrate);
+  /// only pairs whose bounds come within `within` [m] of each other are measured (none: nullopt).
+  std::optional<CollisionPair> min_distance(double within = std::numeric_limits<double>::infinity()) const;
 
   /// `robot` at joint values q, everything else where it is: true if nothing collides.
   bool is_free(const Robot& robot, const JointVector& q) const;

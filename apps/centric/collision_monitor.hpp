@@ -1,0 +1,60 @@
+// CollisionMonitor: `centric run --collisions`, an independent look at the run. Every N-th
+// control cycle it reads the world (robots, tools, held pieces, everything else) into a
+// CollisionWorld and notes each colliding pair (first and last time, deepest penetration) and
+// the smallest clearance between bodies that may not touch. It watches; it changes nothing.
+#pragma once
+
+#include "centric/planning/collision_world.hpp"
+#include "centric/scene/scene_cell.hpp"
+
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace centric::app {
+
+struct CollisionRecord {
+  std::string a, b;
+  double first_s = 0, last_s = 0;  // control time of the first and last sample it was seen in
+  double deepest_m = 0;            // largest penetration seen [m]
+  int samples = 0;
+};
+
+struct CollisionReport {
+  int every = 0;                 // cycles between samples
+  double horizon_m = 0;          // clearances are measured up to this distance
+  /// Smallest distance seen between bodies that may not touch (negative: penetration); NaN if
+  /// no such pair ever came within the horizon.
+  double min_clearance_m = std::numeric_limits<double>::quiet_NaN();
+  std::string closest;           // that pair, described
+  double closest_s = 0;          // when
+  std::vector<CollisionRecord> collisions;
+};
+
+class CollisionMonitor {
+ public:
+  /// `every` >= 1 control cycles between samples; clearances measured up to `horizon` [m].
+  CollisionMonitor(scene::SceneCell& scene, int every = 10, double horizon = 0.2);
+  ~CollisionMonitor();
+  CollisionMonitor(const CollisionMonitor&) = delete;
+  CollisionMonitor& operator=(const CollisionMonitor&) = delete;
+
+  /// Samples now, then every `every` cycles until stop().
+  void start();
+  void stop();
+  CollisionReport report() const;
+
+ private:
+  void sample(double t);
+
+  scene::SceneCell* scene_;
+  std::unique_ptr<CollisionWorld> world_;
+  int observer_ = -1;
+  long long cycles_ = 0;
+  mutable std::mutex mutex_;
+  CollisionReport report_;
+};
+
+}  // namespace centric::app
