@@ -122,6 +122,7 @@ bool collide(const Placed& a, const Placed& b) {
 // How deep the shapes penetrate [m], for reports (0 if they do not).
 double depth(const Placed& a, const Placed& b) {
   fcl::CollisionRequestd request(1, true);
+  request.gjk_solver_type = fcl::GST_INDEP;  // libccd's MPR depth is far off for thin boxes
   fcl::CollisionResultd contacts;
   fcl::collide(a.shape->geom.get(), a.T, b.shape->geom.get(), b.T, request, contacts);
   double d = 0.0;
