@@ -13,6 +13,9 @@ CollisionMonitor::CollisionMonitor(scene::SceneCell& scene, int every, double ho
   std::vector<const Robot*> robots;
   for (const auto& r : scene.robots()) robots.push_back(r.get());
   world_ = std::make_unique<CollisionWorld>(scene.world(), std::move(robots));
+  std::vector<const Gripper*> grippers;
+  for (const auto& g : scene.grippers()) grippers.push_back(g.get());
+  world_->track_grippers(std::move(grippers));
   report_.every = every;
   report_.horizon_m = horizon;
 }

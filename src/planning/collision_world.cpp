@@ -1,6 +1,7 @@
 #include "centric/planning/collision_world.hpp"
 
 #include "centric/error.hpp"
+#include "centric/robot/gripper.hpp"
 #include "centric/robot/robot.hpp"
 #include "centric/world/world.hpp"
 
@@ -151,6 +152,7 @@ struct CollisionWorld::Impl {
   std::vector<std::uint8_t> allowed;        // bodies x bodies
   std::vector<std::uint8_t> held;           // bodies x bodies: a piece and its gripper, now
   std::vector<std::string> skipped;
+  std::vector<const Gripper*> grippers;
 
   std::size_t n() const { return bodies.size(); }
   bool may_touch(std::size_t i, std::size_t j) const { return allowed[i * n() + j] || held[i * n() + j]; }
@@ -233,15 +235,22 @@ struct CollisionWorld::Impl {
     }
     bounds.assign(n(), {});
     for (std::size_t i = 0; i < n(); ++i) bounds[i] = bounds_of(placed[i]);
-    // A piece hanging from a tool is held by it: they touch by design.
+    // A piece hanging from a tool is held by it, and so is one a tracked gripper holds as a
+    // constraint: they touch by design.
+    const auto hold = [&](const PhysicalObject* piece, const PhysicalObject* tool) {
+      for (std::size_t i = 0; i < n(); ++i)
+        if (bodies[i].object == piece)
+          for (std::size_t j = 0; j < n(); ++j)
+            if (bodies[j].object == tool) held[i * n() + j] = held[j * n() + i] = 1;
+    };
     for (std::size_t i = 0; i < n(); ++i) {
       const PhysicalObject* o = bodies[i].object;
       if (!o) continue;
       const PhysicalObject* parent = world->parent_object(*o);
-      if (!parent || parent->kind() != ObjectKind::Tool) continue;
-      for (std::size_t j = 0; j < n(); ++j)
-        if (bodies[j].object == parent) held[i * n() + j] = held[j * n() + i] = 1;
+      if (parent && parent->kind() == ObjectKind::Tool) hold(o, parent);
     }
+    for (const Gripper* g : grippers)
+      if (g->held()) hold(g->held(), &g->object());
   }
 
   void build_allowed() {
@@ -426,6 +435,13 @@ std::optional<CollisionWorld::TrajectoryCollision> CollisionWorld::first_collisi
     if (auto hit = impl_->first_for(robot, q, true)) return TrajectoryCollision{*hit, t};
   }
   return std::nullopt;
+}
+
+void CollisionWorld::track_grippers(std::vector<const Gripper*> grippers) {
+  for (const Gripper* g : grippers)
+    if (!g) throw InvalidArgument("CollisionWorld::track_grippers: null gripper");
+  impl_->grippers = std::move(grippers);
+  impl_->read_poses();
 }
 
 void CollisionWorld::allow(std::string_view a, std::string_view b) {

@@ -189,6 +189,34 @@ TEST(CollisionWorld, TwoRobotsReachingIntoEachOther) {
   EXPECT_EQ(hit->b.rfind("right", 0), 0u) << hit->describe();
 }
 
+TEST(CollisionWorld, EveryTrackedHolderOfASharedPieceMayTouchIt) {
+  // Two cups whose bodies reach 2 cm into the box they hold from its two ends; the second holds
+  // it as a constraint, which only the grippers know.
+  World world;
+  const PhysicalObject& box = world.add_object(Workpiece::box("box", {0.8, 0.3, 0.3}, 20.0), Pose::identity());
+  const auto cup_at = [&](const std::string& name, const char* site) {
+    GripperSpec s;
+    s.name = name;
+    s.X_BT = Pose::from_translation(0, 0, 0.1);
+    s.max_payload = 25;
+    s.geometry = {Geometry{Box{{0.1, 0.1, 0.12}}, Pose::from_translation(0, 0, 0.06)}};
+    const Pose X_W_site = world.frames().world_pose(box.frame(site));
+    return std::make_unique<Gripper>(world, s, world.frames().world(), X_W_site * s.X_BT.inverse());
+  };
+  auto a = cup_at("cup_a", "grip_nx");
+  auto b = cup_at("cup_b", "grip_px");
+  a->grip(box, "grip_nx");
+  b->grip(box, "grip_px");
+  ASSERT_TRUE(b->constrained());
+  CollisionWorld cw(world, {});
+  const auto before = cw.collisions();
+  ASSERT_EQ(before.size(), 1u);  // the constraint's holder: the frame graph does not show it
+  EXPECT_EQ(before[0].a == "cup_b" || before[0].b == "cup_b", true) << before[0].describe();
+  EXPECT_NEAR(before[0].distance, -0.02, 1e-6);
+  cw.track_grippers({a.get(), b.get()});
+  EXPECT_TRUE(cw.collisions().empty());
+}
+
 TEST(CollisionWorld, AllowedPairsAndBadInput) {
   World world;
   world.add_object(block("a", {0.2, 0.2, 0.2}), Pose::identity());

@@ -5,7 +5,8 @@
 //
 // Allowed contacts (never reported): a robot's adjacent links and the link pairs that overlap in
 // the configuration the robots are in when the CollisionWorld is built (a capsule cover overlaps
-// at the joints); a gripper and the link it is mounted on; a held piece and its gripper. Touching
+// at the joints); a gripper and the link it is mounted on; a held piece and its gripper (every
+// holder, with track_grippers). Touching
 // is not colliding: two bodies collide only when their shapes, each moved inwards by half of
 // CollisionOptions::contact_tolerance, still overlap (they penetrate by more than about the
 // tolerance; a box standing on another touches it).
@@ -30,6 +31,7 @@
 
 namespace centric {
 
+class Gripper;
 class Robot;
 class World;
 
@@ -78,6 +80,11 @@ class CollisionWorld {
   };
   std::optional<TrajectoryCollision> first_collision(const Robot& robot, const Trajectory& trajectory,
                                                      double step) const;
+
+  /// The cell's grippers: a piece counts as held by every one of them that holds it (a second
+  /// holder of a shared piece holds it as a constraint, which the frame graph does not show).
+  /// Read at every update().
+  void track_grippers(std::vector<const Gripper*> grippers);
 
   /// Never report contacts between bodies `a` and `b` (object or link names).
   void allow(std::string_view a, std::string_view b);
