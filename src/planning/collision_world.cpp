@@ -255,8 +255,23 @@ struct CollisionWorld::Impl {
 
   void build_allowed() {
     allowed.assign(n() * n(), 0);
-    for (std::size_t i = 0; i < n(); ++i) {
+    apply_rules(0);
+    // What overlaps as built: a robot's own links (the cover overlaps at the joints) and its
+    // base on what it stands on.
+    for (std::size_t i = 0; i < n(); ++i)
       for (std::size_t j = i + 1; j < n(); ++j) {
+        const Body& a = bodies[i];
+        const Body& b = bodies[j];
+        const bool own = a.robot && a.robot == b.robot;
+        const bool stand = (a.link == 0 && !b.robot) || (b.link == 0 && !a.robot);
+        if ((own || stand) && !may_touch(i, j) && touch(placed[i], placed[j])) allow_pair(i, j);
+      }
+  }
+
+  // The standing rules for every pair with a body from index `from` on.
+  void apply_rules(std::size_t from) {
+    for (std::size_t i = 0; i < n(); ++i) {
+      for (std::size_t j = std::max(i + 1, from); j < n(); ++j) {
         const Body& a = bodies[i];
         const Body& b = bodies[j];
         // Adjacent links of one robot.
@@ -270,16 +285,6 @@ struct CollisionWorld::Impl {
         if (mounted(a, b) || mounted(b, a)) allow_pair(i, j);
       }
     }
-    // What overlaps as built: a robot's own links (the cover overlaps at the joints) and its
-    // base on what it stands on.
-    for (std::size_t i = 0; i < n(); ++i)
-      for (std::size_t j = i + 1; j < n(); ++j) {
-        const Body& a = bodies[i];
-        const Body& b = bodies[j];
-        const bool own = a.robot && a.robot == b.robot;
-        const bool stand = (a.link == 0 && !b.robot) || (b.link == 0 && !a.robot);
-        if ((own || stand) && !may_touch(i, j) && touch(placed[i], placed[j])) allow_pair(i, j);
-      }
   }
 
   // The deepest penetration of two bodies' shapes, if any pair collides.
@@ -364,13 +369,15 @@ void CollisionWorld::update() {
   const std::size_t before = impl_->n();
   impl_->add_bodies();
   if (impl_->n() != before) {
-    // Keep what was allowed; new bodies start with nothing allowed but their own rules.
+    // Keep what was allowed; new bodies get the standing rules (a tool on its link), not the
+    // overlaps of the first build.
     std::vector<std::uint8_t> old = std::move(impl_->allowed);
     impl_->allowed.assign(impl_->n() * impl_->n(), 0);
     for (std::size_t i = 0; i < before; ++i)
       for (std::size_t j = 0; j < before; ++j) impl_->allowed[i * impl_->n() + j] = old[i * before + j];
   }
   impl_->read_poses();
+  if (impl_->n() != before) impl_->apply_rules(before);  // needs the carriers read_poses() found
 }
 
 std::vector<CollisionPair> CollisionWorld::collisions() const {

@@ -217,6 +217,26 @@ TEST(CollisionWorld, EveryTrackedHolderOfASharedPieceMayTouchIt) {
   EXPECT_TRUE(cw.collisions().empty());
 }
 
+TEST(CollisionWorld, AToolMountedLaterMayTouchItsLink) {
+  World world;
+  Robot robot{world, "ur10e", RobotModel::builtin("ur10e"), Pose::identity()};
+  JointVector q(6);
+  q << 0.0, -1.9, 1.9, -1.5707963267948966, -1.5707963267948966, 0.0;
+  robot.set_joint_positions(q);
+  CollisionWorld cw(world, {&robot});
+  GripperSpec s;
+  s.name = "cup";
+  s.X_BT = Pose::from_translation(0, 0, 0.12);
+  s.max_payload = 10;
+  s.geometry = {Geometry{Box{{0.1, 0.1, 0.12}}, Pose::from_translation(0, 0, 0.06)}};  // into the wrist's capsule
+  Gripper cup(world, s, robot.flange());
+  cw.update();
+  const auto names = cw.bodies();
+  EXPECT_NE(std::find(names.begin(), names.end(), "cup"), names.end());
+  EXPECT_TRUE(cw.collisions().empty()) << cw.collisions().front().describe();
+  EXPECT_TRUE(cw.is_free(robot, q));
+}
+
 TEST(CollisionWorld, AllowedPairsAndBadInput) {
   World world;
   world.add_object(block("a", {0.2, 0.2, 0.2}), Pose::identity());
