@@ -202,6 +202,23 @@ struct CollisionWorld::Impl {
     }
   }
 
+  // Forgets the bodies of objects removed from the world (their frames are gone).
+  void drop_removed() {
+    const FrameGraph& frames = world->frames();
+    std::vector<std::size_t> keep;
+    for (std::size_t i = 0; i < n(); ++i)
+      if (frames.contains(bodies[i].frame)) keep.push_back(i);
+    if (keep.size() == n()) return;
+    std::vector<Body> kept;
+    std::vector<std::uint8_t> kept_allowed(keep.size() * keep.size(), 0);
+    for (std::size_t a = 0; a < keep.size(); ++a) {
+      kept.push_back(std::move(bodies[keep[a]]));
+      for (std::size_t b = 0; b < keep.size(); ++b) kept_allowed[a * keep.size() + b] = allowed[keep[a] * n() + keep[b]];
+    }
+    bodies = std::move(kept);
+    allowed = std::move(kept_allowed);
+  }
+
   // Which robot link (or flange) the body hangs from rigidly, walking up its frames.
   void find_carrier(Body& b) const {
     if (b.robot) return;
@@ -366,6 +383,7 @@ CollisionWorld::CollisionWorld(const World& world, std::vector<const Robot*> rob
 CollisionWorld::~CollisionWorld() = default;
 
 void CollisionWorld::update() {
+  impl_->drop_removed();
   const std::size_t before = impl_->n();
   impl_->add_bodies();
   if (impl_->n() != before) {

@@ -50,6 +50,17 @@ TEST(CollisionWorld, PenetrationTouchingAndDistanceOfBoxes) {
   const auto closest = cw.min_distance();
   ASSERT_TRUE(closest);
   EXPECT_NEAR(closest->distance, 0.05, 1e-9);
+  EXPECT_FALSE(cw.min_distance(0.04));  // nothing within 4 cm
+
+  // An obstacle added, then removed: the world model is the one source.
+  world.add_object(block("c", {0.1, 0.1, 0.1}), Pose::from_translation(0.0, 0.1, 0));
+  cw.update();
+  ASSERT_EQ(cw.collisions().size(), 1u);
+  EXPECT_EQ(cw.collisions()[0].b, "c");
+  world.remove_object("c");
+  cw.update();
+  EXPECT_TRUE(cw.collisions().empty());
+  EXPECT_EQ(cw.bodies().size(), 2u);
 }
 
 // A UR10e (its tool towards -x at the start), a cup on its flange holding a box, and a wall

@@ -55,7 +55,7 @@ class CollisionWorld {
   CollisionWorld& operator=(const CollisionWorld&) = delete;
 
   /// Reads every body's pose and what hangs from what again (after attaching, releasing,
-  /// moving or adding objects: bodies of objects added since are added).
+  /// moving, adding or removing objects: their bodies are added or dropped).
   void update();
 
   /// Pairs that penetrate deeper than the tolerance now (allowed pairs excluded).
