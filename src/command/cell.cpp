@@ -115,13 +115,4 @@ void Cell::set_transformation(const CommandableObject& child, std::shared_ptr<Tr
 
 CartesianLimits Cell::cartesian_limits(const Robot&) const { return cartesian_limits_; }
 
-Cell::PlanningTotals Cell::planning() const {
-  return {planned_commands_.load(), 1e-9 * static_cast<double>(planning_ns_.load())};
-}
-
-void Cell::add_planning(double wall_s) {
-  planned_commands_.fetch_add(1);
-  planning_ns_.fetch_add(static_cast<std::int64_t>(wall_s * 1e9));
-}
-
 }  // namespace centric

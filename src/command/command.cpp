@@ -42,13 +42,18 @@ Command& Command::execute() {
     }
     started_ = true;
   }
+  // Taken before start(): once the command is final its issuer may take the cell down while
+  // this thread is still on its way out of start().
+  const Cell* c = cell();
+  const std::shared_ptr<PlanningTally> tally = c ? c->planning_tally() : nullptr;
   add_planning(own_wall_s([this] {
-    try {
-      start();
-    } catch (...) {
-      fail(std::current_exception());
-    }
-  }));
+                 try {
+                   start();
+                 } catch (...) {
+                   fail(std::current_exception());
+                 }
+               }),
+               tally.get());
   return *this;
 }
 
@@ -67,12 +72,12 @@ double Command::own_wall_s(const std::function<void()>& work) {
   return own;
 }
 
-void Command::add_planning(double wall_s) {
+void Command::add_planning(double wall_s, PlanningTally* tally) {
   {
     std::lock_guard lock(mutex_);
     planning_wall_s_ += wall_s;
   }
-  if (Cell* c = cell()) c->add_planning(wall_s);
+  if (tally) tally->add(wall_s);
 }
 
 double Command::planning_wall_s() const {

@@ -1,5 +1,6 @@
 #include "command_reporter.hpp"
 
+#include "centric/command/cell.hpp"
 #include "centric/command/command_errors.hpp"
 #include "internal/concat.hpp"
 
@@ -37,7 +38,9 @@ void CommandReporter::bind(Command& command, RobotControl& control, const Execut
 }
 
 void CommandReporter::process_timed(Command& command, const std::function<void()>& work) {
-  command.add_planning(Command::own_wall_s(work));
+  const Cell* cell = command.cell();
+  const std::shared_ptr<PlanningTally> tally = cell ? cell->planning_tally() : nullptr;  // see Command::execute
+  command.add_planning(Command::own_wall_s(work), tally.get());
 }
 
 }  // namespace centric

@@ -8,13 +8,12 @@
 #pragma once
 
 #include "centric/command/commandable_object.hpp"
+#include "centric/command/planning_tally.hpp"
 #include "centric/command/processing_strategy.hpp"
 #include "centric/command/transformation.hpp"
 #include "centric/control/robot_control.hpp"
 #include "centric/motion/cartesian_limits.hpp"
 
-#include <atomic>
-#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -62,12 +61,9 @@ class Cell {
 
   /// What the cell's commands spent processing so far: how many were executed and their
   /// Command::planning_wall_s() summed [s] (selection, IK and trajectory planning).
-  struct PlanningTotals {
-    std::uint64_t commands = 0;
-    double wall_s = 0.0;
-  };
-  PlanningTotals planning() const;
-  void add_planning(double wall_s);
+  PlanningTotals planning() const { return planning_->totals(); }
+  /// The tally the commands add to (see planning_tally.hpp).
+  std::shared_ptr<PlanningTally> planning_tally() const { return planning_; }
 
   /// Cartesian limits of lines and arcs (per robot if set, else the cell's default).
   CartesianLimits cartesian_limits(const Robot& robot) const;
@@ -87,8 +83,7 @@ class Cell {
   std::shared_ptr<ProcessingStrategy> robot_strategy_, gripper_strategy_, delegation_, resting_, load_sharing_;
   std::shared_ptr<Transformation> geometric_;
   CartesianLimits cartesian_limits_;
-  std::atomic<std::uint64_t> planned_commands_{0};
-  std::atomic<std::int64_t> planning_ns_{0};
+  std::shared_ptr<PlanningTally> planning_ = std::make_shared<PlanningTally>();
 };
 
 }  // namespace centric

@@ -23,6 +23,7 @@
 namespace centric {
 
 class Cell;
+class PlanningTally;
 
 enum class CommandStatus { created, running, succeeded, failed, cancelled };
 const char* to_string(CommandStatus status);
@@ -120,7 +121,7 @@ class Command : public std::enable_shared_from_this<Command> {
   bool finish(CommandStatus status, std::exception_ptr error, std::string reason);
   /// Runs `work`; its wall time less that of the execute() calls inside it [s].
   static double own_wall_s(const std::function<void()>& work);
-  void add_planning(double wall_s);
+  void add_planning(double wall_s, PlanningTally* tally);
   void notify();
 
   mutable std::mutex mutex_;
