@@ -71,9 +71,10 @@ class CollisionWorld {
 
   /// The earliest collision of `robot` moving along `trajectory` (everything else where it is),
   /// checked at every `step` [s] from its start and at its end: the pair and the time [s] into
-  /// the trajectory. At a 1 ms control cycle the links move a fraction of a millimetre between
-  /// checks, far less than the contact tolerance's effect on a penetration. InvalidArgument for
-  /// a step that is not > 0 or a trajectory of another robot's size.
+  /// the trajectory. Between two checks a link moves by its speed times the step (1 mm at
+  /// 1 m/s and a 1 ms step): an obstacle thinner than that can be passed through unseen (a
+  /// bound on the motion between checks is still to come). InvalidArgument for a step that is
+  /// not > 0 or a trajectory of another robot's size.
   struct TrajectoryCollision {
     CollisionPair pair;
     double time = 0.0;
