@@ -10,10 +10,7 @@
 //
 // Usage: collision [--summary] [--seconds S]
 #include "centric/planning/collision_world.hpp"
-#include "centric/robot/gripper.hpp"
-#include "centric/robot/robot.hpp"
-#include "centric/world/workpiece.hpp"
-#include "centric/world/world.hpp"
+#include "arm_cell.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -29,25 +26,8 @@ namespace {
 
 using namespace centric;
 
-struct Cell {
-  World world;
-  Robot robot{world, "ur10e", RobotModel::builtin("ur10e"), Pose::identity()};
-  std::unique_ptr<Gripper> cup;
-
+struct Cell : bench::ArmWithBox {
   Cell() {
-    GripperSpec s;
-    s.name = "cup";
-    s.X_BT = Pose::from_translation(0, 0, 0.12);
-    s.mass = MassProperties::solid_box(0.8, {0.1, 0.1, 0.12});
-    s.max_payload = 10;
-    s.geometry = {Geometry{Box{{0.1, 0.1, 0.12}}, Pose::from_translation(0, 0, 0.06)}};
-    cup = std::make_unique<Gripper>(world, s, robot.flange());
-    JointVector q(6);
-    q << 0.0, -1.9, 1.9, -1.5707963267948966, -1.5707963267948966, 0.0;
-    robot.set_joint_positions(q);
-    const PhysicalObject& box = world.add_object(Workpiece::box("held", {0.3, 0.2, 0.2}, 3.0), Pose::identity());
-    world.place(box, cup->tcp(), world.frames().lookup(box.frame("grip_top"), box.base()));
-    cup->grip(box, "grip_top");
     std::mt19937_64 rng(42);
     std::uniform_real_distribution<double> angle(-3.14159, 3.14159), radius(0.45, 1.4), height(0.0, 1.2),
         edge(0.1, 0.4);

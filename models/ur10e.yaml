@@ -26,7 +26,23 @@ manufacturer: Universal Robots
 model: UR10e
 payload: 12.5               # [kg] rated payload [4] (10.0 on older arms, check the arm's label)
 reach: 1.300                # [m] [4]
-collision_radii: [0.09, 0.09, 0.075, 0.065, 0.055, 0.055, 0.05]   # [m] capsules along the chain's segments, base first (chosen to cover the links; see models/README.md)
+# Collision geometry: capsules in the link frames (link i turns with joint i; its origin is on
+# joint i's axis, its z along it). chosen: the upper arm and the forearm lie beside the DH
+# segments, at 0.176 and 0.039 m along the shoulder's axis (the arm's shoulder offset and that
+# less the elbow offset), with the shoulder, elbow and wrist housings as short capsules across;
+# radii from the arm's outer dimensions, rounded up. Approximate, a cover of the real arm.
+collision_capsules:        # [m] {link: 0 base .. 6, from, to: [x, y, z] in the link frame, radius}
+  - {link: 0, from: [0, 0, 0.0475], to: [0, 0, 0.057], radius: 0.095}
+  - {link: 1, from: [0, 0, 0.057], to: [0, 0, 0.1807], radius: 0.075}
+  - {link: 1, from: [0, -0.101, 0.1807], to: [0, -0.191, 0.1807], radius: 0.075}
+  - {link: 2, from: [0, 0, 0.176], to: [-0.6127, 0, 0.176], radius: 0.06}
+  - {link: 2, from: [-0.6127, 0, 0.191], to: [-0.6127, 0, 0.059], radius: 0.065}
+  - {link: 3, from: [0, 0, 0.039], to: [-0.5716, 0, 0.039], radius: 0.05}
+  - {link: 3, from: [-0.5716, 0, 0.039], to: [-0.5716, 0, 0.1271], radius: 0.047}
+  - {link: 4, from: [0, 0, 0.1271], to: [0, 0, 0.1741], radius: 0.047}
+  - {link: 4, from: [0, 0.0282, 0.1741], to: [0, -0.0282, 0.1741], radius: 0.047}
+  - {link: 5, from: [0, 0, 0.0282], to: [0, 0, 0.1198], radius: 0.047}
+  - {link: 6, from: [0, 0, 0.0282], to: [0, 0, 0.06955], radius: 0.047}
 chain: dh                   # dh: X_prev,i = Rz(theta + q) Tz(d) Tx(a) Rx(alpha)   (classic)
                             # modified_dh: X_prev,i = Rx(alpha) Tx(a) Rz(theta + q) Tz(d)  (Craig)
 joints:
@@ -60,8 +76,8 @@ joints:
     alpha: 0.0              # [1]
     d: 0.0                  # [1]
     theta: 0.0              # [1]
-    lower: -6.283185307179586   # -360 deg [2] (the arm itself stops the elbow near +-180 deg;
-    upper: 6.283185307179586    # +360 deg [2]  UR's ROS config limits it to +-180 deg for planning)
+    lower: -3.141592653589793   # -180 deg: [2] allows +-360 deg, but the arm folds onto itself
+    upper: 3.141592653589793    # +180 deg   near +-180 deg, and UR's ROS config [2] stops it there
     velocity: 3.141592653589793 # 180 deg/s [2]
     acceleration: 3.141592653589793  # chosen
     jerk: 31.41592653589793     # chosen

@@ -25,7 +25,23 @@ manufacturer: Universal Robots
 model: UR5e
 payload: 5.0                # [kg] rated payload [4]
 reach: 0.850                # [m] [4]
-collision_radii: [0.075, 0.075, 0.06, 0.055, 0.045, 0.045, 0.04]   # [m] capsules along the chain's segments, base first (chosen to cover the links; see models/README.md)
+# Collision geometry: capsules in the link frames (link i turns with joint i; its origin is on
+# joint i's axis, its z along it). chosen: the upper arm and the forearm lie beside the DH
+# segments, at 0.138 and 0.007 m along the shoulder's axis (the arm's shoulder offset and that
+# less the elbow offset), with the shoulder, elbow and wrist housings as short capsules across;
+# radii from the arm's outer dimensions, rounded up. Approximate, a cover of the real arm.
+collision_capsules:        # [m] {link: 0 base .. 6, from, to: [x, y, z] in the link frame, radius}
+  - {link: 0, from: [0, 0, 0.0375], to: [0, 0, 0.045], radius: 0.075}
+  - {link: 1, from: [0, 0, 0.045], to: [0, 0, 0.1625], radius: 0.062}
+  - {link: 1, from: [0, -0.076, 0.1625], to: [0, -0.153, 0.1625], radius: 0.062}
+  - {link: 2, from: [0, 0, 0.138], to: [-0.425, 0, 0.138], radius: 0.048}
+  - {link: 2, from: [-0.425, 0, 0.153], to: [-0.425, 0, 0.027], radius: 0.052}
+  - {link: 3, from: [0, 0, 0.007], to: [-0.3922, 0, 0.007], radius: 0.04}
+  - {link: 3, from: [-0.3922, 0, 0.007], to: [-0.3922, 0, 0.0953], radius: 0.038}
+  - {link: 4, from: [0, 0, 0.0953], to: [0, 0, 0.1333], radius: 0.038}
+  - {link: 4, from: [0, 0.0228, 0.1333], to: [0, -0.0228, 0.1333], radius: 0.038}
+  - {link: 5, from: [0, 0, 0.0228], to: [0, 0, 0.0997], radius: 0.038}
+  - {link: 6, from: [0, 0, 0.0228], to: [0, 0, 0.0616], radius: 0.038}
 chain: dh                   # dh: X_prev,i = Rz(theta + q) Tz(d) Tx(a) Rx(alpha)   (classic)
                             # modified_dh: X_prev,i = Rx(alpha) Tx(a) Rz(theta + q) Tz(d)  (Craig)
 joints:
@@ -59,8 +75,8 @@ joints:
     alpha: 0.0              # [1]
     d: 0.0                  # [1]
     theta: 0.0              # [1]
-    lower: -6.283185307179586   # -360 deg [2] (the arm itself stops the elbow near +-180 deg;
-    upper: 6.283185307179586    # +360 deg [2]  UR's ROS config limits it to +-180 deg for planning)
+    lower: -3.141592653589793   # -180 deg: [2] allows +-360 deg, but the arm folds onto itself
+    upper: 3.141592653589793    # +180 deg   near +-180 deg, and UR's ROS config [2] stops it there
     velocity: 3.141592653589793 # 180 deg/s [2]
     acceleration: 3.141592653589793  # chosen
     jerk: 31.41592653589793     # chosen

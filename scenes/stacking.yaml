@@ -29,7 +29,4 @@ workpieces:
     mass: 4.0
     pose: {xyz: [0.7, -0.35, 0.15], rpy: [0, 0, 0.4]}
 
-task:
-  - move: {frame: box1/bottom, onto: box2/top}            # Listing 4
-  - release: {object: box1, onto: box2}
-  - move: {frame: gripper/tcp, to: box1/grip_top, offset: {xyz: [0, 0, -0.15]}}
+task_file: tasks/stacking.yaml   # the same task runs in scenes/obstacle.yaml, with a wall in the way

@@ -34,6 +34,7 @@ add_library(centric
   motion/lin.cpp
   motion/circ.cpp
   motion/blend.cpp
+  motion/waypoint_motion.cpp
   motion/synchronize.cpp
   control/control_messages.cpp
   control/cycle_statistics.cpp
@@ -78,6 +79,8 @@ add_library(centric
   task/selection.cpp
   task/service_directory.cpp
   planning/collision_world.cpp
+  planning/joint_path_planner.cpp
+  planning/motion_guard.cpp
 )
 add_library(centric::centric ALIAS centric)
 target_include_directories(centric PUBLIC
@@ -85,8 +88,8 @@ target_include_directories(centric PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(centric PUBLIC cxx_std_20)
 target_link_libraries(centric PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE yaml-cpp ${urdfdom_LIBRARIES} fcl $<BUILD_INTERFACE:centric_warnings>)
-target_include_directories(centric SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+  PRIVATE yaml-cpp ${urdfdom_LIBRARIES} fcl ${OMPL_LIBRARY} $<BUILD_INTERFACE:centric_warnings>)
+target_include_directories(centric SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS} ${OMPL_INCLUDE_DIR})
 # Private headers shared by several modules ("internal/concat.hpp").
 target_include_directories(centric PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Built-in robot models: the installed copy first, else the source tree's.

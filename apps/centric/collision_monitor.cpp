@@ -16,6 +16,10 @@ CollisionMonitor::CollisionMonitor(scene::SceneCell& scene, int every, double ho
   std::vector<const Gripper*> grippers;
   for (const auto& g : scene.grippers()) grippers.push_back(g.get());
   world_->track_grippers(std::move(grippers));
+  std::vector<std::string> obstacles;
+  for (const auto& e : scene.objects())
+    if (e.role == scene::SceneObjectRole::obstacle) obstacles.push_back(e.object->name());
+  world_->set_obstacles(std::move(obstacles));
   report_.every = every;
   report_.horizon_m = horizon;
 }
@@ -44,7 +48,7 @@ CollisionReport CollisionMonitor::report() const {
 void CollisionMonitor::sample(double t) {
   world_->update();
   const std::vector<CollisionPair> hits = world_->collisions();
-  const auto closest = world_->min_distance(report_.horizon_m);
+  const auto closest = world_->min_clearance(report_.horizon_m);
   std::lock_guard lock(mutex_);
   for (const CollisionPair& p : hits) {
     auto it = std::find_if(report_.collisions.begin(), report_.collisions.end(),

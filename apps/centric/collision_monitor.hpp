@@ -25,8 +25,9 @@ struct CollisionRecord {
 struct CollisionReport {
   int every = 0;                 // cycles between samples
   double horizon_m = 0;          // clearances are measured up to this distance
-  /// Smallest distance seen between bodies that may not touch (negative: penetration); NaN if
-  /// no such pair ever came within the horizon.
+  /// The robots' smallest clearance seen (CollisionWorld::min_clearance: a link to anything,
+  /// a tool or held piece to an obstacle or another robot; negative: penetration); NaN if no
+  /// such pair ever came within the horizon.
   double min_clearance_m = std::numeric_limits<double>::quiet_NaN();
   std::string closest;           // that pair, described
   double closest_s = 0;          // when

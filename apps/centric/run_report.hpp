@@ -4,6 +4,7 @@
 #include "centric/collision_monitor.hpp"
 #include "centric/command/command.hpp"
 #include "centric/math/pose.hpp"
+#include "centric/planning/motion_guard.hpp"
 #include "centric/scene/scene_description.hpp"
 
 #include <limits>
@@ -44,6 +45,9 @@ struct RunReport {
   std::size_t limit_violations = 0;
   std::string first_violation;  // described, if any
   std::optional<CollisionReport> collision_check;  // with --collisions
+  // What the cell's motion guard did (the scene's `collisions:` policy; none when off).
+  std::string collision_policy = "off";
+  std::optional<GuardTotals> guard;
 };
 
 }  // namespace centric::app

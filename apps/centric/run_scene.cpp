@@ -136,6 +136,8 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
       }
   report.sim_duration_s = scene->control().now() - t0;
   report.planning_wall_s = scene->cell().planning().wall_s;
+  report.collision_policy = to_string(scene->description().collisions.policy);
+  if (const MotionGuard* guard = scene->cell().motion_guard()) report.guard = guard->totals();
   for (const auto& e : scene->objects())
     if (e.role != scene::SceneObjectRole::robot) report.final_poses[e.object->name()] = scene->world().pose(*e.object);
   report.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();

@@ -39,6 +39,16 @@ nlohmann::json summary_json(const RunReport& r) {
   j["sim_duration_s"] = r.sim_duration_s;
   j["wall_s"] = r.wall_s;
   j["planning_wall_s"] = r.planning_wall_s;
+  nlohmann::json guard;
+  guard["policy"] = r.collision_policy;
+  if (r.guard) {
+    guard["trajectories_checked"] = r.guard->checked;
+    guard["planned_around"] = r.guard->planned;
+    guard["line_detours"] = r.guard->detours;
+    guard["refused"] = r.guard->refused;
+    guard["wall_s"] = r.guard->wall_s;
+  }
+  j["collision_guard"] = std::move(guard);
   nlohmann::json poses = nlohmann::json::object();
   for (const auto& [name, X] : r.final_poses) {
     const auto& p = X.translation();

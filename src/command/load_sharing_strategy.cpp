@@ -1,5 +1,7 @@
 #include "centric/command/load_sharing_strategy.hpp"
 
+#include "centric/planning/motion_guard.hpp"
+
 #include "centric/command/cell.hpp"
 #include "centric/command/device_commands.hpp"
 #include "centric/command/macro_commands.hpp"
@@ -122,13 +124,19 @@ void move_together(const CommandableObject& object, MotionCommand& motion, const
   options.cycle = control.cycle();
   // Throws MotionError naming the robot that cannot follow: nothing has moved yet.
   SynchronizedCartesianMotion planned = plan_object_lin(arms, X_W_goal, scaled(limits, goal.speed), options);
-  std::vector<RobotMotion> motions;
   std::string who;
-  for (std::size_t i = 0; i < robots.size(); ++i) {
-    motions.push_back({robots[i], std::move(planned.trajectories[i])});
+  for (const Robot* r : robots) {
     if (!who.empty()) who += " and ";
-    who += robots[i]->name();
+    who += r->name();
   }
+  // The holders move together: checked together (a shared piece's line is not planned around
+  // anything; a collision on it fails the command before anything moves).
+  if (MotionGuard* guard = cell.motion_guard()) {
+    const std::vector<const Robot*> movers(robots.begin(), robots.end());
+    guard->check(movers, planned.trajectories, internal::cat("lin of the shared ", object.name(), " to ", goal.target.name()));
+  }
+  std::vector<RobotMotion> motions;
+  for (std::size_t i = 0; i < robots.size(); ++i) motions.push_back({robots[i], std::move(planned.trajectories[i])});
   char buf[64];
   std::snprintf(buf, sizeof buf, ", %.3f s: ", planned.duration);
   motion.shared_trace()->add(

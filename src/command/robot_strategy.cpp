@@ -4,11 +4,15 @@
 #include "centric/command/motion_command.hpp"
 #include "centric/motion/cartesian_error.hpp"
 #include "centric/motion/cartesian_motion.hpp"
+#include "centric/motion/waypoint_motion.hpp"
+#include "centric/planning/motion_guard.hpp"
 #include "centric/robot/analytic_ik.hpp"
 #include "centric/robot/inverse_kinematics.hpp"
 #include "command_reporter.hpp"
 #include "delegation.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -48,21 +52,89 @@ std::vector<JointLimits> scaled_limits(const RobotModel& model, double f) {
   throw MotionError(msg, f);
 }
 
-Trajectory plan_ptp_to(const Robot& robot, const MotionCommand& m, const JointVector& q0, const Pose& X_FP,
-                       const Pose& X_BG) {
+// The joints that put the point X_FP (on the flange) at X_BG, nearest to q_seed; with a motion
+// guard, of the closed-form solutions the nearest where the robot collides with nothing (an arm
+// reaching over a box with its elbow down hits it; elbow up it does not).
+JointVector goal_joints(const Cell& cell, const Robot& robot, const MotionCommand& m, const JointVector& q_seed,
+                        const Pose& X_FP, const Pose& X_BG) {
   IkResult r;
   if (AnalyticIk::applies(robot.model())) {
-    r = AnalyticIk(robot.kinematics()).nearest(X_BG, q0, X_FP);
+    const AnalyticIk ik(robot.kinematics());
+    if (MotionGuard* guard = cell.motion_guard()) {
+      AnalyticIk::Solutions all;
+      const int n = ik.all_near(X_BG, q_seed, all, X_FP);
+      const int free = guard->first_free(robot, std::span<const JointVector>(all.data(), static_cast<std::size_t>(n)));
+      if (free >= 0) return all[static_cast<std::size_t>(free)];
+    }
+    r = ik.nearest(X_BG, q_seed, X_FP);
   } else {
     IkOptions o;
     o.X_FT = X_FP;
     o.position_tolerance = 1e-9;
     o.orientation_tolerance = 1e-9;
-    r = solve_ik(robot.kinematics(), X_BG, q0, o);
+    r = solve_ik(robot.kinematics(), X_BG, q_seed, o);
   }
   if (!r.ok()) unreachable(robot, m, r);
-  const auto limits = scaled_limits(robot.model(), m.goal().speed);
-  return Trajectory(plan_ptp(q0, r.q, limits));
+  return r.q;
+}
+
+Trajectory follow(const Cell& cell, const Robot& robot, const JointVector& q0, const Pose& X_FP, const CartesianPath& path,
+                  const MotionGoal& goal) {
+  CartesianTask task;
+  task.kinematics = &robot.kinematics();
+  task.q0 = q0;
+  task.X_FT = X_FP;
+  task.path = path;
+  task.name = robot.name();
+  CartesianOptions options;
+  options.cycle = cell.control().cycle();
+  const JointLimits s_limits =
+      path_parameter_limits(cell.cartesian_limits(robot), path.length(), path.angle(), goal.speed);
+  const char* label = goal.kind == MotionKind::lin ? "LIN" : "CIRC";
+  return std::move(follow_path(task, s_limits, options, label).trajectory);
+}
+
+// A blocked line as a detour: a planned joint-space path to a point short of the goal, then
+// the rest straight to the goal, so the piece arrives the way a line would: first back along
+// the line itself (by the guard's detour_approach, at most half the line), else from above (the
+// world's z: a line that runs flat into its goal next to a wall cannot end on the line).
+Trajectory line_detour(const Cell& cell, const Robot& robot, const MotionCommand& m, const JointVector& q0,
+                       const Pose& X_FP, const Pose& X_BP0, const Pose& X_BG, std::span<const JointLimits> limits,
+                       const std::string& what) {
+  MotionGuard& guard = *cell.motion_guard();
+  const FrameGraph& frames = cell.world().frames();
+  const double approach = guard.options().detour_approach;
+  const Eigen::Vector3d line = X_BG.translation() - X_BP0.translation();
+  const Eigen::Vector3d up = frames.world_pose(robot.base()).rotation().inverse() * Eigen::Vector3d::UnitZ();
+  std::vector<Eigen::Vector3d> backs;  // from the goal to the detour's end
+  if (line.norm() > 1e-12) backs.push_back(-line.normalized() * std::min(approach, 0.5 * line.norm()));
+  backs.push_back(up * approach);
+  const JointVector q_goal = goal_joints(cell, robot, m, q0, X_FP, X_BG);
+  if (const auto hits = guard.collisions_at(robot, q_goal); !hits.empty()) {  // no way in can help
+    guard.count_refusal();
+    std::string pairs;
+    for (const CollisionPair& p : hits) pairs += (pairs.empty() ? "" : "; ") + p.describe();
+    throw PathPlanningError(
+        internal::cat(what, ": ", robot.name(), ": the goal collides in every arm configuration: ", pairs),
+        PathPlanningError::Reason::goal_in_collision, hits.front());
+  }
+  for (std::size_t k = 0; k < backs.size(); ++k) {
+    const Pose X_BA(X_BG.rotation(), X_BG.translation() + backs[k]);
+    try {
+      const JointVector q_a = goal_joints(cell, robot, m, q_goal, X_FP, X_BA);
+      const Trajectory last = follow(cell, robot, q_a, X_FP, CartesianPath::line(X_BA, X_BG), m.goal());
+      if (auto blocked = guard.find_collision(robot, last, what + " (the detour's last stretch)")) throw *blocked;
+      const Trajectory to_a = guard.path(robot, q0, q_a, limits, what + " (detour)");
+      const std::array<Trajectory, 2> parts{to_a, last};
+      guard.count_detour();
+      return Trajectory(concatenate(parts, cell.control().cycle()));
+    } catch (const Error&) {
+      if (k + 1 < backs.size()) continue;
+      guard.count_refusal();  // the last way in: its error says why
+      throw;
+    }
+  }
+  throw InvalidArgument("line_detour: no way in");  // not reached: the loop returns or throws
 }
 
 }  // namespace
@@ -88,9 +160,15 @@ void RobotMotionStrategy::process(const CommandableObject& object, Command& comm
 
   Trajectory trajectory;
   std::string how;
+  MotionGuard* guard = cell.motion_guard();
+  const auto limits = scaled_limits(robot->model(), goal.speed);
   if (goal.kind == MotionKind::ptp) {
-    trajectory = plan_ptp_to(*robot, *motion, q0, X_FP, X_BG);
     how = "ptp";
+    Trajectory direct(plan_ptp(q0, goal_joints(cell, *robot, *motion, q0, X_FP, X_BG), limits));
+    bool planned = false;
+    trajectory = guard ? guard->ptp(*robot, std::move(direct), limits, internal::cat("ptp to ", goal.target.name()), &planned)
+                       : std::move(direct);
+    if (planned) how = "ptp planned around obstacles";
   } else {
     const Pose X_BP0 = robot->kinematics().flange_pose(q0) * X_FP;
     CartesianPath path;
@@ -108,19 +186,18 @@ void RobotMotionStrategy::process(const CommandableObject& object, Command& comm
       CommandReporter::succeed(command);
       return;
     }
-    CartesianTask task;
-    task.kinematics = &robot->kinematics();
-    task.q0 = q0;
-    task.X_FT = X_FP;
-    task.path = path;
-    task.name = robot->name();
-    CartesianOptions options;
-    options.cycle = control.cycle();
-    const JointLimits s_limits =
-        path_parameter_limits(cell.cartesian_limits(*robot), path.length(), path.angle(), goal.speed);
-    const char* label = goal.kind == MotionKind::lin ? "LIN" : "CIRC";
-    CartesianMotion planned = follow_path(task, s_limits, options, label);
-    trajectory = std::move(planned.trajectory);
+    trajectory = follow(cell, *robot, q0, X_FP, path, goal);
+    const std::string what = internal::cat(how, " to ", goal.target.name());
+    if (auto blocked = guard ? guard->find_collision(*robot, trajectory, what) : std::nullopt) {
+      const bool detour = goal.kind == MotionKind::lin && guard->options().line_detours &&
+                          guard->options().policy == CollisionPolicy::plan;
+      if (!detour) {
+        guard->count_refusal();
+        throw *blocked;
+      }
+      trajectory = line_detour(cell, *robot, *motion, q0, X_FP, X_BP0, X_BG, limits, what);
+      how = "lin with a planned detour (" + blocked->pair().describe() + " on the line)";
+    }
   }
   char buf[96];
   std::snprintf(buf, sizeof buf, " of %d joints, %.3f s", robot->dof(), trajectory.duration());

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <span>
+#include <type_traits>
 #include <variant>
 
 namespace centric {
@@ -20,7 +22,8 @@ namespace {
 
 using Geom = std::shared_ptr<fcl::CollisionGeometryd>;
 
-// The shape, every surface moved inwards by `inset` (where that leaves something; else the shape).
+// The shape, every surface moved inwards by `inset` (where that leaves something; else the shape);
+// a negative inset pads it (a box grows into a larger box: padded by at least that everywhere).
 Geom to_fcl(const Shape& shape, double inset = 0.0) {
   const auto in = [inset](double v, double by) { return v - by > 0.0 ? v - by : v; };
   if (const auto* b = std::get_if<Box>(&shape))
@@ -30,6 +33,27 @@ Geom to_fcl(const Shape& shape, double inset = 0.0) {
   if (const auto* s = std::get_if<Sphere>(&shape)) return std::make_shared<fcl::Sphered>(in(s->radius, inset));
   if (const auto* c = std::get_if<Capsule>(&shape)) return std::make_shared<fcl::Capsuled>(in(c->radius, inset), c->length);
   return nullptr;  // meshes: not loaded yet
+}
+
+// A shape's kind and dimensions, for telling whether an object's geometry changed.
+std::vector<double> signature(const std::vector<Geometry>& geometry) {
+  std::vector<double> out;
+  for (const Geometry& g : geometry) {
+    out.push_back(static_cast<double>(g.shape.index()));
+    std::visit(
+        [&](const auto& x) {
+          using T = std::decay_t<decltype(x)>;
+          if constexpr (std::is_same_v<T, Box>) out.insert(out.end(), {x.size.x(), x.size.y(), x.size.z()});
+          if constexpr (std::is_same_v<T, Cylinder> || std::is_same_v<T, Capsule>) out.insert(out.end(), {x.radius, x.length});
+          if constexpr (std::is_same_v<T, Sphere>) out.push_back(x.radius);
+          if constexpr (std::is_same_v<T, Mesh>) out.insert(out.end(), {x.scale.x(), x.scale.y(), x.scale.z()});
+        },
+        g.shape);
+    const auto& t = g.X_BG.translation();
+    const auto& q = g.X_BG.rotation();
+    out.insert(out.end(), {t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z()});
+  }
+  return out;
 }
 
 fcl::Transform3d to_fcl(const Pose& X) {
@@ -42,15 +66,17 @@ fcl::Transform3d to_fcl(const Pose& X) {
 struct ShapeEntry {
   Geom geom;
   Geom core;  // inset by half the contact tolerance: two cores overlap when the shapes penetrate
+  Geom padded;  // grown by the clearance (CollisionOptions::clearance > 0; else null)
   Pose X_BG;
   Eigen::Vector3d centre_G = Eigen::Vector3d::Zero();  // of its local bounding box, in its frame
   Eigen::Vector3d half_G = Eigen::Vector3d::Zero();    // that box's half extents
 };
 
-ShapeEntry entry(Geom geom, Geom core, const Pose& X_BG) {
+ShapeEntry entry(Geom geom, Geom core, Geom padded, const Pose& X_BG) {
   geom->computeLocalAABB();
   ShapeEntry s;
   s.core = std::move(core);
+  s.padded = std::move(padded);
   s.centre_G = geom->aabb_local.center();
   s.half_G = 0.5 * (geom->aabb_local.max_ - geom->aabb_local.min_);
   s.geom = std::move(geom);
@@ -68,6 +94,8 @@ struct Body {
   // Rigidly carried by a robot (a link, or an object hanging below one of its links): which.
   const Robot* carrier = nullptr;
   int carrier_link = -1;  // link index (dof + 1: the flange)
+  bool obstacle = false;  // named by set_obstacles()
+  std::vector<double> signature;  // of the object's geometry when its shapes were made
   Pose X_LB;              // the body in that link (or flange) frame
 };
 
@@ -120,6 +148,22 @@ bool collide(const Placed& a, const Placed& b) {
   return result.isCollision();
 }
 
+// Whether `a`, grown by its padding `pad`, reaches into b's core.
+bool closer_than(const Placed& a, const Placed& b, double pad) {
+  if (((a.centre - b.centre).cwiseAbs() - a.half - b.half).maxCoeff() > pad) return false;
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  fcl::collide(a.shape->padded.get(), a.T, b.shape->core.get(), b.T, request, result);
+  return result.isCollision();
+}
+
+// How far apart two shapes are [m] (0 when they touch or penetrate).
+double gap(const Placed& a, const Placed& b) {
+  fcl::DistanceRequestd request;
+  fcl::DistanceResultd result;
+  return std::max(0.0, fcl::distance(a.shape->geom.get(), a.T, b.shape->geom.get(), b.T, request, result));
+}
+
 // How deep the shapes penetrate [m], for reports (0 if they do not).
 double depth(const Placed& a, const Placed& b) {
   fcl::CollisionRequestd request(1, true);
@@ -166,6 +210,25 @@ struct CollisionWorld::Impl {
     return nullptr;
   }
 
+  Geom pad(const Shape& shape) const { return options.clearance > 0.0 ? to_fcl(shape, -options.clearance) : nullptr; }
+
+  // Whether the pair keeps the clearance (min_clearance, is_clear): a robot's link and a body it
+  // does not carry, two robots' bodies, or what a robot carries and an obstacle.
+  bool keeps_clear(std::size_t i, std::size_t j) const {
+    const Body& a = bodies[i];
+    const Body& b = bodies[j];
+    if ((!a.carrier && !b.carrier) || a.carrier == b.carrier) return false;  // not moved, or as one
+    if (a.robot || b.robot) return true;        // a link near anything it does not carry
+    if (a.obstacle || b.obstacle) return true;  // a tool or held piece near an obstacle
+    if (!a.carrier || !b.carrier) return false; // ... near a workpiece or fixture: may touch
+    // Two robots' tools and pieces, except a tool taking a piece the other holds (sharing it).
+    const auto kind = [](const Body& x) { return x.object ? x.object->kind() : ObjectKind::Robot; };
+    const bool takes = (kind(a) == ObjectKind::Tool) != (kind(b) == ObjectKind::Tool);
+    return !takes;
+  }
+
+  std::vector<std::string> obstacle_names;
+
   void add_bodies() {
     const FrameGraph& frames = world->frames();
     const double inset = 0.5 * options.contact_tolerance;
@@ -181,7 +244,7 @@ struct CollisionWorld::Impl {
         b.carrier = r;
         b.carrier_link = i;
         for (const Geometry& g : links[static_cast<std::size_t>(i)].collision)
-          if (Geom geom = to_fcl(g.shape)) b.shapes.push_back(entry(std::move(geom), to_fcl(g.shape, inset), g.X_BG));
+          if (Geom geom = to_fcl(g.shape)) b.shapes.push_back(entry(std::move(geom), to_fcl(g.shape, inset), pad(g.shape), g.X_BG));
         bodies.push_back(std::move(b));
       }
     }
@@ -192,13 +255,29 @@ struct CollisionWorld::Impl {
       b.name = o->name();
       b.frame = o->base();
       b.object = o;
+      b.obstacle = std::find(obstacle_names.begin(), obstacle_names.end(), b.name) != obstacle_names.end();
+      b.signature = signature(o->geometry());
       for (const Geometry& g : o->geometry())
-        if (Geom geom = to_fcl(g.shape)) b.shapes.push_back(entry(std::move(geom), to_fcl(g.shape, inset), g.X_BG));
+        if (Geom geom = to_fcl(g.shape)) b.shapes.push_back(entry(std::move(geom), to_fcl(g.shape, inset), pad(g.shape), g.X_BG));
       if (b.shapes.empty()) {
         if (!o->geometry().empty()) skipped.push_back(o->name());  // shapeless frames are not bodies
         continue;
       }
       bodies.push_back(std::move(b));
+    }
+  }
+
+  // New shapes for objects whose geometry changed (a box measured again: World::resize_box).
+  void reshape() {
+    const double inset = 0.5 * options.contact_tolerance;
+    for (Body& b : bodies) {
+      if (!b.object) continue;
+      std::vector<double> now = signature(b.object->geometry());
+      if (now == b.signature) continue;
+      b.signature = std::move(now);
+      b.shapes.clear();
+      for (const Geometry& g : b.object->geometry())
+        if (Geom geom = to_fcl(g.shape)) b.shapes.push_back(entry(std::move(geom), to_fcl(g.shape, inset), pad(g.shape), g.X_BG));
     }
   }
 
@@ -319,33 +398,39 @@ struct CollisionWorld::Impl {
     return false;
   }
 
-  // The first pair for `robot` at q: its links and what they carry placed from its kinematics,
-  // everything else as read by update().
+  // The first pair for robots[r] at qs[r] (all of them at once): their links and what they
+  // carry placed from their kinematics, everything else as read by update().
   // `report`: name the pair and its depth (else an empty pair says only that one collides).
-  std::optional<CollisionPair> first_for(const Robot& robot, const JointVector& q, bool report) const {
+  // `padded`: pairs that keep the clearance (keeps_clear) must also stay that far apart.
+  // `all`: every colliding pair goes there (and the search goes on).
+  std::optional<CollisionPair> first_for(std::span<const Robot* const> movers, std::span<const JointVector> qs,
+                                         bool report, bool padded = false,
+                                         std::vector<CollisionPair>* all = nullptr) const {
+    const double pad = padded ? options.clearance : 0.0;
     thread_local std::vector<Pose> X_BL;
     thread_local std::vector<std::size_t> moving;
     thread_local std::vector<int> slot;                // per body: its index in `moving`, or -1
     thread_local std::vector<std::vector<Placed>> at;  // per moving body
-    X_BL.resize(static_cast<std::size_t>(robot.dof() + 2));
-    robot.kinematics().forward(q, X_BL);
-    const Pose X_WR = world->frames().world_pose(robot.base());
+    thread_local std::vector<Bounds> at_bounds;
     moving.clear();
     slot.assign(n(), -1);
-    for (std::size_t i = 0; i < n(); ++i)
-      if (bodies[i].carrier == &robot) {
+    for (std::size_t r = 0; r < movers.size(); ++r) {
+      const Robot& robot = *movers[r];
+      X_BL.resize(static_cast<std::size_t>(robot.dof() + 2));
+      robot.kinematics().forward(qs[r], X_BL);
+      const Pose X_WR = world->frames().world_pose(robot.base());
+      for (std::size_t i = 0; i < n(); ++i) {
+        const Body& b = bodies[i];
+        if (b.carrier != &robot) continue;
         slot[i] = static_cast<int>(moving.size());
         moving.push_back(i);
+        const Pose X_WB = X_WR * X_BL[static_cast<std::size_t>(b.carrier_link)] * (b.robot ? Pose::identity() : b.X_LB);
+        at.resize(moving.size());
+        at_bounds.resize(moving.size());
+        at.back().clear();
+        for (const ShapeEntry& s : b.shapes) at.back().push_back(place(s, X_WB));
+        at_bounds.back() = bounds_of(at.back());
       }
-    thread_local std::vector<Bounds> at_bounds;
-    at.resize(moving.size());
-    at_bounds.resize(moving.size());
-    for (std::size_t k = 0; k < moving.size(); ++k) {
-      const Body& b = bodies[moving[k]];
-      const Pose X_WB = X_WR * X_BL[static_cast<std::size_t>(b.carrier_link)] * (b.robot ? Pose::identity() : b.X_LB);
-      at[k].clear();
-      for (const ShapeEntry& s : b.shapes) at[k].push_back(place(s, X_WB));
-      at_bounds[k] = bounds_of(at[k]);
     }
     for (std::size_t k = 0; k < moving.size(); ++k) {
       const std::size_t i = moving[k];
@@ -354,21 +439,82 @@ struct CollisionWorld::Impl {
         const int other = slot[j];
         if (other >= 0 && j < i) continue;  // that pair was checked from j's side
         const auto o = static_cast<std::size_t>(other);
-        if (!at_bounds[k].overlaps(other >= 0 ? at_bounds[o] : bounds[j]) || may_touch(i, j)) continue;
+        if (may_touch(i, j)) continue;
+        const bool clear = pad > 0.0 && keeps_clear(i, j);
+        Bounds near = at_bounds[k];
+        if (clear) {
+          near.lo.array() -= pad;
+          near.hi.array() += pad;
+        }
+        if (!near.overlaps(other >= 0 ? at_bounds[o] : bounds[j])) continue;
         const std::vector<Placed>& with = other >= 0 ? at[o] : placed[j];
+        if (clear && too_close(at[k], with, pad)) {
+          if (!report) return CollisionPair{};
+          double d = std::numeric_limits<double>::infinity();
+          for (const Placed& x : at[k])
+            for (const Placed& y : with) d = std::min(d, collide(x, y) ? -depth(x, y) : gap(x, y));
+          return CollisionPair{bodies[i].name, bodies[j].name, d};
+        }
         if (touch(at[k], with)) {
           if (!report) return CollisionPair{};
-          return CollisionPair{bodies[i].name, bodies[j].name, -deepest(at[k], with).value_or(0.0)};
+          // Cores that overlap penetrate by at least about the tolerance, whatever depth says.
+          const double d = std::max(deepest(at[k], with).value_or(0.0), options.contact_tolerance);
+          if (all) {
+            all->push_back(CollisionPair{bodies[i].name, bodies[j].name, -d});
+            continue;
+          }
+          return CollisionPair{bodies[i].name, bodies[j].name, -d};
         }
       }
     }
     return std::nullopt;
+  }
+  std::optional<CollisionPair> first_for(const Robot& robot, const JointVector& q, bool report,
+                                         bool padded = false) const {
+    const Robot* const one[] = {&robot};
+    return first_for(one, std::span<const JointVector>(&q, 1), report, padded);
+  }
+  static bool too_close(const std::vector<Placed>& a, const std::vector<Placed>& b, double pad) {
+    for (const Placed& x : a)
+      for (const Placed& y : b)
+        if (closer_than(x, y, pad)) return true;
+    return false;
+  }
+  // The closest of the pairs `counts` accepts (see min_distance, min_clearance).
+  template <class Counts>
+  std::optional<CollisionPair> closest_pair(double within, Counts counts) const {
+    const Impl& m = *this;
+    std::optional<CollisionPair> best;
+    for (std::size_t i = 0; i < m.n(); ++i)
+      for (std::size_t j = i + 1; j < m.n(); ++j) {
+        if (m.may_touch(i, j) || m.placed[i].empty() || m.placed[j].empty() || !counts(i, j)) continue;
+        Bounds grown = m.bounds[i];
+        grown.lo.array() -= within;
+        grown.hi.array() += within;
+        if (!grown.overlaps(m.bounds[j])) continue;
+        for (const Placed& a : m.placed[i])
+          for (const Placed& b : m.placed[j]) {
+            double d;
+            if (collide(a, b)) {
+              d = -depth(a, b);
+            } else {
+              fcl::DistanceRequestd request;
+              fcl::DistanceResultd result;
+              d = fcl::distance(a.shape->geom.get(), a.T, b.shape->geom.get(), b.T, request, result);
+              d = std::max(d, 0.0);  // touching
+            }
+            if (!best || d < best->distance) best = CollisionPair{m.bodies[i].name, m.bodies[j].name, d};
+          }
+      }
+    return best;
   }
 };
 
 CollisionWorld::CollisionWorld(const World& world, std::vector<const Robot*> robots, CollisionOptions options)
     : impl_(std::make_unique<Impl>()) {
   if (!(options.contact_tolerance >= 0.0)) throw InvalidArgument("CollisionWorld: contact_tolerance must be >= 0");
+  if (!(options.clearance >= 0.0) || !std::isfinite(options.clearance))
+    throw InvalidArgument("CollisionWorld: clearance must be >= 0 and finite");
   for (const Robot* r : robots)
     if (!r) throw InvalidArgument("CollisionWorld: null robot");
   impl_->world = &world;
@@ -384,6 +530,7 @@ CollisionWorld::~CollisionWorld() = default;
 
 void CollisionWorld::update() {
   impl_->drop_removed();
+  impl_->reshape();
   const std::size_t before = impl_->n();
   impl_->add_bodies();
   if (impl_->n() != before) {
@@ -404,37 +551,44 @@ std::vector<CollisionPair> CollisionWorld::collisions() const {
   for (std::size_t i = 0; i < m.n(); ++i)
     for (std::size_t j = i + 1; j < m.n(); ++j) {
       if (m.may_touch(i, j)) continue;
-      if (auto d = m.deepest(m.placed[i], m.placed[j])) out.push_back({m.bodies[i].name, m.bodies[j].name, -*d});
+      if (auto d = m.deepest(m.placed[i], m.placed[j]))
+        out.push_back({m.bodies[i].name, m.bodies[j].name, -std::max(*d, m.options.contact_tolerance)});
     }
   return out;
 }
 
 std::optional<CollisionPair> CollisionWorld::min_distance(double within) const {
-  const Impl& m = *impl_;
-  std::optional<CollisionPair> best;
-  for (std::size_t i = 0; i < m.n(); ++i)
-    for (std::size_t j = i + 1; j < m.n(); ++j) {
-      if (m.may_touch(i, j) || m.placed[i].empty() || m.placed[j].empty()) continue;
-      Bounds grown = m.bounds[i];
-      grown.lo.array() -= within;
-      grown.hi.array() += within;
-      if (!grown.overlaps(m.bounds[j])) continue;
-      for (const Placed& a : m.placed[i])
-        for (const Placed& b : m.placed[j]) {
-          double d;
-          if (collide(a, b)) {
-            d = -depth(a, b);
-          } else {
-            fcl::DistanceRequestd request;
-            fcl::DistanceResultd result;
-            d = fcl::distance(a.shape->geom.get(), a.T, b.shape->geom.get(), b.T, request, result);
-            d = std::max(d, 0.0);  // touching
-          }
-          if (!best || d < best->distance) best = CollisionPair{m.bodies[i].name, m.bodies[j].name, d};
-        }
-    }
-  return best;
+  return impl_->closest_pair(within, [](std::size_t, std::size_t) { return true; });
 }
+
+std::optional<CollisionPair> CollisionWorld::min_clearance(double within) const {
+  const Impl& m = *impl_;
+  return m.closest_pair(within, [&](std::size_t i, std::size_t j) { return m.keeps_clear(i, j); });
+}
+
+void CollisionWorld::set_obstacles(std::vector<std::string> names) {
+  Impl& m = *impl_;
+  m.obstacle_names = std::move(names);
+  for (Body& b : m.bodies)
+    b.obstacle = std::find(m.obstacle_names.begin(), m.obstacle_names.end(), b.name) != m.obstacle_names.end();
+}
+
+std::vector<CollisionPair> CollisionWorld::collisions_at(const Robot& robot, const JointVector& q) const {
+  std::vector<CollisionPair> all;
+  const Robot* const one[] = {&robot};
+  impl_->first_for(one, std::span<const JointVector>(&q, 1), true, false, &all);
+  return all;
+}
+
+bool CollisionWorld::is_clear(const Robot& robot, const JointVector& q) const {
+  return !impl_->first_for(robot, q, false, true);
+}
+
+std::optional<CollisionPair> CollisionWorld::first_too_close(const Robot& robot, const JointVector& q) const {
+  return impl_->first_for(robot, q, true, true);
+}
+
+double CollisionWorld::clearance() const { return impl_->options.clearance; }
 
 bool CollisionWorld::is_free(const Robot& robot, const JointVector& q) const {
   return !impl_->first_for(robot, q, false);
@@ -459,6 +613,120 @@ std::optional<CollisionWorld::TrajectoryCollision> CollisionWorld::first_collisi
     trajectory.sample(t, q, qd, qdd);
     if (auto hit = impl_->first_for(robot, q, true)) return TrajectoryCollision{*hit, t};
   }
+  return std::nullopt;
+}
+
+std::vector<double> CollisionWorld::motion_radii(const Robot& robot) const {
+  const Impl& m = *impl_;
+  const int dof = robot.dof();
+  const auto& joints = robot.model().joints;
+  std::vector<Pose> X_BL(static_cast<std::size_t>(dof + 2));
+  robot.kinematics().forward(robot.kinematics().middle(), X_BL);
+  // Link c (1..dof) has its origin on joint c-1's axis; the flange hangs from the last joint.
+  const auto axis_point = [&](int joint) { return X_BL[static_cast<std::size_t>(joint + 1)].translation(); };
+  const auto prismatic = [&](int joint) { return joints[static_cast<std::size_t>(joint)].type == JointType::Prismatic; };
+  // along[i]: the longest way from joint i's axis point to joint dof-1's, over all configurations.
+  std::vector<double> along(static_cast<std::size_t>(dof), 0.0);
+  for (int i = dof - 2; i >= 0; --i) {
+    double segment = (axis_point(i + 1) - axis_point(i)).norm();
+    if (prismatic(i + 1)) {
+      const JointLimits& l = joints[static_cast<std::size_t>(i + 1)].limits;
+      segment += std::abs(l.upper - l.lower);
+    }
+    along[static_cast<std::size_t>(i)] = along[static_cast<std::size_t>(i + 1)] + segment;
+  }
+  std::vector<double> r(static_cast<std::size_t>(dof), 0.0);
+  for (const Body& b : m.bodies) {
+    if (b.carrier != &robot || b.carrier_link < 1) continue;  // the base does not move
+    const int last = std::min(b.carrier_link, dof) - 1;        // the last joint that moves it
+    const Pose X_BB = X_BL[static_cast<std::size_t>(b.carrier_link)] * (b.robot ? Pose::identity() : b.X_LB);
+    double extent = 0.0;  // from that joint's axis point to the body's farthest bounding corner
+    for (const ShapeEntry& s : b.shapes)
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3d corner(c & 1 ? s.half_G.x() : -s.half_G.x(), c & 2 ? s.half_G.y() : -s.half_G.y(),
+                                     c & 4 ? s.half_G.z() : -s.half_G.z());
+        const Eigen::Vector3d p = X_BB * (s.X_BG * (s.centre_G + corner));
+        extent = std::max(extent, (p - axis_point(last)).norm());
+      }
+    for (int i = 0; i <= last; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      r[k] = prismatic(i) ? 1.0 : std::max(r[k], along[k] - along[static_cast<std::size_t>(last)] + extent);
+    }
+  }
+  return r;
+}
+
+std::optional<CollisionWorld::TrajectoryCollision> CollisionWorld::first_collision_within(const Robot& robot,
+                                                                                          const Trajectory& trajectory,
+                                                                                          double max_move,
+                                                                                          double cycle) const {
+  const Robot* const robots[] = {&robot};
+  return first_collision_within(robots, std::span<const Trajectory>(&trajectory, 1), max_move, cycle);
+}
+
+std::optional<CollisionWorld::TrajectoryCollision> CollisionWorld::first_collision_within(
+    std::span<const Robot* const> robots, std::span<const Trajectory> trajectories, double max_move,
+    double cycle) const {
+  if (!(max_move > 0.0) || !(cycle > 0.0))
+    throw InvalidArgument("CollisionWorld: the largest move between checks and the cycle must be > 0");
+  if (robots.size() != trajectories.size() || robots.empty())
+    throw InvalidArgument("CollisionWorld: one trajectory per robot, and at least one");
+  const std::size_t m = robots.size();
+  std::vector<std::vector<double>> radii(m);
+  double T = 0.0;
+  for (std::size_t r = 0; r < m; ++r) {
+    if (!robots[r]) throw InvalidArgument("CollisionWorld: null robot");
+    if (trajectories[r].dof() != robots[r]->dof())
+      throw InvalidArgument("CollisionWorld: a trajectory of " + std::to_string(trajectories[r].dof()) + " axes for '" +
+                            robots[r]->name() + "' (" + std::to_string(robots[r]->dof()) + " axes)");
+    radii[r] = motion_radii(*robots[r]);
+    T = std::max(T, trajectories[r].duration());
+  }
+  // Every robot's state at t (a trajectory that has ended rests at its goal).
+  std::vector<JointVector> q(m), q_prev(m), at(m);
+  JointVector qd, qdd;
+  const auto sample = [&](double t, std::vector<JointVector>& out) {
+    for (std::size_t r = 0; r < m; ++r) {
+      out[r].resize(robots[r]->dof());
+      qd.resize(robots[r]->dof());
+      qdd.resize(robots[r]->dof());
+      trajectories[r].sample(t, out[r], qd, qdd);
+    }
+  };
+  std::optional<TrajectoryCollision> hit;
+  const auto check = [&](double t) {
+    sample(t, at);
+    if (auto pair = impl_->first_for(robots, at, true)) hit = TrajectoryCollision{*pair, t};
+    return hit.has_value();
+  };
+  if (check(0.0)) return hit;
+  sample(0.0, q_prev);
+  const auto steps = static_cast<long long>(std::ceil(T / cycle - 1e-9));
+  double moved = 0.0;  // bound on the travel of any robot's point since the last check
+  double t_prev = 0.0;
+  for (long long k = 1; k <= steps; ++k) {
+    const double t = std::min(T, static_cast<double>(k) * cycle);
+    sample(t, q);
+    double step = 0.0;  // bound on the travel from t_prev to t (the fastest robot's)
+    for (std::size_t r = 0; r < m; ++r) {
+      double own = 0.0;
+      for (int i = 0; i < q[r].size(); ++i) own += radii[r][static_cast<std::size_t>(i)] * std::abs(q[r][i] - q_prev[r][i]);
+      step = std::max(step, own);
+    }
+    if (moved + step > max_move) {
+      if (moved > 0.0 && check(t_prev)) return hit;
+      moved = 0.0;
+      // Faster than max_move per cycle: checks in between, as if the cycle's travel were even.
+      const auto parts = static_cast<int>(std::ceil(step / max_move));
+      for (int j = 1; j < parts; ++j)
+        if (check(t_prev + (t - t_prev) * j / parts)) return hit;
+      if (parts > 1) step /= parts;
+    }
+    moved += step;
+    q_prev = q;
+    t_prev = t;
+  }
+  if (T > 0.0 && check(T)) return hit;
   return std::nullopt;
 }
 

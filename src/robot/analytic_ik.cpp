@@ -240,4 +240,32 @@ IkResult AnalyticIk::nearest(const Pose& X_BT, const JointVector& seed, const Po
   return result;
 }
 
+int AnalyticIk::all_near(const Pose& X_BT, const JointVector& seed, Solutions& out, const Pose& X_FT) const {
+  if (seed.size() != 6 || !seed.allFinite() || !finite(X_BT) || !finite(X_FT)) return 0;
+  RawSolutions raw;
+  const int n = impl_->raw(X_BT * X_FT.inverse(), raw);
+  std::array<double, kMaxSolutions> distance{};
+  int kept = 0;
+  JointVector q(6);
+  for (int s = 0; s < n; ++s) {
+    const Joints6& r = raw[static_cast<std::size_t>(s)];
+    bool fits = true;
+    for (std::size_t i = 0; i < 6 && fits; ++i) {
+      const auto k = static_cast<Eigen::Index>(i);
+      fits = wrap_near(r[i], impl_->lower[i], impl_->upper[i], seed[k], q[k]);
+    }
+    if (!fits) continue;
+    // Insertion by distance: at most eight.
+    const double d = (q - seed).squaredNorm();
+    int at = kept++;
+    for (; at > 0 && distance[static_cast<std::size_t>(at - 1)] > d; --at) {
+      distance[static_cast<std::size_t>(at)] = distance[static_cast<std::size_t>(at - 1)];
+      out[static_cast<std::size_t>(at)] = out[static_cast<std::size_t>(at - 1)];
+    }
+    distance[static_cast<std::size_t>(at)] = d;
+    out[static_cast<std::size_t>(at)] = q;
+  }
+  return kept;
+}
+
 }  // namespace centric

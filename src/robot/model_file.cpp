@@ -184,6 +184,23 @@ RobotModel load_model_file(const std::string& path) {
     }
     cover_links_with_capsules(m, values);
   }
+  if (const YAML::Node capsules = root["collision_capsules"]) {
+    if (root["collision_radii"]) r.fail(capsules, "give collision_radii or collision_capsules, not both");
+    if (!capsules.IsSequence() || capsules.size() == 0) r.fail(capsules, "collision_capsules must be a non-empty list");
+    for (std::size_t k = 0; k < capsules.size(); ++k) {
+      const YAML::Node c = capsules[k];
+      const std::string ctx = "collision_capsules[" + std::to_string(k) + "]";
+      if (!c.IsMap()) r.fail(c, ctx + " must be a map with link, from, to, radius");
+      const double link = r.number(c, "link", ctx);
+      if (link != std::floor(link) || link < 0 || link >= static_cast<double>(m.links.size()))
+        r.fail(c["link"], ctx + ": link must be 0 (the base) to " + std::to_string(m.links.size() - 1));
+      const double radius = r.number(c, "radius", ctx);
+      if (!(radius > 0.0)) r.fail(c["radius"], ctx + ": radius must be > 0");
+      m.links[static_cast<std::size_t>(link)].collision.push_back(
+          capsule_between(r.vector3(r.required(c, "from", ctx), ctx + " 'from'"),
+                          r.vector3(r.required(c, "to", ctx), ctx + " 'to'"), radius));
+    }
+  }
 
   if (chain == "dh") m.ur = detect_ur(rows, X_lastDH_flange);
   if (const YAML::Node o = root["opw"]) {

@@ -94,6 +94,15 @@ RobotModel RobotModel::builtin(std::string_view id) {
 
 RobotModel RobotModel::load(const std::string& path) { return internal::load_model_file(path); }
 
+Geometry capsule_between(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double radius) {
+  const Eigen::Vector3d axis = to - from;
+  const double length = axis.norm();
+  // The capsule's z along the segment, centred on it.
+  const Eigen::Quaterniond q = length > 0.0 ? Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis)
+                                            : Eigen::Quaterniond::Identity();
+  return Geometry{Capsule{radius, length}, Pose(q, 0.5 * (from + to))};
+}
+
 void cover_links_with_capsules(RobotModel& model, const std::vector<double>& radii) {
   if (radii.size() != model.links.size())
     throw InvalidArgument("cover_links_with_capsules: " + std::to_string(radii.size()) + " radii for " +
@@ -101,12 +110,7 @@ void cover_links_with_capsules(RobotModel& model, const std::vector<double>& rad
   for (std::size_t i = 0; i < model.links.size(); ++i) {
     const Eigen::Vector3d to =
         i < model.joints.size() ? model.joints[i].X_PJ.translation() : model.X_LF.translation();
-    const double length = to.norm();
-    // The capsule's z along the segment, centred on it.
-    const Eigen::Vector3d z = length > 0.0 ? Eigen::Vector3d(to / length) : Eigen::Vector3d::UnitZ();
-    const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), z);
-    model.links[i].collision = {Geometry{Capsule{radii[i], length}, Pose::from_rotation(q) *
-                                                                        Pose::from_translation(0, 0, 0.5 * length)}};
+    model.links[i].collision = {capsule_between(Eigen::Vector3d::Zero(), to, radii[i])};
   }
 }
 

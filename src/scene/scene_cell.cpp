@@ -1,5 +1,7 @@
 #include "centric/scene/scene_cell.hpp"
 
+#include "centric/planning/motion_guard.hpp"
+
 #include "centric/robot/robot_model.hpp"
 #include "centric/robot/urdf_import.hpp"
 #include "centric/scene/scene_error.hpp"
@@ -281,6 +283,27 @@ void SceneCell::build() {
     for (const auto& r : robots_)
       if (world_.parent_object(g->object()) == &r->object()) directory_->add(*r, *g);
   cell_->set_resting_strategy(std::make_shared<PickStrategy>(directory_));
+
+  const CollisionsDescription& c = description_.collisions;
+  if (c.policy != CollisionPolicy::off) {
+    MotionGuardOptions guard;
+    guard.policy = c.policy;
+    guard.line_detours = c.line_detours;
+    guard.detour_approach = c.detour_approach;
+    guard.max_move = c.max_move;
+    guard.cycle = options.cycle;
+    guard.planning.time_limit = c.planning_time;
+    guard.collision.clearance = c.clearance;
+    std::vector<std::string> obstacles;
+    for (const Entry& e : objects_)
+      if (e.role == SceneObjectRole::obstacle) obstacles.push_back(e.object->name());
+    std::vector<const Robot*> robots;
+    for (const auto& r : robots_) robots.push_back(r.get());
+    std::vector<const Gripper*> grippers;
+    for (const auto& g : grippers_) grippers.push_back(g.get());
+    cell_->set_motion_guard(
+        std::make_shared<MotionGuard>(world_, std::move(robots), std::move(grippers), guard, std::move(obstacles)));
+  }
 }
 
 }  // namespace centric::scene

@@ -20,13 +20,14 @@ namespace centric::scene {
 using detail::Diagnostics;
 using detail::MapReader;
 using detail::Range;
+using detail::describe;
 using internal::cat;
 
 namespace {
 
 const std::vector<std::string_view> kTopLevelKeys = {"scene",      "description", "control",   "robots", "grippers",
                                                      "workpieces", "fixtures",    "obstacles", "frames", "task",
-                                                     "task_file"};
+                                                     "task_file", "collisions"};
 
 void read_control(const MapReader& top, ControlDescription& control) {
   const YAML::Node* node = top.find("control");
@@ -36,6 +37,37 @@ void read_control(const MapReader& top, ControlDescription& control) {
   control.cycle = m.number("cycle", Range::positive).value_or(control.cycle);
   control.following_error_limit =
       m.number("following_error_limit", Range::positive).value_or(control.following_error_limit);
+}
+
+void read_collisions(const MapReader& top, CollisionsDescription& collisions) {
+  const YAML::Node* node = top.find("collisions");
+  collisions.where = top.value_where("collisions");
+  if (!node || node->IsNull()) return;
+  Diagnostics& d = top.diagnostics();
+  const MapReader m(d, *node, collisions.where, "'collisions'",
+                    {"policy", "line_detours", "detour_approach", "max_move", "planning_time", "clearance"});
+  if (auto policy = m.string("policy")) {
+    if (*policy == "off")
+      collisions.policy = CollisionPolicy::off;
+    else if (*policy == "check")
+      collisions.policy = CollisionPolicy::check;
+    else if (*policy == "plan")
+      collisions.policy = CollisionPolicy::plan;
+    else
+      d.error(m.value_where("policy"), cat("'policy' of 'collisions' must be one of: off, check, plan, got ",
+                                            describe(*m.find("policy"))));
+  }
+  if (auto detours = m.string("line_detours")) {
+    if (*detours == "true" || *detours == "false")
+      collisions.line_detours = *detours == "true";
+    else
+      d.error(m.value_where("line_detours"),
+              cat("'line_detours' of 'collisions' must be true or false, got ", describe(*m.find("line_detours"))));
+  }
+  collisions.detour_approach = m.number("detour_approach", Range::positive).value_or(collisions.detour_approach);
+  collisions.max_move = m.number("max_move", Range::positive).value_or(collisions.max_move);
+  collisions.planning_time = m.number("planning_time", Range::positive).value_or(collisions.planning_time);
+  collisions.clearance = m.number("clearance", Range::non_negative).value_or(collisions.clearance);
 }
 
 // Calls read(item, index) for each item of the list `key`.
@@ -58,6 +90,8 @@ void read_top_level(const MapReader& top, const std::string& file, SceneDescript
       if (auto text = top.string("description")) scene.description = *text;
     } else if (key == "control") {
       read_control(top, scene.control);
+    } else if (key == "collisions") {
+      read_collisions(top, scene.collisions);
     } else if (key == "robots") {
       for_each_item(top, key, [&](const YAML::Node& n, std::size_t i) { scene.robots.push_back(read_robot(c, n, i)); });
     } else if (key == "grippers") {

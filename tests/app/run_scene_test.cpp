@@ -34,6 +34,14 @@ Pose pose_of(const nlohmann::json& p) {
                          Eigen::Vector3d(x[0].get<double>(), x[1].get<double>(), x[2].get<double>()));
 }
 
+// A copy of a shipped scene elsewhere: its task file named where it is in the source tree.
+std::string with_task_file_from_the_source_tree(std::string yaml) {
+  const std::string key = "task_file: tasks/";
+  const auto at = yaml.find(key);
+  if (at != std::string::npos) yaml.replace(at, key.size(), "task_file: " + kSource + "/scenes/tasks/");
+  return yaml;
+}
+
 TEST(CentricRun, StackingSceneSucceedsAndWritesItsOutputs) {
   const fs::path out = fresh_dir("stacking");
   RunOptions options;
@@ -102,7 +110,7 @@ TEST(CentricRun, FailingTaskExitsNonZeroAndSaysWhichStepAndWhy) {
   std::ifstream stacking(kSource + "/scenes/stacking.yaml");
   std::stringstream text;
   text << stacking.rdbuf();
-  std::string yaml = text.str();
+  std::string yaml = with_task_file_from_the_source_tree(text.str());
   // box2 out of reach: 5 m away.
   yaml.replace(yaml.find("[0.7, -0.35, 0.15]"), 18, "[5.0, -0.35, 0.15]");
   std::ofstream(scene) << yaml;
@@ -111,7 +119,7 @@ TEST(CentricRun, FailingTaskExitsNonZeroAndSaysWhichStepAndWhy) {
   options.out = (dir / "out").string();
   std::ostringstream progress, errors;
   EXPECT_EQ(run_scene(options, progress, errors), exit_task_failed);
-  EXPECT_THAT(errors.str(), HasSubstr(scene.string() + ":33:"));
+  EXPECT_THAT(errors.str(), HasSubstr("scenes/tasks/stacking.yaml:6:"));  // the step, in the task file
   EXPECT_THAT(errors.str(), HasSubstr("step 'move box1/bottom onto box2/top (lin)' failed"));
   std::ifstream in(dir / "out" / "summary.json");
   const nlohmann::json s = nlohmann::json::parse(in);
@@ -160,14 +168,18 @@ TEST(CentricRun, TheCollisionCheckFindsAPlateInTheWayAndPassesTheShippedScene) {
     const nlohmann::json s = nlohmann::json::parse(in);
     EXPECT_EQ(s.at("collision_check").at("collisions").size(), 0u) << s.at("collision_check").dump();
     EXPECT_EQ(s.at("collision_check").at("every_cycles"), 5);
-    EXPECT_NEAR(s.at("min_clearance_m").get<double>(), 0.0, 1e-4);  // box1 stands on box2
+    // Placing and gripping are contacts, not clearance: the wrist keeps a cup's length above box1.
+    EXPECT_NEAR(s.at("min_clearance_m").get<double>(), 0.12, 2e-3);
   }
-  // The same cell with a plate 10 cm above box2: box1 goes through it on its way down.
+  // The same cell with a plate 10 cm above box2: box1 goes through it on its way down (the
+  // trajectories unchecked, so that the independent check is what finds it).
   const fs::path out = fresh_dir("collisions_plate");
   fs::create_directories(out);
   std::ifstream shipped(kSource + "/scenes/stacking.yaml");
+  std::stringstream shipped_text;
+  shipped_text << shipped.rdbuf();
   std::stringstream text;
-  text << shipped.rdbuf()
+  text << with_task_file_from_the_source_tree(shipped_text.str()) << "\ncollisions: {policy: off}\n"
        << "\nobstacles:\n  - name: plate\n    pose: {xyz: [0.7, -0.35, 0.4], rpy: [0, 0, 0.4]}\n"
           "    shapes:\n      - box: [0.5, 0.5, 0.02]\n";
   const fs::path scene = out / "plate.yaml";

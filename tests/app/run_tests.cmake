@@ -41,3 +41,9 @@ add_test(NAME app.cli_run_palletizing
                  --out ${CMAKE_CURRENT_BINARY_DIR}/cli_palletizing)
 set_tests_properties(app.cli_run_palletizing PROPERTIES
   PASS_REGULAR_EXPRESSION "succeeded: 29 step\\(s\\) by left, right" TIMEOUT 600)
+
+# Issue 8's scene as a user runs it: the stacking task around a wall, checked at every cycle.
+add_test(NAME app.cli_run_obstacle
+         COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/obstacle.yaml --collisions --collision-every 1
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_obstacle)
+set_tests_properties(app.cli_run_obstacle PROPERTIES PASS_REGULAR_EXPRESSION "succeeded: 3 step\\(s\\) by ur10e")

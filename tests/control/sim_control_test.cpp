@@ -160,11 +160,11 @@ TEST(SimControl, RefusesWithNames) {
   wide[0] += 6.0;
   EXPECT_TRUE(throws<ControlError>([&] { control.execute(cell.a, plan_ptp(home, wide, fast)); },
                                    {"robot 'ur10e'", "velocity limit", "(axis ", "exceeds 2.094395 rad/s", "at t="}));
-  // Position beyond a joint range (ur5e elbow: +-2 pi).
+  // Position beyond a joint range (ur5e elbow: +-pi, where the arm would fold onto itself).
   JointVector far = cell.c.joint_positions();
-  far[2] = 6.5;
+  far[2] = 3.5;
   EXPECT_TRUE(throws<ControlError>([&] { control.execute(cell.c, ptp(cell.c, cell.c.joint_positions(), far)); },
-                                   {"robot 'ur5e'", "position limit", "joint 'elbow' (axis 2)", "is above the upper limit 6.283185 rad"}));
+                                   {"robot 'ur5e'", "position limit", "joint 'elbow' (axis 2)", "is above the upper limit 3.141593 rad"}));
   // Unknown, wrong size, twice in one execution.
   EXPECT_TRUE(throws<ControlError>([&] { control.execute(cell.b, ptp(cell.b, home, target_a())); },
                                    {"robot 'ur10e_b'", "not known"}));

@@ -9,3 +9,6 @@ target_compile_definitions(variations_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJEC
 centric_test(palletizing_tests ${CMAKE_CURRENT_SOURCE_DIR}/palletizing_test.cpp)
 target_link_libraries(palletizing_tests PRIVATE GTest::gmock)
 target_compile_definitions(palletizing_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+centric_test(obstacle_tests ${CMAKE_CURRENT_SOURCE_DIR}/obstacle_test.cpp)
+target_link_libraries(obstacle_tests PRIVATE GTest::gmock)
+target_compile_definitions(obstacle_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

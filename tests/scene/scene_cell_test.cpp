@@ -63,7 +63,8 @@ TEST(SceneCell, StackingSceneBuildsThePapersCell) {
   ASSERT_EQ(task.steps.size(), 3u);
   EXPECT_EQ(task.steps[0].text, "move box1/bottom onto box2/top (lin)");
   EXPECT_EQ(task.steps[1].text, "release box1 onto box2");
-  EXPECT_EQ(task.steps[0].where.line, 33);
+  EXPECT_EQ(task.steps[0].where.line, 6);  // in tasks/stacking.yaml
+  EXPECT_EQ(task.steps[0].where.file.substr(task.steps[0].where.file.size() - 19), "tasks/stacking.yaml");
 }
 
 TEST(SceneCell, StackingTaskPutsBox1OnBox2AndLetsGo) {

@@ -52,8 +52,8 @@ TEST(SceneDocs, ConceptsPageShowsTheStackingTask) {
   text << in.rdbuf();
   const auto blocks = yaml_blocks(text.str());
   ASSERT_EQ(blocks.size(), 1u);
-  // The concepts page quotes the stacking scene's first step; the scene must still say it.
-  std::ifstream scene(std::string(CENTRIC_SOURCE_DIR) + "/scenes/stacking.yaml");
+  // The concepts page quotes the stacking task's first step; the task file must still say it.
+  std::ifstream scene(std::string(CENTRIC_SOURCE_DIR) + "/scenes/tasks/stacking.yaml");
   std::stringstream scene_text;
   scene_text << scene.rdbuf();
   EXPECT_NE(scene_text.str().find("- move: {frame: box1/bottom, onto: box2/top}"), std::string::npos);

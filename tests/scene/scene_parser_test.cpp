@@ -365,7 +365,7 @@ TEST(SceneParserErrors, UnknownKeyNamesTheKeyTheElementAndTheAllowedKeys) {
 TEST(SceneParserErrors, UnknownKeysAtTheTopAndInNestedMappings) {
   EXPECT_THAT(errors_of("scene: a\nrobts: []\n"),
               HasSubstr("t.yaml:2:1: error: unknown key 'robts' in the scene (expected one of: scene, description, "
-                        "control, robots, grippers, workpieces, fixtures, obstacles, frames, task, task_file)"));
+                        "control, robots, grippers, workpieces, fixtures, obstacles, frames, task, task_file, collisions)"));
   EXPECT_THAT(errors_of(workpiece("    size: [1, 1, 1]\n    mass: 1\n    pose: {xzy: [0, 0, 1]}\n")),
               HasSubstr("t.yaml:5:12: error: unknown key 'xzy' in 'pose' of workpiece 'box1' "
                         "(expected one of: parent, xyz, rpy, rpy_deg)"));

@@ -23,6 +23,8 @@
 
 namespace centric {
 
+class MotionGuard;
+
 class Cell {
  public:
   Cell(World& world, RobotControl& control);
@@ -65,6 +67,11 @@ class Cell {
   /// The tally the commands add to (see planning_tally.hpp).
   std::shared_ptr<PlanningTally> planning_tally() const { return planning_; }
 
+  /// The collision check every robot trajectory passes before it is executed (see
+  /// motion_guard.hpp), or null: trajectories go unchecked. Set before commands run.
+  void set_motion_guard(std::shared_ptr<MotionGuard> guard) { guard_ = std::move(guard); }
+  MotionGuard* motion_guard() const { return guard_.get(); }
+
   /// Cartesian limits of lines and arcs (per robot if set, else the cell's default).
   CartesianLimits cartesian_limits(const Robot& robot) const;
   void set_cartesian_limits(CartesianLimits limits) { cartesian_limits_ = limits; }
@@ -84,6 +91,7 @@ class Cell {
   std::shared_ptr<Transformation> geometric_;
   CartesianLimits cartesian_limits_;
   std::shared_ptr<PlanningTally> planning_ = std::make_shared<PlanningTally>();
+  std::shared_ptr<MotionGuard> guard_;
 };
 
 }  // namespace centric

@@ -25,6 +25,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,6 +38,7 @@ class World;
 
 struct CollisionOptions {
   double contact_tolerance = 1e-4;  // [m] penetration up to about this is contact, not collision
+  double clearance = 0.0;           // [m] the distance is_clear() keeps (pairs of min_clearance)
 };
 
 /// Two bodies and how far apart they are: `distance` < 0 is a penetration depth. Bodies are
@@ -55,7 +57,8 @@ class CollisionWorld {
   CollisionWorld& operator=(const CollisionWorld&) = delete;
 
   /// Reads every body's pose and what hangs from what again (after attaching, releasing,
-  /// moving, adding or removing objects: their bodies are added or dropped).
+  /// moving, adding or removing objects: their bodies are added or dropped; an object whose
+  /// geometry changed, a box measured again, gets new shapes).
   void update();
 
   /// Pairs that penetrate deeper than the tolerance now (allowed pairs excluded).
@@ -64,10 +67,29 @@ class CollisionWorld {
   /// only pairs whose bounds come within `within` [m] of each other are measured (none: nullopt).
   std::optional<CollisionPair> min_distance(double within = std::numeric_limits<double>::infinity()) const;
 
+  /// The robots' clearance now: the closest pair, as min_distance, of a robot's link and any
+  /// body it does not carry, or of what a robot carries (its tools, held pieces) and an obstacle
+  /// (set_obstacles) or another robot's body. Left out are the contacts a task makes on
+  /// purpose (a tool or a held piece touching a workpiece or a fixture: gripping, placing), a
+  /// robot's bodies among themselves (its wrist links sit millimetres apart by design; self
+  /// collisions are still collisions), and bodies no robot moves (a box resting on another).
+  std::optional<CollisionPair> min_clearance(double within = std::numeric_limits<double>::infinity()) const;
+  /// The bodies that are obstacles (scene obstacles): what a robot's tools and held pieces keep
+  /// clear of (fixtures and workpieces they may touch: they grip and place on them).
+  void set_obstacles(std::vector<std::string> names);
+
   /// `robot` at joint values q, everything else where it is: true if nothing collides.
   bool is_free(const Robot& robot, const JointVector& q) const;
   /// The first collision found for `robot` at q, if any.
   std::optional<CollisionPair> first_collision(const Robot& robot, const JointVector& q) const;
+  /// Every pair that collides with `robot` at q (its bodies against everything else).
+  std::vector<CollisionPair> collisions_at(const Robot& robot, const JointVector& q) const;
+  /// is_free, and the pairs of min_clearance at least CollisionOptions::clearance apart (their
+  /// shapes padded by it: a box's corners count as sharp, so up to sqrt(3) times that there).
+  bool is_clear(const Robot& robot, const JointVector& q) const;
+  /// The first pair that collides or comes closer than the clearance, with its distance.
+  std::optional<CollisionPair> first_too_close(const Robot& robot, const JointVector& q) const;
+  double clearance() const;
 
   /// The earliest collision of `robot` moving along `trajectory` (everything else where it is),
   /// checked at every `step` [s] from its start and at its end: the pair and the time [s] into
@@ -81,6 +103,27 @@ class CollisionWorld {
   };
   std::optional<TrajectoryCollision> first_collision(const Robot& robot, const Trajectory& trajectory,
                                                      double step) const;
+
+  /// Per joint i, how far a point of `robot`'s moving bodies (its links and what they carry as
+  /// of the last update()) can move per unit of q[i] [m/rad; 1 for a prismatic joint], for any
+  /// configuration: a change dq moves no such point further than sum_i r[i] |dq[i]|. Taken from
+  /// the chain's lengths (the distances between consecutive joint axes' points do not change)
+  /// and the bodies' bounding boxes.
+  std::vector<double> motion_radii(const Robot& robot) const;
+
+  /// The earliest collision along `trajectory`, checked densely enough that no point of the
+  /// robot's moving bodies travels more than `max_move` [m] between two checks (motion_radii
+  /// applied to the joints' travel, summed cycle by cycle at `cycle` [s]), and at the end.
+  /// InvalidArgument for max_move or cycle not > 0, or a trajectory of another robot's size.
+  std::optional<TrajectoryCollision> first_collision_within(const Robot& robot, const Trajectory& trajectory,
+                                                            double max_move, double cycle = 1e-3) const;
+
+  /// The same for several robots moving at once, robots[r] along trajectories[r] (one that
+  /// ends first rests at its goal): their links and what they carry against everything else and
+  /// against each other; the check spacing is set by the fastest of them.
+  std::optional<TrajectoryCollision> first_collision_within(std::span<const Robot* const> robots,
+                                                            std::span<const Trajectory> trajectories, double max_move,
+                                                            double cycle = 1e-3) const;
 
   /// The cell's grippers: a piece counts as held by every one of them that holds it (a second
   /// holder of a shared piece holds it as a constraint, which the frame graph does not show).

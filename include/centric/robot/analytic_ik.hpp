@@ -49,6 +49,10 @@ class AnalyticIk {
   /// values, or a non-finite pose). Position and orientation errors are those of q.
   /// Allocation-free.
   IkResult nearest(const Pose& X_BT, const JointVector& seed, const Pose& X_FT = Pose::identity()) const;
+  /// Every solution within the limits placing X_FT at X_BT, each joint's whole turn nearest the
+  /// seed, ordered by distance from the seed (nearest first): out[0, n), returns n (0: none, or
+  /// invalid input). For a caller that must skip some (a goal that collides). Allocation-free.
+  int all_near(const Pose& X_BT, const JointVector& seed, Solutions& out, const Pose& X_FT = Pose::identity()) const;
 
   const Kinematics& kinematics() const { return *kinematics_; }
 

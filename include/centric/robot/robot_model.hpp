@@ -84,4 +84,8 @@ struct RobotModel {
 /// radii.size() must be links.size() (InvalidArgument).
 void cover_links_with_capsules(RobotModel& model, const std::vector<double>& radii);
 
+/// A capsule of `radius` around the segment from `from` to `to` (in the link's frame); a sphere
+/// when they coincide. Model files list these as `collision_capsules`.
+Geometry capsule_between(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double radius);
+
 }  // namespace centric

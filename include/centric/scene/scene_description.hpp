@@ -6,6 +6,7 @@
 #pragma once
 
 #include "centric/math/pose.hpp"
+#include "centric/planning/collision_policy.hpp"
 
 #include <Eigen/Core>
 
@@ -165,11 +166,23 @@ struct ControlDescription {
   double following_error_limit = 0.01;   // [rad or m]
 };
 
+/// `collisions:` how robot trajectories are checked before they run (see motion_guard.hpp).
+struct CollisionsDescription {
+  CollisionPolicy policy = CollisionPolicy::plan;
+  bool line_detours = false;
+  double detour_approach = 0.1;  // [m]
+  double max_move = 0.005;       // [m]
+  double planning_time = 1.0;    // [s] per search
+  double clearance = 0.01;       // [m] planned paths keep this from obstacles and other robots
+  SourceLocation where;
+};
+
 struct SceneDescription {
   std::string name;         // `scene:`; default: the file's stem
   std::string description;  // free text
   std::string file;         // as given to load_scene
   ControlDescription control;
+  CollisionsDescription collisions;
   std::vector<RobotDescription> robots;
   std::vector<GripperDescription> grippers;
   std::vector<WorkpieceDescription> workpieces;
