@@ -286,6 +286,30 @@ TEST(SceneParser, DefaultsApplyToAMinimalScene) {
   EXPECT_TRUE(empty_lists.task.empty());
 }
 
+TEST(SceneParser, CollisionsSectionReadsWithDefaultsAndNamesBadValues) {
+  const SceneDescription defaults = parse_scene("robots: []\n", "t.yaml");
+  EXPECT_EQ(defaults.collisions.policy, CollisionPolicy::plan);
+  EXPECT_FALSE(defaults.collisions.line_detours);
+  EXPECT_DOUBLE_EQ(defaults.collisions.clearance, 0.01);
+  EXPECT_DOUBLE_EQ(defaults.collisions.max_move, 0.005);
+  const SceneDescription s = parse_scene(
+      "collisions: {policy: check, line_detours: true, detour_approach: 0.2, clearance: 0, max_move: 0.002, "
+      "planning_time: 3}\n",
+      "t.yaml");
+  EXPECT_EQ(s.collisions.policy, CollisionPolicy::check);
+  EXPECT_TRUE(s.collisions.line_detours);
+  EXPECT_DOUBLE_EQ(s.collisions.detour_approach, 0.2);
+  EXPECT_DOUBLE_EQ(s.collisions.clearance, 0.0);
+  EXPECT_DOUBLE_EQ(s.collisions.max_move, 0.002);
+  EXPECT_DOUBLE_EQ(s.collisions.planning_time, 3.0);
+  EXPECT_THAT(errors_of("collisions:\n  policy: avoid\n"),
+              HasSubstr("t.yaml:2:11: error: 'policy' of 'collisions' must be one of: off, check, plan, got 'avoid'"));
+  EXPECT_THAT(errors_of("collisions: {line_detours: maybe}\n"),
+              HasSubstr("'line_detours' of 'collisions' must be true or false"));
+  EXPECT_THAT(errors_of("collisions: {max_move: 0}\n"), HasSubstr("max_move"));
+  EXPECT_THAT(errors_of("collisions: {clearence: 0.02}\n"), HasSubstr("unknown key 'clearence'"));
+}
+
 TEST(SceneParser, AbsoluteUrdfPathsStayAsWritten) {
   const SceneDescription s = parse_scene("robots:\n  - {name: r, urdf: /opt/r.urdf}\n", "cells/t.yaml");
   EXPECT_EQ(s.robots[0].urdf_resolved, "/opt/r.urdf");
