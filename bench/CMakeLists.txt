@@ -54,10 +54,12 @@ set_target_properties(palletizing PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT
 # thread (see the file's header); `--summary` prints one JSON object.
 add_executable(collision collision.cpp)
 target_link_libraries(collision PRIVATE centric::centric centric_warnings)
+target_include_directories(collision PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/ur_holding_box.hpp
 set_target_properties(collision PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")
 
 # `planning`: plan_joint_path (OMPL RRTConnect, centric's checks, shortcutting) on 100 seeded
 # obstacle problems in shelf, wall and pallet cells; `--summary` prints one JSON object.
 add_executable(planning planning.cpp)
 target_link_libraries(planning PRIVATE centric::centric centric_warnings)
+target_include_directories(planning PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/ur_holding_box.hpp
 set_target_properties(planning PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")

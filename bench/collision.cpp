@@ -10,7 +10,7 @@
 //
 // Usage: collision [--summary] [--seconds S]
 #include "centric/planning/collision_world.hpp"
-#include "arm_cell.hpp"
+#include "support/ur_holding_box.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -26,8 +26,8 @@ namespace {
 
 using namespace centric;
 
-struct Cell : bench::ArmWithBox {
-  Cell() {
+struct Cell : test_support::UrHoldingBox {
+  Cell() : UrHoldingBox("held", {0.3, 0.2, 0.2}, 3.0) {
     std::mt19937_64 rng(42);
     std::uniform_real_distribution<double> angle(-3.14159, 3.14159), radius(0.45, 1.4), height(0.0, 1.2),
         edge(0.1, 0.4);

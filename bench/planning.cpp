@@ -13,7 +13,7 @@
 //
 // Usage: planning [--summary] [--problems N]
 #include "centric/planning/joint_path_planner.hpp"
-#include "arm_cell.hpp"
+#include "support/ur_holding_box.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -33,7 +33,7 @@ using namespace centric;
 enum class Kind { shelf, wall, pallet };
 const char* name(Kind k) { return k == Kind::shelf ? "shelf" : k == Kind::wall ? "wall" : "pallet"; }
 
-struct Cell : bench::ArmWithBox {
+struct Cell : test_support::UrHoldingBox {
   int fixtures = 0;
 
   void fixture(const Eigen::Vector3d& size, const Pose& X_W) {
@@ -44,7 +44,7 @@ struct Cell : bench::ArmWithBox {
     world.add_object(std::move(d), X_W);
   }
 
-  explicit Cell(Kind kind) {
+  explicit Cell(Kind kind) : UrHoldingBox("held", {0.3, 0.2, 0.2}, 3.0) {
     fixture({3.0, 3.0, 0.02}, Pose::from_translation(0, 0, -0.03));  // the floor, 2 cm below the base
     switch (kind) {
       case Kind::shelf:

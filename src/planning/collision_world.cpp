@@ -157,13 +157,6 @@ bool closer_than(const Placed& a, const Placed& b, double pad) {
   return result.isCollision();
 }
 
-// How far apart two shapes are [m] (0 when they touch or penetrate).
-double gap(const Placed& a, const Placed& b) {
-  fcl::DistanceRequestd request;
-  fcl::DistanceResultd result;
-  return std::max(0.0, fcl::distance(a.shape->geom.get(), a.T, b.shape->geom.get(), b.T, request, result));
-}
-
 // How deep the shapes penetrate [m], for reports (0 if they do not).
 double depth(const Placed& a, const Placed& b) {
   fcl::CollisionRequestd request(1, true);
@@ -401,7 +394,8 @@ struct CollisionWorld::Impl {
   // The first pair for robots[r] at qs[r] (all of them at once): their links and what they
   // carry placed from their kinematics, everything else as read by update().
   // `report`: name the pair and its depth (else an empty pair says only that one collides).
-  // `padded`: pairs that keep the clearance (keeps_clear) must also stay that far apart.
+  // `padded`: pairs that keep the clearance (keeps_clear) must also stay that far apart (a pair
+  // closer than that is returned with distance 0: not measured).
   // `all`: every colliding pair goes there (and the search goes on).
   std::optional<CollisionPair> first_for(std::span<const Robot* const> movers, std::span<const JointVector> qs,
                                          bool report, bool padded = false,
@@ -448,13 +442,7 @@ struct CollisionWorld::Impl {
         }
         if (!near.overlaps(other >= 0 ? at_bounds[o] : bounds[j])) continue;
         const std::vector<Placed>& with = other >= 0 ? at[o] : placed[j];
-        if (clear && too_close(at[k], with, pad)) {
-          if (!report) return CollisionPair{};
-          double d = std::numeric_limits<double>::infinity();
-          for (const Placed& x : at[k])
-            for (const Placed& y : with) d = std::min(d, collide(x, y) ? -depth(x, y) : gap(x, y));
-          return CollisionPair{bodies[i].name, bodies[j].name, d};
-        }
+        if (clear && too_close(at[k], with, pad)) return CollisionPair{bodies[i].name, bodies[j].name, 0.0};
         if (touch(at[k], with)) {
           if (!report) return CollisionPair{};
           // Cores that overlap penetrate by at least about the tolerance, whatever depth says.
@@ -584,10 +572,6 @@ bool CollisionWorld::is_clear(const Robot& robot, const JointVector& q) const {
   return !impl_->first_for(robot, q, false, true);
 }
 
-std::optional<CollisionPair> CollisionWorld::first_too_close(const Robot& robot, const JointVector& q) const {
-  return impl_->first_for(robot, q, true, true);
-}
-
 double CollisionWorld::clearance() const { return impl_->options.clearance; }
 
 bool CollisionWorld::is_free(const Robot& robot, const JointVector& q) const {
@@ -596,24 +580,6 @@ bool CollisionWorld::is_free(const Robot& robot, const JointVector& q) const {
 
 std::optional<CollisionPair> CollisionWorld::first_collision(const Robot& robot, const JointVector& q) const {
   return impl_->first_for(robot, q, true);
-}
-
-std::optional<CollisionWorld::TrajectoryCollision> CollisionWorld::first_collision(const Robot& robot,
-                                                                                   const Trajectory& trajectory,
-                                                                                   double step) const {
-  if (!(step > 0.0)) throw InvalidArgument("CollisionWorld: the check step must be > 0 s");
-  if (trajectory.dof() != robot.dof())
-    throw InvalidArgument("CollisionWorld: a trajectory of " + std::to_string(trajectory.dof()) + " axes for '" +
-                          robot.name() + "' (" + std::to_string(robot.dof()) + " axes)");
-  const double T = trajectory.duration();
-  JointVector q(robot.dof()), qd(robot.dof()), qdd(robot.dof());
-  const auto steps = static_cast<long long>(std::ceil(T / step - 1e-9));
-  for (long long k = 0; k <= steps; ++k) {
-    const double t = std::min(T, static_cast<double>(k) * step);
-    trajectory.sample(t, q, qd, qdd);
-    if (auto hit = impl_->first_for(robot, q, true)) return TrajectoryCollision{*hit, t};
-  }
-  return std::nullopt;
 }
 
 std::vector<double> CollisionWorld::motion_radii(const Robot& robot) const {

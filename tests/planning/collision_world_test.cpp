@@ -123,7 +123,7 @@ TEST(CollisionWorld, IsFreeAgreesWithTheWorldMovedThereAtRandomConfigurations) {
   EXPECT_GT(blocked, 30);
 }
 
-TEST(CollisionWorld, APtpIsCheckedAtEveryCycleAndTheFirstCollisionIsTimed) {
+TEST(CollisionWorld, APtpIsCheckedDenselyAndTheFirstCollisionIsTimed) {
   ArmCell c;
   CollisionWorld cw(c.world, {&c.robot});
   std::vector<JointLimits> limits;
@@ -132,9 +132,9 @@ TEST(CollisionWorld, APtpIsCheckedAtEveryCycleAndTheFirstCollisionIsTimed) {
   JointVector aside = home, round = home;
   aside[0] = 0.5;
   round[0] = 3.141592653589793;
-  EXPECT_FALSE(cw.first_collision(c.robot, Trajectory(plan_ptp(home, aside, limits)), 1e-3));
+  EXPECT_FALSE(cw.first_collision_within(c.robot, Trajectory(plan_ptp(home, aside, limits)), 1e-3));
   const Trajectory into_wall(plan_ptp(home, round, limits));
-  const auto hit = cw.first_collision(c.robot, into_wall, 1e-3);
+  const auto hit = cw.first_collision_within(c.robot, into_wall, 1e-3);
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->pair.b, "wall");
   EXPECT_GT(hit->time, 0.0);
@@ -145,7 +145,7 @@ TEST(CollisionWorld, APtpIsCheckedAtEveryCycleAndTheFirstCollisionIsTimed) {
   EXPECT_TRUE(cw.is_free(c.robot, q));
   into_wall.sample(hit->time, q, qd, qdd);
   EXPECT_FALSE(cw.is_free(c.robot, q));
-  EXPECT_TRUE(test_support::throws<InvalidArgument>([&] { cw.first_collision(c.robot, into_wall, 0.0); }, {"> 0 s"}));
+  EXPECT_TRUE(test_support::throws<InvalidArgument>([&] { cw.first_collision_within(c.robot, into_wall, 0.0); }, {"> 0"}));
 }
 
 TEST(CollisionWorld, TwoRobotsReachingIntoEachOther) {

@@ -87,22 +87,13 @@ class CollisionWorld {
   /// is_free, and the pairs of min_clearance at least CollisionOptions::clearance apart (their
   /// shapes padded by it: a box's corners count as sharp, so up to sqrt(3) times that there).
   bool is_clear(const Robot& robot, const JointVector& q) const;
-  /// The first pair that collides or comes closer than the clearance, with its distance.
-  std::optional<CollisionPair> first_too_close(const Robot& robot, const JointVector& q) const;
   double clearance() const;
 
-  /// The earliest collision of `robot` moving along `trajectory` (everything else where it is),
-  /// checked at every `step` [s] from its start and at its end: the pair and the time [s] into
-  /// the trajectory. Between two checks a link moves by its speed times the step (1 mm at
-  /// 1 m/s and a 1 ms step): an obstacle thinner than that can be passed through unseen (a
-  /// bound on the motion between checks is still to come). InvalidArgument for a step that is
-  /// not > 0 or a trajectory of another robot's size.
+  /// A collision found along a trajectory: the pair and the time [s] into the trajectory.
   struct TrajectoryCollision {
     CollisionPair pair;
     double time = 0.0;
   };
-  std::optional<TrajectoryCollision> first_collision(const Robot& robot, const Trajectory& trajectory,
-                                                     double step) const;
 
   /// Per joint i, how far a point of `robot`'s moving bodies (its links and what they carry as
   /// of the last update()) can move per unit of q[i] [m/rad; 1 for a prismatic joint], for any

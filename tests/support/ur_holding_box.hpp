@@ -1,5 +1,5 @@
-// The arm of the collision and planning benches: a UR10e at the origin with a vacuum cup on its
-// flange holding a 0.3 x 0.2 x 0.2 m box ("held"), tool pointing down at the start.
+// A UR10e at the origin with a vacuum cup on its flange holding a box by its top, the tool
+// pointing down: the arm of the planning tests and of the collision and planning benches.
 #pragma once
 
 #include "centric/robot/gripper.hpp"
@@ -8,15 +8,17 @@
 #include "centric/world/world.hpp"
 
 #include <memory>
+#include <string>
 
-namespace centric::bench {
+namespace centric::test_support {
 
-struct ArmWithBox {
+struct UrHoldingBox {
   World world;
   Robot robot{world, "ur10e", RobotModel::builtin("ur10e"), Pose::identity()};
   std::unique_ptr<Gripper> cup;
+  const PhysicalObject* box = nullptr;
 
-  ArmWithBox() {
+  UrHoldingBox(const std::string& box_name, const Eigen::Vector3d& box_size, double box_mass) {
     GripperSpec s;
     s.name = "cup";
     s.X_BT = Pose::from_translation(0, 0, 0.12);
@@ -27,10 +29,10 @@ struct ArmWithBox {
     JointVector q(6);
     q << 0.0, -1.9, 1.9, -1.5707963267948966, -1.5707963267948966, 0.0;
     robot.set_joint_positions(q);
-    const PhysicalObject& box = world.add_object(Workpiece::box("held", {0.3, 0.2, 0.2}, 3.0), Pose::identity());
-    world.place(box, cup->tcp(), world.frames().lookup(box.frame("grip_top"), box.base()));
-    cup->grip(box, "grip_top");
+    box = &world.add_object(Workpiece::box(box_name, box_size, box_mass), Pose::identity());
+    world.place(*box, cup->tcp(), world.frames().lookup(box->frame("grip_top"), box->base()));
+    cup->grip(*box, "grip_top");
   }
 };
 
-}  // namespace centric::bench
+}  // namespace centric::test_support
