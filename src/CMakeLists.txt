@@ -34,6 +34,7 @@ add_library(centric
   motion/lin.cpp
   motion/circ.cpp
   motion/blend.cpp
+  motion/time_shift.cpp
   motion/waypoint_motion.cpp
   motion/synchronize.cpp
   control/control_messages.cpp
@@ -73,6 +74,8 @@ add_library(centric
   scene/yaml_document.cpp
   scene/yaml_reader.cpp
   scene/scene_task.cpp
+  scene/scene_timeline.cpp
+  scene/static_object.cpp
   task/manipulator.cpp
   task/pick_steps.cpp
   task/pick_strategy.cpp
@@ -81,6 +84,7 @@ add_library(centric
   planning/collision_world.cpp
   planning/joint_path_planner.cpp
   planning/motion_guard.cpp
+  planning/motion_guard_running.cpp
 )
 add_library(centric::centric ALIAS centric)
 target_include_directories(centric PUBLIC

@@ -19,6 +19,7 @@ CollisionMonitor::CollisionMonitor(scene::SceneCell& scene, int every, double ho
   std::vector<std::string> obstacles;
   for (const auto& e : scene.objects())
     if (e.role == scene::SceneObjectRole::obstacle) obstacles.push_back(e.object->name());
+  for (std::string& name : scene.timeline_obstacles()) obstacles.push_back(std::move(name));
   world_->set_obstacles(std::move(obstacles));
   report_.every = every;
   report_.horizon_m = horizon;

@@ -5,6 +5,7 @@
 #include "centric/command/command.hpp"
 #include "centric/math/pose.hpp"
 #include "centric/planning/motion_guard.hpp"
+#include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_description.hpp"
 
 #include <limits>
@@ -48,6 +49,7 @@ struct RunReport {
   // What the cell's motion guard did (the scene's `collisions:` policy; none when off).
   std::string collision_policy = "off";
   std::optional<GuardTotals> guard;
+  std::vector<scene::TimelineRecord> timeline;  // what the scene's timeline did
 };
 
 }  // namespace centric::app

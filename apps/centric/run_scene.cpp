@@ -90,12 +90,26 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
   const double t0 = scene->control().now();
   recorder.start();
   if (monitor) monitor->start();
+  // What the timeline changed in the cell, as it happens.
+  std::size_t events_told = 0;
+  const auto tell_events = [&] {
+    const std::vector<scene::TimelineRecord> log = scene->timeline_log();
+    for (; events_told < log.size(); ++events_told) {
+      const scene::TimelineRecord& e = log[events_told];
+      std::string text = format("      timeline at %.3f s: ", e.t) + e.what;
+      if (!e.error.empty()) text += " refused: " + e.error;
+      if (e.stopped > 0) text += "; " + std::to_string(e.stopped) + " running motion(s) stopped, planning again";
+      progress.line(text);
+    }
+  };
   task.root->execute();
   while (!task.root->wait_for(0.05)) {
     const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
+    tell_events();
     progress.poll(tracker.fraction(), tracker.current(), scene->control().now() - t0, wall);
   }
   scene->control().wait_idle();
+  tell_events();
   recorder.stop();
   if (monitor) monitor->stop();
   recorder.set_step(-1);
@@ -138,6 +152,7 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
   report.planning_wall_s = scene->cell().planning().wall_s;
   report.collision_policy = to_string(scene->description().collisions.policy);
   if (const MotionGuard* guard = scene->cell().motion_guard()) report.guard = guard->totals();
+  report.timeline = scene->timeline_log();
   for (const auto& e : scene->objects())
     if (e.role != scene::SceneObjectRole::robot) report.final_poses[e.object->name()] = scene->world().pose(*e.object);
   report.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();

@@ -46,9 +46,20 @@ nlohmann::json summary_json(const RunReport& r) {
     guard["planned_around"] = r.guard->planned;
     guard["line_detours"] = r.guard->detours;
     guard["refused"] = r.guard->refused;
+    guard["waits"] = r.guard->waits;
+    guard["stopped_when_blocked"] = r.guard->stops;
     guard["wall_s"] = r.guard->wall_s;
   }
   j["collision_guard"] = std::move(guard);
+  if (!r.timeline.empty()) {
+    nlohmann::json events = nlohmann::json::array();
+    for (const scene::TimelineRecord& e : r.timeline) {
+      nlohmann::json x{{"t_s", e.t}, {"event", e.what}, {"stopped_motions", e.stopped}};
+      if (!e.error.empty()) x["error"] = e.error;
+      events.push_back(std::move(x));
+    }
+    j["timeline"] = std::move(events);
+  }
   nlohmann::json poses = nlohmann::json::object();
   for (const auto& [name, X] : r.final_poses) {
     const auto& p = X.translation();

@@ -7,13 +7,13 @@
 namespace centric {
 
 void CommandReporter::bind(Command& command, RobotControl& control, const Execution& execution,
-                           std::function<void()> on_success) {
+                           std::function<void()> on_success, std::function<bool(const Execution&)> on_stopped) {
   command.set_running();
   command.set_progress_source([execution] { return execution.progress(); });
   RobotControl* ctl = &control;
   command.set_canceller([ctl, execution] { ctl->cancel(execution); });
   auto self = command.shared_from_this();
-  execution.on_done([self, on_success = std::move(on_success)](const Execution& e) {
+  execution.on_done([self, on_success = std::move(on_success), on_stopped = std::move(on_stopped)](const Execution& e) {
     switch (e.status()) {
       case ExecutionStatus::succeeded:
         try {
@@ -24,6 +24,16 @@ void CommandReporter::bind(Command& command, RobotControl& control, const Execut
         }
         return;
       case ExecutionStatus::cancelled: self->cancelled(internal::cat("cancelled (", e.reason(), ")")); return;
+      case ExecutionStatus::stopped:
+        if (on_stopped) {
+          try {
+            if (on_stopped(e)) return;
+          } catch (...) {
+            self->fail(std::current_exception());
+            return;
+          }
+        }
+        [[fallthrough]];
       default: {
         std::string msg = "'";
         msg += self->text();

@@ -131,14 +131,21 @@ void move_together(const CommandableObject& object, MotionCommand& motion, const
   }
   // The holders move together: checked together (a shared piece's line is not planned around
   // anything; a collision on it fails the command before anything moves).
-  if (MotionGuard* guard = cell.motion_guard()) {
-    const std::vector<const Robot*> movers(robots.begin(), robots.end());
-    guard->check(movers, planned.trajectories, internal::cat("lin of the shared ", object.name(), " to ", goal.target.name()));
+  MotionGuard* guard = cell.motion_guard();
+  const std::vector<const Robot*> movers(robots.begin(), robots.end());
+  double waited = 0.0;
+  if (guard) {
+    const std::string what = internal::cat("lin of the shared ", object.name(), " to ", goal.target.name());
+    guard->check(movers, planned.trajectories, what);
+    planned.trajectories = guard->admit(movers, std::move(planned.trajectories), what, control, &waited);
   }
   std::vector<RobotMotion> motions;
-  for (std::size_t i = 0; i < robots.size(); ++i) motions.push_back({robots[i], std::move(planned.trajectories[i])});
-  char buf[64];
-  std::snprintf(buf, sizeof buf, ", %.3f s: ", planned.duration);
+  for (std::size_t i = 0; i < robots.size(); ++i) motions.push_back({robots[i], planned.trajectories[i]});
+  char buf[96];
+  if (waited > 0.0)
+    std::snprintf(buf, sizeof buf, ", %.3f s (waits %.1f s for another robot to pass): ", planned.duration, waited);
+  else
+    std::snprintf(buf, sizeof buf, ", %.3f s: ", planned.duration);
   motion.shared_trace()->add(
       {object.name(), by.name(),
        internal::cat("executes lin with ", who, " as one execution", buf, "held by ", holder_names(hold), ", ",
@@ -146,8 +153,12 @@ void move_together(const CommandableObject& object, MotionCommand& motion, const
        motion.text()});
   // Held until the command is bound, so that no cycle of the motion runs before it can be
   // cancelled or report progress.
+  // The guard watches it: a stop because the world changed in its way fails the command (a
+  // shared line is not planned again).
   ControlHold control_hold = control.hold();
-  CommandReporter::bind(motion, control, control.execute(motions));
+  const Execution execution = control.execute(motions);
+  if (guard) guard->watch(movers, std::move(planned.trajectories), execution, control);
+  CommandReporter::bind(motion, control, execution);
 }
 
 }  // namespace

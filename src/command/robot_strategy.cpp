@@ -137,20 +137,41 @@ Trajectory line_detour(const Cell& cell, const Robot& robot, const MotionCommand
   throw InvalidArgument("line_detour: no way in");  // not reached: the loop returns or throws
 }
 
-}  // namespace
+// How often a command plans again after the guard stopped its motion (the world keeps changing
+// in its way: give up with the last block).
+constexpr int max_replans = 8;
 
-void RobotMotionStrategy::process(const CommandableObject& object, Command& command) {
-  auto* motion = dynamic_cast<MotionCommand*>(&command);
-  Cell& cell = object.cell();
-  Robot* robot = cell.robot(object.object());
-  if (!robot) refuse(object, *this, command, "not a robot of this cell");
-  if (!motion) delegate_to_parent(object, command, *this);  // a robot on a rail, a mobile base
-  if (!motion) return;
-  const FrameGraph& frames = cell.world().frames();
-  if (!rigidly_below(frames, motion->moved_frame(), robot->flange())) {
-    refuse(object, *this, command,
-           internal::cat("moves frames on its flange; ", frames.name(motion->moved_frame()), " is not rigidly attached to it"));
+void run_motion(const CommandableObject& object, Command& command, MotionCommand& motion_command, Robot& robot_ref,
+                int replans);
+
+// A motion the guard stopped because the world changed in its way plans again from where it
+// stopped (true); a stop it could not keep clear, a cancel, or too many replans end it (false or
+// the error).
+bool replan_after_stop(const CommandableObject& object, const std::shared_ptr<Command>& command, MotionCommand& motion,
+                       Robot& robot, MotionGuard& guard, MotionGuard::WatchId id, int replans) {
+  const std::optional<MotionBlock> block = guard.take_block(id);
+  if (!block || CommandReporter::cancel_requested(*command)) return false;
+  char buf[128];
+  std::snprintf(buf, sizeof buf, " at %.3f s, %.3f s into its motion", block->control_time, block->time);
+  const std::string blocked = internal::cat(block->pair.describe(), buf);
+  if (block->unavoidable || replans >= max_replans) {
+    throw CollisionError(internal::cat(robot.name(), ": ", command->text(), ": the path became blocked (", blocked, ")",
+                                       block->unavoidable ? " too close to stop clear of it" : ", again and again"),
+                         robot.name(), block->pair, block->time);
   }
+  command->shared_trace()->add({object.name(), "RobotMotion",
+                                internal::cat("stopped: the path became blocked (", blocked, "); plans again from there"),
+                                command->text()});
+  CommandReporter::process_timed(*command, [&] { run_motion(object, *command, motion, robot, replans + 1); });
+  return true;
+}
+
+void run_motion(const CommandableObject& object, Command& command, MotionCommand& motion_command, Robot& robot_ref,
+                int replans) {
+  MotionCommand* motion = &motion_command;
+  Robot* robot = &robot_ref;
+  Cell& cell = object.cell();
+  const FrameGraph& frames = cell.world().frames();
   RobotControl& control = cell.control();
   const RobotState state = control.state(*robot);
   const JointVector& q0 = state.q;
@@ -181,7 +202,7 @@ void RobotMotionStrategy::process(const CommandableObject& object, Command& comm
       how = "circ";
     }
     if (path.length() <= 1e-12 && path.angle() <= 1e-12) {
-      command.shared_trace()->add({object.name(), name(), "already there: nothing to move", command.text()});
+      command.shared_trace()->add({object.name(), "RobotMotion", "already there: nothing to move", command.text()});
       CommandReporter::running(command);
       CommandReporter::succeed(command);
       return;
@@ -199,6 +220,8 @@ void RobotMotionStrategy::process(const CommandableObject& object, Command& comm
       how = "lin with a planned detour (" + blocked->pair().describe() + " on the line)";
     }
   }
+  double waited = 0.0;
+  if (guard) trajectory = guard->admit(*robot, std::move(trajectory), internal::cat(how, " to ", goal.target.name()), control, &waited);
   char buf[96];
   std::snprintf(buf, sizeof buf, " of %d joints, %.3f s", robot->dof(), trajectory.duration());
   std::string action = "executes ";
@@ -209,11 +232,42 @@ void RobotMotionStrategy::process(const CommandableObject& object, Command& comm
   action += " to ";
   action += describe_pose(X_BG);
   action += " in the base";
-  command.shared_trace()->add({object.name(), name(), action, command.text()});
+  if (waited > 0.0) {
+    std::snprintf(buf, sizeof buf, " (waits %.1f s at its start for another robot to pass)", waited);
+    action += buf;
+  }
+  command.shared_trace()->add({object.name(), "RobotMotion", action, command.text()});
   // Held until the command is bound to the execution, so that on simulated time no cycle of
   // it runs before the command can report progress or be cancelled.
   ControlHold hold = control.hold();
-  CommandReporter::bind(command, control, control.execute(*robot, std::move(trajectory)));
+  const Robot* const moving[] = {robot};
+  const Execution execution = control.execute(*robot, trajectory);
+  if (!guard) {
+    CommandReporter::bind(command, control, execution);
+    return;
+  }
+  const MotionGuard::WatchId id = guard->watch(moving, {trajectory}, execution, control);
+  CommandReporter::bind(command, control, execution, {},
+                        [object, self = command.shared_from_this(), motion, robot, guard, id, replans](const Execution&) {
+                          return replan_after_stop(object, self, *motion, *robot, *guard, id, replans);
+                        });
+}
+
+}  // namespace
+
+void RobotMotionStrategy::process(const CommandableObject& object, Command& command) {
+  auto* motion = dynamic_cast<MotionCommand*>(&command);
+  Cell& cell = object.cell();
+  Robot* robot = cell.robot(object.object());
+  if (!robot) refuse(object, *this, command, "not a robot of this cell");
+  if (!motion) delegate_to_parent(object, command, *this);  // a robot on a rail, a mobile base
+  if (!motion) return;
+  const FrameGraph& frames = cell.world().frames();
+  if (!rigidly_below(frames, motion->moved_frame(), robot->flange())) {
+    refuse(object, *this, command,
+           internal::cat("moves frames on its flange; ", frames.name(motion->moved_frame()), " is not rigidly attached to it"));
+  }
+  run_motion(object, command, *motion, *robot, 0);
 }
 
 }  // namespace centric

@@ -2,6 +2,8 @@
 
 #include "centric/motion/waypoint_motion.hpp"
 #include "centric/robot/robot.hpp"
+#include "wall_time.hpp"
+#include "watched_motion.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -9,19 +11,6 @@
 namespace centric {
 
 namespace {
-
-// Adds the wall time of a scope to a total (under the guard's lock).
-class WallTime {
- public:
-  explicit WallTime(double& total) : total_(total) {}
-  ~WallTime() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
-  WallTime(const WallTime&) = delete;
-  WallTime& operator=(const WallTime&) = delete;
-
- private:
-  double& total_;
-  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
-};
 
 std::string collision_message(const Robot& robot, std::string_view what, const CollisionWorld::TrajectoryCollision& hit,
                               double duration) {
@@ -47,7 +36,8 @@ MotionGuard::MotionGuard(const World& world, std::vector<const Robot*> robots, s
   if (!(options.max_move > 0.0) || !(options.cycle > 0.0) || !(options.detour_approach > 0.0))
     throw InvalidArgument("MotionGuard: max_move, cycle and detour_approach must be > 0");
   world_->track_grippers(std::move(grippers));
-  world_->set_obstacles(std::move(obstacles));
+  obstacles_ = std::move(obstacles);
+  world_->set_obstacles(obstacles_);
 }
 
 MotionGuard::~MotionGuard() = default;

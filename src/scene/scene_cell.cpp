@@ -10,6 +10,8 @@
 #include "centric/world/workpiece.hpp"
 #include "internal/concat.hpp"
 #include "scene/scene_problems.hpp"
+#include "scene/scene_timeline.hpp"
+#include "scene/static_object.hpp"
 #include "world/closest_name.hpp"
 
 #include <functional>
@@ -45,15 +47,6 @@ struct Node {
   enum class State { unvisited, visiting, done } state = State::unvisited;
   bool built = false;
 };
-
-Shape shape_of(const ShapeDescription& s) {
-  switch (s.type) {
-    case ShapeDescription::Type::box: return Box{s.size};
-    case ShapeDescription::Type::cylinder: return Cylinder{s.radius, s.length};
-    case ShapeDescription::Type::sphere: return Sphere{s.radius};
-  }
-  return Box{s.size};
-}
 
 void add_frames(ObjectDescription& d, const std::vector<ObjectFrameDescription>& frames) {
   for (const auto& f : frames) d.frames.emplace_back(f.name, f.pose, f.parent == "base" ? std::string() : f.parent);
@@ -198,11 +191,7 @@ void SceneCell::build() {
     add_node({f.name, is_world(f.pose.parent) ? "" : owner_of(f.pose.parent), f.pose.where, [&, f, role] {
                 const auto parent = resolve(f.pose.parent, f.pose.where);
                 if (!parent) return;
-                ObjectDescription d;
-                d.name = f.name;
-                d.kind = ObjectKind::Fixture;
-                for (const auto& s : f.shapes) d.geometry.push_back({shape_of(s), s.pose});
-                add_frames(d, f.frames);
+                ObjectDescription d = detail::static_object(f);
                 objects_.push_back({&world_.add_object(std::move(d), *parent, f.pose.pose), role});
               }});
   };
@@ -263,6 +252,8 @@ void SceneCell::build() {
   };
   for (std::size_t i = 0; i < nodes.size(); ++i) visit(i);
   problems.throw_if_any();
+  std::vector<detail::Timeline::Event> events = detail::Timeline::check(description_, world_, problems);
+  problems.throw_if_any();
 
   SimControlOptions options;
   options.cycle = description_.control.cycle;
@@ -297,6 +288,8 @@ void SceneCell::build() {
     std::vector<std::string> obstacles;
     for (const Entry& e : objects_)
       if (e.role == SceneObjectRole::obstacle) obstacles.push_back(e.object->name());
+    for (const auto& e : events)
+      if (e.description.kind == TimelineEvent::Kind::add_obstacle) obstacles.push_back(e.description.name);
     std::vector<const Robot*> robots;
     for (const auto& r : robots_) robots.push_back(r.get());
     std::vector<const Gripper*> grippers;
@@ -304,6 +297,11 @@ void SceneCell::build() {
     cell_->set_motion_guard(
         std::make_shared<MotionGuard>(world_, std::move(robots), std::move(grippers), guard, std::move(obstacles)));
   }
+  timeline_ = std::make_unique<detail::Timeline>(world_, *control_, cell_->motion_guard(), std::move(events));
 }
+
+std::vector<TimelineRecord> SceneCell::timeline_log() const { return timeline_->log(); }
+
+std::vector<std::string> SceneCell::timeline_obstacles() const { return timeline_->added_obstacles(); }
 
 }  // namespace centric::scene

@@ -4,6 +4,7 @@
 #include "centric/scene/scene_error.hpp"
 #include "internal/concat.hpp"
 #include "scene/scene_element_readers.hpp"
+#include "scene/scene_pose_reader.hpp"
 #include "scene/task_reader.hpp"
 #include "scene/yaml_document.hpp"
 
@@ -27,7 +28,7 @@ namespace {
 
 const std::vector<std::string_view> kTopLevelKeys = {"scene",      "description", "control",   "robots", "grippers",
                                                      "workpieces", "fixtures",    "obstacles", "frames", "task",
-                                                     "task_file", "collisions"};
+                                                     "task_file", "collisions", "timeline"};
 
 void read_control(const MapReader& top, ControlDescription& control) {
   const YAML::Node* node = top.find("control");
@@ -70,6 +71,42 @@ void read_collisions(const MapReader& top, CollisionsDescription& collisions) {
   collisions.clearance = m.number("clearance", Range::non_negative).value_or(collisions.clearance);
 }
 
+TimelineEvent read_event(detail::ElementContext& c, const YAML::Node& node, std::size_t index) {
+  TimelineEvent e;
+  Diagnostics& d = c.diagnostics;
+  e.where = d.at(node);
+  const MapReader m(d, node, e.where, cat("timeline entry ", std::to_string(index + 1)),
+                    {"at", "add_obstacle", "move_obstacle", "remove_obstacle"});
+  if (!m.is_map()) return e;
+  if (m.require("at")) e.at = m.number("at", Range::non_negative).value_or(0.0);
+  const std::vector<std::string_view> kinds{"add_obstacle", "move_obstacle", "remove_obstacle"};
+  int given = 0;
+  for (std::string_view k : kinds) given += m.has(k) ? 1 : 0;
+  if (given != 1) {
+    d.error(e.where, cat(m.what(), " needs exactly one of ", detail::join(kinds)));
+    return e;
+  }
+  if (const YAML::Node* add = m.find("add_obstacle")) {
+    e.kind = TimelineEvent::Kind::add_obstacle;
+    e.obstacle = read_fixture(c, *add, index, true);
+    e.name = e.obstacle.name;
+    e.name_where = e.obstacle.where;
+  } else if (const YAML::Node* move = m.find("move_obstacle")) {
+    e.kind = TimelineEvent::Kind::move_obstacle;
+    const MapReader mm(d, *move, m.value_where("move_obstacle"), cat("'move_obstacle' of ", m.what()), {"name", "pose"});
+    if (mm.require("name")) e.name = mm.string("name").value_or("");
+    e.name_where = mm.value_where("name");
+    if (mm.require("pose")) {
+      if (auto pose = detail::read_placement(mm, "pose")) e.pose = *pose;
+    }
+  } else {
+    e.kind = TimelineEvent::Kind::remove_obstacle;
+    e.name = m.string("remove_obstacle").value_or("");
+    e.name_where = m.value_where("remove_obstacle");
+  }
+  return e;
+}
+
 // Calls read(item, index) for each item of the list `key`.
 template <class Read>
 void for_each_item(const MapReader& top, std::string_view key, Read read) {
@@ -105,6 +142,8 @@ void read_top_level(const MapReader& top, const std::string& file, SceneDescript
       for_each_item(top, key, [&](const YAML::Node& n, std::size_t i) {
         scene.fixtures.push_back(read_fixture(c, n, i, obstacle));
       });
+    } else if (key == "timeline") {
+      for_each_item(top, key, [&](const YAML::Node& n, std::size_t i) { scene.timeline.push_back(read_event(c, n, i)); });
     } else if (key == "frames") {
       for_each_item(top, key, [&](const YAML::Node& n, std::size_t i) { scene.frames.push_back(read_frame(c, n, i)); });
     } else if (key == "task") {

@@ -7,13 +7,12 @@
 #include "centric/planning/motion_guard.hpp"
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_parser.hpp"
+#include "support/every_cycle.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <limits>
-#include <mutex>
 #include <string>
 
 namespace centric::scene {
@@ -21,52 +20,6 @@ namespace {
 
 const std::string kObstacle = std::string(CENTRIC_SOURCE_DIR) + "/scenes/obstacle.yaml";
 const std::string kStacking = std::string(CENTRIC_SOURCE_DIR) + "/scenes/stacking.yaml";
-
-// Every control cycle: collisions and the robot's clearance, read off the world as it runs.
-class EveryCycle {
- public:
-  explicit EveryCycle(SceneCell& scene) : scene_(scene) {
-    std::vector<const Robot*> robots;
-    for (const auto& r : scene.robots()) robots.push_back(r.get());
-    world_ = std::make_unique<CollisionWorld>(scene.world(), robots);
-    std::vector<const Gripper*> grippers;
-    for (const auto& g : scene.grippers()) grippers.push_back(g.get());
-    world_->track_grippers(grippers);
-    world_->set_obstacles({"wall"});
-    observer_ = scene.control().on_cycle([this](double) { sample(); });
-  }
-  ~EveryCycle() { scene_.control().remove_cycle_observer(observer_); }
-  void sample() {
-    world_->update();
-    const auto hits = world_->collisions();
-    const auto closest = world_->min_clearance(0.3);
-    std::lock_guard lock(mutex_);
-    ++cycles_;
-    collisions_ += hits.size();
-    if (!hits.empty() && first_.empty()) first_ = hits.front().describe();
-    if (closest && closest->distance < clearance_) {
-      clearance_ = closest->distance;
-      closest_ = closest->describe();
-    }
-  }
-  long cycles() const { std::lock_guard lock(mutex_); return cycles_; }
-  std::size_t collisions() const { std::lock_guard lock(mutex_); return collisions_; }
-  double clearance() const { std::lock_guard lock(mutex_); return clearance_; }
-  std::string describe() const {
-    std::lock_guard lock(mutex_);
-    return "first collision: " + first_ + "; closest: " + closest_;
-  }
-
- private:
-  SceneCell& scene_;
-  std::unique_ptr<CollisionWorld> world_;
-  int observer_ = -1;
-  mutable std::mutex mutex_;
-  long cycles_ = 0;
-  std::size_t collisions_ = 0;
-  double clearance_ = std::numeric_limits<double>::infinity();
-  std::string first_, closest_;
-};
 
 void run(SceneCell& scene, Task& task) {
   task.root->execute();
@@ -85,7 +38,7 @@ TEST(ObstacleScene, RunsTheStackingTaskFileUnchanged) {
 TEST(ObstacleScene, GoesAroundTheWallWithoutTouchingItAndStacksTheBox) {
   SceneCell scene(load_scene(kObstacle));
   Task task = scene.make_task();
-  EveryCycle check(scene);
+  test::EveryCycle check(scene, {"wall"});
   run(scene, task);
   ASSERT_EQ(task.root->status(), CommandStatus::succeeded) << task.root->reason();
   // Where the task put it.
@@ -97,6 +50,8 @@ TEST(ObstacleScene, GoesAroundTheWallWithoutTouchingItAndStacksTheBox) {
   EXPECT_GT(check.cycles(), 3000);
   EXPECT_EQ(check.collisions(), 0u) << check.describe();
   EXPECT_GE(check.clearance(), 0.01) << check.describe();
+  EXPECT_LE(check.velocity_ratio(), 1.0 + 1e-9);
+  EXPECT_LE(check.acceleration_ratio(), 1.0 + 1e-9);
   // The line was a detour: a planned path, then the last stretch straight.
   const GuardTotals totals = scene.cell().motion_guard()->totals();
   EXPECT_EQ(totals.detours, 1);

@@ -310,6 +310,38 @@ TEST(SceneParser, CollisionsSectionReadsWithDefaultsAndNamesBadValues) {
   EXPECT_THAT(errors_of("collisions: {clearence: 0.02}\n"), HasSubstr("unknown key 'clearence'"));
 }
 
+TEST(SceneParser, TimelineReadsEventsAndNamesBadOnes) {
+  const SceneDescription s = parse_scene(R"(obstacles:
+  - {name: wall, pose: {xyz: [1, 0, 0]}, shapes: [{box: [0.1, 1, 1]}]}
+timeline:
+  - at: 0.5
+    add_obstacle: {name: crate, pose: {xyz: [0.5, 0.2, 0.1]}, shapes: [{box: [0.2, 0.2, 0.2]}]}
+  - {at: 1.25, move_obstacle: {name: crate, pose: {xyz: [0.6, 0.2, 0.1]}}}
+  - {at: 2, remove_obstacle: wall}
+)",
+                                         "t.yaml");
+  ASSERT_EQ(s.timeline.size(), 3u);
+  EXPECT_EQ(s.timeline[0].kind, TimelineEvent::Kind::add_obstacle);
+  EXPECT_DOUBLE_EQ(s.timeline[0].at, 0.5);
+  EXPECT_EQ(s.timeline[0].obstacle.name, "crate");
+  EXPECT_TRUE(s.timeline[0].obstacle.obstacle);
+  ASSERT_EQ(s.timeline[0].obstacle.shapes.size(), 1u);
+  EXPECT_EQ(s.timeline[1].kind, TimelineEvent::Kind::move_obstacle);
+  EXPECT_EQ(s.timeline[1].name, "crate");
+  EXPECT_NEAR(s.timeline[1].pose.pose.translation().x(), 0.6, 1e-15);
+  EXPECT_EQ(s.timeline[1].where.line, 6);
+  EXPECT_EQ(s.timeline[2].kind, TimelineEvent::Kind::remove_obstacle);
+  EXPECT_EQ(s.timeline[2].name, "wall");
+  EXPECT_THAT(errors_of("timeline:\n  - {add_obstacle: {name: a}}\n"), HasSubstr("t.yaml:2:5: error: timeline entry 1 has no 'at'"));
+  EXPECT_THAT(errors_of("timeline:\n  - {at: -1, remove_obstacle: a}\n"), HasSubstr("'at' of timeline entry 1 must be"));
+  EXPECT_THAT(errors_of("timeline:\n  - {at: 1, remove_obstacle: a, move_obstacle: {name: a}}\n"),
+              HasSubstr("timeline entry 1 needs exactly one of add_obstacle, move_obstacle, remove_obstacle"));
+  EXPECT_THAT(errors_of("timeline:\n  - {at: 1, drop: a}\n"), HasSubstr("unknown key 'drop'"));
+  // An added obstacle's name is one of the scene's names.
+  EXPECT_THAT(errors_of("frames: [{name: a}]\ntimeline:\n  - {at: 1, add_obstacle: {name: a}}\n"),
+              HasSubstr("'a'"));
+}
+
 TEST(SceneParser, AbsoluteUrdfPathsStayAsWritten) {
   const SceneDescription s = parse_scene("robots:\n  - {name: r, urdf: /opt/r.urdf}\n", "cells/t.yaml");
   EXPECT_EQ(s.robots[0].urdf_resolved, "/opt/r.urdf");
@@ -389,7 +421,7 @@ TEST(SceneParserErrors, UnknownKeyNamesTheKeyTheElementAndTheAllowedKeys) {
 TEST(SceneParserErrors, UnknownKeysAtTheTopAndInNestedMappings) {
   EXPECT_THAT(errors_of("scene: a\nrobts: []\n"),
               HasSubstr("t.yaml:2:1: error: unknown key 'robts' in the scene (expected one of: scene, description, "
-                        "control, robots, grippers, workpieces, fixtures, obstacles, frames, task, task_file, collisions)"));
+                        "control, robots, grippers, workpieces, fixtures, obstacles, frames, task, task_file, collisions, timeline)"));
   EXPECT_THAT(errors_of(workpiece("    size: [1, 1, 1]\n    mass: 1\n    pose: {xzy: [0, 0, 1]}\n")),
               HasSubstr("t.yaml:5:12: error: unknown key 'xzy' in 'pose' of workpiece 'box1' "
                         "(expected one of: parent, xyz, rpy, rpy_deg)"));

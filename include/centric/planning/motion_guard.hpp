@@ -4,20 +4,26 @@
 // the robot moves more than max_move between two checks) and, where the policy allows, plans a
 // joint-space path around what blocks a PTP move (plan_joint_path, then plan_waypoint_motion).
 //
-// What it does not know yet: where the other robots will be. They are obstacles at the poses
-// they have when the trajectory is checked (a robot moving in parallel is checked against where
-// it is now, not where it goes).
+// While motions run it keeps an eye on them (watch): a trajectory about to start is checked in
+// time against the other robots' running ones (the robot waits at its start until they have
+// passed, admit), and when the world changes while they run (an obstacle appears or moves,
+// world_changed) every running motion is checked again from the next cycle on; one whose path
+// is now blocked is stopped within limits (RobotControl::stop) and reports why (take_block), so
+// that its command can plan again from where it stopped. Planning itself treats the other
+// robots as obstacles where they are when the trajectory is planned.
 //
 // Thread-safe: commands of robots working in parallel are checked one after the other (one
 // CollisionWorld, read again for every check).
 #pragma once
 
+#include "centric/control/robot_control.hpp"
 #include "centric/error.hpp"
 #include "centric/motion/trajectory.hpp"
 #include "centric/planning/collision_policy.hpp"
 #include "centric/planning/collision_world.hpp"
 #include "centric/planning/joint_path_planner.hpp"
 
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <span>
@@ -62,7 +68,17 @@ struct GuardTotals {
   long planned = 0;    // PTP moves planned around an obstacle
   long detours = 0;    // lines replaced by a detour
   long refused = 0;    // trajectories refused (CollisionError, PathPlanningError)
+  long waits = 0;      // motions that waited at their start for another robot to pass
+  long stops = 0;      // running motions stopped because the world changed in their way
   double wall_s = 0.0; // time spent checking and planning
+};
+
+/// Why the guard stopped a running motion (world_changed).
+struct MotionBlock {
+  CollisionPair pair;        // what would have collided
+  double control_time = 0;   // [s] when the path was found blocked
+  double time = 0;           // [s] into the motion where it would have collided
+  bool unavoidable = false;  // the stop itself could not keep clear of it
 };
 
 class MotionGuard {
@@ -108,21 +124,59 @@ class MotionGuard {
   /// What `robot` collides with at q (read now): every pair.
   std::vector<CollisionPair> collisions_at(const Robot& robot, const JointVector& q);
 
+  // --- motions while they run ----------------------------------------------------------------
+
+  /// `trajectories` of `robots`, about to start at `control`'s next cycle, checked in time
+  /// against the watched motions of the other robots that still run: returned as they are if
+  /// they keep clear, else delayed (at rest at their start) by the shortest wait, in steps of
+  /// 0.1 s, after which they do (*waited: the wait [s]). CollisionError if no wait helps (a
+  /// robot comes to rest in the way). Policy off, or nothing else running: unchanged.
+  std::vector<Trajectory> admit(std::span<const Robot* const> robots, std::vector<Trajectory> trajectories,
+                                std::string_view what, const RobotControl& control, double* waited = nullptr);
+  Trajectory admit(const Robot& robot, Trajectory trajectory, std::string_view what, const RobotControl& control,
+                   double* waited = nullptr);
+
+  using WatchId = std::uint64_t;
+  /// Keeps an eye on `execution` (of `control`), running `trajectories` of `robots`, until it
+  /// ends: later admits check against it, world_changed may stop it. Policy off: nothing (0).
+  WatchId watch(std::span<const Robot* const> robots, std::vector<Trajectory> trajectories, Execution execution,
+                RobotControl& control);
+
+  /// Call after obstacles were added, moved or removed while motions run (between two control
+  /// cycles, as a cycle observer does; names: obstacles that appeared, kept clear like the
+  /// others). Every watched running motion is checked again from the next cycle on, against the
+  /// world and the other running motions in time; one that is now blocked is stopped (stops
+  /// the way its control stops it; a stop that cannot keep clear is still made, marked
+  /// unavoidable). Returns how many it stopped.
+  int world_changed(std::span<const std::string> new_obstacles = {});
+
+  /// Why the guard stopped the watched motion `id`, told once (none: it did not).
+  std::optional<MotionBlock> take_block(WatchId id);
+
   /// Counts a line replaced by a detour, or a refusal the caller decided on.
   void count_detour();
   void count_refusal();
   GuardTotals totals() const;
 
+  struct Watched;  // defined in the library's sources
+  struct Tails;
+
  private:
   Trajectory plan_around(const Robot& robot, const JointVector& q0, const JointVector& q1,
                          std::span<const JointLimits> limits, std::string_view what);
   std::optional<CollisionWorld::TrajectoryCollision> hit_locked(const Robot& robot, const Trajectory& trajectory);
+  Tails tails_locked(double next_cycle, const Watched* except, std::span<const Robot* const> busy) const;
+  void prune_locked();
 
   MotionGuardOptions options_;
   mutable std::mutex mutex_;
   std::unique_ptr<CollisionWorld> world_;
   GuardTotals totals_;
   unsigned searches_ = 0;
+  std::vector<std::string> obstacles_;
+  std::vector<std::unique_ptr<Watched>> watched_;
+  std::vector<std::pair<WatchId, MotionBlock>> blocks_;
+  WatchId next_watch_ = 1;
 };
 
 }  // namespace centric

@@ -49,6 +49,18 @@ struct Task {
   std::vector<TaskEntry> steps;  // every step, depth first
 };
 
+/// What the scene's timeline did while the task ran.
+struct TimelineRecord {
+  double t = 0.0;     // [s] of control time after the cell was built
+  std::string what;   // "crate added", "crate moved", "crate removed"
+  std::string error;  // why the world refused it (then nothing changed); empty if done
+  int stopped = 0;    // running motions the motion guard stopped because of it
+};
+
+namespace detail {
+class Timeline;
+}
+
 /// What a scene object is, for outputs (replay colours, the summary's final poses).
 enum class SceneObjectRole { robot, gripper, workpiece, fixture, obstacle, frame };
 const char* to_string(SceneObjectRole role);
@@ -79,6 +91,11 @@ class SceneCell {
   };
   const std::vector<Entry>& objects() const { return objects_; }
 
+  /// What the timeline did so far (from any thread).
+  std::vector<TimelineRecord> timeline_log() const;
+  /// The obstacles the timeline puts down while the task runs (they are not in objects()).
+  std::vector<std::string> timeline_obstacles() const;
+
   /// The task as new (not yet executed) commands; built afresh on every call. SceneError for a
   /// step that names a frame, object or robot the cell does not have (all of them at once).
   Task make_task();
@@ -94,6 +111,7 @@ class SceneCell {
   std::unique_ptr<SimControl> control_;
   std::unique_ptr<Cell> cell_;
   std::shared_ptr<ServiceDirectory> directory_;
+  std::unique_ptr<detail::Timeline> timeline_;  // after the control and the cell: it goes first
   Pacing pacing_;
 };
 

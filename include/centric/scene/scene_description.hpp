@@ -177,6 +177,18 @@ struct CollisionsDescription {
   SourceLocation where;
 };
 
+/// One entry of `timeline:`: what changes in the cell while the task runs, at a control time
+/// counted from the task's start (an obstacle put down, moved or taken away by someone else).
+struct TimelineEvent {
+  enum class Kind { add_obstacle, move_obstacle, remove_obstacle };
+  Kind kind = Kind::add_obstacle;
+  double at = 0.0;              // [s] after the task started
+  FixtureDescription obstacle;  // add_obstacle: as in `obstacles:`
+  std::string name;             // move_obstacle, remove_obstacle: which one
+  Placement pose;               // move_obstacle: where it goes
+  SourceLocation where, name_where;
+};
+
 struct SceneDescription {
   std::string name;         // `scene:`; default: the file's stem
   std::string description;  // free text
@@ -189,6 +201,7 @@ struct SceneDescription {
   std::vector<FixtureDescription> fixtures;  // fixtures and obstacles, in file order
   std::vector<FrameDescription> frames;
   std::vector<TaskStep> task;
+  std::vector<TimelineEvent> timeline;  // in file order
   /// `task_file:` instead of `task:` — a file holding the task (so that one task runs unchanged
   /// against several cells). As written, and resolved relative to the scene file; load_scene
   /// reads it into `task`.

@@ -1,0 +1,47 @@
+# The paper's third variation at run time: the cell of scenes/stacking.yaml, open when the task
+# starts; while box1 travels to box2 someone puts a wall down between the boxes. The guard finds
+# the line blocked, stops the robot on its path within its limits, and plans again from there:
+# a detour around the wall to 10 cm short of box2's top, then the last 10 cm straight down the
+# line. The same task file as scenes/stacking.yaml and scenes/obstacle.yaml, unchanged.
+scene: runtime_obstacle
+description: One robot stacks box1 onto box2; a wall appears between the boxes while it moves.
+
+collisions:
+  policy: plan          # a collision on a PTP move is planned around
+  line_detours: true    # and a blocked line becomes a detour that ends on the line
+  detour_approach: 0.1  # [m] driven straight at the end
+
+robots:
+  - name: ur10e
+    model: ur10e
+    joints: [0.3, -1.9, 1.9, -1.57, -1.5707963267948966, 0.0]   # tool pointing down
+
+grippers:
+  - name: gripper
+    kind: vacuum
+    mount: ur10e
+    tcp: {xyz: [0, 0, 0.12]}
+    mass: 0.8
+    size: [0.1, 0.1, 0.12]
+    max_payload: 8
+    grip_force: 300
+
+workpieces:
+  - name: box1
+    size: [0.3, 0.3, 0.2]
+    mass: 2.5
+    held_by: {gripper: gripper, site: grip_top}
+  - name: box2
+    size: [0.4, 0.3, 0.3]
+    mass: 4.0
+    pose: {xyz: [0.7, -0.35, 0.15], rpy: [0, 0, 0.4]}
+
+timeline:
+  - at: 0.3             # [s] after the task started: box1 is on its way
+    add_obstacle:
+      name: wall        # where scenes/obstacle.yaml has it from the start
+      pose: {xyz: [0.40, -0.45, 0.3]}
+      shapes:
+        - box: [0.04, 0.9, 0.6]
+
+task_file: tasks/stacking.yaml   # the task of scenes/stacking.yaml, unchanged

@@ -1,0 +1,142 @@
+#include "scene/scene_timeline.hpp"
+
+#include "centric/planning/motion_guard.hpp"
+#include "centric/world/frame_errors.hpp"
+#include "internal/concat.hpp"
+#include "scene/static_object.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+
+namespace centric::scene::detail {
+
+using internal::cat;
+
+namespace {
+
+const char* verb(TimelineEvent::Kind kind) {
+  switch (kind) {
+    case TimelineEvent::Kind::add_obstacle: return "added";
+    case TimelineEvent::Kind::move_obstacle: return "moved";
+    case TimelineEvent::Kind::remove_obstacle: return "removed";
+  }
+  return "?";
+}
+
+std::string join_names(const std::set<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out.empty() ? "none" : out;
+}
+
+std::string seconds(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g s", t);
+  return buf;
+}
+
+}  // namespace
+
+std::vector<Timeline::Event> Timeline::check(const SceneDescription& scene, const World& world, Problems& problems) {
+  std::vector<const TimelineEvent*> order;
+  for (const TimelineEvent& e : scene.timeline) order.push_back(&e);
+  std::stable_sort(order.begin(), order.end(), [](const auto* a, const auto* b) { return a->at < b->at; });
+  std::set<std::string> present, added, fixtures;
+  for (const FixtureDescription& f : scene.fixtures) (f.obstacle ? present : fixtures).insert(f.name);
+  for (const TimelineEvent* e : order)
+    if (e->kind == TimelineEvent::Kind::add_obstacle) added.insert(e->name);
+  // The parent of a placement: the world, or a frame the cell has when it is built.
+  const auto parent_of = [&](const Placement& p) -> std::optional<FrameId> {
+    if (p.parent.empty() || p.parent == "world") return world.frames().world();
+    if (added.count(p.parent.substr(0, p.parent.find('/')))) {
+      problems.add(p.where, cat("'", p.parent, "' is put down by the timeline: an obstacle there hangs from the world ",
+                                "or from a frame the cell has from the start"));
+      return std::nullopt;
+    }
+    try {
+      return world.frames().id(p.parent);
+    } catch (const UnknownFrame& e) {
+      problems.add(p.where, e.what());
+      return std::nullopt;
+    }
+  };
+  std::vector<Event> events;
+  for (const TimelineEvent* e : order) {
+    std::optional<FrameId> parent = world.frames().world();
+    if (e->kind == TimelineEvent::Kind::add_obstacle) {
+      parent = parent_of(e->obstacle.pose);
+      present.insert(e->name);
+    } else {
+      if (!present.count(e->name)) {
+        const char* what = e->kind == TimelineEvent::Kind::move_obstacle ? "moved" : "removed";
+        problems.add(e->name_where,
+                     fixtures.count(e->name)
+                         ? cat("'", e->name, "' is a fixture; only obstacles are ", what, " by the timeline")
+                         : cat("no obstacle '", e->name, "' is in the cell at ", seconds(e->at), " to be ", what,
+                               " (obstacles then: ", join_names(present), ")"));
+        continue;
+      }
+      if (e->kind == TimelineEvent::Kind::move_obstacle) parent = parent_of(e->pose);
+      if (e->kind == TimelineEvent::Kind::remove_obstacle) present.erase(e->name);
+    }
+    if (parent) events.push_back({*e, *parent});
+  }
+  return events;
+}
+
+Timeline::Timeline(World& world, SimControl& control, MotionGuard* guard, std::vector<Event> events)
+    : world_(world), control_(control), guard_(guard), events_(std::move(events)), t0_(control.now()) {
+  if (!events_.empty()) observer_ = control_.on_cycle([this](double t) { on_cycle(t); });
+}
+
+Timeline::~Timeline() {
+  if (observer_ >= 0) control_.remove_cycle_observer(observer_);
+}
+
+std::vector<std::string> Timeline::added_obstacles() const {
+  std::vector<std::string> names;
+  for (const Event& e : events_)
+    if (e.description.kind == TimelineEvent::Kind::add_obstacle) names.push_back(e.description.name);
+  return names;
+}
+
+std::vector<TimelineRecord> Timeline::log() const {
+  std::lock_guard lock(mutex_);
+  return log_;
+}
+
+void Timeline::on_cycle(double t) {
+  bool changed = false;
+  std::vector<TimelineRecord> done;
+  // Half a cycle early counts: control times are sums of cycles and carry rounding.
+  while (next_ < events_.size() && t0_ + events_[next_].description.at <= t + 0.5 * control_.cycle()) {
+    done.push_back(apply(events_[next_], t));
+    changed = changed || done.back().error.empty();
+    ++next_;
+  }
+  if (done.empty()) return;
+  // The guard checks the running motions once for everything that changed at this cycle.
+  if (changed && guard_) done.back().stopped = guard_->world_changed();
+  std::lock_guard lock(mutex_);
+  log_.insert(log_.end(), done.begin(), done.end());
+}
+
+TimelineRecord Timeline::apply(const Event& e, double t) {
+  const TimelineEvent& d = e.description;
+  TimelineRecord record;
+  record.t = t - t0_;
+  record.what = cat(d.name, " ", verb(d.kind));
+  try {
+    switch (d.kind) {
+      case TimelineEvent::Kind::add_obstacle: world_.add_object(static_object(d.obstacle), e.parent, d.obstacle.pose.pose); break;
+      case TimelineEvent::Kind::move_obstacle: world_.place(world_.object(d.name), e.parent, d.pose.pose); break;
+      case TimelineEvent::Kind::remove_obstacle: world_.remove_object(d.name); break;
+    }
+  } catch (const Error& error) {
+    record.error = cat(d.where.to_string(), ": ", error.what());
+  }
+  return record;
+}
+
+}  // namespace centric::scene::detail

@@ -1,0 +1,58 @@
+// Timeline: the scene's `timeline:` applied while the task runs. At the first control cycle at
+// or after an event's time (counted from the control time the cell was built at) the obstacle is
+// added to, moved in or removed from the world, on the control thread between two cycles (as
+// every change a command makes), and the motion guard is told: running motions whose paths it
+// now blocks stop within limits and plan again.
+#pragma once
+
+#include "centric/scene/scene_cell.hpp"
+#include "scene/scene_problems.hpp"
+
+#include <mutex>
+#include <vector>
+
+namespace centric {
+class MotionGuard;
+}
+
+namespace centric::scene::detail {
+
+class Timeline {
+ public:
+  /// One event, checked against the cell: its parent frame resolved (add, move).
+  struct Event {
+    TimelineEvent description;
+    FrameId parent;
+  };
+
+  /// The events in time order (equal times in file order), each checked against the cell and
+  /// the events before it: an obstacle is added once under a free name, only an obstacle there
+  /// at that time is moved or removed, parents are the world or frames the cell has from the
+  /// start. What is wrong goes to `problems`.
+  static std::vector<Event> check(const SceneDescription& scene, const World& world, Problems& problems);
+
+  Timeline(World& world, SimControl& control, MotionGuard* guard, std::vector<Event> events);
+  ~Timeline();
+  Timeline(const Timeline&) = delete;
+  Timeline& operator=(const Timeline&) = delete;
+
+  /// The names of the obstacles it adds (the guard and monitors keep clear of them).
+  std::vector<std::string> added_obstacles() const;
+  std::vector<TimelineRecord> log() const;
+
+ private:
+  void on_cycle(double t);
+  TimelineRecord apply(const Event& e, double t);
+
+  World& world_;
+  SimControl& control_;
+  MotionGuard* guard_;
+  std::vector<Event> events_;
+  double t0_;
+  std::size_t next_ = 0;  // control thread only
+  int observer_ = -1;
+  mutable std::mutex mutex_;
+  std::vector<TimelineRecord> log_;
+};
+
+}  // namespace centric::scene::detail

@@ -1,0 +1,199 @@
+// scenes/runtime_obstacle.yaml: the stacking task, unchanged, in the open cell of
+// scenes/stacking.yaml; 0.3 s into the task the scene's timeline puts a wall down between the
+// boxes, across the line box1 is on. The motion guard finds the running line blocked, the robot
+// stops on it within its limits and plans again from there (a detour around the wall). Checked
+// independently at every control cycle (support/every_cycle.hpp): no collision, the clearance
+// kept, no limit exceeded, the robot at rest between the two motions.
+#include "centric/command/cell.hpp"
+#include "centric/planning/motion_guard.hpp"
+#include "centric/scene/scene_cell.hpp"
+#include "centric/scene/scene_error.hpp"
+#include "centric/scene/scene_parser.hpp"
+#include "support/every_cycle.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace centric::scene {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kRuntime = std::string(CENTRIC_SOURCE_DIR) + "/scenes/runtime_obstacle.yaml";
+
+void run(SceneCell& scene, Task& task) {
+  task.root->execute();
+  task.root->wait();
+  scene.control().wait_idle();
+}
+
+double box1_on_box2_error(const SceneCell& scene, const Pose& offset = Pose::identity()) {
+  const FrameGraph& f = scene.world().frames();
+  const Pose e = f.lookup(f.id("box2/top"), f.id("box1/bottom")) * offset.inverse();
+  return std::max(e.translation().norm(), angular_distance(e, Pose::identity()));
+}
+
+TEST(RuntimeObstacle, TheRobotStopsOnItsLineAndDetoursAroundTheWallThatAppeared) {
+  SceneCell scene(load_scene(kRuntime));
+  Task task = scene.make_task();
+  test::EveryCycle check(scene, {"wall"});
+  run(scene, task);
+  ASSERT_EQ(task.root->status(), CommandStatus::succeeded) << task.root->reason();
+  EXPECT_LE(box1_on_box2_error(scene), 1e-6);
+  // The wall came at 0.3 s and stopped the running line.
+  const std::vector<TimelineRecord> log = scene.timeline_log();
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_NEAR(log[0].t, 0.3, 1e-9);
+  EXPECT_EQ(log[0].what, "wall added");
+  EXPECT_EQ(log[0].error, "");
+  EXPECT_EQ(log[0].stopped, 1);
+  const GuardTotals totals = scene.cell().motion_guard()->totals();
+  EXPECT_EQ(totals.stops, 1);
+  EXPECT_EQ(totals.detours, 1);
+  EXPECT_EQ(totals.refused, 0);
+  EXPECT_THAT(task.steps[0].command->trace().to_text(), HasSubstr("stopped: the path became blocked (ur10e/"));
+  EXPECT_THAT(task.steps[0].command->trace().to_text(), HasSubstr("planned detour"));
+  // Independently, at every cycle: nothing collided, 1 cm kept from the wall, no limit exceeded.
+  EXPECT_GT(check.cycles(), 3000);
+  EXPECT_EQ(check.collisions(), 0u) << check.describe();
+  EXPECT_GE(check.clearance(), 0.01) << check.describe();
+  EXPECT_LE(check.velocity_ratio(), 1.0 + 1e-9);
+  EXPECT_LE(check.acceleration_ratio(), 1.0 + 1e-9);
+  // It came to rest after the wall appeared and before the line would have reached it (0.854 s
+  // into the line: scenes/obstacle.yaml's refusal says so), then moved on.
+  bool stopped_in_time = false;
+  for (double t : check.rests(0)) stopped_in_time = stopped_in_time || (t > 0.3 && t < 0.854);
+  EXPECT_TRUE(stopped_in_time);
+}
+
+TEST(RuntimeObstacle, APtpMoveIsStoppedAndPlannedAroundTheWall) {
+  SceneDescription d = load_scene(kRuntime);
+  MoveStep ptp;
+  ptp.frame = "box1/bottom";
+  ptp.target = "box2/top";
+  ptp.motion = MotionKindName::ptp;
+  ptp.offset = Pose::from_translation(0, 0, 0.05);
+  d.task = {TaskStep{ptp, {}}};
+  SceneCell scene(d);
+  Task task = scene.make_task();
+  test::EveryCycle check(scene, {"wall"});
+  run(scene, task);
+  ASSERT_EQ(task.root->status(), CommandStatus::succeeded) << task.root->reason();
+  EXPECT_LE(box1_on_box2_error(scene, ptp.offset), 1e-6);
+  const GuardTotals totals = scene.cell().motion_guard()->totals();
+  EXPECT_EQ(totals.stops, 1);
+  EXPECT_EQ(totals.planned, 1);
+  EXPECT_EQ(check.collisions(), 0u) << check.describe();
+  EXPECT_GE(check.clearance(), 0.01) << check.describe();
+  EXPECT_LE(check.velocity_ratio(), 1.0 + 1e-9);
+  EXPECT_LE(check.acceleration_ratio(), 1.0 + 1e-9);
+}
+
+TEST(RuntimeObstacle, WithoutDetoursTheLineFailsAtRestNamingTheWall) {
+  SceneDescription d = load_scene(kRuntime);
+  d.collisions.line_detours = false;
+  SceneCell scene(d);
+  Task task = scene.make_task();
+  test::EveryCycle check(scene, {"wall"});
+  run(scene, task);
+  ASSERT_EQ(task.root->status(), CommandStatus::failed);
+  EXPECT_THAT(task.root->reason(), HasSubstr(" and wall"));
+  EXPECT_THAT(task.root->reason(), HasSubstr("would collide"));
+  EXPECT_EQ(check.collisions(), 0u) << check.describe();
+  // At rest, box1 still in the gripper: the world is as the stop left it.
+  EXPECT_FALSE(scene.control().state(*scene.robots().front()).moving);
+  EXPECT_EQ(scene.world().parent_object(scene.world().object("box1")), &scene.world().object("gripper"));
+}
+
+TEST(RuntimeObstacle, AWallPutDownTooCloseToStopIsNamed) {
+  SceneDescription d = load_scene(kRuntime);
+  d.timeline[0].at = 0.8;  // the line reaches the wall's place 0.854 s into its motion
+  SceneCell scene(d);
+  Task task = scene.make_task();
+  run(scene, task);
+  ASSERT_EQ(task.root->status(), CommandStatus::failed);
+  EXPECT_THAT(task.root->reason(), HasSubstr("the path became blocked (ur10e/"));
+  EXPECT_THAT(task.root->reason(), HasSubstr(" and wall"));
+  EXPECT_THAT(task.root->reason(), HasSubstr("too close to stop clear of it"));
+}
+
+TEST(RuntimeObstacle, AnObstacleOffThePathStopsNothing) {
+  SceneDescription d = load_scene(kRuntime);
+  d.timeline[0].obstacle.pose.pose = Pose::from_translation(-1.0, 1.0, 0.3);
+  SceneCell scene(d);
+  Task task = scene.make_task();
+  run(scene, task);
+  ASSERT_EQ(task.root->status(), CommandStatus::succeeded) << task.root->reason();
+  EXPECT_EQ(scene.timeline_log().at(0).stopped, 0);
+  const GuardTotals totals = scene.cell().motion_guard()->totals();
+  EXPECT_EQ(totals.stops, 0);
+  EXPECT_EQ(totals.detours, 0);
+  EXPECT_LE(box1_on_box2_error(scene), 1e-6);
+}
+
+TEST(RuntimeObstacle, MovesAndRemovalsApplyInTimeOrder) {
+  SceneDescription d = load_scene(kRuntime);
+  TimelineEvent move;
+  move.kind = TimelineEvent::Kind::move_obstacle;
+  move.name = "wall";
+  move.at = 0.1;
+  move.pose.pose = Pose::from_translation(-1.0, 1.0, 0.3);
+  TimelineEvent remove;
+  remove.kind = TimelineEvent::Kind::remove_obstacle;
+  remove.name = "wall";
+  remove.at = 0.2;
+  d.timeline[0].at = 0.05;
+  d.timeline.push_back(remove);  // in file order after the move, in time order too
+  d.timeline.insert(d.timeline.begin() + 1, move);
+  SceneCell scene(d);
+  Task task = scene.make_task();
+  run(scene, task);
+  ASSERT_EQ(task.root->status(), CommandStatus::succeeded) << task.root->reason();
+  const std::vector<TimelineRecord> log = scene.timeline_log();
+  ASSERT_EQ(log.size(), 3u);
+  EXPECT_EQ(log[1].what, "wall moved");
+  EXPECT_EQ(log[2].what, "wall removed");
+  EXPECT_EQ(scene.world().find_object("wall"), nullptr);
+  EXPECT_NEAR(log[1].t, 0.1, 1e-9);
+  EXPECT_NEAR(log[2].t, 0.2, 1e-9);
+  // Added at 0.05 s in the way, the line stopped and planned again; moving the wall away stops
+  // nothing.
+  EXPECT_EQ(log[0].stopped, 1);
+  EXPECT_EQ(log[1].stopped, 0);
+}
+
+TEST(RuntimeObstacle, TimelineMistakesAreNamedWhereTheyAreWritten) {
+  SceneDescription d = load_scene(kRuntime);
+  TimelineEvent move;
+  move.kind = TimelineEvent::Kind::move_obstacle;
+  move.name = "crate";
+  move.at = 1.0;
+  move.name_where = {"t.yaml", 9, 3};
+  d.timeline.push_back(move);
+  try {
+    SceneCell scene(d);
+    FAIL() << "built";
+  } catch (const SceneError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("t.yaml:9:3"));
+    EXPECT_THAT(e.what(), HasSubstr("no obstacle 'crate' is in the cell at 1 s to be moved (obstacles then: wall)"));
+  }
+  SceneDescription fixture = load_scene(kRuntime);
+  TimelineEvent remove;
+  remove.kind = TimelineEvent::Kind::remove_obstacle;
+  remove.name = "box2";
+  fixture.timeline.push_back(remove);
+  EXPECT_THROW(SceneCell{fixture}, SceneError);
+  SceneDescription parent = load_scene(kRuntime);
+  parent.timeline[0].obstacle.pose.parent = "shelf/top";
+  try {
+    SceneCell scene(parent);
+    FAIL() << "built";
+  } catch (const SceneError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("shelf/top"));
+  }
+}
+
+}  // namespace
+}  // namespace centric::scene
