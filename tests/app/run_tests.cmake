@@ -47,3 +47,14 @@ add_test(NAME app.cli_run_obstacle
          COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/obstacle.yaml --collisions --collision-every 1
                  --out ${CMAKE_CURRENT_BINARY_DIR}/cli_obstacle)
 set_tests_properties(app.cli_run_obstacle PROPERTIES PASS_REGULAR_EXPRESSION "succeeded: 3 step\\(s\\) by ur10e")
+# A wall appears while the robot moves: the line is stopped and planned again around it; the
+# progress shows the timeline's event, and the run is checked for collisions at every cycle.
+add_test(NAME app.cli_run_runtime_obstacle
+         COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/runtime_obstacle.yaml --collisions --collision-every 1
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_runtime_obstacle)
+set_tests_properties(app.cli_run_runtime_obstacle PROPERTIES PASS_REGULAR_EXPRESSION
+                     "timeline at 0.300 s: wall added; 1 running motion\\(s\\) stopped, planning again.*succeeded: 3 step\\(s\\) by ur10e")
+add_test(NAME app.cli_run_crossing
+         COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/crossing.yaml --collisions --collision-every 1
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_crossing)
+set_tests_properties(app.cli_run_crossing PROPERTIES PASS_REGULAR_EXPRESSION "succeeded: 5 step\\(s\\) by left, right")

@@ -15,3 +15,6 @@ target_compile_definitions(obstacle_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_
 centric_test(runtime_obstacle_tests ${CMAKE_CURRENT_SOURCE_DIR}/runtime_obstacle_test.cpp)
 target_link_libraries(runtime_obstacle_tests PRIVATE GTest::gmock)
 target_compile_definitions(runtime_obstacle_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+centric_test(crossing_tests ${CMAKE_CURRENT_SOURCE_DIR}/crossing_test.cpp)
+target_link_libraries(crossing_tests PRIVATE GTest::gmock)
+target_compile_definitions(crossing_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
