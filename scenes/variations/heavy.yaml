@@ -3,11 +3,9 @@
 scene: variations-heavy
 task_file: task.yaml
 
-# Trajectories go unchecked here for now: checked, the right robot's approach to box1's +x
-# face is blocked by box3, 7.5 cm beside it, in every arm configuration (grip sites are not
-# chosen by whether their approach is free yet; ROADMAP.md, collision-free motion).
-collisions: {policy: off}
-
+# Every trajectory is checked (the default policy, plan). box3 and box4 stand clear of the
+# right robot's reach to box1's +x face and of its shoulder; a grip site whose approach is
+# blocked in every arm configuration is not offered (the selection names what blocks it).
 robots:
   - name: left
     model: ur10e
@@ -24,5 +22,5 @@ grippers:
 workpieces:
   - {name: box1, size: [0.8, 0.3, 0.3], mass: 20.0, pose: {xyz: [1.0, -0.45, 0.15]}}
   - {name: box2, size: [0.8, 0.4, 0.3], mass: 8.0, pose: {xyz: [1.0, 0.5, 0.15]}}
-  - {name: box3, size: [0.25, 0.25, 0.2], mass: 2.0, pose: {xyz: [1.6, -0.35, 0.1]}}
-  - {name: box4, size: [0.3, 0.3, 0.2], mass: 3.0, pose: {xyz: [1.6, 0.1, 0.1]}}
+  - {name: box3, size: [0.25, 0.25, 0.2], mass: 2.0, pose: {xyz: [1.75, -0.65, 0.1]}}
+  - {name: box4, size: [0.3, 0.3, 0.2], mass: 3.0, pose: {xyz: [1.5, 0.05, 0.1]}}

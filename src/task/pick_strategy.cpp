@@ -86,6 +86,7 @@ void PickStrategy::pick(const CommandableObject& object, MotionCommand& command)
   options.lift = std::max(options_.lift, height_of(cell.world(), piece) + options_.clearance);
   request.approach = options.approach;
   request.lift = options.lift;
+  request.guard = cell.motion_guard();
   const std::uint64_t seen = directory_->releases();  // before selecting: no release is missed
   const Selection selection = directory_->select(request);
   const std::string asked = request.hint.empty() ? std::string() : internal::cat(" (asked for ", request.hint, ")");

@@ -1,5 +1,7 @@
 #include "centric/task/service_directory.hpp"
 
+#include "centric/planning/motion_guard.hpp"
+
 #include "centric/control/robot_control.hpp"
 #include "centric/error.hpp"
 #include "centric/motion/joint_trajectory.hpp"
@@ -101,6 +103,24 @@ TeamSelection ServiceDirectory::select_team(const PickRequest& request) const {
   return selection;
 }
 
+namespace {
+
+// Some arm configuration reaches the approach to the site and the site itself with nothing in
+// the way (a neighbouring box, another robot where it is now); else the note says what blocks.
+template <class Note>
+bool free_to_take(MotionGuard& guard, const Manipulator& m, const Pose& X_B_pick, const Pose& X_B_approach,
+                  const JointVector& seed, const std::string& site, const std::string& piece, const Note& note) {
+  for (const auto& [X, what] : {std::pair{&X_B_approach, "the approach to "}, std::pair{&X_B_pick, ""}}) {
+    std::vector<CollisionPair> hits;
+    if (guard.free_configuration(*m.robot, *X, seed, m.X_FT, &hits)) continue;
+    note(internal::cat(what, piece, " at ", site, " is blocked", hits.empty() ? "" : ": ", hits.empty() ? "" : hits.front().describe()));
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const PickRequest& request, Rejection* why,
                                                  int share, const std::string& taken) const {
   const PhysicalObject& piece = *request.object;
@@ -165,6 +185,9 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
       note(internal::cat("cannot lift ", piece.name(), " at ", site.frame));
       continue;
     }
+    if (request.guard && !free_to_take(*request.guard, m, X_BW * X_W_pick, X_BW * X_W_pick * back, pick.q, site.frame,
+                                       piece.name(), note))
+      continue;
     const IkResult place = m.reach->solve(X_BW * X_W_place, pick.q, m.X_FT);
     if (!place.ok()) {
       note(internal::cat("cannot reach ", piece.name(), " at ", site.frame, " at the place pose"));

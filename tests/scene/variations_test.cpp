@@ -4,6 +4,7 @@
 // why no manipulator can carry it.
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_parser.hpp"
+#include "support/every_cycle.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -33,11 +34,18 @@ TEST_P(VariationMatrix, TheOneTaskSucceeds) {
   SceneCell cell(load_scene(kCells + GetParam() + ".yaml"));
   const Task task = cell.make_task();
   ASSERT_EQ(task.steps.size(), 3u);  // the parallel block and its two moves
+  test::EveryCycle check(cell, {});
   task.root->execute();
   ASSERT_EQ(task.root->wait(), CommandStatus::succeeded) << task.root->reason();
+  cell.control().wait_idle();
   expect_stacked(cell.world(), "box1", "box2");
   expect_stacked(cell.world(), "box3", "box4");
   for (const auto& g : cell.grippers()) EXPECT_FALSE(g->holding()) << g->name();
+  // Checked independently at every control cycle: nothing collided, robots with each other
+  // included, and no robot exceeded its limits.
+  EXPECT_EQ(check.collisions(), 0u) << check.describe();
+  EXPECT_LE(check.velocity_ratio(), 1.0 + 1e-9);
+  EXPECT_LE(check.acceleration_ratio(), 1.0 + 1e-9);
 }
 
 INSTANTIATE_TEST_SUITE_P(Cells, VariationMatrix, ::testing::Values("base", "moved", "resized", "heavy", "two-robots"),
@@ -82,6 +90,24 @@ TEST(VariationMatrixHeavy, TwoRobotsShareBox1AndOneOfThemTakesBox3Afterwards) {
   // box3 waited for a robot: it started its pick when box1's was done.
   const std::string box3 = task.steps[2].command->trace().to_text();
   EXPECT_NE(box3.find("waiting for a manipulator"), std::string::npos) << box3;
+}
+
+TEST(VariationMatrixHeavy, AGripSiteWhoseApproachIsBlockedIsNotOfferedAndTheReasonSaysWhy) {
+  // box3 and box4 moved close to the right robot: its only reachable grip site on box1, the +x
+  // face, has no arm configuration that reaches its approach without hitting one of them.
+  SceneDescription d = load_scene(kCells + "heavy.yaml");
+  for (WorkpieceDescription& w : d.workpieces) {
+    if (w.name == "box3") w.pose->pose = Pose::from_translation(1.6, -0.35, 0.1);
+    if (w.name == "box4") w.pose->pose = Pose::from_translation(1.6, 0.1, 0.1);
+  }
+  SceneCell cell(std::move(d));
+  const JointVector q_right = cell.robots()[1]->joint_positions();
+  const Task task = cell.make_task();
+  task.root->execute();
+  ASSERT_EQ(task.root->wait(), CommandStatus::failed);
+  cell.control().wait_idle();
+  EXPECT_THAT(task.root->reason(), ::testing::ContainsRegex("the approach to box1 at grip_px is blocked: right/link[0-9] and box[34]"));
+  EXPECT_LE((cell.robots()[1]->joint_positions() - q_right).norm(), 1e-12);
 }
 
 TEST(VariationMatrixHeavy, AShareWaitsForTheRobotThatIsBusyAndThenBothCarryIt) {

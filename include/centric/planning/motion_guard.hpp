@@ -121,6 +121,14 @@ class MotionGuard {
   /// -1 if every one collides. Policy off: 0.
   int first_free(const Robot& robot, std::span<const JointVector> candidates);
 
+  /// Of the joint configurations that put the point X_FP (on the flange) at X_BG (in the base),
+  /// the nearest to `seed` where `robot` collides with nothing (read now): every closed-form
+  /// solution where the arm has them, else the numeric solution from the seed. None free (or
+  /// none at all): nullopt, and *blocking (if given) what the nearest one collides with. Policy
+  /// off: the nearest solution, free or not.
+  std::optional<JointVector> free_configuration(const Robot& robot, const Pose& X_BG, const JointVector& seed,
+                                                const Pose& X_FP, std::vector<CollisionPair>* blocking = nullptr);
+
   /// What `robot` collides with at q (read now): every pair.
   std::vector<CollisionPair> collisions_at(const Robot& robot, const JointVector& q);
 

@@ -14,6 +14,8 @@
 
 namespace centric {
 
+class MotionGuard;
+
 class PhysicalObject;
 
 struct PickRequest {
@@ -24,6 +26,9 @@ struct PickRequest {
   /// (world z) at both ends: those poses must be reachable too.
   double approach = 0.1;
   double lift = 0.1;
+  /// The cell's motion guard, if it has one: then a grip site counts only where some arm
+  /// configuration reaches its approach and the piece without colliding (as things are now).
+  MotionGuard* guard = nullptr;
 };
 
 /// One manipulator that can do it, with the plan it was judged by.
