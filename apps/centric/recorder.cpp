@@ -33,6 +33,21 @@ std::vector<ShapeSample> shapes_of(const std::vector<Geometry>& geometry) {
   return shapes;
 }
 
+std::vector<ShapeSample> shapes_of(const std::vector<scene::ShapeDescription>& described) {
+  std::vector<ShapeSample> shapes;
+  for (const scene::ShapeDescription& d : described) {
+    ShapeSample s;
+    s.pose = sample_of(d.pose);
+    switch (d.type) {
+      case scene::ShapeDescription::Type::box: s.type = ShapeSample::Type::box; s.size = {d.size.x(), d.size.y(), d.size.z()}; break;
+      case scene::ShapeDescription::Type::cylinder: s.type = ShapeSample::Type::cylinder; s.size = {d.radius, d.radius, d.length}; break;
+      case scene::ShapeDescription::Type::sphere: s.type = ShapeSample::Type::sphere; s.size = {d.radius, d.radius, d.radius}; break;
+    }
+    shapes.push_back(s);
+  }
+  return shapes;
+}
+
 const char* kind_of(scene::SceneObjectRole role) {
   switch (role) {
     case scene::SceneObjectRole::gripper: return "gripper";
@@ -93,6 +108,20 @@ Recorder::Recorder(scene::SceneCell& scene, int every)
                                     e.role == scene::SceneObjectRole::obstacle || e.role == scene::SceneObjectRole::frame);
     add_body(e.object->base(), kind_of(e.role), shapes_of(e.object->description().geometry), fixed);
   }
+  // Obstacles the timeline puts down: drawn only while they are there, where they are then.
+  for (const scene::TimelineEvent& e : scene.description().timeline) {
+    if (e.kind != scene::TimelineEvent::Kind::add_obstacle) continue;
+    BodyTrack b;
+    b.name = e.name;
+    b.kind = "obstacle";
+    b.shapes = shapes_of(e.obstacle.shapes);
+    const scene::Placement& at = e.obstacle.pose;
+    const bool on_world = at.parent.empty() || at.parent == "world";
+    b.poses.push_back(sample_of(on_world ? at.pose : world.frames().world_pose(world.frames().id(at.parent)) * at.pose));
+    passing_.emplace_back(recording_.bodies.size(), e.name);
+    recording_.bodies.push_back(std::move(b));
+    body_frames_.push_back(FrameId{});
+  }
 }
 
 Recorder::~Recorder() {
@@ -143,8 +172,19 @@ void Recorder::sample(double t) {
   const FrameGraph& frames = scene_->world().frames();
   for (std::size_t b = 0; b < body_frames_.size(); ++b) {
     BodyTrack& body = recording_.bodies[b];
+    if (!body_frames_[b].valid()) continue;
     if (body.fixed && !body.poses.empty()) continue;
     body.poses.push_back(sample_of(frames.world_pose(body_frames_[b])));
+  }
+  for (const auto& [b, name] : passing_) {
+    BodyTrack& body = recording_.bodies[b];
+    const PhysicalObject* object = scene_->world().find_object(name);
+    const bool there = object != nullptr;
+    // Before it first appears the pose the timeline puts it at (the track's first entry).
+    const PoseSample last = body.poses.back();
+    if (body.present.empty()) body.poses.clear();
+    body.poses.push_back(there ? sample_of(frames.world_pose(object->base())) : last);
+    body.present.push_back(there ? 1 : 0);
   }
 }
 
@@ -190,8 +230,10 @@ Recording decimate(const Recording& in, int factor) {
       j.qd = pick(j.qd);
       j.qdd = pick(j.qdd);
     }
-  for (auto& b : out.bodies)
+  for (auto& b : out.bodies) {
     if (!b.fixed) b.poses = pick(b.poses);
+    if (!b.present.empty()) b.present = pick(b.present);
+  }
   return out;
 }
 

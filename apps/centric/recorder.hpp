@@ -53,7 +53,8 @@ class Recorder {
   int observer_ = -1;
   std::atomic<int> step_{-1};
   Recording recording_;
-  std::vector<FrameId> body_frames_;
+  std::vector<FrameId> body_frames_;  // invalid for bodies that come and go (timeline obstacles)
+  std::vector<std::pair<std::size_t, std::string>> passing_;  // those: body index, object name
   std::vector<RobotState> states_;  // of the cycle being recorded, one per robot
   std::size_t violation_count_ = 0;
   std::vector<LimitViolation> violations_;

@@ -42,6 +42,9 @@ struct BodyTrack {
   std::vector<ShapeSample> shapes;
   bool fixed = false;            // a body that never moves has one pose sample
   std::vector<PoseSample> poses;  // one per sample (or one if fixed)
+  /// For a body that comes and goes (an obstacle of the scene's timeline): 1 where it was in the
+  /// cell at a sample, 0 where not (its pose there is the one it had or will have). Empty: always.
+  std::vector<char> present;
 };
 
 struct Recording {

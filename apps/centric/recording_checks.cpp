@@ -46,6 +46,8 @@ void require_pose_samples(const Recording& recording, std::string_view output) {
     const std::size_t want = body.fixed ? 1 : recording.t.size();
     if (body.poses.size() != want)
       throw_mismatch(output, body.fixed ? "fixed body" : "body", body.name, "poses", body.poses.size(), want);
+    if (!body.present.empty() && body.present.size() != recording.t.size())
+      throw_mismatch(output, "body", body.name, "presence flags", body.present.size(), recording.t.size());
   }
 }
 

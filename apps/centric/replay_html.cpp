@@ -36,8 +36,9 @@ json body_json(const BodyTrack& body) {
   for (const ShapeSample& s : body.shapes) {
     shapes.push_back({{"type", shape_type_name(s.type)}, {"size", s.size}, {"pose", s.pose}});
   }
-  return {{"name", body.name}, {"kind", body.kind}, {"fixed", body.fixed},
-          {"shapes", shapes}, {"poses", body.poses}};
+  json out{{"name", body.name}, {"kind", body.kind}, {"fixed", body.fixed}, {"shapes", shapes}, {"poses", body.poses}};
+  if (!body.present.empty()) out["present"] = std::vector<int>(body.present.begin(), body.present.end());
+  return out;
 }
 
 /// Fills the template's @@NAME@@ placeholders in one pass, so text put in is never rescanned

@@ -83,6 +83,10 @@ std::string header_line(const Recording& recording) {
       column += component;
       append_field(line, column);
     }
+    if (!body.present.empty()) {
+      line += ',';
+      append_field(line, body.name + ".present");
+    }
   }
   line += '\n';
   return line;
@@ -102,6 +106,7 @@ void append_row(std::string& line, const Recording& recording, std::size_t sampl
       line += ',';
       append_general(line, value, kDigits);
     }
+    if (!body.present.empty()) line += body.present[sample] ? ",1" : ",0";
   }
   line += '\n';
 }

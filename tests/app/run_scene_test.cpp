@@ -9,9 +9,11 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace centric::app {
 namespace {
@@ -206,6 +208,53 @@ TEST(CentricRun, TheCollisionCheckFindsAPlateInTheWayAndPassesTheShippedScene) {
   }
   EXPECT_TRUE(box_in_plate) << s.at("collision_check").dump();
   EXPECT_LT(s.at("min_clearance_m").get<double>(), 0.0);
+}
+
+TEST(CentricRun, TheTimelineIsShownAndRecordedAndItsObstacleOnlyWhileItIsThere) {
+  const fs::path out = fresh_dir("runtime_obstacle");
+  RunOptions options;
+  options.scene = kSource + "/scenes/runtime_obstacle.yaml";
+  options.out = out.string();
+  options.collisions_every = 1;
+  std::ostringstream progress, errors;
+  ASSERT_EQ(run_scene(options, progress, errors), exit_ok) << errors.str();
+  EXPECT_THAT(progress.str(), HasSubstr("timeline at 0.300 s: wall added; 1 running motion(s) stopped, planning again"));
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in);
+  ASSERT_EQ(summary.at("timeline").size(), 1u);
+  EXPECT_NEAR(summary["timeline"][0]["t_s"].get<double>(), 0.3, 1e-9);
+  EXPECT_EQ(summary["timeline"][0]["event"], "wall added");
+  EXPECT_EQ(summary["timeline"][0]["stopped_motions"], 1);
+  EXPECT_EQ(summary["collision_guard"]["stopped_when_blocked"], 1);
+  EXPECT_GE(summary["min_clearance_m"].get<double>(), 0.01);
+  // trace.csv: the wall's columns, present from 0.3 s on, at its place.
+  std::ifstream trace(out / "trace.csv");
+  std::string line;
+  std::vector<std::string> header;
+  while (std::getline(trace, line) && line.rfind('#', 0) == 0) {
+  }
+  for (std::stringstream cells(line); std::getline(cells, line, ',');) header.push_back(line);
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t present = column("wall.present"), x = column("wall.x");
+  ASSERT_LT(present, header.size());
+  ASSERT_LT(x, header.size());
+  int before = 0, after = 0, rows = 0, wrong = 0;
+  while (std::getline(trace, line)) {
+    std::vector<std::string> cells;
+    for (std::stringstream row(line); std::getline(row, line, ',');) cells.push_back(line);
+    const double t = std::stod(cells[0]);
+    ++rows;
+    EXPECT_NEAR(std::stod(cells[x]), 0.40, 1e-12);
+    if (t < 0.2995) before += cells[present] == "0";
+    if (t > 0.3005) after += cells[present] == "1";
+    wrong += (t < 0.2995 && cells[present] != "0") || (t > 0.3005 && cells[present] != "1");
+  }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GT(before, 250);
+  EXPECT_GT(after, 4000);
+  EXPECT_GT(rows, before + after);
 }
 
 }  // namespace

@@ -58,3 +58,9 @@ add_test(NAME app.cli_run_crossing
          COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/crossing.yaml --collisions --collision-every 1
                  --out ${CMAKE_CURRENT_BINARY_DIR}/cli_crossing)
 set_tests_properties(app.cli_run_crossing PROPERTIES PASS_REGULAR_EXPRESSION "succeeded: 5 step\\(s\\) by left, right")
+# Its replay draws the wall the timeline put down (12 bodies: the stacking cell's 11 and the wall).
+set_tests_properties(app.cli_run_runtime_obstacle PROPERTIES FIXTURES_SETUP runtime_obstacle_replay)
+add_test(NAME app.replay_browser_runtime_obstacle
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_replay.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_runtime_obstacle/replay.html 12)
+set_tests_properties(app.replay_browser_runtime_obstacle PROPERTIES
+  FIXTURES_REQUIRED runtime_obstacle_replay SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -78,6 +78,8 @@ function main(THREE, rec) {
     const poses = b.poses || [];
     if (poses.length === 0) return;
     const i0 = Math.min(i, poses.length - 1), i1 = Math.min(i + 1, poses.length - 1);
+    // A body that comes and goes (an obstacle of the scene's timeline) is drawn while it is there.
+    if (b.present && b.present.length > i0) obj.visible = b.present[i0] === 1;
     const p = poses[i0], r = poses[i1];
     tmpA.set(p[0], p[1], p[2]);
     qA.set(p[4], p[5], p[6], p[3]).normalize();
@@ -336,7 +338,7 @@ function main(THREE, rec) {
       tmpA.copy(l.object.position);
       tmpA.z += l.height;
       tmpA.project(camera);
-      const visible = tmpA.z < 1 && Math.abs(tmpA.x) < 1.1 && Math.abs(tmpA.y) < 1.1;
+      const visible = l.object.visible && tmpA.z < 1 && Math.abs(tmpA.x) < 1.1 && Math.abs(tmpA.y) < 1.1;
       l.el.style.display = visible ? '' : 'none';
       if (!visible) continue;
       const x = (tmpA.x + 1) * w / 2, lw = l.el.offsetWidth + 4, lh = l.el.offsetHeight + 2;
