@@ -91,6 +91,42 @@ TEST(RuntimeObstacle, APtpMoveIsStoppedAndPlannedAroundTheWall) {
   EXPECT_LE(check.acceleration_ratio(), 1.0 + 1e-9);
 }
 
+TEST(RuntimeObstacle, AnObstacleAddedThroughTheApiStopsAndReplansTheRunningMotion) {
+  // No timeline: a program puts a crate down between two control cycles (from a cycle
+  // observer, as a sensor's update would) and tells the guard.
+  SceneDescription d = load_scene(kRuntime);
+  d.timeline.clear();
+  MoveStep ptp;
+  ptp.frame = "box1/bottom";
+  ptp.target = "box2/top";
+  ptp.motion = MotionKindName::ptp;
+  ptp.offset = Pose::from_translation(0, 0, 0.05);
+  d.task = {TaskStep{ptp, {}}};
+  SceneCell scene(d);
+  Task task = scene.make_task();
+  test::EveryCycle check(scene, {"crate"});
+  int stopped = -1;
+  const int observer = scene.control().on_cycle([&](double t) {
+    if (stopped >= 0 || t < 0.3 - 1e-9) return;
+    ObjectDescription crate;
+    crate.name = "crate";
+    crate.kind = ObjectKind::Fixture;
+    crate.geometry.push_back({Box{Eigen::Vector3d(0.04, 0.9, 0.6)}, Pose::identity()});
+    scene.world().add_object(std::move(crate), Pose::from_translation(0.40, -0.45, 0.3));
+    const std::string names[] = {"crate"};
+    stopped = scene.cell().motion_guard()->world_changed(names);
+  });
+  run(scene, task);
+  scene.control().remove_cycle_observer(observer);
+  ASSERT_EQ(task.root->status(), CommandStatus::succeeded) << task.root->reason();
+  EXPECT_EQ(stopped, 1);
+  EXPECT_LE(box1_on_box2_error(scene, ptp.offset), 1e-6);
+  EXPECT_EQ(scene.cell().motion_guard()->totals().planned, 1);
+  EXPECT_EQ(check.collisions(), 0u) << check.describe();
+  // The crate is an obstacle to the guard (named in world_changed): the plan kept 1 cm from it.
+  EXPECT_GE(check.clearance(), 0.01) << check.describe();
+}
+
 TEST(RuntimeObstacle, WithoutDetoursTheLineFailsAtRestNamingTheWall) {
   SceneDescription d = load_scene(kRuntime);
   d.collisions.line_detours = false;
