@@ -4,11 +4,9 @@ scene: load-sharing
 task:
   - move: {frame: box1/bottom, onto: box2/top}
 
-# Trajectories go unchecked here for now: checked, the shared box's line sweeps the right
-# arm's upper arm through box2 (a holder's arm configuration is chosen at the grip, not for the
-# transfer that follows; ROADMAP.md, collision-free motion).
-collisions: {policy: off}
-
+# Every trajectory is checked (the default policy, plan). The shared line keeps each holder's
+# arm configuration from the grip on, so the selection chooses it for the whole transfer: the
+# right arm grips with its elbow where its upper arm clears box2 at the place.
 robots:
   - name: left
     model: ur10e

@@ -4,9 +4,9 @@
 # each table's boxes onto its crate, both tables at once. The task names boxes and frames only.
 scene: palletizing
 
-# Trajectories go unchecked here for now: checked, the first crate's shared line brings the
-# right arm's wrist into the other crate, and approaches pass through neighbouring boxes (shared
-# lines are not planned around anything yet; ROADMAP.md, collision-free motion).
+# Trajectories go unchecked here for now: checked, no arm configuration of the right KR 210
+# carries crate_a clear of crate_b (its wrist's capsule touches it), so no team is found; and
+# unchecked, approaches pass through neighbouring boxes (ROADMAP.md, collision-free motion).
 collisions: {policy: off}
 
 robots:

@@ -28,6 +28,12 @@ MotionGoal MotionGoal::with_speed(double fraction) const {
   return g;
 }
 
+MotionGoal MotionGoal::with_arm_near(const JointVector& q) const {
+  MotionGoal g = *this;
+  g.arm_near = q;
+  return g;
+}
+
 MotionGoal MotionGoal::with_robot(std::string robot) const {
   MotionGoal g = *this;
   g.robot_hint = std::move(robot);

@@ -185,7 +185,8 @@ void run_motion(const CommandableObject& object, Command& command, MotionCommand
   const auto limits = scaled_limits(robot->model(), goal.speed);
   if (goal.kind == MotionKind::ptp) {
     how = "ptp";
-    Trajectory direct(plan_ptp(q0, goal_joints(cell, *robot, *motion, q0, X_FP, X_BG), limits));
+    const JointVector& near = goal.arm_near && goal.arm_near->size() == q0.size() ? *goal.arm_near : q0;
+    Trajectory direct(plan_ptp(q0, goal_joints(cell, *robot, *motion, near, X_FP, X_BG), limits));
     bool planned = false;
     trajectory = guard ? guard->ptp(*robot, std::move(direct), limits, internal::cat("ptp to ", goal.target.name()), &planned)
                        : std::move(direct);

@@ -85,7 +85,10 @@ std::shared_ptr<Sequence> make_team_pick_steps(Cell& cell, const MotionCommand& 
   for (const Candidate& c : team.members) {
     const CommandableObject tcp(cell, c.manipulator.gripper->tcp(), false);
     const CommandableObject grip_frame = piece_handle.frame(c.site);
-    approach.push_back(MotionCommand::make(tcp, ptp(grip_frame, back_off)));
+    // In the arm configuration the selection chose for the whole shared transfer.
+    MotionGoal to_approach = ptp(grip_frame, back_off);
+    if (c.q_approach.size() > 0) to_approach = to_approach.with_arm_near(c.q_approach);
+    approach.push_back(MotionCommand::make(tcp, to_approach));
     onto.push_back(MotionCommand::make(tcp, lin(grip_frame)));
     grips.push_back(GripCommand::make(cell.object(c.manipulator.gripper->object()), piece.name(), c.site));
     retreat.push_back(MotionCommand::make(tcp, lin(grip_frame, back_off)));

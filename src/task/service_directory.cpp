@@ -1,6 +1,8 @@
 #include "centric/task/service_directory.hpp"
 
 #include "centric/planning/motion_guard.hpp"
+#include "centric/robot/analytic_ik.hpp"
+#include "centric/robot/reach.hpp"
 
 #include "centric/control/robot_control.hpp"
 #include "centric/error.hpp"
@@ -89,7 +91,15 @@ TeamSelection ServiceDirectory::select_team(const PickRequest& request) const {
         second = alone[j];
         Rejection why_first{manipulators_[i].name(), {}, false};
         auto other = judge(manipulators_[i], request, &why_first, 2, alone[j]->site);
-        if (!other) continue;
+        if (!other) {
+          // Both want the same site and neither can take another: say why, per member.
+          selection.rejected.push_back(
+              {internal::cat(manipulators_[i].name(), " with ", manipulators_[j].name()),
+               internal::cat("both at ", alone[i]->site, "; otherwise ", manipulators_[j].name(), ": ", why.reason,
+                             "; ", manipulators_[i].name(), ": ", why_first.reason),
+               false});
+          continue;
+        }
         first = *other;
       }
       Team team;
@@ -117,6 +127,53 @@ bool free_to_take(MotionGuard& guard, const Manipulator& m, const Pose& X_B_pick
     return false;
   }
   return true;
+}
+
+// For a piece carried together (its line keeps each holder's arm configuration from the grip
+// on): of the configurations at the grip, nearest first, one with which the robot, alone in
+// the cell as it is now, is free at the approach, the grip, above it, halfway across, above the
+// place and at the place. None: nullopt.
+std::optional<JointVector> transfer_configuration(MotionGuard& guard, const Manipulator& m, const Pose& X_B_pick,
+                                                  const Pose& X_B_approach, const Pose& X_B_lift,
+                                                  const Pose& X_B_above_place, const Pose& X_B_place,
+                                                  const JointVector& q_now, std::string* blocking) {
+  const Robot& robot = *m.robot;
+  AnalyticIk::Solutions all;
+  int n = 0;
+  if (AnalyticIk::applies(robot.model())) {
+    n = AnalyticIk(robot.kinematics()).all_near(X_B_pick, q_now, all, m.X_FT);
+  } else if (const IkResult r = m.reach->solve(X_B_pick, q_now, m.X_FT); r.ok()) {
+    all[0] = r.q;
+    n = 1;
+  }
+  // The grip, then the approach; then the lift and the transfer in tenths, and the place.
+  std::vector<Pose> poses{X_B_approach};
+  for (int i = 0; i <= 10; ++i) poses.push_back(interpolate(X_B_lift, X_B_above_place, i / 10.0));
+  poses.push_back(X_B_place);
+  for (int k = 0; k < n; ++k) {
+    const JointVector& q_pick = all[static_cast<std::size_t>(k)];
+    std::vector<JointVector> along{q_pick};
+    bool reached = true;
+    for (const Pose& X : poses) {
+      const JointVector& from = along.size() == 2 ? along.front() : along.back();  // the lift from the grip
+      const IkResult r = m.reach->solve(X, from, m.X_FT);
+      // The arm joints stay (a wrist may turn over: the line follows it there).
+      if (!r.ok() || (r.q - from).head(3).cwiseAbs().maxCoeff() > 2.0) {  // another configuration
+        reached = false;
+        break;
+      }
+      along.push_back(r.q);
+    }
+    if (!reached) continue;
+    bool free = true;
+    for (const JointVector& q : along) free = free && guard.first_free(robot, std::span<const JointVector>(&q, 1)) == 0;
+    if (!free && blocking && blocking->empty()) {
+      for (const JointVector& q : along)
+        if (auto hits = guard.collisions_at(robot, q); !hits.empty() && blocking->empty()) *blocking = hits.front().describe();
+    }
+    if (free) return q_pick;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -172,12 +229,26 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
     }
     const Pose X_W_pick = frames.world_pose(piece.frame(site.frame));
     const Pose X_W_place = request.X_W_place * frames.lookup(piece.base(), piece.frame(site.frame));
-    const IkResult pick = m.reach->solve(X_BW * X_W_pick, q_now, m.X_FT);
+    IkResult pick = m.reach->solve(X_BW * X_W_pick, q_now, m.X_FT);
+    if (pick.ok() && share > 1 && request.guard) {
+      // Carried together, the piece's line keeps each holder's arm configuration from the grip.
+      std::string blocking;
+      const auto q = transfer_configuration(*request.guard, m, X_BW * X_W_pick, X_BW * X_W_pick * back,
+                                            X_BW * up * X_W_pick, X_BW * up * X_W_place, X_BW * X_W_place, q_now,
+                                            &blocking);
+      if (!q) {
+        note(internal::cat("no arm configuration carries ", piece.name(), " at ", site.frame, " clear of the cell",
+                           blocking.empty() ? "" : ": ", blocking));
+        continue;
+      }
+      pick.q = *q;
+    }
     if (!pick.ok()) {
       note(internal::cat("cannot reach ", piece.name(), " at ", site.frame, " where it is"));
       continue;
     }
-    if (!m.reach->solve(X_BW * X_W_pick * back, pick.q, m.X_FT).ok()) {
+    const IkResult approach = m.reach->solve(X_BW * X_W_pick * back, pick.q, m.X_FT);
+    if (!approach.ok()) {
       note(internal::cat("cannot reach the approach to ", piece.name(), " at ", site.frame));
       continue;
     }
@@ -206,6 +277,7 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
     c.manipulator = m;
     c.site = site.frame;
     c.q_pick = pick.q;
+    c.q_approach = approach.q;
     c.q_place = place.q;
     try {
       c.estimated_s = plan_ptp(q_now, pick.q, limits).duration() + plan_ptp(pick.q, place.q, limits).duration();

@@ -1,7 +1,8 @@
-// scenes/crossing.yaml: two robots in parallel whose motions would meet in the middle of the
-// cell. The motion guard checks the second in time against the first's running motion and
-// lets it wait at its start; checked independently at every control cycle. Without the guard
-// the same task collides (the check can fail).
+// Two robots in one cell, checked independently at every control cycle. scenes/crossing.yaml:
+// two robots in parallel whose motions would meet in the middle of the cell; the motion guard
+// checks the second in time against the first's running motion and lets it wait at its start.
+// Without the guard the same task collides (the check can fail). scenes/load_sharing.yaml: two
+// robots carry one box; the selection chose arm configurations that clear box2 at the place.
 #include "centric/command/cell.hpp"
 #include "centric/planning/motion_guard.hpp"
 #include "centric/scene/scene_cell.hpp"
@@ -62,6 +63,22 @@ TEST(Crossing, WithoutTheGuardTheSameTaskCollides) {
   run(scene, task);
   EXPECT_GT(check.collisions(), 0u);
   EXPECT_THAT(check.describe(), HasSubstr("left_cup and right_cup"));
+}
+
+TEST(LoadSharingScene, TheSharedBoxGoesOntoBox2WithNothingTouchingAtAnyCycle) {
+  SceneCell scene(load_scene(std::string(CENTRIC_SOURCE_DIR) + "/scenes/load_sharing.yaml"));
+  ASSERT_EQ(scene.description().collisions.policy, CollisionPolicy::plan);
+  Task task = scene.make_task();
+  test::EveryCycle check(scene, {});
+  run(scene, task);
+  ASSERT_EQ(task.root->status(), CommandStatus::succeeded) << task.root->reason();
+  const FrameGraph& f = scene.world().frames();
+  const Pose e = f.lookup(f.id("box2/top"), f.id("box1/bottom"));
+  EXPECT_LE(e.translation().norm(), 1e-6);
+  EXPECT_LE(angular_distance(e, Pose::identity()), 1e-6);
+  EXPECT_EQ(check.collisions(), 0u) << check.describe();
+  EXPECT_LE(check.velocity_ratio(), 1.0 + 1e-9);
+  EXPECT_LE(check.acceleration_ratio(), 1.0 + 1e-9);
 }
 
 }  // namespace

@@ -92,9 +92,9 @@ TEST(VariationMatrixHeavy, TwoRobotsShareBox1AndOneOfThemTakesBox3Afterwards) {
   EXPECT_NE(box3.find("waiting for a manipulator"), std::string::npos) << box3;
 }
 
-TEST(VariationMatrixHeavy, AGripSiteWhoseApproachIsBlockedIsNotOfferedAndTheReasonSaysWhy) {
+TEST(VariationMatrixHeavy, AGripSiteBlockedByNeighboursIsNotOfferedAndTheReasonSaysWhy) {
   // box3 and box4 moved close to the right robot: its only reachable grip site on box1, the +x
-  // face, has no arm configuration that reaches its approach without hitting one of them.
+  // face, has no arm configuration that reaches it and carries box1 without hitting one of them.
   SceneDescription d = load_scene(kCells + "heavy.yaml");
   for (WorkpieceDescription& w : d.workpieces) {
     if (w.name == "box3") w.pose->pose = Pose::from_translation(1.6, -0.35, 0.1);
@@ -106,7 +106,8 @@ TEST(VariationMatrixHeavy, AGripSiteWhoseApproachIsBlockedIsNotOfferedAndTheReas
   task.root->execute();
   ASSERT_EQ(task.root->wait(), CommandStatus::failed);
   cell.control().wait_idle();
-  EXPECT_THAT(task.root->reason(), ::testing::ContainsRegex("the approach to box1 at grip_px is blocked: right/link[0-9] and box[34]"));
+  EXPECT_THAT(task.root->reason(),
+              ::testing::ContainsRegex("no arm configuration carries box1 at grip_px clear of the cell: right/link[0-9] and box[34]"));
   EXPECT_LE((cell.robots()[1]->joint_positions() - q_right).norm(), 1e-12);
 }
 

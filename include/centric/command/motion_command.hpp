@@ -10,6 +10,7 @@
 #pragma once
 
 #include "centric/command/object_command.hpp"
+#include "centric/robot/kinematics.hpp"
 
 #include <optional>
 #include <string>
@@ -29,10 +30,15 @@ struct MotionGoal {
   /// A robot the issuer wants to do it (a scene's `with:`); manipulator selection keeps only
   /// that robot's manipulators. Empty: any.
   std::string robot_hint;
+  /// A PTP's arm configuration chosen ahead (as a robot program's status and turn bits do):
+  /// of the joint solutions at the goal, the one nearest these joints rather than the robot's
+  /// current ones (of those where nothing collides, with a motion guard). Empty: the current.
+  std::optional<JointVector> arm_near;
 
   MotionGoal with_speed(double fraction) const;
   MotionGoal with_offset(const Pose& X_target_goal) const;
   MotionGoal with_robot(std::string robot) const;
+  MotionGoal with_arm_near(const JointVector& q) const;
 };
 
 MotionGoal lin(const CommandableObject& target, const Pose& offset = Pose::identity());

@@ -36,6 +36,7 @@ struct Candidate {
   Manipulator manipulator;
   std::string site;        // the grip frame it would take the piece at
   JointVector q_pick;      // TCP on the grip frame where the piece is now
+  JointVector q_approach;  // TCP at the approach to it (the arm configuration of q_pick)
   JointVector q_place;     // TCP on the grip frame at the place pose
   double estimated_s = 0;  // PTP durations start -> pick -> place [s], the ranking key
 };
