@@ -157,8 +157,20 @@ void move_together(const CommandableObject& object, MotionCommand& motion, const
   // shared line is not planned again).
   ControlHold control_hold = control.hold();
   const Execution execution = control.execute(motions);
-  if (guard) guard->watch(movers, std::move(planned.trajectories), execution, control);
-  CommandReporter::bind(motion, control, execution);
+  if (!guard) {
+    CommandReporter::bind(motion, control, execution);
+    return;
+  }
+  const MotionGuard::WatchId id = guard->watch(movers, std::move(planned.trajectories), execution, control);
+  CommandReporter::bind(motion, control, execution, {}, [guard, id, who, text = motion.text()](const Execution&) {
+    const std::optional<MotionBlock> block = guard->take_block(id);
+    if (!block) return false;
+    char when[96];
+    std::snprintf(when, sizeof when, " at %.3f s, %.3f s into it", block->control_time, block->time);
+    throw CollisionError(internal::cat(who, ": ", text, ": stopped, the path became blocked (", block->pair.describe(),
+                                       when, "); a shared line is not planned again"),
+                         who, block->pair, block->time);
+  });
 }
 
 }  // namespace

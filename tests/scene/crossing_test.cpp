@@ -81,5 +81,33 @@ TEST(LoadSharingScene, TheSharedBoxGoesOntoBox2WithNothingTouchingAtAnyCycle) {
   EXPECT_LE(check.acceleration_ratio(), 1.0 + 1e-9);
 }
 
+TEST(LoadSharingScene, ASharedLineBlockedWhileItRunsStopsAndFailsNamingWhatBlocksIt) {
+  SceneDescription d = load_scene(std::string(CENTRIC_SOURCE_DIR) + "/scenes/load_sharing.yaml");
+  // 5.5 s into the task the shared box is on its way to box2 (its line runs from 4.9 s to 9.1 s);
+  // a crate is put down where it would pass at about 8 s.
+  TimelineEvent crate;
+  crate.kind = TimelineEvent::Kind::add_obstacle;
+  crate.at = 5.5;
+  crate.name = crate.obstacle.name = "crate";
+  crate.obstacle.obstacle = true;
+  crate.obstacle.pose.pose = Pose::from_translation(1.0, 0.3, 0.75);
+  ShapeDescription box;
+  box.size = {0.2, 0.1, 0.2};
+  crate.obstacle.shapes = {box};
+  d.timeline = {crate};
+  SceneCell scene(d);
+  Task task = scene.make_task();
+  test::EveryCycle check(scene, {"crate"});
+  run(scene, task);
+  ASSERT_EQ(task.root->status(), CommandStatus::failed);
+  EXPECT_THAT(task.root->reason(), HasSubstr("stopped, the path became blocked (box1 and crate"));
+  EXPECT_THAT(task.root->reason(), HasSubstr("a shared line is not planned again"));
+  EXPECT_EQ(scene.timeline_log().at(0).stopped, 1);
+  EXPECT_EQ(check.collisions(), 0u) << check.describe();
+  EXPECT_LE(check.velocity_ratio(), 1.0 + 1e-9);
+  EXPECT_LE(check.acceleration_ratio(), 1.0 + 1e-9);
+  for (const auto& r : scene.robots()) EXPECT_FALSE(scene.control().state(*r).moving) << r->name();
+}
+
 }  // namespace
 }  // namespace centric::scene
