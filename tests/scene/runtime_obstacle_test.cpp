@@ -35,6 +35,16 @@ double box1_on_box2_error(const SceneCell& scene, const Pose& offset = Pose::ide
   return std::max(e.translation().norm(), angular_distance(e, Pose::identity()));
 }
 
+// A task of one PTP: box1 5 cm above box2's top (the wall stands across that path too).
+MoveStep ptp_above_box2() {
+  MoveStep ptp;
+  ptp.frame = "box1/bottom";
+  ptp.target = "box2/top";
+  ptp.motion = MotionKindName::ptp;
+  ptp.offset = Pose::from_translation(0, 0, 0.05);
+  return ptp;
+}
+
 TEST(RuntimeObstacle, TheRobotStopsOnItsLineAndDetoursAroundTheWallThatAppeared) {
   SceneCell scene(load_scene(kRuntime));
   Task task = scene.make_task();
@@ -70,11 +80,7 @@ TEST(RuntimeObstacle, TheRobotStopsOnItsLineAndDetoursAroundTheWallThatAppeared)
 
 TEST(RuntimeObstacle, APtpMoveIsStoppedAndPlannedAroundTheWall) {
   SceneDescription d = load_scene(kRuntime);
-  MoveStep ptp;
-  ptp.frame = "box1/bottom";
-  ptp.target = "box2/top";
-  ptp.motion = MotionKindName::ptp;
-  ptp.offset = Pose::from_translation(0, 0, 0.05);
+  const MoveStep ptp = ptp_above_box2();
   d.task = {TaskStep{ptp, {}}};
   SceneCell scene(d);
   Task task = scene.make_task();
@@ -96,11 +102,7 @@ TEST(RuntimeObstacle, AnObstacleAddedThroughTheApiStopsAndReplansTheRunningMotio
   // observer, as a sensor's update would) and tells the guard.
   SceneDescription d = load_scene(kRuntime);
   d.timeline.clear();
-  MoveStep ptp;
-  ptp.frame = "box1/bottom";
-  ptp.target = "box2/top";
-  ptp.motion = MotionKindName::ptp;
-  ptp.offset = Pose::from_translation(0, 0, 0.05);
+  const MoveStep ptp = ptp_above_box2();
   d.task = {TaskStep{ptp, {}}};
   SceneCell scene(d);
   Task task = scene.make_task();
