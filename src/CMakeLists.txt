@@ -80,6 +80,7 @@ add_library(centric
   task/service_directory.cpp
   planning/collision_world.cpp
   planning/joint_path_planner.cpp
+  planning/primitive_distance.cpp
   planning/motion_guard.cpp
 )
 add_library(centric::centric ALIAS centric)
