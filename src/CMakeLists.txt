@@ -78,6 +78,7 @@ add_library(centric
   task/pick_strategy.cpp
   task/selection.cpp
   task/service_directory.cpp
+  planning/collision_shape.cpp
   planning/collision_world.cpp
   planning/joint_path_planner.cpp
   planning/primitive_distance.cpp

@@ -1,12 +1,11 @@
 #include "centric/planning/collision_world.hpp"
 
+#include "collision_shape.hpp"
+
 #include "centric/error.hpp"
 #include "centric/robot/gripper.hpp"
 #include "centric/robot/robot.hpp"
 #include "centric/world/world.hpp"
-
-#include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
 #include <cmath>
@@ -20,20 +19,7 @@ namespace centric {
 
 namespace {
 
-using Geom = std::shared_ptr<fcl::CollisionGeometryd>;
-
-// The shape, every surface moved inwards by `inset` (where that leaves something; else the shape);
-// a negative inset pads it (a box grows into a larger box: padded by at least that everywhere).
-Geom to_fcl(const Shape& shape, double inset = 0.0) {
-  const auto in = [inset](double v, double by) { return v - by > 0.0 ? v - by : v; };
-  if (const auto* b = std::get_if<Box>(&shape))
-    return std::make_shared<fcl::Boxd>(in(b->size.x(), 2 * inset), in(b->size.y(), 2 * inset), in(b->size.z(), 2 * inset));
-  if (const auto* c = std::get_if<Cylinder>(&shape))
-    return std::make_shared<fcl::Cylinderd>(in(c->radius, inset), in(c->length, 2 * inset));
-  if (const auto* s = std::get_if<Sphere>(&shape)) return std::make_shared<fcl::Sphered>(in(s->radius, inset));
-  if (const auto* c = std::get_if<Capsule>(&shape)) return std::make_shared<fcl::Capsuled>(in(c->radius, inset), c->length);
-  return nullptr;  // meshes: not loaded yet
-}
+using namespace collision_detail;
 
 // A shape's kind and dimensions, for telling whether an object's geometry changed.
 std::vector<double> signature(const std::vector<Geometry>& geometry) {
@@ -56,34 +42,6 @@ std::vector<double> signature(const std::vector<Geometry>& geometry) {
   return out;
 }
 
-fcl::Transform3d to_fcl(const Pose& X) {
-  fcl::Transform3d T = fcl::Transform3d::Identity();
-  T.linear() = X.rotation().toRotationMatrix();
-  T.translation() = X.translation();
-  return T;
-}
-
-struct ShapeEntry {
-  Geom geom;
-  Geom core;  // inset by half the contact tolerance: two cores overlap when the shapes penetrate
-  Geom padded;  // grown by the clearance (CollisionOptions::clearance > 0; else null)
-  Pose X_BG;
-  Eigen::Vector3d centre_G = Eigen::Vector3d::Zero();  // of its local bounding box, in its frame
-  Eigen::Vector3d half_G = Eigen::Vector3d::Zero();    // that box's half extents
-};
-
-ShapeEntry entry(Geom geom, Geom core, Geom padded, const Pose& X_BG) {
-  geom->computeLocalAABB();
-  ShapeEntry s;
-  s.core = std::move(core);
-  s.padded = std::move(padded);
-  s.centre_G = geom->aabb_local.center();
-  s.half_G = 0.5 * (geom->aabb_local.max_ - geom->aabb_local.min_);
-  s.geom = std::move(geom);
-  s.X_BG = X_BG;
-  return s;
-}
-
 struct Body {
   std::string name;
   FrameId frame;
@@ -98,25 +56,6 @@ struct Body {
   std::vector<double> signature;  // of the object's geometry when its shapes were made
   Pose X_LB;              // the body in that link (or flange) frame
 };
-
-// A shape placed in the world: its transform and world-aligned bounding box.
-struct Placed {
-  const ShapeEntry* shape;
-  fcl::Transform3d T;
-  Eigen::Vector3d centre, half;
-};
-
-Placed place(const ShapeEntry& s, const Pose& X_WB) {
-  const Pose X_WG = X_WB * s.X_BG;
-  Placed p{&s, to_fcl(X_WG), {}, {}};
-  p.centre = p.T * s.centre_G;
-  p.half = p.T.linear().cwiseAbs() * s.half_G;
-  return p;
-}
-
-bool boxes_overlap(const Placed& a, const Placed& b) {
-  return ((a.centre - b.centre).cwiseAbs() - a.half - b.half).maxCoeff() <= 0.0;
-}
 
 // World-aligned bounds of a body (all its shapes).
 struct Bounds {
@@ -136,36 +75,6 @@ Bounds bounds_of(const std::vector<Placed>& shapes) {
   Bounds b;
   for (const Placed& p : shapes) b.add(p);
   return b;
-}
-
-// Whether the two shapes collide: their cores overlap (they penetrate by more than about the
-// contact tolerance; touching is not colliding).
-bool collide(const Placed& a, const Placed& b) {
-  if (!boxes_overlap(a, b)) return false;
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-  fcl::collide(a.shape->core.get(), a.T, b.shape->core.get(), b.T, request, result);
-  return result.isCollision();
-}
-
-// Whether `a`, grown by its padding `pad`, reaches into b's core.
-bool closer_than(const Placed& a, const Placed& b, double pad) {
-  if (((a.centre - b.centre).cwiseAbs() - a.half - b.half).maxCoeff() > pad) return false;
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-  fcl::collide(a.shape->padded.get(), a.T, b.shape->core.get(), b.T, request, result);
-  return result.isCollision();
-}
-
-// How deep the shapes penetrate [m], for reports (0 if they do not).
-double depth(const Placed& a, const Placed& b) {
-  fcl::CollisionRequestd request(1, true);
-  request.gjk_solver_type = fcl::GST_INDEP;  // libccd's MPR depth is far off for thin boxes
-  fcl::CollisionResultd contacts;
-  fcl::collide(a.shape->geom.get(), a.T, b.shape->geom.get(), b.T, request, contacts);
-  double d = 0.0;
-  for (std::size_t i = 0; i < contacts.numContacts(); ++i) d = std::max(d, contacts.getContact(i).penetration_depth);
-  return d;
 }
 
 }  // namespace
@@ -203,7 +112,11 @@ struct CollisionWorld::Impl {
     return nullptr;
   }
 
-  Geom pad(const Shape& shape) const { return options.clearance > 0.0 ? to_fcl(shape, -options.clearance) : nullptr; }
+  // Appends the shapes FCL can check (meshes are not loaded yet).
+  void add_shapes(std::vector<ShapeEntry>& to, const std::vector<Geometry>& geometry) const {
+    for (const Geometry& g : geometry)
+      if (auto s = make_shape(g.shape, g.X_BG, 0.5 * options.contact_tolerance, options.clearance)) to.push_back(std::move(*s));
+  }
 
   // Whether the pair keeps the clearance (min_clearance, is_clear): a robot's link and a body it
   // does not carry, two robots' bodies, or what a robot carries and an obstacle.
@@ -224,7 +137,6 @@ struct CollisionWorld::Impl {
 
   void add_bodies() {
     const FrameGraph& frames = world->frames();
-    const double inset = 0.5 * options.contact_tolerance;
     for (const Robot* r : robots) {
       const auto& links = r->model().links;
       for (int i = 0; i <= r->dof(); ++i) {
@@ -236,8 +148,7 @@ struct CollisionWorld::Impl {
         b.link = i;
         b.carrier = r;
         b.carrier_link = i;
-        for (const Geometry& g : links[static_cast<std::size_t>(i)].collision)
-          if (Geom geom = to_fcl(g.shape)) b.shapes.push_back(entry(std::move(geom), to_fcl(g.shape, inset), pad(g.shape), g.X_BG));
+        add_shapes(b.shapes, links[static_cast<std::size_t>(i)].collision);
         bodies.push_back(std::move(b));
       }
     }
@@ -250,8 +161,7 @@ struct CollisionWorld::Impl {
       b.object = o;
       b.obstacle = std::find(obstacle_names.begin(), obstacle_names.end(), b.name) != obstacle_names.end();
       b.signature = signature(o->geometry());
-      for (const Geometry& g : o->geometry())
-        if (Geom geom = to_fcl(g.shape)) b.shapes.push_back(entry(std::move(geom), to_fcl(g.shape, inset), pad(g.shape), g.X_BG));
+      add_shapes(b.shapes, o->geometry());
       if (b.shapes.empty()) {
         if (!o->geometry().empty()) skipped.push_back(o->name());  // shapeless frames are not bodies
         continue;
@@ -262,15 +172,13 @@ struct CollisionWorld::Impl {
 
   // New shapes for objects whose geometry changed (a box measured again: World::resize_box).
   void reshape() {
-    const double inset = 0.5 * options.contact_tolerance;
     for (Body& b : bodies) {
       if (!b.object) continue;
       std::vector<double> now = signature(b.object->geometry());
       if (now == b.signature) continue;
       b.signature = std::move(now);
       b.shapes.clear();
-      for (const Geometry& g : b.object->geometry())
-        if (Geom geom = to_fcl(g.shape)) b.shapes.push_back(entry(std::move(geom), to_fcl(g.shape, inset), pad(g.shape), g.X_BG));
+      add_shapes(b.shapes, b.object->geometry());
     }
   }
 
@@ -391,6 +299,97 @@ struct CollisionWorld::Impl {
     return false;
   }
 
+  // A pair to look at for robots at some configuration: moving body k (its index in Posed::
+  // moving) and body j, itself moving (its index there: other >= 0) or where update() read it.
+  struct Candidate {
+    std::uint32_t k, j;
+    std::int32_t other;
+    bool clear;  // the pair keeps the clearance (keeps_clear)
+  };
+  // The robots' bodies placed at a configuration (per thread: reused, no allocation once warm).
+  struct Posed {
+    std::vector<Pose> X_BL;
+    std::vector<std::size_t> moving;
+    std::vector<int> slot;                // per body: its index in `moving`, or -1
+    std::vector<std::vector<Placed>> at;  // per moving body
+    std::vector<Bounds> at_bounds;
+    std::vector<Candidate> own;          // the pairs of robots that have none planned
+    std::span<const Candidate> pairs;    // the pairs to look at (planned, or `own`)
+  };
+  // Per robot, the pairs of its bodies with everything else that may not touch, in the order
+  // first_for meets them: made when the bodies, their carriers or the allowed pairs change.
+  struct RobotPairs {
+    const Robot* robot;
+    std::vector<Candidate> pairs;
+  };
+  std::vector<RobotPairs> robot_pairs;
+
+  void candidates(std::span<const int> slot, std::span<const std::size_t> moving, std::vector<Candidate>& out) const {
+    out.clear();
+    for (std::size_t k = 0; k < moving.size(); ++k) {
+      const std::size_t i = moving[k];
+      for (std::size_t j = 0; j < n(); ++j) {
+        if (j == i) continue;
+        const int other = slot[j];
+        if (other >= 0 && j < i) continue;  // that pair is met from j's side
+        if (may_touch(i, j)) continue;
+        out.push_back({static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(j), other, keeps_clear(i, j)});
+      }
+    }
+  }
+
+  void plan_pairs() {
+    robot_pairs.clear();
+    for (const Robot* r : robots) {
+      std::vector<int> slot(n(), -1);
+      std::vector<std::size_t> moving;
+      for (std::size_t i = 0; i < n(); ++i)
+        if (bodies[i].carrier == r) {
+          slot[i] = static_cast<int>(moving.size());
+          moving.push_back(i);
+        }
+      RobotPairs p{r, {}};
+      candidates(slot, moving, p.pairs);
+      robot_pairs.push_back(std::move(p));
+    }
+  }
+
+  // Places robots[r]'s bodies at qs[r] and lists the pairs to look at.
+  Posed& pose_movers(std::span<const Robot* const> movers, std::span<const JointVector> qs) const {
+    thread_local Posed p;
+    p.moving.clear();
+    p.slot.assign(n(), -1);
+    for (std::size_t r = 0; r < movers.size(); ++r) {
+      const Robot& robot = *movers[r];
+      p.X_BL.resize(static_cast<std::size_t>(robot.dof() + 2));
+      robot.kinematics().forward(qs[r], p.X_BL);
+      const Pose X_WR = world->frames().world_pose(robot.base());
+      for (std::size_t i = 0; i < n(); ++i) {
+        const Body& b = bodies[i];
+        if (b.carrier != &robot) continue;
+        p.slot[i] = static_cast<int>(p.moving.size());
+        p.moving.push_back(i);
+        const Pose X_WB = X_WR * p.X_BL[static_cast<std::size_t>(b.carrier_link)] * (b.robot ? Pose::identity() : b.X_LB);
+        p.at.resize(p.moving.size());
+        p.at_bounds.resize(p.moving.size());
+        p.at.back().clear();
+        for (const ShapeEntry& s : b.shapes) p.at.back().push_back(place(s, X_WB));
+        p.at_bounds.back() = bounds_of(p.at.back());
+      }
+    }
+    const RobotPairs* planned = nullptr;
+    if (movers.size() == 1)
+      for (const RobotPairs& rp : robot_pairs)
+        if (rp.robot == movers[0]) planned = &rp;
+    if (planned) {
+      p.pairs = planned->pairs;
+    } else {
+      candidates(p.slot, p.moving, p.own);
+      p.pairs = p.own;
+    }
+    return p;
+  }
+
   // The first pair for robots[r] at qs[r] (all of them at once): their links and what they
   // carry placed from their kinematics, everything else as read by update().
   // `report`: name the pair and its depth (else an empty pair says only that one collides).
@@ -401,58 +400,28 @@ struct CollisionWorld::Impl {
                                          bool report, bool padded = false,
                                          std::vector<CollisionPair>* all = nullptr) const {
     const double pad = padded ? options.clearance : 0.0;
-    thread_local std::vector<Pose> X_BL;
-    thread_local std::vector<std::size_t> moving;
-    thread_local std::vector<int> slot;                // per body: its index in `moving`, or -1
-    thread_local std::vector<std::vector<Placed>> at;  // per moving body
-    thread_local std::vector<Bounds> at_bounds;
-    moving.clear();
-    slot.assign(n(), -1);
-    for (std::size_t r = 0; r < movers.size(); ++r) {
-      const Robot& robot = *movers[r];
-      X_BL.resize(static_cast<std::size_t>(robot.dof() + 2));
-      robot.kinematics().forward(qs[r], X_BL);
-      const Pose X_WR = world->frames().world_pose(robot.base());
-      for (std::size_t i = 0; i < n(); ++i) {
-        const Body& b = bodies[i];
-        if (b.carrier != &robot) continue;
-        slot[i] = static_cast<int>(moving.size());
-        moving.push_back(i);
-        const Pose X_WB = X_WR * X_BL[static_cast<std::size_t>(b.carrier_link)] * (b.robot ? Pose::identity() : b.X_LB);
-        at.resize(moving.size());
-        at_bounds.resize(moving.size());
-        at.back().clear();
-        for (const ShapeEntry& s : b.shapes) at.back().push_back(place(s, X_WB));
-        at_bounds.back() = bounds_of(at.back());
+    const Posed& p = pose_movers(movers, qs);
+    for (const Candidate& c : p.pairs) {
+      const std::size_t i = p.moving[c.k];
+      const bool clear = pad > 0.0 && c.clear;
+      Bounds near = p.at_bounds[c.k];
+      if (clear) {
+        near.lo.array() -= pad;
+        near.hi.array() += pad;
       }
-    }
-    for (std::size_t k = 0; k < moving.size(); ++k) {
-      const std::size_t i = moving[k];
-      for (std::size_t j = 0; j < n(); ++j) {
-        if (j == i) continue;
-        const int other = slot[j];
-        if (other >= 0 && j < i) continue;  // that pair was checked from j's side
-        const auto o = static_cast<std::size_t>(other);
-        if (may_touch(i, j)) continue;
-        const bool clear = pad > 0.0 && keeps_clear(i, j);
-        Bounds near = at_bounds[k];
-        if (clear) {
-          near.lo.array() -= pad;
-          near.hi.array() += pad;
+      const auto o = static_cast<std::size_t>(c.other);
+      if (!near.overlaps(c.other >= 0 ? p.at_bounds[o] : bounds[c.j])) continue;
+      const std::vector<Placed>& with = c.other >= 0 ? p.at[o] : placed[c.j];
+      if (clear && too_close(p.at[c.k], with, pad)) return CollisionPair{bodies[i].name, bodies[c.j].name, 0.0};
+      if (touch(p.at[c.k], with)) {
+        if (!report) return CollisionPair{};
+        // Cores that overlap penetrate by at least about the tolerance, whatever depth says.
+        const double d = std::max(deepest(p.at[c.k], with).value_or(0.0), options.contact_tolerance);
+        if (all) {
+          all->push_back(CollisionPair{bodies[i].name, bodies[c.j].name, -d});
+          continue;
         }
-        if (!near.overlaps(other >= 0 ? at_bounds[o] : bounds[j])) continue;
-        const std::vector<Placed>& with = other >= 0 ? at[o] : placed[j];
-        if (clear && too_close(at[k], with, pad)) return CollisionPair{bodies[i].name, bodies[j].name, 0.0};
-        if (touch(at[k], with)) {
-          if (!report) return CollisionPair{};
-          // Cores that overlap penetrate by at least about the tolerance, whatever depth says.
-          const double d = std::max(deepest(at[k], with).value_or(0.0), options.contact_tolerance);
-          if (all) {
-            all->push_back(CollisionPair{bodies[i].name, bodies[j].name, -d});
-            continue;
-          }
-          return CollisionPair{bodies[i].name, bodies[j].name, -d};
-        }
+        return CollisionPair{bodies[i].name, bodies[c.j].name, -d};
       }
     }
     return std::nullopt;
@@ -486,10 +455,7 @@ struct CollisionWorld::Impl {
             if (collide(a, b)) {
               d = -depth(a, b);
             } else {
-              fcl::DistanceRequestd request;
-              fcl::DistanceResultd result;
-              d = fcl::distance(a.shape->geom.get(), a.T, b.shape->geom.get(), b.T, request, result);
-              d = std::max(d, 0.0);  // touching
+              d = distance(a, b);
             }
             if (!best || d < best->distance) best = CollisionPair{m.bodies[i].name, m.bodies[j].name, d};
           }
@@ -512,6 +478,7 @@ CollisionWorld::CollisionWorld(const World& world, std::vector<const Robot*> rob
   impl_->allowed.assign(impl_->n() * impl_->n(), 0);
   impl_->read_poses();
   impl_->build_allowed();
+  impl_->plan_pairs();
 }
 
 CollisionWorld::~CollisionWorld() = default;
@@ -531,6 +498,7 @@ void CollisionWorld::update() {
   }
   impl_->read_poses();
   if (impl_->n() != before) impl_->apply_rules(before);  // needs the carriers read_poses() found
+  impl_->plan_pairs();
 }
 
 std::vector<CollisionPair> CollisionWorld::collisions() const {
@@ -559,6 +527,7 @@ void CollisionWorld::set_obstacles(std::vector<std::string> names) {
   m.obstacle_names = std::move(names);
   for (Body& b : m.bodies)
     b.obstacle = std::find(m.obstacle_names.begin(), m.obstacle_names.end(), b.name) != m.obstacle_names.end();
+  m.plan_pairs();
 }
 
 std::vector<CollisionPair> CollisionWorld::collisions_at(const Robot& robot, const JointVector& q) const {
@@ -701,6 +670,7 @@ void CollisionWorld::track_grippers(std::vector<const Gripper*> grippers) {
     if (!g) throw InvalidArgument("CollisionWorld::track_grippers: null gripper");
   impl_->grippers = std::move(grippers);
   impl_->read_poses();
+  impl_->plan_pairs();
 }
 
 void CollisionWorld::allow(std::string_view a, std::string_view b) {
@@ -713,6 +683,7 @@ void CollisionWorld::allow(std::string_view a, std::string_view b) {
   if (!ia || !ib)
     throw InvalidArgument("CollisionWorld::allow: no body '" + std::string(!ia ? a : b) + "'");
   m.allow_pair(*ia, *ib);
+  m.plan_pairs();
 }
 
 std::vector<std::string> CollisionWorld::bodies() const {
