@@ -299,12 +299,83 @@ struct CollisionWorld::Impl {
     return false;
   }
 
+  // Pairs of a robot's links that no configuration within the limits brings together: links
+  // c-2 and c where link c's shapes are segments on its own joint's axis (the UR's last wrist
+  // link), so that their relative pose turns with joint c-2 alone (as far as the shapes tell);
+  // that joint swept over its range in steps their gap cannot close. free_motion leaves them
+  // out: the UR keeps them 2 mm apart by design, which would bound every step of the arm.
+  std::vector<std::pair<std::string, std::string>> apart;
+
+  bool never_touch(std::size_t i, std::size_t j) const {
+    for (const auto& [a, b] : apart)
+      if ((bodies[i].name == a && bodies[j].name == b) || (bodies[i].name == b && bodies[j].name == a)) return true;
+    return false;
+  }
+
+  std::optional<std::size_t> link_index(const Robot* r, int link) const {
+    for (std::size_t i = 0; i < n(); ++i)
+      if (bodies[i].robot == r && bodies[i].link == link && !bodies[i].shapes.empty()) return i;
+    return std::nullopt;
+  }
+
+  void find_apart() {
+    apart.clear();
+    for (const Robot* r : robots) {
+      const int dof = r->dof();
+      const auto& joints = r->model().joints;
+      std::vector<Pose> X(static_cast<std::size_t>(dof + 2));
+      JointVector q = r->kinematics().middle();
+      r->kinematics().forward(q, X);
+      const auto line_distance = [&](int link, const Eigen::Vector3d& p) {  // to the axis link turns about
+        const Pose& F = X[static_cast<std::size_t>(link)];
+        const Eigen::Vector3d v = p - F.translation();
+        return (v - v.dot(F.rotation() * Eigen::Vector3d::UnitZ()) * (F.rotation() * Eigen::Vector3d::UnitZ())).norm();
+      };
+      for (int c = 2; c <= dof; ++c) {
+        const auto ia = link_index(r, c - 2), ib = link_index(r, c);
+        if (!ia || !ib || may_touch(*ia, *ib)) continue;
+        if (joints[static_cast<std::size_t>(c - 2)].type != JointType::Revolute ||
+            joints[static_cast<std::size_t>(c - 1)].type != JointType::Revolute)
+          continue;
+        bool on_axis = true;
+        double reach = 0.0;  // how far b's segments are from joint c-2's axis
+        for (const ShapeEntry& s : bodies[*ib].shapes) {
+          if (s.kind != ShapeEntry::Kind::segment) on_axis = false;
+          for (const double end : {-s.half_length, s.half_length}) {
+            const Eigen::Vector3d p = X[static_cast<std::size_t>(c)] * (s.X_BG * Eigen::Vector3d(0, 0, end));
+            on_axis = on_axis && line_distance(c, p) < 1e-9;
+            reach = std::max(reach, line_distance(c - 1, p));
+          }
+        }
+        if (!on_axis || !(reach > 0.0)) continue;
+        const JointLimits& l = joints[static_cast<std::size_t>(c - 2)].limits;
+        bool ok = true;
+        int steps = 0;
+        for (double t = l.lower; ok; ++steps) {
+          q[c - 2] = std::min(t, l.upper);
+          r->kinematics().forward(q, X);
+          double g = std::numeric_limits<double>::infinity();
+          for (const ShapeEntry& sa : bodies[*ia].shapes)
+            for (const ShapeEntry& sb : bodies[*ib].shapes)
+              g = std::min(g, gap(place(sa, X[static_cast<std::size_t>(c - 2)]), place(sb, X[static_cast<std::size_t>(c)])));
+          ok = g > 1e-5 && steps < 100000;
+          if (t >= l.upper) break;
+          t += g / reach;
+        }
+        q = r->kinematics().middle();
+        r->kinematics().forward(q, X);
+        if (ok) apart.emplace_back(bodies[*ia].name, bodies[*ib].name);
+      }
+    }
+  }
+
   // A pair to look at for robots at some configuration: moving body k (its index in Posed::
   // moving) and body j, itself moving (its index there: other >= 0) or where update() read it.
   struct Candidate {
     std::uint32_t k, j;
     std::int32_t other;
     bool clear;  // the pair keeps the clearance (keeps_clear)
+    bool apart;  // no configuration brings them together (never_touch)
   };
   // The robots' bodies placed at a configuration (per thread: reused, no allocation once warm).
   struct Posed {
@@ -333,7 +404,8 @@ struct CollisionWorld::Impl {
         const int other = slot[j];
         if (other >= 0 && j < i) continue;  // that pair is met from j's side
         if (may_touch(i, j)) continue;
-        out.push_back({static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(j), other, keeps_clear(i, j)});
+        out.push_back({static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(j), other, keeps_clear(i, j),
+                       never_touch(i, j)});
       }
     }
   }
@@ -426,6 +498,38 @@ struct CollisionWorld::Impl {
     }
     return std::nullopt;
   }
+  // CollisionWorld::free_motion: the smallest gap of the pairs first_for looks at, halved for
+  // two moving bodies; bodies and shapes whose bounds are farther apart than the best so far
+  // are not measured.
+  double free_motion(const Robot& robot, const JointVector& q, double up_to, bool padded) const {
+    const double pad = padded ? options.clearance : 0.0;
+    const Robot* const one[] = {&robot};
+    const Posed& p = pose_movers(one, std::span<const JointVector>(&q, 1));
+    // A padded box's corner reaches sqrt(3) times the padding beyond its bounds.
+    const double reach = std::sqrt(3.0) * pad;
+    double best = up_to;
+    for (const Candidate& c : p.pairs) {
+      if (c.apart) continue;
+      const bool clear = pad > 0.0 && c.clear;
+      const double share = c.other >= 0 ? 0.5 : 1.0;  // both bodies move towards each other
+      const auto o = static_cast<std::size_t>(c.other);
+      const Bounds& a = p.at_bounds[c.k];
+      const Bounds& b = c.other >= 0 ? p.at_bounds[o] : bounds[c.j];
+      const double grow = clear ? reach : 0.0;
+      const Eigen::Vector3d spread = (a.lo - b.hi).cwiseMax(b.lo - a.hi).cwiseMax(0.0);
+      if (spread.norm() - grow >= best / share) continue;
+      const std::vector<Placed>& with = c.other >= 0 ? p.at[o] : placed[c.j];
+      for (const Placed& x : p.at[c.k])
+        for (const Placed& y : with) {
+          const Eigen::Vector3d d = ((x.centre - y.centre).cwiseAbs() - x.half - y.half).cwiseMax(0.0);
+          if (d.norm() - grow >= best / share) continue;
+          const double g = gap(x, y, clear ? pad : 0.0);
+          if (g < 0.0) return g;
+          best = std::min(best, share * g);
+        }
+    }
+    return best;
+  }
   std::optional<CollisionPair> first_for(const Robot& robot, const JointVector& q, bool report,
                                          bool padded = false) const {
     const Robot* const one[] = {&robot};
@@ -478,6 +582,7 @@ CollisionWorld::CollisionWorld(const World& world, std::vector<const Robot*> rob
   impl_->allowed.assign(impl_->n() * impl_->n(), 0);
   impl_->read_poses();
   impl_->build_allowed();
+  impl_->find_apart();
   impl_->plan_pairs();
 }
 
@@ -542,6 +647,10 @@ bool CollisionWorld::is_clear(const Robot& robot, const JointVector& q) const {
 }
 
 double CollisionWorld::clearance() const { return impl_->options.clearance; }
+
+double CollisionWorld::free_motion(const Robot& robot, const JointVector& q, double up_to, bool clear) const {
+  return impl_->free_motion(robot, q, up_to, clear);
+}
 
 bool CollisionWorld::is_free(const Robot& robot, const JointVector& q) const {
   return !impl_->first_for(robot, q, false);

@@ -2,3 +2,4 @@ centric_test(collision_tests ${CMAKE_CURRENT_SOURCE_DIR}/collision_world_test.cp
 centric_test(planning_tests ${CMAKE_CURRENT_SOURCE_DIR}/path_planning_test.cpp)
 centric_test(primitive_distance_tests ${CMAKE_CURRENT_SOURCE_DIR}/primitive_distance_test.cpp)
 target_link_libraries(primitive_distance_tests PRIVATE fcl)  # the reference the closed forms are held to
+centric_test(free_motion_tests ${CMAKE_CURRENT_SOURCE_DIR}/free_motion_test.cpp)

@@ -89,6 +89,14 @@ class CollisionWorld {
   bool is_clear(const Robot& robot, const JointVector& q) const;
   double clearance() const;
 
+  /// How far [m] every point of `robot`'s moving bodies may move away from q (any motion that
+  /// moves none of them further) with it still free, or with `clear` still clear as is_clear: a
+  /// lower bound, the smallest gap between one of its bodies and another body (half the gap
+  /// between two of its own, which both move), at most `up_to` (no pair farther than that is
+  /// measured). Negative when the robot at q is not free (not clear). With motion_radii: a
+  /// joint-space segment moving no point further than this from q needs no further check.
+  double free_motion(const Robot& robot, const JointVector& q, double up_to, bool clear = false) const;
+
   /// A collision found along a trajectory: the pair and the time [s] into the trajectory.
   struct TrajectoryCollision {
     CollisionPair pair;
