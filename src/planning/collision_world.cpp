@@ -54,6 +54,9 @@ struct Body {
   int carrier_link = -1;  // link index (dof + 1: the flange)
   bool obstacle = false;  // named by set_obstacles()
   std::vector<double> signature;  // of the object's geometry when its shapes were made
+  // Per shape of a robot's first link: whether it lies on the first joint's axis, so that no
+  // configuration moves it (a base housing): its gaps to bodies no robot moves never change.
+  std::vector<std::uint8_t> still;
   Pose X_LB;              // the body in that link (or flange) frame
 };
 
@@ -331,6 +334,17 @@ struct CollisionWorld::Impl {
         const Eigen::Vector3d v = p - F.translation();
         return (v - v.dot(F.rotation() * Eigen::Vector3d::UnitZ()) * (F.rotation() * Eigen::Vector3d::UnitZ())).norm();
       };
+      if (const auto i1 = link_index(r, 1); i1 && joints[0].type == JointType::Revolute) {
+        Body& b = bodies[*i1];
+        b.still.assign(b.shapes.size(), 0);
+        for (std::size_t k = 0; k < b.shapes.size(); ++k) {
+          const ShapeEntry& s = b.shapes[k];
+          bool on_axis = s.kind == ShapeEntry::Kind::segment;
+          for (const double end : {-s.half_length, s.half_length})
+            on_axis = on_axis && line_distance(1, X[1] * (s.X_BG * Eigen::Vector3d(0, 0, end))) < 1e-9;
+          b.still[k] = on_axis ? 1 : 0;
+        }
+      }
       for (int c = 2; c <= dof; ++c) {
         const auto ia = link_index(r, c - 2), ib = link_index(r, c);
         if (!ia || !ib || may_touch(*ia, *ib)) continue;
@@ -519,14 +533,19 @@ struct CollisionWorld::Impl {
       const Eigen::Vector3d spread = (a.lo - b.hi).cwiseMax(b.lo - a.hi).cwiseMax(0.0);
       if (spread.norm() - grow >= best / share) continue;
       const std::vector<Placed>& with = c.other >= 0 ? p.at[o] : placed[c.j];
-      for (const Placed& x : p.at[c.k])
+      const std::vector<std::uint8_t>& still = bodies[p.moving[c.k]].still;
+      for (std::size_t xi = 0; xi < p.at[c.k].size(); ++xi) {
+        const Placed& x = p.at[c.k][xi];
+        const bool fixed = c.other < 0 && xi < still.size() && still[xi];
         for (const Placed& y : with) {
           const Eigen::Vector3d d = ((x.centre - y.centre).cwiseAbs() - x.half - y.half).cwiseMax(0.0);
-          if (d.norm() - grow >= best / share) continue;
+          if (!fixed && d.norm() - grow >= best / share) continue;
+          if (fixed && d.norm() - grow > 0.0) continue;  // apart now, so always
           const double g = gap(x, y, clear ? pad : 0.0);
           if (g < 0.0) return g;
-          best = std::min(best, share * g);
+          if (!fixed) best = std::min(best, share * g);
         }
+      }
     }
     return best;
   }

@@ -1,5 +1,7 @@
 #include "centric/planning/joint_path_planner.hpp"
 
+#include "edge_check.hpp"
+
 #include "centric/robot/robot.hpp"
 
 #include <ompl/base/MotionValidator.h>
@@ -65,37 +67,41 @@ bool edge_is_free(const CollisionWorld& world, const Robot& robot, const std::ve
   return true;
 }
 
+// OMPL's edge check: conservative advancement (EdgeCheck) or, without it, a check at every
+// max_move of motion.
 class EdgeValidator final : public ob::MotionValidator {
  public:
   EdgeValidator(const ob::SpaceInformationPtr& si, const CollisionWorld& world, const Robot& robot,
-                std::vector<double> radii, double max_move, std::atomic<long>& checks, bool clear)
-      : ob::MotionValidator(si), world_(world), robot_(robot), radii_(std::move(radii)), max_move_(max_move),
-        checks_(checks), clear_(clear) {}
+                std::vector<double> radii, double max_move, std::atomic<long>& checks, bool clear, bool advance)
+      : ob::MotionValidator(si), world_(world), robot_(robot), radii_(radii), max_move_(max_move), checks_(checks),
+        clear_(clear), advance_(advance), edges_(world, robot, std::move(radii), max_move, clear, checks) {}
 
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    const bool ok = edge_is_free(world_, robot_, radii_, to_joints(s1, robot_.dof()), to_joints(s2, robot_.dof()),
-                                 max_move_, checks_, clear_);
+    const JointVector a = to_joints(s1, robot_.dof()), b = to_joints(s2, robot_.dof());
+    const bool ok = advance_ ? edges_.free(a, b) : edge_is_free(world_, robot_, radii_, a, b, max_move_, checks_, clear_);
     (ok ? valid_ : invalid_)++;
     return ok;
   }
 
-  // The last free point of the edge, walking from s1 in pieces.
+  // The last free point of the edge, walking from s1.
   bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
     const JointVector a = to_joints(s1, robot_.dof());
     const JointVector b = to_joints(s2, robot_.dof());
-    const int n = pieces(radii_, a, b, max_move_);
-    for (int k = 1; k <= n; ++k) {
-      ++checks_;
-      const JointVector q = a + (b - a) * (static_cast<double>(k) / n);
-      if (!(clear_ ? world_.is_clear(robot_, q) : world_.is_free(robot_, q))) {
-        last_valid.second = static_cast<double>(k - 1) / n;
-        if (last_valid.first) si_->getStateSpace()->interpolate(s1, s2, last_valid.second, last_valid.first);
-        invalid_++;
-        return false;
+    bool ok = true;
+    if (advance_) {
+      ok = edges_.free_from(a, b, last_valid.second);
+    } else {
+      const int n = pieces(radii_, a, b, max_move_);
+      for (int k = 1; k <= n && ok; ++k) {
+        ++checks_;
+        const JointVector q = a + (b - a) * (static_cast<double>(k) / n);
+        ok = clear_ ? world_.is_clear(robot_, q) : world_.is_free(robot_, q);
+        if (!ok) last_valid.second = static_cast<double>(k - 1) / n;
       }
     }
-    valid_++;
-    return true;
+    if (!ok && last_valid.first) si_->getStateSpace()->interpolate(s1, s2, last_valid.second, last_valid.first);
+    (ok ? valid_ : invalid_)++;
+    return ok;
   }
 
  private:
@@ -105,6 +111,8 @@ class EdgeValidator final : public ob::MotionValidator {
   double max_move_;
   std::atomic<long>& checks_;
   bool clear_;
+  bool advance_;
+  planning_detail::EdgeCheck edges_;
 };
 
 // Samples uniformly in the joint box with a seed of its own, so the search is repeatable.
@@ -172,7 +180,11 @@ JointPath plan_joint_path(const CollisionWorld& world, const Robot& robot, const
   // then the path only has to be free).
   const bool clear = world.clearance() > 0.0 && world.is_clear(robot, start) && world.is_clear(robot, goal);
   path.kept_clearance = clear;
-  if (edge_is_free(world, robot, radii, start, goal, options.max_move, checks, clear)) {
+  const planning_detail::EdgeCheck edges(world, robot, radii, options.max_move, clear, checks);
+  const bool straight = options.conservative_advancement
+                            ? edges.free(start, goal)
+                            : edge_is_free(world, robot, radii, start, goal, options.max_move, checks, clear);
+  if (straight) {
     path.waypoints = {start, goal};
     path.checks = checks;
     path.planning_s = elapsed();
@@ -197,7 +209,8 @@ JointPath plan_joint_path(const CollisionWorld& world, const Robot& robot, const
     const JointVector q = to_joints(s, n);
     return clear ? world.is_clear(robot, q) : world.is_free(robot, q);
   });
-  si->setMotionValidator(std::make_shared<EdgeValidator>(si, world, robot, radii, options.max_move, checks, clear));
+  si->setMotionValidator(std::make_shared<EdgeValidator>(si, world, robot, radii, options.max_move, checks, clear,
+                                                         options.conservative_advancement));
   si->setup();
 
   og::SimpleSetup setup(si);

@@ -2,7 +2,8 @@
 // CollisionWorld last read it (held pieces move with the robot). OMPL's RRTConnect searches the
 // joint box of the model's position limits; every edge is checked densely enough that no point
 // of the robot's bodies moves more than max_move between two checks (CollisionWorld::
-// motion_radii), then the path is shortcut and its waypoints are kept as they are (straight
+// motion_radii; by conservative advancement, a stretch the distance bounds at its ends cover needs
+// no check at all), then the path is shortcut and its waypoints are kept as they are (straight
 // segments in joint space: the motion layer times them, see waypoint_motion.hpp).
 //
 // With a clearance (CollisionOptions::clearance), every configuration checked keeps it from
@@ -24,6 +25,10 @@ struct PathPlanningOptions {
   double time_limit = 1.0;  // [s] of wall time for the search
   double max_move = 0.005;  // [m] the most any point of the robot moves between two checks
   double range = 1.0;       // [rad] the longest edge the search adds in one step
+  // Edges checked by conservative advancement (CollisionWorld::free_motion: a stretch that the
+  // bounds at its ends cover needs no check; a piece of at most max_move none either); false: a
+  // check at every max_move.
+  bool conservative_advancement = true;
   unsigned seed = 1;        // the sampler's seed (OMPL's other draws follow one sequence per
                             // process: a program that plans the same problems in the same order
                             // gets the same paths every run)
