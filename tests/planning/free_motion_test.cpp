@@ -1,6 +1,6 @@
 // CollisionWorld::free_motion: negative exactly where is_free (is_clear) is false, and no
 // configuration that moves no point of the arm further than the bound from a free one collides;
-// a UR10e holding a box among a wall, a table and a post.
+// a UR10e holding a box among a wall, a table, a post and a floor.
 #include "centric/planning/collision_world.hpp"
 
 #include "arm_cell.hpp"
@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -18,6 +19,9 @@ struct BusyCell : ArmCell {
   BusyCell() {
     world.add_object(block("table", {0.8, 0.8, 0.05}), Pose::from_translation(-0.2, 0.7, 0.3));
     world.add_object(block("post", {0.1, 0.1, 1.2}), Pose::from_translation(-0.5, -0.5, 0.6));
+    // 2 mm under the first link's housing, which the base joint turns in place: left out of the
+    // bound (else it would be 2 mm everywhere), still checked.
+    world.add_object(block("floor", {3.0, 3.0, 0.02}), Pose::from_translation(0, 0, -0.03));
   }
   JointVector draw(std::mt19937_64& rng) const {
     JointVector q(6);
@@ -45,7 +49,7 @@ TEST(FreeMotion, NegativeExactlyWhereTheArmIsNotFreeOrNotClear) {
   CollisionWorld cw(c.world, {&c.robot}, options);
   std::mt19937_64 rng(11);
   int free = 0, blocked = 0, free_not_clear = 0;
-  for (int k = 0; k < 600; ++k) {
+  for (int k = 0; k < 1500; ++k) {
     const JointVector q = c.draw(rng);
     const bool is_free = cw.is_free(c.robot, q), is_clear = cw.is_clear(c.robot, q);
     EXPECT_EQ(cw.free_motion(c.robot, q, 1.0) >= 0.0, is_free) << "at configuration " << k;
@@ -70,7 +74,7 @@ TEST(FreeMotion, NothingWithinTheBoundCollides) {
   std::mt19937_64 rng(5);
   std::vector<double> bounds;
   int tried = 0;
-  for (int k = 0; k < 400; ++k) {
+  for (int k = 0; k < 1200; ++k) {
     const JointVector q = c.draw(rng);
     for (const bool clear : {false, true}) {
       const double m = cw.free_motion(c.robot, q, 0.5, clear);
@@ -93,6 +97,37 @@ TEST(FreeMotion, NothingWithinTheBoundCollides) {
   EXPECT_GT(bounds[bounds.size() / 2], 0.01);
   EXPECT_LE(bounds.back(), 0.5);                // and capped
   EXPECT_GT(tried, 2000);
+}
+
+TEST(FreeMotion, OneJointAtATimeTheFirstCollisionLiesBeyondTheBoundAndNotFarBeyond) {
+  // Each joint turned alone from a free configuration, scanned at 2 % of the bound up to three
+  // times it: the first collision lies beyond the bound (sound), and in some case within 2.5
+  // times it (a bound that were 2.5 times too large would be caught).
+  BusyCell c;
+  CollisionWorld cw(c.world, {&c.robot});
+  const std::vector<double> radii = cw.motion_radii(c.robot);
+  std::mt19937_64 rng(5);
+  double tightest = std::numeric_limits<double>::infinity();
+  int met = 0;
+  for (int k = 0; k < 1000; ++k) {
+    const JointVector q = c.draw(rng);
+    const double m = cw.free_motion(c.robot, q, 0.5);
+    if (m <= 1e-3) continue;
+    for (int j = 0; j < 6; ++j)
+      for (const double sign : {-1.0, 1.0}) {
+        JointVector dq = JointVector::Zero(6);
+        dq[j] = sign * m / radii[static_cast<std::size_t>(j)];
+        for (double f = 0.02; f <= 3.0; f += 0.02)
+          if (!cw.is_free(c.robot, q + f * dq)) {
+            EXPECT_GT(f, 1.0) << "configuration " << k << ", joint " << j;
+            tightest = std::min(tightest, f);
+            ++met;
+            break;
+          }
+      }
+  }
+  EXPECT_GE(met, 5);
+  EXPECT_LT(tightest, 2.5);
 }
 
 TEST(FreeMotion, TheBoundIsTheGapToTheWallWhenItIsTheNearest) {
