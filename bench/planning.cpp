@@ -11,7 +11,15 @@
 // 1 s limit and max_move 5 mm; a result counts as solved only when an independent check finds
 // every segment free at max_move 1 mm. Timed: wall time of plan_joint_path per problem.
 //
-// Usage: planning [--summary] [--problems N]
+// Problems that no planner can solve are left out (and counted: infeasible_dropped): the upper
+// arm (link 2) turns with the base and shoulder joints only, and the base joint turns it about
+// the vertical through the middle of the floor plate (1.5 m each way, beyond its reach), so
+// whether it reaches into the floor depends on the shoulder angle alone. A path in joint space
+// passes every shoulder angle between its start's and its goal's: where one of them puts the
+// upper arm into the floor, start and goal are not connected. --keep-infeasible keeps them
+// (the problem set before this filter).
+//
+// Usage: planning [--summary] [--problems N] [--keep-infeasible]
 #include "centric/planning/joint_path_planner.hpp"
 #include "support/ur_holding_box.hpp"
 
@@ -69,6 +77,23 @@ struct Problem {
   JointVector start, goal;
 };
 
+// Shoulder angles within +-pi (1 mrad apart) at which the upper arm reaches into the floor.
+std::vector<double> floor_cuts(const CollisionWorld& cw, const Robot& robot) {
+  std::vector<double> cuts;
+  for (double a = -3.141592653589793; a <= 3.141592653589793; a += 1e-3) {
+    JointVector q = JointVector::Zero(6);
+    q[1] = a;
+    for (const CollisionPair& p : cw.collisions_at(robot, q))
+      if ((p.a == "ur10e/link2" && p.b == "fixture0") || (p.b == "ur10e/link2" && p.a == "fixture0")) cuts.push_back(a);
+  }
+  return cuts;
+}
+
+bool connected(const std::vector<double>& cuts, const Problem& p) {
+  const double lo = std::min(p.start[1], p.goal[1]), hi = std::max(p.start[1], p.goal[1]);
+  return std::none_of(cuts.begin(), cuts.end(), [&](double a) { return a > lo && a < hi; });
+}
+
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return std::nan("");
   std::sort(v.begin(), v.end());
@@ -81,15 +106,17 @@ double percentile(std::vector<double> v, double p) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool summary = false;
+  bool summary = false, keep_infeasible = false;
   int total = 100;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--summary") == 0) {
       summary = true;
+    } else if (std::strcmp(argv[i], "--keep-infeasible") == 0) {
+      keep_infeasible = true;
     } else if (std::strcmp(argv[i], "--problems") == 0 && i + 1 < argc) {
       total = std::atoi(argv[++i]);
     } else {
-      std::fprintf(stderr, "usage: planning [--summary] [--problems N]\n");
+      std::fprintf(stderr, "usage: planning [--summary] [--problems N] [--keep-infeasible]\n");
       return 2;
     }
   }
@@ -98,7 +125,7 @@ int main(int argc, char** argv) {
   const std::vector<Kind> kinds{Kind::shelf, Kind::wall, Kind::pallet};
   std::vector<double> wall_ms;
   std::vector<double> per_kind_ms[3];
-  int solved = 0, problems = 0, straight = 0;
+  int solved = 0, problems = 0, straight = 0, dropped = 0;
   long checks = 0;
   std::size_t waypoints = 0;
   std::mt19937_64 rng(2026);
@@ -115,10 +142,16 @@ int main(int argc, char** argv) {
         if (cw.is_free(cell.robot, q)) return q;
       }
     };
+    const std::vector<double> cuts = floor_cuts(cw, cell.robot);
     std::vector<Problem> set;
     while (static_cast<int>(set.size()) < wanted) {
       Problem p{kinds[k], draw_free(), draw_free()};
-      if (!segment_is_free(cw, cell.robot, radii, p.start, p.goal, 0.005)) set.push_back(p);
+      if (segment_is_free(cw, cell.robot, radii, p.start, p.goal, 0.005)) continue;
+      if (!keep_infeasible && !connected(cuts, p)) {
+        ++dropped;
+        continue;
+      }
+      set.push_back(p);
     }
     PathPlanningOptions options;
     options.time_limit = 1.0;
@@ -153,14 +186,14 @@ int main(int argc, char** argv) {
     std::printf(
         "{\"problems\": %d, \"success_rate\": %.4f, \"median_ms\": %.3f, \"p95_ms\": %.3f, \"max_ms\": %.3f, "
         "\"mean_checks\": %.0f, \"mean_waypoints\": %.2f, \"median_ms_shelf\": %.3f, \"median_ms_wall\": %.3f, "
-        "\"median_ms_pallet\": %.3f}\n",
+        "\"median_ms_pallet\": %.3f, \"infeasible_dropped\": %d}\n",
         problems, rate, percentile(wall_ms, 0.5), percentile(wall_ms, 0.95), percentile(wall_ms, 1.0),
         problems ? static_cast<double>(checks) / solved : 0.0,
         solved ? static_cast<double>(waypoints) / solved : 0.0, percentile(per_kind_ms[0], 0.5),
-        percentile(per_kind_ms[1], 0.5), percentile(per_kind_ms[2], 0.5));
+        percentile(per_kind_ms[1], 0.5), percentile(per_kind_ms[2], 0.5), dropped);
   } else {
-    std::printf("%d problems (every straight segment blocked), %d solved and verified (%.1f %%)\n", problems, solved,
-                100 * rate);
+    std::printf("%d problems (every straight segment blocked), %d solved and verified (%.1f %%); %d infeasible left out\n",
+                problems, solved, 100 * rate, dropped);
     std::printf("wall time per problem: median %.3f ms, p95 %.3f ms, max %.3f ms\n", percentile(wall_ms, 0.5),
                 percentile(wall_ms, 0.95), percentile(wall_ms, 1.0));
     for (std::size_t k = 0; k < kinds.size(); ++k)
