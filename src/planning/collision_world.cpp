@@ -54,9 +54,10 @@ struct Body {
   int carrier_link = -1;  // link index (dof + 1: the flange)
   bool obstacle = false;  // named by set_obstacles()
   std::vector<double> signature;  // of the object's geometry when its shapes were made
-  // Per shape of a robot's first link: whether it lies on the first joint's axis, so that no
-  // configuration moves it (a base housing): its gaps to bodies no robot moves never change.
-  std::vector<std::uint8_t> still;
+  // Per shape of a body a robot carries, per joint of that robot: how far a point of its core
+  // moves per unit of that joint, for any configuration (0: the joint does not move it, or
+  // turns it about an axis it lies on). See joint_radii().
+  std::vector<std::vector<double>> radii;
   Pose X_LB;              // the body in that link (or flange) frame
 };
 
@@ -307,10 +308,10 @@ struct CollisionWorld::Impl {
   // link), so that their relative pose turns with joint c-2 alone (as far as the shapes tell);
   // that joint swept over its range in steps their gap cannot close. free_motion leaves them
   // out: the UR keeps them 2 mm apart by design, which would bound every step of the arm.
-  std::vector<std::pair<std::string, std::string>> apart;
+  std::vector<std::pair<std::string, std::string>> apart_pairs;
 
   bool never_touch(std::size_t i, std::size_t j) const {
-    for (const auto& [a, b] : apart)
+    for (const auto& [a, b] : apart_pairs)
       if ((bodies[i].name == a && bodies[j].name == b) || (bodies[i].name == b && bodies[j].name == a)) return true;
     return false;
   }
@@ -322,7 +323,7 @@ struct CollisionWorld::Impl {
   }
 
   void find_apart() {
-    apart.clear();
+    apart_pairs.clear();
     for (const Robot* r : robots) {
       const int dof = r->dof();
       const auto& joints = r->model().joints;
@@ -334,17 +335,6 @@ struct CollisionWorld::Impl {
         const Eigen::Vector3d v = p - F.translation();
         return (v - v.dot(F.rotation() * Eigen::Vector3d::UnitZ()) * (F.rotation() * Eigen::Vector3d::UnitZ())).norm();
       };
-      if (const auto i1 = link_index(r, 1); i1 && joints[0].type == JointType::Revolute) {
-        Body& b = bodies[*i1];
-        b.still.assign(b.shapes.size(), 0);
-        for (std::size_t k = 0; k < b.shapes.size(); ++k) {
-          const ShapeEntry& s = b.shapes[k];
-          bool on_axis = s.kind == ShapeEntry::Kind::segment;
-          for (const double end : {-s.half_length, s.half_length})
-            on_axis = on_axis && line_distance(1, X[1] * (s.X_BG * Eigen::Vector3d(0, 0, end))) < 1e-9;
-          b.still[k] = on_axis ? 1 : 0;
-        }
-      }
       for (int c = 2; c <= dof; ++c) {
         const auto ia = link_index(r, c - 2), ib = link_index(r, c);
         if (!ia || !ib || may_touch(*ia, *ib)) continue;
@@ -378,7 +368,7 @@ struct CollisionWorld::Impl {
         }
         q = r->kinematics().middle();
         r->kinematics().forward(q, X);
-        if (ok) apart.emplace_back(bodies[*ia].name, bodies[*ib].name);
+        if (ok) apart_pairs.emplace_back(bodies[*ia].name, bodies[*ib].name);
       }
     }
   }
@@ -424,7 +414,65 @@ struct CollisionWorld::Impl {
     }
   }
 
+  // Body::radii for every body a robot carries. For the last joint that moves a shape, the
+  // distance of its core's points (a segment's ends, a box's corners, else its bounding box's)
+  // from that joint's axis: it turns about that axis rigidly. For an earlier joint, the chain's
+  // longest way from that joint's axis point to the last one's (as motion_radii) plus the
+  // points' distance from the last one's axis point.
+  void joint_radii() {
+    for (Body& b : bodies) b.radii.clear();
+    for (const Robot* r : robots) {
+      const int dof = r->dof();
+      const auto& joints = r->model().joints;
+      std::vector<Pose> X(static_cast<std::size_t>(dof + 2));
+      r->kinematics().forward(r->kinematics().middle(), X);
+      const auto prismatic = [&](int j) { return joints[static_cast<std::size_t>(j)].type == JointType::Prismatic; };
+      const auto axis_point = [&](int j) { return X[static_cast<std::size_t>(j + 1)].translation(); };
+      const auto axis = [&](int j) { return X[static_cast<std::size_t>(j + 1)].rotation() * Eigen::Vector3d::UnitZ(); };
+      std::vector<double> along(static_cast<std::size_t>(dof), 0.0);
+      for (int i = dof - 2; i >= 0; --i) {
+        double segment = (axis_point(i + 1) - axis_point(i)).norm();
+        if (prismatic(i + 1)) {
+          const JointLimits& l = joints[static_cast<std::size_t>(i + 1)].limits;
+          segment += std::abs(l.upper - l.lower);
+        }
+        along[static_cast<std::size_t>(i)] = along[static_cast<std::size_t>(i + 1)] + segment;
+      }
+      for (Body& b : bodies) {
+        if (b.carrier != r) continue;
+        b.radii.assign(b.shapes.size(), std::vector<double>(static_cast<std::size_t>(dof), 0.0));
+        if (b.carrier_link < 1) continue;  // the base does not move
+        const int last = std::min(b.carrier_link, dof) - 1;
+        const Pose X_BB = X[static_cast<std::size_t>(b.carrier_link)] * (b.robot ? Pose::identity() : b.X_LB);
+        for (std::size_t k = 0; k < b.shapes.size(); ++k) {
+          const ShapeEntry& s = b.shapes[k];
+          std::vector<Eigen::Vector3d> points;
+          if (s.kind == ShapeEntry::Kind::segment) {
+            points = {Eigen::Vector3d(0, 0, -s.half_length), Eigen::Vector3d(0, 0, s.half_length)};
+          } else {
+            for (int c = 0; c < 8; ++c)
+              points.push_back(s.centre_G + Eigen::Vector3d(c & 1 ? s.half_G.x() : -s.half_G.x(),
+                                                            c & 2 ? s.half_G.y() : -s.half_G.y(),
+                                                            c & 4 ? s.half_G.z() : -s.half_G.z()));
+          }
+          double from_point = 0.0, from_axis = 0.0;
+          for (const Eigen::Vector3d& g : points) {
+            const Eigen::Vector3d v = X_BB * (s.X_BG * g) - axis_point(last);
+            from_point = std::max(from_point, v.norm());
+            from_axis = std::max(from_axis, (v - v.dot(axis(last)) * axis(last)).norm());
+          }
+          std::vector<double>& rk = b.radii[k];
+          for (int i = 0; i <= last; ++i) {
+            const auto u = static_cast<std::size_t>(i);
+            rk[u] = prismatic(i) ? 1.0 : i == last ? from_axis : along[u] - along[static_cast<std::size_t>(last)] + from_point;
+          }
+        }
+      }
+    }
+  }
+
   void plan_pairs() {
+    joint_radii();
     robot_pairs.clear();
     for (const Robot* r : robots) {
       std::vector<int> slot(n(), -1);
@@ -512,43 +560,72 @@ struct CollisionWorld::Impl {
     }
     return std::nullopt;
   }
-  // CollisionWorld::free_motion: the smallest gap of the pairs first_for looks at, halved for
-  // two moving bodies; bodies and shapes whose bounds are farther apart than the best so far
-  // are not measured.
-  double free_motion(const Robot& robot, const JointVector& q, double up_to, bool padded) const {
+  // free_motion and free_span: the smallest of gap / (speed of one + speed of the other) over
+  // the pairs first_for looks at, with each moving shape's speed (per unit of the motion; bodies
+  // no robot moves stand still) from `speed(body, shape)`. Bodies and shapes whose bounds are
+  // farther apart than the best so far allows are not measured.
+  template <class Speed>
+  double advance(const Robot& robot, const JointVector& q, double up_to, bool padded, Speed speed) const {
     const double pad = padded ? options.clearance : 0.0;
     const Robot* const one[] = {&robot};
     const Posed& p = pose_movers(one, std::span<const JointVector>(&q, 1));
+    thread_local std::vector<std::vector<double>> v;  // per moving body, per shape
+    thread_local std::vector<double> fastest;         // per moving body
+    v.resize(p.moving.size());
+    fastest.assign(p.moving.size(), 0.0);
+    for (std::size_t k = 0; k < p.moving.size(); ++k) {
+      const Body& b = bodies[p.moving[k]];
+      v[k].resize(b.shapes.size());
+      for (std::size_t x = 0; x < b.shapes.size(); ++x) fastest[k] = std::max(fastest[k], v[k][x] = speed(b, x));
+    }
     // A padded box's corner reaches sqrt(3) times the padding beyond its bounds.
     const double reach = std::sqrt(3.0) * pad;
+    // Whether bounds `apart` [m] apart can bound less than `best` at closing speed `closing`.
+    const auto far = [](double gap_lo, double closing, double so_far) { return gap_lo > 0.0 && gap_lo >= so_far * closing; };
     double best = up_to;
     for (const Candidate& c : p.pairs) {
       if (c.apart) continue;
       const bool clear = pad > 0.0 && c.clear;
-      const double share = c.other >= 0 ? 0.5 : 1.0;  // both bodies move towards each other
+      const double grow = clear ? reach : 0.0;
       const auto o = static_cast<std::size_t>(c.other);
       const Bounds& a = p.at_bounds[c.k];
       const Bounds& b = c.other >= 0 ? p.at_bounds[o] : bounds[c.j];
-      const double grow = clear ? reach : 0.0;
-      const Eigen::Vector3d spread = (a.lo - b.hi).cwiseMax(b.lo - a.hi).cwiseMax(0.0);
-      if (spread.norm() - grow >= best / share) continue;
+      const double closing = fastest[c.k] + (c.other >= 0 ? fastest[o] : 0.0);
+      if (far((a.lo - b.hi).cwiseMax(b.lo - a.hi).cwiseMax(0.0).norm() - grow, closing, best)) continue;
       const std::vector<Placed>& with = c.other >= 0 ? p.at[o] : placed[c.j];
-      const std::vector<std::uint8_t>& still = bodies[p.moving[c.k]].still;
       for (std::size_t xi = 0; xi < p.at[c.k].size(); ++xi) {
         const Placed& x = p.at[c.k][xi];
-        const bool fixed = c.other < 0 && xi < still.size() && still[xi];
-        for (const Placed& y : with) {
-          const Eigen::Vector3d d = ((x.centre - y.centre).cwiseAbs() - x.half - y.half).cwiseMax(0.0);
-          if (!fixed && d.norm() - grow >= best / share) continue;
-          if (fixed && d.norm() - grow > 0.0) continue;  // apart now, so always
+        for (std::size_t yi = 0; yi < with.size(); ++yi) {
+          const Placed& y = with[yi];
+          const double pair_closing = v[c.k][xi] + (c.other >= 0 ? v[o][yi] : 0.0);
+          const double apart = ((x.centre - y.centre).cwiseAbs() - x.half - y.half).cwiseMax(0.0).norm() - grow;
+          if (far(apart, pair_closing, best)) continue;
           const double g = gap(x, y, clear ? pad : 0.0);
           if (g < 0.0) return g;
-          if (!fixed) best = std::min(best, share * g);
+          if (pair_closing > 0.0) best = std::min(best, g / pair_closing);
         }
       }
     }
     return best;
   }
+
+  double free_motion(const Robot& robot, const JointVector& q, double up_to, bool padded) const {
+    // Every moving shape at speed 1, except those no joint moves.
+    return advance(robot, q, up_to, padded, [](const Body& b, std::size_t x) {
+      const std::vector<double>& r = b.radii[x];
+      return std::any_of(r.begin(), r.end(), [](double v) { return v > 0.0; }) ? 1.0 : 0.0;
+    });
+  }
+
+  double free_span(const Robot& robot, const JointVector& q, const JointVector& dq, double up_to, bool padded) const {
+    return advance(robot, q, up_to, padded, [&](const Body& b, std::size_t x) {
+      const std::vector<double>& r = b.radii[x];
+      double speed = 0.0;
+      for (std::size_t i = 0; i < r.size(); ++i) speed += r[i] * std::abs(dq[static_cast<Eigen::Index>(i)]);
+      return speed;
+    });
+  }
+
   std::optional<CollisionPair> first_for(const Robot& robot, const JointVector& q, bool report,
                                          bool padded = false) const {
     const Robot* const one[] = {&robot};
@@ -669,6 +746,12 @@ double CollisionWorld::clearance() const { return impl_->options.clearance; }
 
 double CollisionWorld::free_motion(const Robot& robot, const JointVector& q, double up_to, bool clear) const {
   return impl_->free_motion(robot, q, up_to, clear);
+}
+
+double CollisionWorld::free_span(const Robot& robot, const JointVector& q, const JointVector& dq, double up_to,
+                                 bool clear) const {
+  if (dq.size() != robot.dof()) throw InvalidArgument("CollisionWorld::free_span: dq needs " + std::to_string(robot.dof()) + " joints");
+  return impl_->free_span(robot, q, dq, up_to, clear);
 }
 
 bool CollisionWorld::is_free(const Robot& robot, const JointVector& q) const {

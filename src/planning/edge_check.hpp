@@ -1,9 +1,9 @@
-// Straight joint-space edges checked by conservative advancement: CollisionWorld::free_motion at
-// a configuration says how far every point of the robot may move from there and stay free, and
-// motion_radii how far a stretch of the edge moves them, so one distance query clears a whole
-// stretch of the edge instead of a check every max_move. A piece is free when the bounds at its
-// ends cover it; a piece that moves no point more than max_move needs nothing more (the spacing
-// of dense checks, the planner's promise). Internal to src/planning.
+// Straight joint-space edges checked by conservative advancement: CollisionWorld::free_span at a
+// configuration says how far along the edge (either way) the robot surely stays free, so one
+// distance query clears a whole stretch of the edge instead of a check every max_move. A piece
+// is free when the spans at its ends cover it; a piece that moves no point more than max_move
+// (motion_radii) needs nothing more (the spacing of dense checks, the planner's promise).
+// Internal to src/planning.
 #pragma once
 
 #include "centric/planning/collision_world.hpp"
@@ -28,7 +28,7 @@ class EdgeCheck {
   double travel(const JointVector& a, const JointVector& b) const;
 
  private:
-  double margin(const JointVector& q, double up_to) const;
+  double span(const JointVector& q, const JointVector& dq, double up_to) const;
 
   const CollisionWorld& world_;
   const Robot& robot_;

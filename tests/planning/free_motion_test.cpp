@@ -1,5 +1,6 @@
 // CollisionWorld::free_motion: negative exactly where is_free (is_clear) is false, and no
 // configuration that moves no point of the arm further than the bound from a free one collides;
+// free_span: nothing within it along its motion collides;
 // a UR10e holding a box among a wall, a table, a post and a floor.
 #include "centric/planning/collision_world.hpp"
 
@@ -127,6 +128,40 @@ TEST(FreeMotion, OneJointAtATimeTheFirstCollisionLiesBeyondTheBoundAndNotFarBeyo
       }
   }
   EXPECT_GE(met, 5);
+  EXPECT_LT(tightest, 2.5);
+}
+
+TEST(FreeSpan, NothingWithinTheSpanCollidesAndItIsNoLooserThanFreeMotion) {
+  // Random straight motions from free configurations: every configuration within the span,
+  // either way, is free (scanned at 1 % of it); the first collision beyond it lies, in some
+  // case, within 2.5 times it; and the span is never shorter than free_motion's bound over the
+  // motion's travel.
+  BusyCell c;
+  CollisionWorld cw(c.world, {&c.robot});
+  const std::vector<double> radii = cw.motion_radii(c.robot);
+  std::mt19937_64 rng(9);
+  double tightest = std::numeric_limits<double>::infinity();
+  int spans = 0;
+  for (int k = 0; k < 1500; ++k) {
+    const JointVector q = c.draw(rng);
+    if (!cw.is_free(c.robot, q)) {
+      EXPECT_LT(cw.free_span(c.robot, q, c.draw(rng) - q, 1.0), 0.0);
+      continue;
+    }
+    const JointVector dq = step(rng, radii, 0.3);  // 30 cm of travel
+    const double t = cw.free_span(c.robot, q, dq, 1.0);
+    ASSERT_GE(t, 0.0);
+    EXPECT_GE(t + 1e-12, std::min(1.0, cw.free_motion(c.robot, q, 1.0) / 0.3)) << "configuration " << k;
+    if (t < 1e-3) continue;
+    ++spans;
+    for (int i = -100; i <= 100; ++i) EXPECT_TRUE(cw.is_free(c.robot, q + dq * (t * i / 100.0))) << "configuration " << k;
+    for (double f = 1.02; f <= 3.0; f += 0.02)
+      if (!cw.is_free(c.robot, q + dq * (t * f))) {
+        tightest = std::min(tightest, f);
+        break;
+      }
+  }
+  EXPECT_GT(spans, 100);
   EXPECT_LT(tightest, 2.5);
 }
 

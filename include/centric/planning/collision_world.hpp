@@ -96,6 +96,12 @@ class CollisionWorld {
   /// measured). Negative when the robot at q is not free (not clear). With motion_radii: a
   /// joint-space segment moving no point further than this from q needs no further check.
   double free_motion(const Robot& robot, const JointVector& q, double up_to, bool clear = false) const;
+  /// Along the straight joint-space motion q + s dq, how far in s (either way) the robot stays
+  /// free (clear): a lower bound, at most `up_to`; negative when not free at q. Tighter than
+  /// free_motion over |dq|'s motion bound: each shape's own speed along dq (the joints that move
+  /// it, its distance from their axes), and a pair closes at the sum of its two speeds.
+  double free_span(const Robot& robot, const JointVector& q, const JointVector& dq, double up_to,
+                   bool clear = false) const;
 
   /// A collision found along a trajectory: the pair and the time [s] into the trajectory.
   struct TrajectoryCollision {
