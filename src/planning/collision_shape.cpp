@@ -91,6 +91,8 @@ std::optional<ShapeEntry> make_shape(const Shape& shape, const Pose& X_BG, doubl
   s.half_G = 0.5 * (geom->aabb_local.max_ - geom->aabb_local.min_);
   s.geom = std::move(geom);
   s.X_BG = X_BG;
+  s.T_BG.linear() = X_BG.rotation_matrix();
+  s.T_BG.translation() = X_BG.translation();
   if (const auto* b = std::get_if<Box>(&shape)) {
     s.kind = Kind::box;
     s.core_half = box_half(*b, inset);
@@ -113,6 +115,13 @@ Placed place(const ShapeEntry& s, const Pose& X_WB) {
   Placed p{&s, fcl::Transform3d::Identity(), {}, {}};
   p.T.linear() = X_WG.rotation().toRotationMatrix();
   p.T.translation() = X_WG.translation();
+  p.centre = p.T * s.centre_G;
+  p.half = p.T.linear().cwiseAbs() * s.half_G;
+  return p;
+}
+
+Placed place(const ShapeEntry& s, const Eigen::Isometry3d& T_WB) {
+  Placed p{&s, T_WB * s.T_BG, {}, {}};
   p.centre = p.T * s.centre_G;
   p.half = p.T.linear().cwiseAbs() * s.half_G;
   return p;

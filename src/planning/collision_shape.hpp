@@ -21,6 +21,7 @@ struct ShapeEntry {
   Geom core;    // inset by half the contact tolerance: two cores overlap when the shapes penetrate
   Geom padded;  // grown by the clearance (clearance > 0; else null)
   Pose X_BG;
+  Eigen::Isometry3d T_BG = Eigen::Isometry3d::Identity();  // the same as a matrix
   Eigen::Vector3d centre_G = Eigen::Vector3d::Zero();  // of its local bounding box, in its frame
   Eigen::Vector3d half_G = Eigen::Vector3d::Zero();    // that box's half extents
   // The closed form: a box (half extents), or a segment along z of +-half_length grown by a
@@ -42,6 +43,7 @@ struct Placed {
 };
 
 Placed place(const ShapeEntry& s, const Pose& X_WB);
+Placed place(const ShapeEntry& s, const Eigen::Isometry3d& T_WB);
 
 inline bool boxes_overlap(const Placed& a, const Placed& b, double grow = 0.0) {
   return ((a.centre - b.centre).cwiseAbs() - a.half - b.half).maxCoeff() <= grow;

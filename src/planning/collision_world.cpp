@@ -59,6 +59,7 @@ struct Body {
   // turns it about an axis it lies on). See joint_radii().
   std::vector<std::vector<double>> radii;
   Pose X_LB;              // the body in that link (or flange) frame
+  Eigen::Isometry3d T_LB = Eigen::Isometry3d::Identity();  // the same as a matrix
 };
 
 // World-aligned bounds of a body (all its shapes).
@@ -218,6 +219,8 @@ struct CollisionWorld::Impl {
           b.carrier = r;
           b.carrier_link = link;
           b.X_LB = frames.lookup(f, b.frame);
+          b.T_LB.linear() = b.X_LB.rotation_matrix();
+          b.T_LB.translation() = b.X_LB.translation();
           return;
         }
       }
@@ -383,7 +386,7 @@ struct CollisionWorld::Impl {
   };
   // The robots' bodies placed at a configuration (per thread: reused, no allocation once warm).
   struct Posed {
-    std::vector<Pose> X_BL;
+    std::vector<Eigen::Isometry3d> X_BL;
     std::vector<std::size_t> moving;
     std::vector<int> slot;                // per body: its index in `moving`, or -1
     std::vector<std::vector<Placed>> at;  // per moving body
@@ -498,12 +501,16 @@ struct CollisionWorld::Impl {
       p.X_BL.resize(static_cast<std::size_t>(robot.dof() + 2));
       robot.kinematics().forward(qs[r], p.X_BL);
       const Pose X_WR = world->frames().world_pose(robot.base());
+      Eigen::Isometry3d T_WR = Eigen::Isometry3d::Identity();
+      T_WR.linear() = X_WR.rotation_matrix();
+      T_WR.translation() = X_WR.translation();
       for (std::size_t i = 0; i < n(); ++i) {
         const Body& b = bodies[i];
         if (b.carrier != &robot) continue;
         p.slot[i] = static_cast<int>(p.moving.size());
         p.moving.push_back(i);
-        const Pose X_WB = X_WR * p.X_BL[static_cast<std::size_t>(b.carrier_link)] * (b.robot ? Pose::identity() : b.X_LB);
+        Eigen::Isometry3d X_WB = T_WR * p.X_BL[static_cast<std::size_t>(b.carrier_link)];
+        if (!b.robot) X_WB = X_WB * b.T_LB;
         p.at.resize(p.moving.size());
         p.at_bounds.resize(p.moving.size());
         p.at.back().clear();

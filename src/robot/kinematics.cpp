@@ -88,6 +88,25 @@ void Kinematics::forward(const JointVector& q, std::span<Pose> out) const {
   out[static_cast<std::size_t>(dof_) + 1] = to_pose(R * R_flange_, p + R * p_flange_);
 }
 
+void Kinematics::forward(const JointVector& q, std::span<Eigen::Isometry3d> out) const {
+  check_size(q);
+  if (out.size() != static_cast<std::size_t>(dof_) + 2)
+    throw InvalidArgument("Kinematics::forward: output must hold dof + 2 = " + std::to_string(dof_ + 2) + " transforms");
+  Eigen::Matrix3d R;
+  Eigen::Vector3d p;
+  out[0].setIdentity();
+  walk(q, dof_, R, p, [&](int i, const Eigen::Matrix3d& R_i, const Eigen::Vector3d& p_i) {
+    Eigen::Isometry3d& X = out[static_cast<std::size_t>(i) + 1];
+    X.linear() = R_i * unalign_[static_cast<std::size_t>(i)];
+    X.translation() = p_i;
+    X.makeAffine();
+  });
+  Eigen::Isometry3d& F = out[static_cast<std::size_t>(dof_) + 1];
+  F.linear() = R * R_flange_;
+  F.translation() = p + R * p_flange_;
+  F.makeAffine();
+}
+
 Pose Kinematics::link_pose(const JointVector& q, int link) const {
   check_size(q);
   if (link < 0 || link > dof_)

@@ -75,6 +75,7 @@ TEST(Robot, LinkFramesFollowJointValues) {
 
   std::mt19937 rng(3);
   std::vector<Pose> poses(static_cast<std::size_t>(robot.dof()) + 2);
+  std::vector<Eigen::Isometry3d> transforms(poses.size());
   for (int n = 0; n < 200; ++n) {
     const JointVector q = random_within_limits(robot.kinematics(), rng);
     robot.set_joint_positions(q);
@@ -82,6 +83,12 @@ TEST(Robot, LinkFramesFollowJointValues) {
     robot.kinematics().forward(q, poses);
     for (int i = 1; i <= robot.dof(); ++i)
       ASSERT_TRUE(world.frames().world_pose(robot.link(i)).is_approx(X_WB * poses[static_cast<std::size_t>(i)], 1e-12));
+    // The transforms' overload: the same frames as rotation matrices.
+    robot.kinematics().forward(q, transforms);
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      ASSERT_LT((transforms[i].linear() - poses[i].rotation_matrix()).norm(), 1e-12);
+      ASSERT_LT((transforms[i].translation() - poses[i].translation()).norm(), 1e-12);
+    }
     ASSERT_TRUE(robot.flange_pose().is_approx(X_WB * robot.kinematics().flange_pose(q), 1e-12));
   }
 }

@@ -30,6 +30,9 @@ class Kinematics {
   Pose link_pose(const JointVector& q, int link) const;
   /// X_BL of every link (dof + 1 entries) followed by the flange: out.size() == dof + 2.
   void forward(const JointVector& q, std::span<Pose> out) const;
+  /// The same as rigid transforms (rotation matrices, no quaternions): for callers that place
+  /// many shapes per configuration (collision checks).
+  void forward(const JointVector& q, std::span<Eigen::Isometry3d> out) const;
 
   /// Geometric Jacobian, in the base frame, of the frame T fixed on the flange at X_FT.
   void jacobian(const JointVector& q, Jacobian& J, const Pose& X_FT = Pose::identity()) const;
