@@ -121,7 +121,11 @@ Placed place(const ShapeEntry& s, const Pose& X_WB) {
 }
 
 Placed place(const ShapeEntry& s, const Eigen::Isometry3d& T_WB) {
-  Placed p{&s, T_WB * s.T_BG, {}, {}};
+  Placed p{&s, fcl::Transform3d::Identity(), {}, {}};
+  // Rotation and translation apart: Eigen's transform product goes through 4 x 4 matrices.
+  p.T.linear().noalias() = T_WB.linear() * s.T_BG.linear();
+  p.T.translation().noalias() = T_WB.linear() * s.T_BG.translation();
+  p.T.translation() += T_WB.translation();
   p.centre = p.T * s.centre_G;
   p.half = p.T.linear().cwiseAbs() * s.half_G;
   return p;

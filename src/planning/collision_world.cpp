@@ -509,8 +509,15 @@ struct CollisionWorld::Impl {
         if (b.carrier != &robot) continue;
         p.slot[i] = static_cast<int>(p.moving.size());
         p.moving.push_back(i);
-        Eigen::Isometry3d X_WB = T_WR * p.X_BL[static_cast<std::size_t>(b.carrier_link)];
-        if (!b.robot) X_WB = X_WB * b.T_LB;
+        const Eigen::Isometry3d& X_RL = p.X_BL[static_cast<std::size_t>(b.carrier_link)];
+        Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+        X_WB.linear().noalias() = T_WR.linear() * X_RL.linear();
+        X_WB.translation().noalias() = T_WR.linear() * X_RL.translation();
+        X_WB.translation() += T_WR.translation();
+        if (!b.robot) {
+          X_WB.translation() += X_WB.linear() * b.T_LB.translation();
+          X_WB.linear() = X_WB.linear() * b.T_LB.linear();
+        }
         p.at.resize(p.moving.size());
         p.at_bounds.resize(p.moving.size());
         p.at.back().clear();

@@ -222,8 +222,9 @@ JointPath plan_joint_path(const CollisionWorld& world, const Robot& robot, const
   setup.setStartAndGoalStates(from, to);
   auto rrt = std::make_shared<og::RRTConnect>(si);
   // Steps of at most `range` [rad]: OMPL's default (a fifth of the joint box's diagonal, several
-  // radians for arms that turn twice around) makes edges so long that most of them collide and
-  // each one costs thousands of checks.
+  // radians for arms that turn twice around) makes edges so long that most of them collide.
+  // With conservative advancement a free stretch costs a few distance queries, so the default
+  // range (3 rad) is longer than it was with a check every max_move (1 rad): fewer, longer edges.
   rrt->setRange(options.range);
   setup.setPlanner(rrt);
   setup.setup();

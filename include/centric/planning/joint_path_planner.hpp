@@ -24,7 +24,7 @@ namespace centric {
 struct PathPlanningOptions {
   double time_limit = 1.0;  // [s] of wall time for the search
   double max_move = 0.005;  // [m] the most any point of the robot moves between two checks
-  double range = 1.0;       // [rad] the longest edge the search adds in one step
+  double range = 3.0;       // [rad] the longest edge the search adds in one step
   // Edges checked by conservative advancement (CollisionWorld::free_motion: a stretch that the
   // bounds at its ends cover needs no check; a piece of at most max_move none either); false: a
   // check at every max_move.
