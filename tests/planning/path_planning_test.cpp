@@ -152,6 +152,51 @@ TEST(PlanJointPath, EverySearchFindsAFreePathAndAFreeLineNeedsNoSearch) {
   EXPECT_EQ(straight.waypoints.size(), 2u);
 }
 
+TEST(PlanJointPath, ConservativeAdvancementJudgesStraightSegmentsAsDenseChecksDoWithFewerChecks) {
+  // Random free start and goal around the post: the straight segment is the path (no search)
+  // exactly when a check at every 1 mm of motion finds it free; with conservative advancement
+  // the verdict takes far fewer configurations than with a check every max_move.
+  PostCell c;
+  CollisionWorld cw(c.world, {&c.robot});
+  const std::vector<double> r = cw.motion_radii(c.robot);
+  std::mt19937_64 rng(3);
+  const auto draw = [&] {
+    for (;;) {
+      JointVector q(6);
+      for (int i = 0; i < 6; ++i) q[i] = std::uniform_real_distribution<double>(-1.5, 1.5)(rng);
+      q[1] -= 1.5;  // the upper arm above the shoulder, mostly
+      if (cw.is_free(c.robot, q)) return q;
+    }
+  };
+  int free = 0, blocked = 0;
+  long advancing = 0, stepping = 0;
+  for (int k = 0; k < 150; ++k) {
+    const JointVector a = draw(), b = draw();
+    const bool dense = segment_is_free(cw, c.robot, r, a, b, 0.001);
+    PathPlanningOptions o;
+    o.time_limit = 0.02;
+    long checks[2] = {0, 0};
+    for (const bool advance : {true, false}) {
+      o.conservative_advancement = advance;
+      try {
+        const JointPath path = plan_joint_path(cw, c.robot, a, b, o);
+        EXPECT_EQ(!path.searched, dense) << "segment " << k << (advance ? ", advancing" : ", stepping");
+        if (!path.searched) checks[advance ? 0 : 1] = path.checks;
+      } catch (const PathPlanningError&) {
+        EXPECT_FALSE(dense) << "segment " << k;
+      }
+    }
+    if (dense) {
+      advancing += checks[0];
+      stepping += checks[1];
+    }
+    (dense ? free : blocked)++;
+  }
+  EXPECT_GT(free, 20);
+  EXPECT_GT(blocked, 20);
+  EXPECT_LT(advancing * 5, stepping);  // at least five times fewer checks on the free segments
+}
+
 TEST(PlanJointPath, KeepsTheClearanceFromObstaclesWhenStartAndGoalDo) {
   PostCell c;
   CollisionOptions o;
