@@ -336,7 +336,8 @@ struct CollisionWorld::Impl {
       const auto line_distance = [&](int link, const Eigen::Vector3d& p) {  // to the axis link turns about
         const Pose& F = X[static_cast<std::size_t>(link)];
         const Eigen::Vector3d v = p - F.translation();
-        return (v - v.dot(F.rotation() * Eigen::Vector3d::UnitZ()) * (F.rotation() * Eigen::Vector3d::UnitZ())).norm();
+        const Eigen::Vector3d z = F.rotation() * joints[static_cast<std::size_t>(link - 1)].axis.normalized();
+        return (v - v.dot(z) * z).norm();
       };
       for (int c = 2; c <= dof; ++c) {
         const auto ia = link_index(r, c - 2), ib = link_index(r, c);
@@ -431,7 +432,10 @@ struct CollisionWorld::Impl {
       r->kinematics().forward(r->kinematics().middle(), X);
       const auto prismatic = [&](int j) { return joints[static_cast<std::size_t>(j)].type == JointType::Prismatic; };
       const auto axis_point = [&](int j) { return X[static_cast<std::size_t>(j + 1)].translation(); };
-      const auto axis = [&](int j) { return X[static_cast<std::size_t>(j + 1)].rotation() * Eigen::Vector3d::UnitZ(); };
+      // Joint j's axis through link j + 1's origin, along the joint's axis in that frame.
+      const auto axis = [&](int j) {
+        return Eigen::Vector3d(X[static_cast<std::size_t>(j + 1)].rotation() * joints[static_cast<std::size_t>(j)].axis.normalized());
+      };
       std::vector<double> along(static_cast<std::size_t>(dof), 0.0);
       for (int i = dof - 2; i >= 0; --i) {
         double segment = (axis_point(i + 1) - axis_point(i)).norm();

@@ -6,6 +6,9 @@
 
 #include "arm_cell.hpp"
 
+#include "centric/robot/robot.hpp"
+#include "centric/world/world.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -163,6 +166,37 @@ TEST(FreeSpan, NothingWithinTheSpanCollidesAndItIsNoLooserThanFreeMotion) {
   }
   EXPECT_GT(spans, 100);
   EXPECT_LT(tightest, 2.5);
+}
+
+TEST(FreeSpan, HoldsForOtherArmsToo) {
+  // A KUKA iiwa (its links covered along the chain's segments, joint axes not all along the
+  // frames' z) and a Panda among blocks: nothing within the span of a random motion collides.
+  for (const char* model : {"iiwa14", "panda"}) {
+    World world;
+    Robot robot(world, "arm", RobotModel::builtin(model), Pose::identity());
+    world.add_object(block("table", {0.6, 1.2, 0.05}), Pose::from_translation(0.55, 0, 0.2));
+    world.add_object(block("post", {0.1, 0.1, 1.0}), Pose::from_translation(-0.4, 0.3, 0.5));
+    CollisionWorld cw(world, {&robot});
+    const JointVector lo = robot.kinematics().lower_limits(), hi = robot.kinematics().upper_limits();
+    std::mt19937_64 rng(4);
+    const auto draw = [&] {
+      JointVector q(robot.dof());
+      for (int i = 0; i < robot.dof(); ++i) q[i] = std::uniform_real_distribution<double>(lo[i], hi[i])(rng);
+      return q;
+    };
+    int spans = 0;
+    for (int k = 0; k < 800; ++k) {
+      const JointVector q = draw();
+      if (!cw.is_free(robot, q)) continue;
+      const JointVector dq = 0.3 * (draw() - q);
+      const double t = cw.free_span(robot, q, dq, 1.0);
+      ASSERT_GE(t, 0.0);
+      if (t < 1e-3) continue;
+      ++spans;
+      for (int i = -50; i <= 50; ++i) EXPECT_TRUE(cw.is_free(robot, q + dq * (t * i / 50.0))) << model << " " << k;
+    }
+    EXPECT_GT(spans, 50) << model;
+  }
 }
 
 TEST(FreeMotion, TheBoundIsTheGapToTheWallWhenItIsTheNearest) {

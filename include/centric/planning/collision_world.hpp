@@ -1,7 +1,8 @@
 // CollisionWorld: the cell's collision geometry, read off the world model: every link of the
 // robots given (their models' collision geometry), and every other object's shapes (grippers,
-// workpieces, fixtures, obstacles). FCL does the geometry; the world model stays the single
-// source of truth: update() reads the poses again, and which pieces hang from which gripper.
+// workpieces, fixtures, obstacles). Boxes, capsules and spheres are checked in closed form
+// (primitive_distance.hpp), other shapes and penetration depths by FCL; the world model stays the
+// single source of truth: update() reads the poses again, and which pieces hang from which gripper.
 //
 // Allowed contacts (never reported): a robot's adjacent links and the link pairs that overlap in
 // the configuration the robots are in when the CollisionWorld is built (a capsule cover overlaps
