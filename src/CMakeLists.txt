@@ -80,6 +80,7 @@ add_library(centric
   task/service_directory.cpp
   planning/collision_shape.cpp
   planning/collision_world.cpp
+  planning/motion_bounds.cpp
   planning/edge_check.cpp
   planning/joint_path_planner.cpp
   planning/primitive_distance.cpp

@@ -1,6 +1,7 @@
 #include "centric/planning/collision_world.hpp"
 
 #include "collision_shape.hpp"
+#include "motion_bounds.hpp"
 
 #include "centric/error.hpp"
 #include "centric/robot/gripper.hpp"
@@ -55,8 +56,7 @@ struct Body {
   bool obstacle = false;  // named by set_obstacles()
   std::vector<double> signature;  // of the object's geometry when its shapes were made
   // Per shape of a body a robot carries, per joint of that robot: how far a point of its core
-  // moves per unit of that joint, for any configuration (0: the joint does not move it, or
-  // turns it about an axis it lies on). See joint_radii().
+  // moves per unit of that joint, for any configuration (shape_joint_radii).
   std::vector<std::vector<double>> radii;
   Pose X_LB;              // the body in that link (or flange) frame
   Eigen::Isometry3d T_LB = Eigen::Isometry3d::Identity();  // the same as a matrix
@@ -306,11 +306,9 @@ struct CollisionWorld::Impl {
     return false;
   }
 
-  // Pairs of a robot's links that no configuration within the limits brings together: links
-  // c-2 and c where link c's shapes are segments on its own joint's axis (the UR's last wrist
-  // link), so that their relative pose turns with joint c-2 alone (as far as the shapes tell);
-  // that joint swept over its range in steps their gap cannot close. free_motion leaves them
-  // out: the UR keeps them 2 mm apart by design, which would bound every step of the arm.
+  // Pairs of a robot's links that no configuration within the limits brings together
+  // (never_meet). free_motion leaves them out: the UR keeps its last wrist link 2 mm from link 4
+  // by design, which would bound every step of the arm.
   std::vector<std::pair<std::string, std::string>> apart_pairs;
 
   bool never_touch(std::size_t i, std::size_t j) const {
@@ -327,54 +325,12 @@ struct CollisionWorld::Impl {
 
   void find_apart() {
     apart_pairs.clear();
-    for (const Robot* r : robots) {
-      const int dof = r->dof();
-      const auto& joints = r->model().joints;
-      std::vector<Pose> X(static_cast<std::size_t>(dof + 2));
-      JointVector q = r->kinematics().middle();
-      r->kinematics().forward(q, X);
-      const auto line_distance = [&](int link, const Eigen::Vector3d& p) {  // to the axis link turns about
-        const Pose& F = X[static_cast<std::size_t>(link)];
-        const Eigen::Vector3d v = p - F.translation();
-        const Eigen::Vector3d z = F.rotation() * joints[static_cast<std::size_t>(link - 1)].axis.normalized();
-        return (v - v.dot(z) * z).norm();
-      };
-      for (int c = 2; c <= dof; ++c) {
+    for (const Robot* r : robots)
+      for (int c = 2; c <= r->dof(); ++c) {
         const auto ia = link_index(r, c - 2), ib = link_index(r, c);
-        if (!ia || !ib || may_touch(*ia, *ib)) continue;
-        if (joints[static_cast<std::size_t>(c - 2)].type != JointType::Revolute ||
-            joints[static_cast<std::size_t>(c - 1)].type != JointType::Revolute)
-          continue;
-        bool on_axis = true;
-        double reach = 0.0;  // how far b's segments are from joint c-2's axis
-        for (const ShapeEntry& s : bodies[*ib].shapes) {
-          if (s.kind != ShapeEntry::Kind::segment) on_axis = false;
-          for (const double end : {-s.half_length, s.half_length}) {
-            const Eigen::Vector3d p = X[static_cast<std::size_t>(c)] * (s.X_BG * Eigen::Vector3d(0, 0, end));
-            on_axis = on_axis && line_distance(c, p) < 1e-9;
-            reach = std::max(reach, line_distance(c - 1, p));
-          }
-        }
-        if (!on_axis || !(reach > 0.0)) continue;
-        const JointLimits& l = joints[static_cast<std::size_t>(c - 2)].limits;
-        bool ok = true;
-        int steps = 0;
-        for (double t = l.lower; ok; ++steps) {
-          q[c - 2] = std::min(t, l.upper);
-          r->kinematics().forward(q, X);
-          double g = std::numeric_limits<double>::infinity();
-          for (const ShapeEntry& sa : bodies[*ia].shapes)
-            for (const ShapeEntry& sb : bodies[*ib].shapes)
-              g = std::min(g, gap(place(sa, X[static_cast<std::size_t>(c - 2)]), place(sb, X[static_cast<std::size_t>(c)])));
-          ok = g > 1e-5 && steps < 100000;
-          if (t >= l.upper) break;
-          t += g / reach;
-        }
-        q = r->kinematics().middle();
-        r->kinematics().forward(q, X);
-        if (ok) apart_pairs.emplace_back(bodies[*ia].name, bodies[*ib].name);
+        if (ia && ib && !may_touch(*ia, *ib) && never_meet(*r, c, bodies[*ia].shapes, bodies[*ib].shapes))
+          apart_pairs.emplace_back(bodies[*ia].name, bodies[*ib].name);
       }
-    }
   }
 
   // A pair to look at for robots at some configuration: moving body k (its index in Posed::
@@ -418,64 +374,10 @@ struct CollisionWorld::Impl {
     }
   }
 
-  // Body::radii for every body a robot carries. For the last joint that moves a shape, the
-  // distance of its core's points (a segment's ends, a box's corners, else its bounding box's)
-  // from that joint's axis: it turns about that axis rigidly. For an earlier joint, the chain's
-  // longest way from that joint's axis point to the last one's (as motion_radii) plus the
-  // points' distance from the last one's axis point.
   void joint_radii() {
-    for (Body& b : bodies) b.radii.clear();
-    for (const Robot* r : robots) {
-      const int dof = r->dof();
-      const auto& joints = r->model().joints;
-      std::vector<Pose> X(static_cast<std::size_t>(dof + 2));
-      r->kinematics().forward(r->kinematics().middle(), X);
-      const auto prismatic = [&](int j) { return joints[static_cast<std::size_t>(j)].type == JointType::Prismatic; };
-      const auto axis_point = [&](int j) { return X[static_cast<std::size_t>(j + 1)].translation(); };
-      // Joint j's axis through link j + 1's origin, along the joint's axis in that frame.
-      const auto axis = [&](int j) {
-        return Eigen::Vector3d(X[static_cast<std::size_t>(j + 1)].rotation() * joints[static_cast<std::size_t>(j)].axis.normalized());
-      };
-      std::vector<double> along(static_cast<std::size_t>(dof), 0.0);
-      for (int i = dof - 2; i >= 0; --i) {
-        double segment = (axis_point(i + 1) - axis_point(i)).norm();
-        if (prismatic(i + 1)) {
-          const JointLimits& l = joints[static_cast<std::size_t>(i + 1)].limits;
-          segment += std::abs(l.upper - l.lower);
-        }
-        along[static_cast<std::size_t>(i)] = along[static_cast<std::size_t>(i + 1)] + segment;
-      }
-      for (Body& b : bodies) {
-        if (b.carrier != r) continue;
-        b.radii.assign(b.shapes.size(), std::vector<double>(static_cast<std::size_t>(dof), 0.0));
-        if (b.carrier_link < 1) continue;  // the base does not move
-        const int last = std::min(b.carrier_link, dof) - 1;
-        const Pose X_BB = X[static_cast<std::size_t>(b.carrier_link)] * (b.robot ? Pose::identity() : b.X_LB);
-        for (std::size_t k = 0; k < b.shapes.size(); ++k) {
-          const ShapeEntry& s = b.shapes[k];
-          std::vector<Eigen::Vector3d> points;
-          if (s.kind == ShapeEntry::Kind::segment) {
-            points = {Eigen::Vector3d(0, 0, -s.half_length), Eigen::Vector3d(0, 0, s.half_length)};
-          } else {
-            for (int c = 0; c < 8; ++c)
-              points.push_back(s.centre_G + Eigen::Vector3d(c & 1 ? s.half_G.x() : -s.half_G.x(),
-                                                            c & 2 ? s.half_G.y() : -s.half_G.y(),
-                                                            c & 4 ? s.half_G.z() : -s.half_G.z()));
-          }
-          double from_point = 0.0, from_axis = 0.0;
-          for (const Eigen::Vector3d& g : points) {
-            const Eigen::Vector3d v = X_BB * (s.X_BG * g) - axis_point(last);
-            from_point = std::max(from_point, v.norm());
-            from_axis = std::max(from_axis, (v - v.dot(axis(last)) * axis(last)).norm());
-          }
-          std::vector<double>& rk = b.radii[k];
-          for (int i = 0; i <= last; ++i) {
-            const auto u = static_cast<std::size_t>(i);
-            rk[u] = prismatic(i) ? 1.0 : i == last ? from_axis : along[u] - along[static_cast<std::size_t>(last)] + from_point;
-          }
-        }
-      }
-    }
+    for (Body& b : bodies)
+      b.radii = b.carrier ? shape_joint_radii(*b.carrier, b.carrier_link, b.robot ? Pose::identity() : b.X_LB, b.shapes)
+                          : std::vector<std::vector<double>>{};
   }
 
   void plan_pairs() {
