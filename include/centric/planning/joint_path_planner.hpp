@@ -25,13 +25,13 @@ struct PathPlanningOptions {
   double time_limit = 1.0;  // [s] of wall time for the search
   double max_move = 0.005;  // [m] the most any point of the robot moves between two checks
   double range = 3.0;       // [rad] the longest edge the search adds in one step
-  // Edges checked by conservative advancement (CollisionWorld::free_motion: a stretch that the
-  // bounds at its ends cover needs no check; a piece of at most max_move none either); false: a
-  // check at every max_move.
-  bool conservative_advancement = true;
   unsigned seed = 1;        // the sampler's seed (OMPL's other draws follow one sequence per
                             // process: a program that plans the same problems in the same order
                             // gets the same paths every run)
+  // Edges checked by conservative advancement (CollisionWorld::free_span: a stretch that the
+  // spans at its ends cover needs no check; a piece of at most max_move none either); false: a
+  // check at every max_move.
+  bool conservative_advancement = true;
 };
 
 struct JointPath {

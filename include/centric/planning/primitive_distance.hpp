@@ -1,6 +1,7 @@
 // Closed-form distances between the primitives robot cells are made of: segments (a capsule is a
-// segment grown by its radius, a sphere one of zero length) and boxes. They replace FCL's GJK in
-// CollisionWorld's per-configuration checks, where it cost most of a check.
+// segment grown by its radius, a sphere one of zero length) and boxes. CollisionWorld checks those
+// pairs with them instead of FCL's GJK, and gets from them the gaps behind free_motion and
+// free_span at little more than the cost of a yes-or-no check.
 #pragma once
 
 #include <Eigen/Core>
