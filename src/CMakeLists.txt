@@ -81,8 +81,12 @@ add_library(centric
   task/pick_strategy.cpp
   task/selection.cpp
   task/service_directory.cpp
+  planning/collision_shape.cpp
   planning/collision_world.cpp
+  planning/motion_bounds.cpp
+  planning/edge_check.cpp
   planning/joint_path_planner.cpp
+  planning/primitive_distance.cpp
   planning/motion_guard.cpp
   planning/motion_guard_running.cpp
 )

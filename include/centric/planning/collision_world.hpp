@@ -1,7 +1,8 @@
 // CollisionWorld: the cell's collision geometry, read off the world model: every link of the
 // robots given (their models' collision geometry), and every other object's shapes (grippers,
-// workpieces, fixtures, obstacles). FCL does the geometry; the world model stays the single
-// source of truth: update() reads the poses again, and which pieces hang from which gripper.
+// workpieces, fixtures, obstacles). Boxes, capsules and spheres are checked in closed form
+// (primitive_distance.hpp), other shapes and penetration depths by FCL; the world model stays the
+// single source of truth: update() reads the poses again, and which pieces hang from which gripper.
 //
 // Allowed contacts (never reported): a robot's adjacent links and the link pairs that overlap in
 // the configuration the robots are in when the CollisionWorld is built (a capsule cover overlaps
@@ -88,6 +89,20 @@ class CollisionWorld {
   /// shapes padded by it: a box's corners count as sharp, so up to sqrt(3) times that there).
   bool is_clear(const Robot& robot, const JointVector& q) const;
   double clearance() const;
+
+  /// How far [m] every point of `robot`'s moving bodies may move away from q (any motion that
+  /// moves none of them further) with it still free, or with `clear` still clear as is_clear: a
+  /// lower bound, the smallest gap between one of its bodies and another body (half the gap
+  /// between two of its own, which both move), at most `up_to` (no pair farther than that is
+  /// measured). Negative when the robot at q is not free (not clear). With motion_radii: a
+  /// joint-space segment moving no point further than this from q needs no further check.
+  double free_motion(const Robot& robot, const JointVector& q, double up_to, bool clear = false) const;
+  /// Along the straight joint-space motion q + s dq, how far in s (either way) the robot stays
+  /// free (clear): a lower bound, at most `up_to`; negative when not free at q. Tighter than
+  /// free_motion over |dq|'s motion bound: each shape's own speed along dq (the joints that move
+  /// it, its distance from their axes), and a pair closes at the sum of its two speeds.
+  double free_span(const Robot& robot, const JointVector& q, const JointVector& dq, double up_to,
+                   bool clear = false) const;
 
   /// A collision found along a trajectory: the pair and the time [s] into the trajectory.
   struct TrajectoryCollision {
