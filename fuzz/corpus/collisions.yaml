@@ -6,6 +6,7 @@ collisions:
   clearance: 0.01
   max_move: 0.005
   planning_time: 0.5
+  planning_checks: 4000
 robots:
   - {name: r, model: ur10e}
 obstacles:

@@ -156,8 +156,8 @@ JointPath plan_joint_path(const CollisionWorld& world, const Robot& robot, const
   const int n = robot.dof();
   if (start.size() != n || goal.size() != n)
     throw InvalidArgument("plan_joint_path: start and goal need " + std::to_string(n) + " joints for '" + robot.name() + "'");
-  if (!(options.time_limit > 0.0) || !(options.max_move > 0.0))
-    throw InvalidArgument("plan_joint_path: time_limit and max_move must be > 0");
+  if (!(options.time_limit > 0.0) || !(options.max_move > 0.0) || options.max_checks < 0)
+    throw InvalidArgument("plan_joint_path: time_limit and max_move must be > 0, max_checks >= 0");
   const auto t0 = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
 
@@ -228,14 +228,17 @@ JointPath plan_joint_path(const CollisionWorld& world, const Robot& robot, const
   rrt->setRange(options.range);
   setup.setPlanner(rrt);
   setup.setup();
-  const ob::PlannerStatus status = setup.solve(options.time_limit);
+  const long budget = options.max_checks;
+  const ob::PlannerStatus status = setup.solve(ob::plannerOrTerminationCondition(
+      ob::timedPlannerTerminationCondition(options.time_limit),
+      ob::PlannerTerminationCondition([&checks, budget] { return budget > 0 && checks >= budget; })));
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
     std::optional<CollisionPair> blocking;
     const int parts = pieces(radii, start, goal, options.max_move);
     for (int k = 1; k <= parts && !blocking; ++k)
       blocking = world.first_collision(robot, start + (goal - start) * (static_cast<double>(k) / parts));
-    char buf[64];
-    std::snprintf(buf, sizeof buf, " found in %.3g s", options.time_limit);
+    char buf[96];
+    std::snprintf(buf, sizeof buf, " found in %ld checks (%.3g s)", static_cast<long>(checks), elapsed());
     throw PathPlanningError(robot.name() + ": no collision-free path from " + joints_text(start) + " to " +
                                 joints_text(goal) + buf + (blocking ? "; the straight way is blocked by " + blocking->describe() : ""),
                             Reason::no_path, blocking);

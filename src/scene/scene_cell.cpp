@@ -284,6 +284,7 @@ void SceneCell::build() {
     guard.max_move = c.max_move;
     guard.cycle = options.cycle;
     guard.planning.time_limit = c.planning_time;
+    guard.planning.max_checks = c.planning_checks;
     guard.collision.clearance = c.clearance;
     std::vector<std::string> obstacles;
     for (const Entry& e : objects_)

@@ -11,6 +11,7 @@
 #include <yaml-cpp/depthguard.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -46,7 +47,8 @@ void read_collisions(const MapReader& top, CollisionsDescription& collisions) {
   if (!node || node->IsNull()) return;
   Diagnostics& d = top.diagnostics();
   const MapReader m(d, *node, collisions.where, "'collisions'",
-                    {"policy", "line_detours", "detour_approach", "max_move", "planning_time", "clearance"});
+                    {"policy", "line_detours", "detour_approach", "max_move", "planning_time", "planning_checks",
+                     "clearance"});
   if (auto policy = m.string("policy")) {
     if (*policy == "off")
       collisions.policy = CollisionPolicy::off;
@@ -68,6 +70,13 @@ void read_collisions(const MapReader& top, CollisionsDescription& collisions) {
   collisions.detour_approach = m.number("detour_approach", Range::positive).value_or(collisions.detour_approach);
   collisions.max_move = m.number("max_move", Range::positive).value_or(collisions.max_move);
   collisions.planning_time = m.number("planning_time", Range::positive).value_or(collisions.planning_time);
+  if (auto checks = m.number("planning_checks", Range::positive)) {
+    if (*checks != std::floor(*checks) || *checks > 1e12)
+      d.error(m.value_where("planning_checks"),
+              cat("'planning_checks' of 'collisions' must be a whole number, got ", describe(*m.find("planning_checks"))));
+    else
+      collisions.planning_checks = static_cast<long>(*checks);
+  }
   collisions.clearance = m.number("clearance", Range::non_negative).value_or(collisions.clearance);
 }
 

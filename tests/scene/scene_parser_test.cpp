@@ -292,9 +292,11 @@ TEST(SceneParser, CollisionsSectionReadsWithDefaultsAndNamesBadValues) {
   EXPECT_FALSE(defaults.collisions.line_detours);
   EXPECT_DOUBLE_EQ(defaults.collisions.clearance, 0.01);
   EXPECT_DOUBLE_EQ(defaults.collisions.max_move, 0.005);
+  EXPECT_DOUBLE_EQ(defaults.collisions.planning_time, 10.0);
+  EXPECT_EQ(defaults.collisions.planning_checks, 60000);
   const SceneDescription s = parse_scene(
       "collisions: {policy: check, line_detours: true, detour_approach: 0.2, clearance: 0, max_move: 0.002, "
-      "planning_time: 3}\n",
+      "planning_time: 3, planning_checks: 2500}\n",
       "t.yaml");
   EXPECT_EQ(s.collisions.policy, CollisionPolicy::check);
   EXPECT_TRUE(s.collisions.line_detours);
@@ -302,6 +304,8 @@ TEST(SceneParser, CollisionsSectionReadsWithDefaultsAndNamesBadValues) {
   EXPECT_DOUBLE_EQ(s.collisions.clearance, 0.0);
   EXPECT_DOUBLE_EQ(s.collisions.max_move, 0.002);
   EXPECT_DOUBLE_EQ(s.collisions.planning_time, 3.0);
+  EXPECT_EQ(s.collisions.planning_checks, 2500);
+  EXPECT_THAT(errors_of("collisions: {planning_checks: 2.5}\n"), HasSubstr("'planning_checks' of 'collisions' must be a whole number"));
   EXPECT_THAT(errors_of("collisions:\n  policy: avoid\n"),
               HasSubstr("t.yaml:2:11: error: 'policy' of 'collisions' must be one of: off, check, plan, got 'avoid'"));
   EXPECT_THAT(errors_of("collisions: {line_detours: maybe}\n"),

@@ -22,7 +22,12 @@
 namespace centric {
 
 struct PathPlanningOptions {
-  double time_limit = 1.0;  // [s] of wall time for the search
+  /// The search ends after max_checks configuration checks or time_limit of wall time,
+  /// whichever comes first. The budget of checks is what makes a plan repeatable: the same
+  /// problem is solved, or not, on a fast machine and under a sanitizer alike (the time limit is
+  /// a cap for slow checks). max_checks 0: no budget of checks.
+  double time_limit = 10.0;  // [s] of wall time for the search
+  long max_checks = 60000;
   double max_move = 0.005;  // [m] the most any point of the robot moves between two checks
   double range = 3.0;       // [rad] the longest edge the search adds in one step
   unsigned seed = 1;        // the sampler's seed (OMPL's other draws follow one sequence per

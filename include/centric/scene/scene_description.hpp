@@ -172,7 +172,8 @@ struct CollisionsDescription {
   bool line_detours = false;
   double detour_approach = 0.1;  // [m]
   double max_move = 0.005;       // [m]
-  double planning_time = 1.0;    // [s] per search
+  double planning_time = 10.0;   // [s] of wall time per search, at most
+  long planning_checks = 60000;  // configuration checks per search, at most (repeatable)
   double clearance = 0.01;       // [m] planned paths keep this from obstacles and other robots
   SourceLocation where;
 };
