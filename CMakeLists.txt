@@ -41,6 +41,7 @@ find_package(fcl REQUIRED)  # collision geometry (planning/)
 # Boost development libraries, which libompl.so does not need to be linked against.
 find_path(OMPL_INCLUDE_DIR ompl/config.h PATH_SUFFIXES ompl-1.6 ompl-1.5 REQUIRED)
 find_library(OMPL_LIBRARY ompl REQUIRED)
+find_package(mujoco REQUIRED)  # the physics-backed RobotControl (centric_physics)
 include(GNUInstallDirs)
 
 add_subdirectory(src)

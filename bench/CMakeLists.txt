@@ -63,3 +63,10 @@ add_executable(planning planning.cpp)
 target_link_libraries(planning PRIVATE centric::centric centric_warnings)
 target_include_directories(planning PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/ur_holding_box.hpp
 set_target_properties(planning PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")
+
+# `physics`: shipped scenes on PhysicsControl (MuJoCo) against SimControl alone: real-time factor
+# (see the file's header); `--summary` prints one JSON object.
+add_executable(physics physics.cpp)
+target_link_libraries(physics PRIVATE centric::centric centric::physics centric_warnings)
+target_compile_definitions(physics PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(physics PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")

@@ -18,9 +18,11 @@ robots:
     base: {xyz: [2.6, 0, 0], rpy: [0, 0, 3.141592653589793]}
     joints: [1.5707963267948966, -1.5707963267948966, 1.5707963267948966, 0.0, 1.5707963267948966, 0.0]
 
+# The cups' holding force: 4000 N, twice the weight of their 200 kg payload (vacuum grippers are
+# rated with a safety factor of 2 or more); physics (`centric run --physics`) holds them to it.
 grippers:
-  - {name: left_cup, kind: vacuum, mount: left, tcp: {xyz: [0, 0, 0.3]}, mass: 40, size: [0.18, 0.18, 0.3], max_payload: 200, actuation_time: 0.3}
-  - {name: right_cup, kind: vacuum, mount: right, tcp: {xyz: [0, 0, 0.3]}, mass: 40, size: [0.18, 0.18, 0.3], max_payload: 200, actuation_time: 0.3}
+  - {name: left_cup, kind: vacuum, mount: left, tcp: {xyz: [0, 0, 0.3]}, mass: 40, size: [0.18, 0.18, 0.3], max_payload: 200, grip_force: 4000, actuation_time: 0.3}
+  - {name: right_cup, kind: vacuum, mount: right, tcp: {xyz: [0, 0, 0.3]}, mass: 40, size: [0.18, 0.18, 0.3], max_payload: 200, grip_force: 4000, actuation_time: 0.3}
 
 fixtures:
   - name: pallet

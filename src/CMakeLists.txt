@@ -105,3 +105,13 @@ target_compile_definitions(centric PRIVATE
   CENTRIC_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models"
   CENTRIC_INSTALLED_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/centric/models")
 set_target_properties(centric PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# PhysicsControl: MuJoCo as the plant behind SimControl. A library of its own, so that what does
+# not simulate physics does not link MuJoCo.
+add_library(centric_physics
+  control/physics/physics_model.cpp
+  control/physics/physics_control.cpp
+)
+add_library(centric::physics ALIAS centric_physics)
+target_link_libraries(centric_physics PUBLIC centric PRIVATE mujoco::mujoco $<BUILD_INTERFACE:centric_warnings>)
+target_include_directories(centric_physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -34,6 +34,13 @@ int main(int argc, char** argv) {
                     "collision fails the run; summary.json gets min_clearance_m");
   run_cmd->add_option("--collision-every", collision_every, "with --collisions: check every N control cycles (default 10)")
       ->check(CLI::PositiveNumber);
+  run_cmd->add_flag("--physics", run.physics,
+                    "run the robots and workpieces in a MuJoCo physics simulation behind the control; what physics "
+                    "finds (a piece that does not stay where it was placed, a slip, a saturated drive) fails the "
+                    "run; summary.json gets \"physics\"");
+  run_cmd->add_option("--physics-settle", run.physics_settle,
+                      "with --physics: seconds physics runs on after the task before the pieces are judged (default 1)")
+      ->check(CLI::NonNegativeNumber);
 
   std::string check_path;
   auto* check_cmd = app.add_subcommand("check", "validate a scene without running it");

@@ -3,6 +3,7 @@
 
 #include "centric/collision_monitor.hpp"
 #include "centric/command/command.hpp"
+#include "centric/control/physics_control.hpp"
 #include "centric/math/pose.hpp"
 #include "centric/planning/motion_guard.hpp"
 #include "centric/scene/scene_cell.hpp"
@@ -50,6 +51,7 @@ struct RunReport {
   std::string collision_policy = "off";
   std::optional<GuardTotals> guard;
   std::vector<scene::TimelineRecord> timeline;  // what the scene's timeline did
+  std::optional<PhysicsReport> physics;         // with --physics
 };
 
 }  // namespace centric::app

@@ -1,6 +1,7 @@
 #include "centric/run_scene.hpp"
 
 #include "centric/collision_monitor.hpp"
+#include "centric/control/physics_control.hpp"
 #include "centric/joints_svg.hpp"
 #include "centric/progress.hpp"
 #include "centric/recorder.hpp"
@@ -17,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 
 namespace centric::app {
@@ -42,6 +44,7 @@ std::string describe(const LimitViolation& v) {
 int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, RunReport* report_out) {
   const auto wall_start = Clock::now();
   std::unique_ptr<scene::SceneCell> scene;
+  PhysicsControl* physics = nullptr;  // owned by the scene, with --physics
   scene::Task task;
   try {
     scene::SceneDescription description = scene::load_scene(options.scene);
@@ -52,8 +55,22 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
       }
       description.control.cycle = 1.0 / options.rate;
     }
-    scene = std::make_unique<scene::SceneCell>(std::move(description),
-                                               options.realtime ? Pacing::wall_time : Pacing::as_fast_as_possible);
+    scene::ControlFactory factory;
+    if (options.physics)
+      factory = [&physics](scene::SceneCell& cell) -> std::unique_ptr<RobotControl> {
+        std::vector<const Robot*> robots;
+        for (const auto& r : cell.robots()) robots.push_back(r.get());
+        std::vector<Gripper*> grippers;
+        for (const auto& g : cell.grippers()) grippers.push_back(g.get());
+        PhysicsOptions o;
+        o.tracking_error_limit = cell.description().control.following_error_limit;
+        auto control = std::make_unique<PhysicsControl>(cell.world(), cell.control(), std::move(robots),
+                                                        std::move(grippers), o);
+        physics = control.get();
+        return control;
+      };
+    scene = std::make_unique<scene::SceneCell>(
+        std::move(description), options.realtime ? Pacing::wall_time : Pacing::as_fast_as_possible, std::move(factory));
     task = scene->make_task();
   } catch (const scene::SceneError& e) {
     err << e.what() << '\n';
@@ -109,6 +126,9 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
     progress.poll(tracker.fraction(), tracker.current(), scene->control().now() - t0, wall);
   }
   scene->control().wait_idle();
+  // Physics runs on with the robots at rest, so that what slides or topples late is seen.
+  if (physics && task.root->status() == CommandStatus::succeeded && options.physics_settle > 0)
+    physics->wait(options.physics_settle).wait();
   tell_events();
   recorder.stop();
   if (monitor) monitor->stop();
@@ -153,6 +173,21 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
   report.collision_policy = to_string(scene->description().collisions.policy);
   if (const MotionGuard* guard = scene->cell().motion_guard()) report.guard = guard->totals();
   report.timeline = scene->timeline_log();
+  if (physics) {
+    report.physics = physics->report();
+    const PhysicsOptions tolerances;
+    for (const PhysicsObjectReport& o : report.physics->objects)
+      if (report.succeeded &&
+          (o.position_error > tolerances.position_tolerance || o.orientation_error > tolerances.orientation_tolerance)) {
+        report.succeeded = false;
+        report.error = "physics: " + o.name + format(" lies %.4f m and %.2f deg from where the program put it", o.position_error,
+                                                     o.orientation_error * 180.0 / 3.14159265358979323846);
+      }
+    if (report.succeeded && !report.physics->failures.empty()) {
+      report.succeeded = false;
+      report.error = "physics: " + report.physics->failures.front();
+    }
+  }
   for (const auto& e : scene->objects())
     if (e.role != scene::SceneObjectRole::robot) report.final_poses[e.object->name()] = scene->world().pose(*e.object);
   report.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
@@ -167,6 +202,12 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
     const double sample_period = recording.cycle * recording.decimation;
     const int factor = std::max(1, static_cast<int>(std::lround(1.0 / (options.replay_hz * sample_period))));
     write_replay_html(decimate(recording, factor), out_dir + "/replay.html");
+    if (physics) {
+      // The MJCF the physics ran on, for MuJoCo's own viewer (`simulate physics.xml`).
+      std::ofstream mjcf(out_dir + "/physics.xml");
+      mjcf << physics->model_xml();
+      if (!mjcf) throw Error("cannot write " + out_dir + "/physics.xml");
+    }
   } catch (const Error& e) {
     err << "centric: " << e.what() << '\n';
     code = exit_io;
@@ -176,7 +217,8 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
     if (report.succeeded)
       out << "succeeded: " << report.steps.size() << " step(s) by " << join(report.robots_used, ", ")
           << format(", %.3f s of control time in %.2f s wall time", report.sim_duration_s, report.wall_s) << '\n';
-    out << "wrote " << out_dir << "/{summary.json, trace.csv, joints.svg, replay.html}\n";
+    out << "wrote " << out_dir << "/{summary.json, trace.csv, joints.svg, replay.html" << (physics ? ", physics.xml" : "")
+        << "}\n";
   }
   if (!report.succeeded) err << "centric: task failed: " << report.error << '\n';
   if (report_out) *report_out = std::move(report);

@@ -20,6 +20,8 @@ struct RunOptions {
   int trace_every = 1;     // trace.csv: a row every this many control cycles
   double replay_hz = 50;   // replay.html: samples per second of control time
   int collisions_every = 0;  // --collisions: an independent collision check every N cycles (0: off)
+  bool physics = false;      // --physics: run on PhysicsControl (MuJoCo) instead of SimControl alone
+  double physics_settle = 1.0;  // [s] physics runs on after the task before the pieces are judged
 };
 
 /// Exit codes of `centric run` and `centric check`.

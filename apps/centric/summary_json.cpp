@@ -60,6 +60,28 @@ nlohmann::json summary_json(const RunReport& r) {
     }
     j["timeline"] = std::move(events);
   }
+  if (r.physics) {
+    const PhysicsReport& p = *r.physics;
+    nlohmann::json ph;
+    ph["max_tracking_error_rad"] = p.max_tracking_error;
+    ph["worst_axis"] = p.worst_axis;
+    ph["max_torque_ratio"] = p.max_torque_ratio;
+    ph["simulated_s"] = p.simulated_time;
+    ph["physics_wall_s"] = p.wall_time;
+    ph["realtime_factor"] = r.wall_s > 0 ? p.simulated_time / r.wall_s : 0.0;
+    nlohmann::json position = nlohmann::json::object(), angle = nlohmann::json::object(),
+                   slip = nlohmann::json::object();
+    for (const PhysicsObjectReport& o : p.objects) {
+      position[o.name] = o.position_error;
+      angle[o.name] = o.orientation_error * 180.0 / 3.14159265358979323846;
+      slip[o.name] = o.max_slip;
+    }
+    ph["final_pose_error_m"] = std::move(position);
+    ph["final_angle_error_deg"] = std::move(angle);
+    ph["max_slip_m"] = std::move(slip);
+    ph["failures"] = p.failures;
+    j["physics"] = std::move(ph);
+  }
   nlohmann::json poses = nlohmann::json::object();
   for (const auto& [name, X] : r.final_poses) {
     const auto& p = X.translation();

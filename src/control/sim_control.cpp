@@ -446,6 +446,13 @@ void SimControl::inject_following_error(const Robot& robot, int axis, double err
            {control_detail::ScheduledFault::Kind::following_error, t, &im.entry(robot, "inject_following_error"), axis, error});
 }
 
+void SimControl::report_fault(const Robot& robot, std::string reason) {
+  Impl& im = *impl_;
+  std::lock_guard lock(im.mutex);
+  control_detail::ScheduledFault f{control_detail::ScheduledFault::Kind::reported, im.time_of(im.cycle_index), &im.entry(robot, "report_fault"), -1, 0.0, std::move(reason)};
+  schedule(im.faults, std::move(f));
+}
+
 void SimControl::reset_faults() {
   Impl& im = *impl_;
   std::lock_guard lock(im.mutex);

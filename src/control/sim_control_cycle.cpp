@@ -176,7 +176,9 @@ void SimControl::Impl::trigger_faults(double t) {
       continue;
     }
     const Robot& robot = *r->robot;
-    if (f.kind == Kind::drive) {
+    if (f.kind == Kind::reported) {
+      reason = f.reason;
+    } else if (f.kind == Kind::drive) {
       reason = cat("drive fault on ", robot.name(), f.axis >= 0 ? " " : "", f.axis >= 0 ? axis_label(robot, f.axis) : "",
                    " at ", time_label(t));
     } else {

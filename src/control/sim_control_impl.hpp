@@ -70,12 +70,13 @@ struct Job {
 };
 
 struct ScheduledFault {
-  enum class Kind { drive, emergency_stop, following_error };
+  enum class Kind { drive, emergency_stop, following_error, reported };
   Kind kind = Kind::drive;
   double time = 0.0;
   RobotEntry* robot = nullptr;
   int axis = -1;
   double error = 0.0;
+  std::string reason;  // reported
 };
 
 /// First cycle n >= 0 with n * dt >= T: the cycle that sees the end state, as validate() does.

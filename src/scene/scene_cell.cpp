@@ -54,8 +54,8 @@ void add_frames(ObjectDescription& d, const std::vector<ObjectFrameDescription>&
 
 }  // namespace
 
-SceneCell::SceneCell(SceneDescription description, Pacing pacing)
-    : description_(std::move(description)), pacing_(pacing) {
+SceneCell::SceneCell(SceneDescription description, Pacing pacing, ControlFactory control_factory)
+    : description_(std::move(description)), control_factory_(std::move(control_factory)), pacing_(pacing) {
   build();
   make_task();  // reports unknown frames and robots in the task before anything runs
 }
@@ -260,16 +260,13 @@ void SceneCell::build() {
   options.following_error_limit = description_.control.following_error_limit;
   options.pacing = pacing_;
   control_ = std::make_unique<SimControl>(world_, options);
-  cell_ = std::make_unique<Cell>(world_, *control_);
-  for (const auto& r : robots_) {
-    control_->add(*r);
-    cell_->add(*r);
-  }
-  for (const auto& g : grippers_) {
-    control_->add(*g);
-    cell_->add(*g);
-  }
-  directory_ = std::make_shared<ServiceDirectory>(world_, *control_);
+  for (const auto& r : robots_) control_->add(*r);
+  for (const auto& g : grippers_) control_->add(*g);
+  if (control_factory_) backend_ = control_factory_(*this);
+  cell_ = std::make_unique<Cell>(world_, robot_control());
+  for (const auto& r : robots_) cell_->add(*r);
+  for (const auto& g : grippers_) cell_->add(*g);
+  directory_ = std::make_shared<ServiceDirectory>(world_, robot_control());
   for (const auto& g : grippers_)
     for (const auto& r : robots_)
       if (world_.parent_object(g->object()) == &r->object()) directory_->add(*r, *g);

@@ -91,6 +91,37 @@ TEST(CentricRun, StackingSceneSucceedsAndWritesItsOutputs) {
   EXPECT_NEAR(static_cast<double>(rows - 1), previous_end / 1e-3 + 1, 2.0);  // minus the header
 }
 
+TEST(CentricRun, StackingUnderPhysicsSucceedsAndReportsWhatPhysicsFound) {
+  const fs::path out = fresh_dir("stacking_physics");
+  RunOptions options;
+  options.scene = kSource + "/scenes/stacking.yaml";
+  options.out = out.string();
+  options.physics = true;
+  std::ostringstream progress, errors;
+  ASSERT_EQ(run_scene(options, progress, errors), exit_ok) << errors.str();
+  EXPECT_THAT(progress.str(), HasSubstr("physics.xml}"));
+  ASSERT_TRUE(fs::exists(out / "physics.xml"));
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_EQ(s.at("status"), "succeeded");
+  const nlohmann::json& p = s.at("physics");
+  EXPECT_GT(p.at("max_tracking_error_rad").get<double>(), 0.0);
+  EXPECT_LT(p.at("max_tracking_error_rad").get<double>(), 0.01);
+  EXPECT_LE(p.at("final_pose_error_m").at("box1").get<double>(), 5e-3);
+  EXPECT_LE(p.at("final_angle_error_deg").at("box1").get<double>(), 2.0);
+  EXPECT_LE(p.at("final_pose_error_m").at("box2").get<double>(), 5e-3);
+  EXPECT_EQ(p.at("failures").size(), 0u);
+  // The task's 6.3 s and one second of settling afterwards.
+  EXPECT_NEAR(p.at("simulated_s").get<double>(), s.at("sim_duration_s").get<double>(), 0.01);
+  EXPECT_GT(p.at("realtime_factor").get<double>(), 1.0);
+  // The world model took box1's pose from physics: within the tolerance of the kinematic claim.
+  const Pose box1 = pose_of(s.at("final_poses").at("box1"));
+  const Pose box2 = pose_of(s.at("final_poses").at("box2"));
+  const Pose bottom_on_top = (box2 * Pose::from_translation(0, 0, 0.15)).inverse() * (box1 * Pose::from_translation(0, 0, -0.1));
+  EXPECT_LE(bottom_on_top.translation().norm(), 5e-3);
+  EXPECT_GT(bottom_on_top.translation().norm(), 0.0);
+}
+
 TEST(CentricRun, MalformedSceneFailsBeforeAnythingRunsWithItsPosition) {
   const fs::path dir = fresh_dir("bad");
   fs::create_directories(dir);

@@ -64,3 +64,8 @@ add_test(NAME app.replay_browser_runtime_obstacle
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_replay.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_runtime_obstacle/replay.html 12)
 set_tests_properties(app.replay_browser_runtime_obstacle PROPERTIES
   FIXTURES_REQUIRED runtime_obstacle_replay SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The main job under physics: the same scene and task with MuJoCo behind the control.
+add_test(NAME app.cli_run_stacking_physics
+         COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --physics --out ${CMAKE_CURRENT_BINARY_DIR}/cli_physics)
+set_tests_properties(app.cli_run_stacking_physics PROPERTIES PASS_REGULAR_EXPRESSION
+                     "succeeded: 3 step\\(s\\) by ur10e.*physics.xml}")

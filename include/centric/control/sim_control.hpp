@@ -109,6 +109,10 @@ class SimControl final : public RobotControl {
   /// Clears active faults, deviations and injections not yet due; the frame graph shows the
   /// commanded positions again.
   void reset_faults();
+  /// A fault found outside the control (a physics plant: tracking error, torque saturation, a
+  /// dropped piece): at the next cycle the robot faults as by a drive fault and its execution
+  /// fails with `reason`. From any thread, also from an observer.
+  void report_fault(const Robot& robot, std::string reason);
 
   // --- timing ---------------------------------------------------------------------------------
   CycleStatistics statistics() const;

@@ -27,6 +27,7 @@
 #include "centric/task/service_directory.hpp"
 #include "centric/world/world.hpp"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -65,10 +66,17 @@ class Timeline;
 enum class SceneObjectRole { robot, gripper, workpiece, fixture, obstacle, frame };
 const char* to_string(SceneObjectRole role);
 
+class SceneCell;
+/// Makes the RobotControl the cell's commands use around the cell's SimControl, once its robots
+/// and grippers are registered (a physics backend: PhysicsControl).
+using ControlFactory = std::function<std::unique_ptr<RobotControl>(SceneCell&)>;
+
 class SceneCell {
  public:
-  /// Builds the cell; SceneError lists every problem with its file position.
-  explicit SceneCell(SceneDescription description, Pacing pacing = Pacing::as_fast_as_possible);
+  /// Builds the cell; SceneError lists every problem with its file position. Without a factory
+  /// the commands run on the SimControl itself.
+  explicit SceneCell(SceneDescription description, Pacing pacing = Pacing::as_fast_as_possible,
+                     ControlFactory control_factory = {});
   ~SceneCell();
   SceneCell(const SceneCell&) = delete;
   SceneCell& operator=(const SceneCell&) = delete;
@@ -76,7 +84,10 @@ class SceneCell {
   const SceneDescription& description() const { return description_; }
   World& world() { return world_; }
   const World& world() const { return world_; }
+  /// The controller: cycles, time, observers. The commands run on robot_control().
   SimControl& control() { return *control_; }
+  /// What the factory made (a physics backend around control()), else control().
+  RobotControl& robot_control() { return backend_ ? *backend_ : static_cast<RobotControl&>(*control_); }
   Cell& cell() { return *cell_; }
   /// Every robot with each gripper mounted on it; resting workpieces find their manipulators
   /// here (the cell's resting strategy is a PickStrategy on it).
@@ -109,6 +120,8 @@ class SceneCell {
   std::vector<std::unique_ptr<Gripper>> grippers_;
   std::vector<Entry> objects_;
   std::unique_ptr<SimControl> control_;
+  ControlFactory control_factory_;
+  std::unique_ptr<RobotControl> backend_;  // after the controller it wraps: it goes first
   std::unique_ptr<Cell> cell_;
   std::shared_ptr<ServiceDirectory> directory_;
   std::unique_ptr<detail::Timeline> timeline_;  // after the control and the cell: it goes first

@@ -1,0 +1,198 @@
+#include "control/physics/physics_model.hpp"
+
+#include "internal/concat.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace centric::physics_detail {
+namespace {
+
+using internal::cat;
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string vec(const Eigen::Vector3d& v) { return cat(num(v.x()), " ", num(v.y()), " ", num(v.z())); }
+
+std::string placement(const Pose& X) {
+  const Eigen::Quaterniond& q = X.rotation();
+  return cat(" pos=\"", vec(X.translation()), "\" quat=\"", num(q.w()), " ", num(q.x()), " ", num(q.y()), " ", num(q.z()),
+             "\"");
+}
+
+/// Geoms of robots and grippers carry mass only (no contacts); workpieces and static geometry
+/// touch each other.
+enum class Contact { none, full };
+
+/// One MJCF geom, or nothing for a mesh (MuJoCo would need the file; centric's meshes are for
+/// drawing and collision checks, the physics model goes without them) or a shape without volume.
+std::string geom(const Geometry& g, Contact contact, double density) {
+  std::string type, size;
+  if (!(volume(g.shape) > 0.0) && !std::holds_alternative<Mesh>(g.shape) && !std::holds_alternative<Capsule>(g.shape))
+    return "";
+  if (const auto* b = std::get_if<Box>(&g.shape)) {
+    type = "box";
+    size = vec(0.5 * b->size);
+  } else if (const auto* c = std::get_if<Cylinder>(&g.shape)) {
+    type = "cylinder";
+    size = cat(num(c->radius), " ", num(0.5 * c->length));
+  } else if (const auto* s = std::get_if<Sphere>(&g.shape)) {
+    type = "sphere";
+    size = num(s->radius);
+  } else if (const auto* k = std::get_if<Capsule>(&g.shape)) {
+    type = k->length > 0.0 ? "capsule" : "sphere";  // a capsule between coinciding points
+    size = k->length > 0.0 ? cat(num(k->radius), " ", num(0.5 * k->length)) : num(k->radius);
+  } else {
+    return "";
+  }
+  std::string out = cat("<geom type=\"", type, "\" size=\"", size, "\"", placement(g.X_BG));
+  if (contact == Contact::none) out += " contype=\"0\" conaffinity=\"0\" group=\"1\"";
+  if (density >= 0.0) out += cat(" density=\"", num(density), "\"");
+  return out + "/>\n";
+}
+
+std::string inertial(const MassProperties& m) {
+  const Eigen::Matrix3d& I = m.I_Com;
+  return cat("<inertial pos=\"", vec(m.p_BCom), "\" mass=\"", num(m.mass), "\" fullinertia=\"", num(I(0, 0)), " ",
+             num(I(1, 1)), " ", num(I(2, 2)), " ", num(I(0, 1)), " ", num(I(0, 2)), " ", num(I(1, 2)), "\"/>\n");
+}
+
+/// Lowest point of a geometry placed at X_WB (a bound for shapes other than boxes).
+double lowest_point(const Pose& X_WB, const Geometry& g) {
+  const Pose X_WG = X_WB * g.X_BG;
+  const double z = X_WG.translation().z();
+  if (const auto* b = std::get_if<Box>(&g.shape)) {
+    const Eigen::Matrix3d R = X_WG.rotation().toRotationMatrix();
+    return z - 0.5 * (std::abs(R(2, 0)) * b->size.x() + std::abs(R(2, 1)) * b->size.y() + std::abs(R(2, 2)) * b->size.z());
+  }
+  if (const auto* c = std::get_if<Cylinder>(&g.shape)) return z - std::hypot(c->radius, 0.5 * c->length);
+  if (const auto* s = std::get_if<Sphere>(&g.shape)) return z - s->radius;
+  if (const auto* k = std::get_if<Capsule>(&g.shape)) return z - k->radius - 0.5 * k->length;
+  return z;
+}
+
+}  // namespace
+
+PhysicsModel write_physics_model(const World& world, const std::vector<const Robot*>& robots,
+                                 const std::vector<Gripper*>& grippers, const PhysicsOptions& options) {
+  PhysicsModel out;
+  const FrameGraph& frames = world.frames();
+  std::ostringstream body;
+  double floor = 0.0;
+
+  // Grippers by the robot they hang from (their base's parent object is the robot).
+  out.grippers.resize(grippers.size());
+  for (std::size_t g = 0; g < grippers.size(); ++g) {
+    GripperNames& n = out.grippers[g];
+    n.gripper = grippers[g];
+    n.body = cat("gripper", std::to_string(g));
+    n.weld = cat("hold", std::to_string(g));
+    const PhysicalObject* parent = world.parent_object(grippers[g]->object());
+    for (std::size_t r = 0; r < robots.size(); ++r)
+      if (parent == &robots[r]->object()) n.robot = static_cast<int>(r);
+  }
+  auto gripper_body = [&](std::size_t g, const Pose& X_PB) {
+    const Gripper& gr = *grippers[g];
+    const bool massive = gr.object().mass().mass > 0.0;
+    body << "<body name=\"" << out.grippers[g].body << "\"" << placement(X_PB) << ">\n";
+    if (massive) body << inertial(gr.object().mass());
+    for (const Geometry& geo : gr.object().geometry()) body << geom(geo, Contact::none, massive ? -1.0 : options.link_density);
+    body << "</body>\n";
+  };
+
+  // Robots: a chain of bodies at q = 0, each joint's frame placed in its parent link. chosen:
+  // armature 0.1 kg m^2 on every joint, the order of a geared drive's rotor inertia seen at the
+  // joint (rotor 1e-5 kg m^2 through a 100:1 gear); it also keeps the light wrists stiff.
+  for (std::size_t r = 0; r < robots.size(); ++r) {
+    const Robot& robot = *robots[r];
+    const RobotModel& model = robot.model();
+    RobotNames names;
+    names.robot = &robot;
+    const std::string prefix = cat("robot", std::to_string(r), "_");
+    auto link_body = [&](int i) { return cat(prefix, "link", std::to_string(i)); };
+    auto link_content = [&](int i) {
+      const LinkModel& link = model.links[static_cast<std::size_t>(i)];
+      if (link.mass) body << inertial(*link.mass);
+      for (const Geometry& geo : link.collision) body << geom(geo, Contact::none, link.mass ? -1.0 : options.link_density);
+    };
+    const Pose X_WB = world.pose(robot.object());
+    floor = std::min(floor, X_WB.translation().z());
+    body << "<body name=\"" << link_body(0) << "\"" << placement(X_WB) << ">\n";
+    link_content(0);
+    for (int i = 0; i < model.dof(); ++i) {
+      const JointModel& j = model.joints[static_cast<std::size_t>(i)];
+      const std::string joint = cat(prefix, "joint", std::to_string(i + 1));
+      body << "<body name=\"" << link_body(i + 1) << "\"" << placement(j.X_PJ) << ">\n";
+      body << "<joint name=\"" << joint << "\" type=\"" << (j.type == JointType::Revolute ? "hinge" : "slide")
+           << "\" axis=\"" << vec(j.axis) << "\" armature=\"0.1\"/>\n";
+      link_content(i + 1);
+      names.joints.push_back(joint);
+      names.actuators.push_back(cat(prefix, "drive", std::to_string(i + 1)));
+    }
+    names.last_link = link_body(model.dof());
+    for (std::size_t g = 0; g < grippers.size(); ++g)
+      if (out.grippers[g].robot == static_cast<int>(r))
+        gripper_body(g, frames.lookup(robot.link(model.dof()), grippers[g]->object().base()));
+    for (int i = 0; i <= model.dof(); ++i) body << "</body>\n";
+    out.robots.push_back(std::move(names));
+  }
+  for (std::size_t g = 0; g < grippers.size(); ++g)
+    if (out.grippers[g].robot < 0) gripper_body(g, world.pose(grippers[g]->object()));
+
+  // Workpieces: free bodies; fixtures and obstacles: static geometry in the world body.
+  std::ostringstream statics;
+  for (const PhysicalObject* o : world.objects()) {
+    if (o->kind() == ObjectKind::Workpiece) {
+      PieceNames p;
+      p.object = o;
+      p.body = cat("piece", std::to_string(out.pieces.size()));
+      body << "<body name=\"" << p.body << "\"" << placement(world.pose(*o)) << ">\n<freejoint/>\n";
+      if (o->mass().mass > 0.0) body << inertial(o->mass());
+      for (const Geometry& geo : o->geometry()) body << geom(geo, Contact::full, o->mass().mass > 0.0 ? -1.0 : 500.0);
+      body << "</body>\n";
+      out.pieces.push_back(std::move(p));
+    } else if (o->kind() == ObjectKind::Fixture) {
+      const Pose X_WB = world.pose(*o);
+      for (const Geometry& geo : o->geometry()) {
+        Geometry placed = geo;
+        placed.X_BG = X_WB * geo.X_BG;
+        statics << geom(placed, Contact::full, -1.0);
+        floor = std::min(floor, lowest_point(X_WB, geo));
+      }
+    }
+  }
+
+  // Sizes: contacts of boxes on boxes come in fours; each takes four rows (pyramidal cones).
+  const std::size_t contacts = 40 + 8 * out.pieces.size();
+  std::ostringstream xml;
+  xml << "<mujoco model=\"centric\">\n"
+      << "<compiler angle=\"radian\" inertiafromgeom=\"auto\" boundmass=\"0.001\" boundinertia=\"1e-06\"/>\n"
+      << "<option timestep=\"" << num(options.timestep) << "\" gravity=\"0 0 -9.81\" integrator=\"Euler\"/>\n"
+      << "<size nconmax=\"" << contacts << "\" njmax=\"" << 4 * contacts + 12 * grippers.size() << "\"/>\n"
+      << "<default><geom friction=\"0.8 0.005 0.0001\" solref=\"0.004 1\"/>"
+      << "<equality solref=\"0.02 1\"/></default>\n"
+      << "<worldbody>\n<geom name=\"floor\" type=\"plane\" size=\"0 0 1\" pos=\"0 0 " << num(floor) << "\"/>\n"
+      << statics.str() << body.str() << "</worldbody>\n";
+  if (!grippers.empty() && !out.pieces.empty()) {
+    xml << "<equality>\n";
+    for (const GripperNames& g : out.grippers)
+      xml << "<weld name=\"" << g.weld << "\" body1=\"" << g.body << "\" body2=\"" << out.pieces.front().body
+          << "\" active=\"false\"/>\n";
+    xml << "</equality>\n";
+  }
+  xml << "<actuator>\n";
+  for (const RobotNames& r : out.robots)
+    for (std::size_t i = 0; i < r.joints.size(); ++i)
+      xml << "<motor name=\"" << r.actuators[i] << "\" joint=\"" << r.joints[i] << "\" gear=\"1\"/>\n";
+  xml << "</actuator>\n</mujoco>\n";
+  out.xml = xml.str();
+  return out;
+}
+
+}  // namespace centric::physics_detail

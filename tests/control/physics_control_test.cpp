@@ -1,0 +1,189 @@
+// PhysicsControl: scenes run with MuJoCo behind the control. Physics confirms what the program
+// claims (box1 rests on box2 where the kinematic model put it, and stays there; a shared box does
+// not slip) and catches what it does not (a box let go above its target or beyond an edge, a
+// drive too weak for the motion).
+#include "centric/control/physics_control.hpp"
+#include "centric/motion/joint_trajectory.hpp"
+#include "centric/scene/scene_cell.hpp"
+#include "centric/scene/scene_parser.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+namespace centric {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kScenes = std::string(CENTRIC_SOURCE_DIR) + "/scenes/";
+constexpr double kTwoDegrees = 2.0 * std::numbers::pi / 180.0;
+
+struct PhysicsCell {
+  PhysicsControl* physics = nullptr;
+  std::unique_ptr<scene::SceneCell> scene;
+
+  explicit PhysicsCell(scene::SceneDescription description) {
+    scene = std::make_unique<scene::SceneCell>(std::move(description), Pacing::as_fast_as_possible,
+                                               [this](scene::SceneCell& cell) -> std::unique_ptr<RobotControl> {
+                                                 std::vector<const Robot*> robots;
+                                                 for (const auto& r : cell.robots()) robots.push_back(r.get());
+                                                 std::vector<Gripper*> grippers;
+                                                 for (const auto& g : cell.grippers()) grippers.push_back(g.get());
+                                                 auto c = std::make_unique<PhysicsControl>(cell.world(), cell.control(),
+                                                                                           robots, grippers);
+                                                 physics = c.get();
+                                                 return c;
+                                               });
+  }
+  /// Runs the task; its final status.
+  CommandStatus run() {
+    scene::Task task = scene->make_task();
+    task.root->execute();
+    task.root->wait();
+    scene->control().wait_idle();
+    reason = task.root->reason();
+    return task.root->status();
+  }
+  /// Physics runs on for `seconds` with the robots at rest.
+  void settle(double seconds) { EXPECT_EQ(physics->wait(seconds).wait(), ExecutionStatus::succeeded); }
+  const PhysicsObjectReport& object(const std::string& name) {
+    last = physics->report();
+    for (const PhysicsObjectReport& o : last.objects)
+      if (o.name == name) return o;
+    ADD_FAILURE() << "no report of " << name;
+    return last.objects.front();
+  }
+  std::string reason;
+  PhysicsReport last;
+};
+
+/// The stacking scene with its task written in: box1's bottom onto box2's top + offset, released.
+scene::SceneDescription stacking_released_at(const std::string& offset) {
+  std::ifstream in(kScenes + "stacking.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const std::string task_line = "task_file: tasks/stacking.yaml";
+  s.replace(s.find(task_line), task_line.size(),
+            "task:\n  - move: {frame: box1/bottom, onto: box2/top, offset: {xyz: " + offset +
+                "}}\n  - release: {object: box1, onto: box2}\n");
+  return scene::parse_scene(s, kScenes + "stacking_test.yaml");
+}
+
+TEST(PhysicsControl, StackedBoxRestsOnTheOtherWhereTheKinematicModelPutItAndStaysThere) {
+  PhysicsCell cell(scene::load_scene(kScenes + "stacking.yaml"));
+  ASSERT_EQ(cell.run(), CommandStatus::succeeded) << cell.reason;
+  const World& world = cell.scene->world();
+  const FrameGraph& f = world.frames();
+  const PhysicalObject& box1 = world.object("box1");
+  const PhysicalObject& box2 = world.object("box2");
+  // The kinematic claim: box1's bottom on box2's top. Physics has box2 where it was and box1 there.
+  const Pose X_box2_box1 = f.lookup(box2.base(), f.id("box2/top")) * f.lookup(f.id("box1/bottom"), box1.base());
+  const Pose released = cell.physics->physics_pose(box1);
+  const Pose claimed = cell.physics->physics_pose(box2) * X_box2_box1;
+  EXPECT_LE(translation_distance(released, claimed), 5e-3);
+  EXPECT_LE(angular_distance(released, claimed), kTwoDegrees);
+  EXPECT_LE(cell.object("box1").position_error, 5e-3);
+  EXPECT_LE(cell.object("box1").orientation_error, kTwoDegrees);
+  EXPECT_EQ(cell.object("box1").placements, 1);
+  // The world model took the pose from physics at the release.
+  EXPECT_LE(translation_distance(world.pose(box1), released), 1e-4);
+
+  cell.settle(2.0);
+  const Pose later = cell.physics->physics_pose(box1);
+  EXPECT_LE(translation_distance(later, released), 1e-3);
+  EXPECT_LE(angular_distance(later, released), 0.2 * kTwoDegrees);
+  EXPECT_LE(translation_distance(later, cell.physics->physics_pose(box2) * X_box2_box1), 5e-3);
+
+  const PhysicsReport r = cell.physics->report();
+  EXPECT_TRUE(r.failures.empty()) << r.failures.front();
+  EXPECT_GT(r.max_tracking_error, 0.0);  // a real servo lags a little ...
+  EXPECT_LT(r.max_tracking_error, 0.01);  // ... within the drive's limit
+  EXPECT_GT(r.max_torque_ratio, 0.05);
+  EXPECT_LT(r.max_torque_ratio, 1.0);
+  EXPECT_NEAR(r.simulated_time, cell.scene->control().now() - 0.0, 0.01);
+  EXPECT_THAT(cell.physics->model_xml(), HasSubstr("<freejoint/>"));
+}
+
+TEST(PhysicsControl, BoxLetGoTenCentimetresAboveItsTargetFailsTheReleaseAndTheWorldShowsWhereItFell) {
+  PhysicsCell cell(stacking_released_at("[0, 0, 0.1]"));
+  EXPECT_EQ(cell.run(), CommandStatus::failed);
+  EXPECT_THAT(cell.reason, HasSubstr("box1 did not stay where it was placed"));
+  const PhysicalObject& box1 = cell.scene->world().object("box1");
+  // It fell onto box2: about 10 cm below where it was let go; the world model has it there.
+  EXPECT_NEAR(cell.object("box1").position_error, 0.1, 0.01);
+  EXPECT_LE(translation_distance(cell.scene->world().pose(box1), cell.physics->physics_pose(box1)), 1e-3);
+  ASSERT_EQ(cell.physics->report().failures.size(), 1u);
+}
+
+TEST(PhysicsControl, BoxLetGoBeyondTheEdgeTopplesAndTheReleaseFails) {
+  // box1's centre 0.25 m beyond box2's centre along its long side: most of it over the edge.
+  PhysicsCell cell(stacking_released_at("[0.25, 0, 0]"));
+  EXPECT_EQ(cell.run(), CommandStatus::failed);
+  EXPECT_THAT(cell.reason, HasSubstr("box1 did not stay where it was placed"));
+  EXPECT_GT(cell.object("box1").position_error, 5e-3);
+}
+
+TEST(PhysicsControl, VacuumTooWeakForThePieceLetsItDropAndTheMotionFails) {
+  // box1 weighs 2.5 kg (24.5 N); the cup holds 20 N.
+  scene::SceneDescription description = stacking_released_at("[0, 0, 0]");
+  description.grippers.front().grip_force = 20.0;
+  PhysicsCell cell(std::move(description));
+  EXPECT_EQ(cell.run(), CommandStatus::failed);
+  EXPECT_THAT(cell.reason, HasSubstr("box1 drops from gripper"));
+  EXPECT_THAT(cell.reason, HasSubstr("the vacuum holds 20 N"));
+  // The world model let go of it where it dropped; physics has it falling from there.
+  EXPECT_FALSE(cell.scene->grippers().front()->holding());
+  cell.settle(0.3);
+  EXPECT_GT(cell.object("box1").position_error, 0.05);
+  EXPECT_LT(cell.physics->physics_pose(cell.scene->world().object("box1")).translation().z(),
+            cell.scene->world().pose(cell.scene->world().object("box1")).translation().z() - 0.05);
+}
+
+TEST(PhysicsControl, SharedBoxIsCarriedByTwoRobotsWithoutSlipping) {
+  PhysicsCell cell(scene::load_scene(kScenes + "load_sharing.yaml"));
+  ASSERT_EQ(cell.run(), CommandStatus::succeeded) << cell.reason;
+  const PhysicsObjectReport& box1 = cell.object("box1");
+  EXPECT_GT(box1.max_slip, 0.0);  // the cups give a little ...
+  EXPECT_LE(box1.max_slip, 5e-3);  // ... and hold
+  EXPECT_LE(box1.position_error, 5e-3);
+  EXPECT_LE(box1.orientation_error, kTwoDegrees);
+  EXPECT_TRUE(cell.physics->report().failures.empty());
+}
+
+TEST(PhysicsControl, DriveTooWeakForTheMotionSaturatesAndFailsTheExecution) {
+  World world(std::make_shared<SimulatedClock>());
+  RobotModel model = RobotModel::builtin("ur10e");
+  model.joints[1].limits.effort = 5.0;  // the shoulder cannot even hold the arm up
+  Robot robot(world, "weak", model, Pose::identity());
+  SimControl control(world);
+  control.add(robot);
+  PhysicsControl physics(world, control, {&robot}, {});
+  const JointVector start = robot.joint_positions();
+  JointVector goal = start;
+  goal[0] += 0.5;
+  std::vector<JointLimits> limits;
+  for (const JointModel& j : model.joints) limits.push_back(j.limits);
+  Execution e = physics.execute(robot, Trajectory(plan_ptp(start, goal, limits)));
+  EXPECT_EQ(e.wait(), ExecutionStatus::failed);
+  EXPECT_THAT(e.reason(), HasSubstr("weak joint"));
+  EXPECT_THAT(e.reason(), HasSubstr("saturates"));
+  EXPECT_THAT(e.reason(), HasSubstr("its drive gives 5 Nm"));
+  EXPECT_EQ(physics.report().max_torque_ratio > 1.0, true);
+}
+
+TEST(PhysicsControl, ControlCycleThatIsNoMultipleOfTheTimestepIsRefused) {
+  World world(std::make_shared<SimulatedClock>());
+  SimControl control(world);
+  PhysicsOptions o;
+  o.timestep = 0.0007;
+  EXPECT_THROW(PhysicsControl(world, control, {}, {}, o), ControlError);
+}
+
+}  // namespace
+}  // namespace centric
