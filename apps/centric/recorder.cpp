@@ -80,6 +80,7 @@ Recorder::Recorder(scene::SceneCell& scene, int every)
     b.fixed = fixed;
     recording_.bodies.push_back(std::move(b));
     body_frames_.push_back(f);
+    workpieces_.push_back(nullptr);
     return static_cast<int>(recording_.bodies.size()) - 1;
   };
   for (const auto& robot : scene.robots()) {
@@ -107,6 +108,7 @@ Recorder::Recorder(scene::SceneCell& scene, int every)
     const bool fixed = on_world && (e.role == scene::SceneObjectRole::fixture ||
                                     e.role == scene::SceneObjectRole::obstacle || e.role == scene::SceneObjectRole::frame);
     add_body(e.object->base(), kind_of(e.role), shapes_of(e.object->description().geometry), fixed);
+    if (e.role == scene::SceneObjectRole::workpiece) workpieces_.back() = e.object;
   }
   // Obstacles the timeline puts down: drawn only while they are there, where they are then.
   for (const scene::TimelineEvent& e : scene.description().timeline) {
@@ -121,6 +123,7 @@ Recorder::Recorder(scene::SceneCell& scene, int every)
     passing_.emplace_back(recording_.bodies.size(), e.name);
     recording_.bodies.push_back(std::move(b));
     body_frames_.push_back(FrameId{});
+    workpieces_.push_back(nullptr);
   }
 }
 
@@ -174,7 +177,9 @@ void Recorder::sample(double t) {
     BodyTrack& body = recording_.bodies[b];
     if (!body_frames_[b].valid()) continue;
     if (body.fixed && !body.poses.empty()) continue;
-    body.poses.push_back(sample_of(frames.world_pose(body_frames_[b])));
+    std::optional<Pose> X;
+    if (pose_source_ && workpieces_[b] != nullptr) X = pose_source_(*workpieces_[b]);
+    body.poses.push_back(sample_of(X ? *X : frames.world_pose(body_frames_[b])));
   }
   for (const auto& [b, name] : passing_) {
     BodyTrack& body = recording_.bodies[b];

@@ -2,12 +2,16 @@
 // robot's joint state against its limits (counting violations); every `every` cycles it stores
 // the joint states and the world pose of every moving body. Bodies: each robot's chain (base,
 // links, flange), grippers, workpieces, fixtures, obstacles and scene frames with their shapes.
+// Workpieces' poses come from the world model, or from a pose source (a physics simulation,
+// where the pieces are where it has them).
 #pragma once
 
 #include "centric/recording.hpp"
 #include "centric/scene/scene_cell.hpp"
 
 #include <atomic>
+#include <functional>
+#include <optional>
 #include <string>
 
 namespace centric::app {
@@ -34,6 +38,10 @@ class Recorder {
   /// The step running now, for the replay's caption (index into the task's steps, -1: none).
   void set_step(int step) { step_.store(step); }
   void set_step_texts(std::vector<std::string> texts) { recording_.commands = std::move(texts); }
+  /// Where a workpiece is now, if the source knows (called on the control thread at every sample).
+  using PoseSource = std::function<std::optional<Pose>(const PhysicalObject& workpiece)>;
+  /// Before start().
+  void set_workpiece_poses(PoseSource source) { pose_source_ = std::move(source); }
 
   std::size_t violation_count() const { return violation_count_; }
   /// The first violations found (at most 20), for the error report.
@@ -54,6 +62,8 @@ class Recorder {
   std::atomic<int> step_{-1};
   Recording recording_;
   std::vector<FrameId> body_frames_;  // invalid for bodies that come and go (timeline obstacles)
+  std::vector<const PhysicalObject*> workpieces_;  // per body: the workpiece it shows, or null
+  PoseSource pose_source_;
   std::vector<std::pair<std::size_t, std::string>> passing_;  // those: body index, object name
   std::vector<RobotState> states_;  // of the cycle being recorded, one per robot
   std::size_t violation_count_ = 0;

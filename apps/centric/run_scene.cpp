@@ -99,6 +99,14 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
     for (const auto& e : task.steps) texts.push_back(e.text);
     recorder.set_step_texts(std::move(texts));
   }
+  if (physics)
+    recorder.set_workpiece_poses([physics](const PhysicalObject& piece) -> std::optional<Pose> {
+      try {
+        return physics->physics_pose(piece);
+      } catch (const Error&) {
+        return std::nullopt;  // not in the physics model (added after it was built)
+      }
+    });
   StepTracker tracker(*scene, task, recorder, progress);
 
   std::unique_ptr<CollisionMonitor> monitor;

@@ -122,6 +122,55 @@ TEST(CentricRun, StackingUnderPhysicsSucceedsAndReportsWhatPhysicsFound) {
   EXPECT_GT(bottom_on_top.translation().norm(), 0.0);
 }
 
+// The trace shows the pieces where physics has them: box1 let go 10 cm above box2 falls while
+// the world model still has it where it was let go, until the release is judged.
+TEST(CentricRun, UnderPhysicsTheTraceShowsAPieceFallingWhereTheWorldModelHasItHanging) {
+  const fs::path dir = fresh_dir("physics_drop");
+  fs::create_directories(dir);
+  std::ifstream in(kSource + "/scenes/stacking.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string task_line = "task_file: tasks/stacking.yaml";
+  yaml.replace(yaml.find(task_line), task_line.size(),
+               "task:\n  - move: {frame: box1/bottom, onto: box2/top, offset: {xyz: [0, 0, 0.1]}}\n"
+               "  - release: {object: box1, onto: box2}\n");
+  std::ofstream(dir / "drop.yaml") << yaml;
+  RunOptions options;
+  options.scene = (dir / "drop.yaml").string();
+  options.out = (dir / "out").string();
+  options.physics = true;
+  std::ostringstream progress, errors;
+  ASSERT_EQ(run_scene(options, progress, errors), exit_task_failed);
+  EXPECT_THAT(errors.str(), HasSubstr("box1 did not stay where it was placed"));
+  std::ifstream summary_in(dir / "out" / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(summary_in);
+  const double judged = s.at("commands").at(1).at("end_s").get<double>();  // the release, after settling
+  const double landed = pose_of(s.at("final_poses").at("box1")).translation().z();
+
+  std::ifstream trace(dir / "out" / "trace.csv");
+  std::string line;
+  std::size_t z_column = 0;
+  double z_before = 0, z_just_before_judged = 0;
+  while (std::getline(trace, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> fields;
+    std::stringstream row(line);
+    for (std::string f; std::getline(row, f, ',');) fields.push_back(f);
+    if (fields.front() == "t") {
+      z_column = static_cast<std::size_t>(std::find(fields.begin(), fields.end(), "box1.z") - fields.begin());
+      ASSERT_LT(z_column, fields.size());
+      continue;
+    }
+    const double t = std::stod(fields.front());
+    if (t <= s.at("commands").at(0).at("end_s").get<double>()) z_before = std::stod(fields[z_column]);
+    if (t <= judged - 0.05) z_just_before_judged = std::stod(fields[z_column]);
+  }
+  // Let go 0.1 m above where it lands; 50 ms before the release is judged it has landed.
+  EXPECT_NEAR(z_before - landed, 0.1, 0.01);
+  EXPECT_NEAR(z_just_before_judged, landed, 5e-3);
+}
+
 TEST(CentricRun, MalformedSceneFailsBeforeAnythingRunsWithItsPosition) {
   const fs::path dir = fresh_dir("bad");
   fs::create_directories(dir);
