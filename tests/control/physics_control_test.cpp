@@ -4,6 +4,7 @@
 // drive too weak for the motion).
 #include "centric/control/physics_control.hpp"
 #include "centric/motion/joint_trajectory.hpp"
+#include "centric/robot/urdf_import.hpp"
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_parser.hpp"
 
@@ -175,6 +176,29 @@ TEST(PhysicsControl, DriveTooWeakForTheMotionSaturatesAndFailsTheExecution) {
   EXPECT_THAT(e.reason(), HasSubstr("saturates"));
   EXPECT_THAT(e.reason(), HasSubstr("its drive gives 5 Nm"));
   EXPECT_EQ(physics.report().max_torque_ratio > 1.0, true);
+}
+
+// A URDF's inertials are the physics' masses: a 2 kg arm with its centre of mass 0.5 m out on a
+// horizontal axis needs 9.81 Nm to be held level.
+TEST(PhysicsControl, UrdfInertialsAreTheMassesThePhysicsCarries) {
+  const char* pendulum = R"(<robot name="pendulum">
+    <link name="base"/>
+    <link name="arm"><inertial><origin xyz="0.5 0 0"/><mass value="2"/>
+      <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial></link>
+    <joint name="hinge" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 1 0"/>
+      <limit lower="-3" upper="3" velocity="1" effort="20"/></joint>
+  </robot>)";
+  UrdfImportOptions options;
+  options.derivative_limits["hinge"] = JointLimits{.acceleration = 1, .jerk = 10};
+  World world(std::make_shared<SimulatedClock>());
+  Robot robot(world, "pendulum", import_urdf(pendulum, options), Pose::identity());
+  SimControl control(world);
+  control.add(robot);
+  PhysicsControl physics(world, control, {&robot}, {});
+  EXPECT_THAT(physics.model_xml(), HasSubstr("mass=\"2\""));
+  ASSERT_EQ(physics.wait(0.2).wait(), ExecutionStatus::succeeded);
+  EXPECT_NEAR(physics.report().max_torque_ratio, 2.0 * 9.81 * 0.5 / 20.0, 1e-3);
+  EXPECT_LT(physics.report().max_tracking_error, 1e-4);
 }
 
 TEST(PhysicsControl, ControlCycleThatIsNoMultipleOfTheTimestepIsRefused) {
