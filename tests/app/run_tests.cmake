@@ -69,3 +69,12 @@ add_test(NAME app.cli_run_stacking_physics
          COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --physics --out ${CMAKE_CURRENT_BINARY_DIR}/cli_physics)
 set_tests_properties(app.cli_run_stacking_physics PROPERTIES PASS_REGULAR_EXPRESSION
                      "succeeded: 3 step\\(s\\) by ur10e.*physics.xml}")
+# The paper's variations and the other shipped cells under physics: the same task files, and
+# physics finds every piece where the program put it (the command fails otherwise).
+foreach(cell variations/base variations/moved variations/resized variations/heavy variations/two-robots
+        load_sharing obstacle runtime_obstacle crossing)
+  string(REPLACE "/" "_" test_name ${cell})
+  add_test(NAME app.cli_run_physics_${test_name}
+           COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/${cell}.yaml --physics --quiet
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/cli_physics_${test_name})
+endforeach()

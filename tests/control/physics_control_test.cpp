@@ -146,6 +146,27 @@ TEST(PhysicsControl, VacuumTooWeakForThePieceLetsItDropAndTheMotionFails) {
             cell.scene->world().pose(cell.scene->world().object("box1")).translation().z() - 0.05);
 }
 
+TEST(PhysicsControl, PieceKnockedByACarriedBoxIsReportedAndTheWorldModelHasItWhereItLies) {
+  // A light, tall box3 in the way of box1's line, the collision guard off: box1 sweeps through
+  // its top half.
+  std::ifstream in(kScenes + "stacking.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  s.replace(s.find("workpieces:\n"), 12,
+            "collisions: {policy: off}\nworkpieces:\n  - {name: box3, size: [0.12, 0.12, 0.4], mass: 0.3, "
+            "pose: {xyz: [0.14, -0.33, 0.2]}}\n");
+  s.replace(s.find("task_file: tasks/stacking.yaml"), 30, "task:\n  - move: {frame: box1/bottom, onto: box2/top}\n");
+  PhysicsCell cell(scene::parse_scene(s, kScenes + "knocked.yaml"));
+  cell.run();
+  const PhysicsReport r = cell.physics->report();
+  // The blow also jolts the wrist beyond its following error limit; box3 is reported either way.
+  EXPECT_THAT(r.failures, ::testing::Contains(HasSubstr("box3 was knocked from where it was put")));
+  const PhysicalObject& box3 = cell.scene->world().object("box3");
+  EXPECT_GT(cell.object("box3").position_error, 5e-3);
+  EXPECT_LE(translation_distance(cell.scene->world().pose(box3), cell.physics->physics_pose(box3)), 1e-3);
+}
+
 TEST(PhysicsControl, SharedBoxIsCarriedByTwoRobotsWithoutSlipping) {
   PhysicsCell cell(scene::load_scene(kScenes + "load_sharing.yaml"));
   ASSERT_EQ(cell.run(), CommandStatus::succeeded) << cell.reason;

@@ -15,7 +15,9 @@
 //     tolerances from where the program placed it (released above its target, off an edge, a
 //     stack that topples), the release fails, naming the piece and the distances.
 // After every release the world model takes the piece's pose from physics (it is where MuJoCo
-// says), so later commands pick it up where it really lies.
+// says), so later commands pick it up where it really lies; after every execution so do the
+// pieces nothing holds, and one found beyond the tolerances from where it was put (pushed by a
+// carried piece, a stack that toppled) is reported as knocked.
 //
 // The physics steps every `timestep` (several steps per cycle, or a step every few cycles); the
 // servo's reference is the commanded state at the start of each step.

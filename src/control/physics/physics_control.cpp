@@ -106,6 +106,7 @@ struct PhysicsControl::Impl {
     Pose predicted;  // where the program last put it
     double max_slip = 0.0;
     int placements = 0;
+    bool knocked = false;  // reported
   };
 
   Impl(World& w, SimControl& c, std::vector<const Robot*> robots, std::vector<Gripper*> grippers, PhysicsOptions o);
@@ -142,6 +143,10 @@ struct PhysicsControl::Impl {
   std::string weld(GripPlant& g, int piece);
   /// After a release: judges where the piece lies and gives the world model its pose.
   std::string judge(int piece);
+  /// After every execution: the pieces nothing holds take their poses from physics; one that lies
+  /// beyond the tolerances from where it was put was knocked (a failure, then loose in the world).
+  void sync_loose_pieces(double t);
+  bool held(const Piece& p) const;
   void fail(std::string reason) { totals.failures.push_back(std::move(reason)); }
 };
 
@@ -266,6 +271,34 @@ std::string PhysicsControl::Impl::judge(int piece) {
              " m, ", degrees(options.orientation_tolerance), ")");
 }
 
+bool PhysicsControl::Impl::held(const Piece& p) const {
+  for (std::size_t i = 0; i < grips.size(); ++i)
+    if (grips[i].gripper->held() == p.object || (grips[i].piece >= 0 && &pieces[static_cast<std::size_t>(grips[i].piece)] == &p))
+      return true;
+  return false;
+}
+
+void PhysicsControl::Impl::sync_loose_pieces(double t) {
+  FrameGraph& frames = world.frames();
+  for (Piece& p : pieces) {
+    if (held(p)) continue;
+    const Pose actual = body_pose(d, p.body);
+    const Pose now = world.pose(*p.object);
+    // Resting contacts give a little (a tenth of a millimetre under a stack): not worth a write.
+    if (translation_distance(actual, now) <= 1e-4 && angular_distance(actual, now) <= 1e-3) continue;
+    const bool in_place = translation_distance(actual, p.predicted) <= options.position_tolerance &&
+                          angular_distance(actual, p.predicted) <= options.orientation_tolerance;
+    if (!in_place && !p.knocked) {
+      p.knocked = true;
+      fail(cat(p.object->name(), " was knocked from where it was put: at ", time_label(t), " physics has it ",
+               number(translation_distance(actual, p.predicted)), " m and ", degrees(angular_distance(actual, p.predicted)),
+               " away"));
+    }
+    const FrameId parent = in_place ? frames.parent(p.object->base()) : frames.world();
+    world.place(*p.object, parent, frames.world_pose(parent).inverse() * actual);
+  }
+}
+
 void PhysicsControl::Impl::servo() {
   // Computed torque: M (qdd* + kp e + kd ed) + bias, plus the weight of held pieces carried
   // through the gripper's Jacobian (the payload a controller is told about): all of it at the
@@ -344,6 +377,7 @@ void PhysicsControl::Impl::watch_holds(double t) {
           g.gripper->release(world.frames().world());
           p.predicted = world.pose(*p.object);
         }
+        p.knocked = true;  // its fall is this failure
         std::string why = cat(p.object->name(), " drops from ", g.gripper->name(), " at ", time_label(t), ": it pulls ",
                               number(pull), " N, the vacuum holds ", number(holding), " N");
         fail(why);
@@ -427,7 +461,18 @@ PhysicsControl::PhysicsControl(World& world, SimControl& controller, std::vector
 
 PhysicsControl::~PhysicsControl() { impl_->controller.remove_cycle_observer(impl_->observer); }
 
-Execution PhysicsControl::execute(std::span<const RobotMotion> motions) { return impl_->controller.execute(motions); }
+Execution PhysicsControl::execute(std::span<const RobotMotion> motions) {
+  Execution e = impl_->controller.execute(motions);
+  // Registered before the caller's observers: the world model is synced before the next command.
+  std::weak_ptr<Impl> weak = impl_;
+  e.on_done([weak](const Execution& done) {
+    if (auto im = weak.lock()) {
+      std::lock_guard lock(im->mutex);
+      im->sync_loose_pieces(done.end_time());
+    }
+  });
+  return e;
+}
 
 Execution PhysicsControl::wait(double seconds) { return impl_->controller.wait(seconds); }
 
@@ -471,6 +516,7 @@ Execution PhysicsControl::actuate(Gripper& gripper, GripperAction action, const 
     if (action == GripperAction::grip) {
       std::string why = im2->weld(gp, im2->piece_of(g->held()));
       if (!why.empty()) im2->fail(why);
+      im2->sync_loose_pieces(done.end_time());
       lock.unlock();
       finish(why.empty() ? ExecutionStatus::succeeded : ExecutionStatus::failed, why, done.start_time(), done.end_time());
       return;
@@ -500,6 +546,7 @@ Execution PhysicsControl::actuate(Gripper& gripper, GripperAction action, const 
       std::unique_lock lock3(im3->mutex);
       std::string why = im3->judge(piece);
       if (!why.empty()) im3->fail(why);
+      im3->sync_loose_pieces(settled.end_time());
       lock3.unlock();
       finish(why.empty() ? ExecutionStatus::succeeded : ExecutionStatus::failed, why, start, settled.end_time());
     });
