@@ -2,6 +2,8 @@
 # crates that neither robot carries alone (210 kg rated, less the 40 kg tool) are shared by
 # both and form the bottom layer, then 24 boxes of 15 kg go on top in two layers of twelve,
 # each table's boxes onto its crate, both tables at once. The task names boxes and frames only.
+# The pattern leaves 5 mm between neighbours (crates on the pallet, boxes on a crate), as real
+# patterns do: pieces placed touching jam against each other (physics shows it).
 scene: palletizing
 
 # Trajectories go unchecked here for now: checked, no arm configuration of the right KR 210
@@ -29,8 +31,8 @@ fixtures:
     pose: {xyz: [1.3, 0, 0.072]}
     shapes: [{box: [1.2, 0.8, 0.144]}]
     frames:
-      - {name: left_half, xyz: [0, -0.2, 0.072]}
-      - {name: right_half, xyz: [0, 0.2, 0.072]}
+      - {name: left_half, xyz: [0, -0.205, 0.072]}
+      - {name: right_half, xyz: [0, 0.205, 0.072]}
   - name: table_a
     pose: {xyz: [1.3, -1.0, 0.38]}
     shapes: [{box: [1.6, 1.0, 0.04]}, {box: [0.08, 0.08, 0.36000000000000004], xyz: [0, 0, -0.2]}]
@@ -44,23 +46,23 @@ workpieces:
     mass: 300.0
     pose: {xyz: [1.3, -0.7, 0.55]}
     frames:
-      - {name: slot1, parent: top, xyz: [-0.4, -0.1, 0]}
-      - {name: slot2, parent: top, xyz: [0.0, -0.1, 0]}
-      - {name: slot3, parent: top, xyz: [0.4, -0.1, 0]}
-      - {name: slot4, parent: top, xyz: [-0.4, 0.1, 0]}
-      - {name: slot5, parent: top, xyz: [0.0, 0.1, 0]}
-      - {name: slot6, parent: top, xyz: [0.4, 0.1, 0]}
+      - {name: slot1, parent: top, xyz: [-0.405, -0.1025, 0]}
+      - {name: slot2, parent: top, xyz: [0.0, -0.1025, 0]}
+      - {name: slot3, parent: top, xyz: [0.405, -0.1025, 0]}
+      - {name: slot4, parent: top, xyz: [-0.405, 0.1025, 0]}
+      - {name: slot5, parent: top, xyz: [0.0, 0.1025, 0]}
+      - {name: slot6, parent: top, xyz: [0.405, 0.1025, 0]}
   - name: crate_b
     size: [1.2, 0.4, 0.3]
     mass: 300.0
     pose: {xyz: [1.3, 0.7, 0.55]}
     frames:
-      - {name: slot1, parent: top, xyz: [-0.4, -0.1, 0]}
-      - {name: slot2, parent: top, xyz: [0.0, -0.1, 0]}
-      - {name: slot3, parent: top, xyz: [0.4, -0.1, 0]}
-      - {name: slot4, parent: top, xyz: [-0.4, 0.1, 0]}
-      - {name: slot5, parent: top, xyz: [0.0, 0.1, 0]}
-      - {name: slot6, parent: top, xyz: [0.4, 0.1, 0]}
+      - {name: slot1, parent: top, xyz: [-0.405, -0.1025, 0]}
+      - {name: slot2, parent: top, xyz: [0.0, -0.1025, 0]}
+      - {name: slot3, parent: top, xyz: [0.405, -0.1025, 0]}
+      - {name: slot4, parent: top, xyz: [-0.405, 0.1025, 0]}
+      - {name: slot5, parent: top, xyz: [0.0, 0.1025, 0]}
+      - {name: slot6, parent: top, xyz: [0.405, 0.1025, 0]}
   - {name: a1, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [0.85, -1.15, 0.5]}}
   - {name: a2, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [1.3, -1.15, 0.5]}}
   - {name: a3, size: [0.4, 0.2, 0.2], mass: 15.0, pose: {xyz: [1.75, -1.15, 0.5]}}

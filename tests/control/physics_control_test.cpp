@@ -167,6 +167,18 @@ TEST(PhysicsControl, PieceKnockedByACarriedBoxIsReportedAndTheWorldModelHasItWhe
   EXPECT_LE(translation_distance(cell.scene->world().pose(box3), cell.physics->physics_pose(box3)), 1e-3);
 }
 
+TEST(PhysicsControl, PiecesThatOverlapMoreThanAnyContactExplainsStopTheRunNamingBoth) {
+  std::ifstream in(kScenes + "stacking.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  s.replace(s.find("xyz: [0.7, -0.35, 0.15]"), 23, "xyz: [0.7, -0.35, 0.12]");  // box2 3 cm into the floor
+  s.replace(s.find("task_file: tasks/stacking.yaml"), 30, "task:\n  - move: {frame: box1/bottom, onto: box2/top}\n");
+  PhysicsCell cell(scene::parse_scene(s, kScenes + "sunk.yaml"));
+  EXPECT_EQ(cell.run(), CommandStatus::failed);
+  EXPECT_THAT(cell.reason, HasSubstr("the floor and box2 overlap by 0.03"));
+}
+
 TEST(PhysicsControl, SharedBoxIsCarriedByTwoRobotsWithoutSlipping) {
   PhysicsCell cell(scene::load_scene(kScenes + "load_sharing.yaml"));
   ASSERT_EQ(cell.run(), CommandStatus::succeeded) << cell.reason;

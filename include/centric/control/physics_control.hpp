@@ -11,6 +11,8 @@
 //   - a vacuum whose weld must pull more than the gripper's grip_force (its holding force; 0:
 //     unlimited) lets go: the piece drops;
 //   - a held piece that slips from its gripper by more than slip_tolerance;
+//   - a contact deeper than 2 cm (a crash the kinematic model let through) stops the run, naming
+//     both objects;
 //   - after a release the piece settles for settle_time; if it then lies farther than the
 //     tolerances from where the program placed it (released above its target, off an edge, a
 //     stack that topples), the release fails, naming the piece and the distances.

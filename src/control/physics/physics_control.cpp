@@ -137,6 +137,11 @@ struct PhysicsControl::Impl {
   void step(double t);
   void servo();
   void watch_holds(double t);
+  /// A contact deeper than kDeepContact is no resting or pushing contact (those sink a fraction
+  /// of a millimetre): a crash, or the collision code failing; either way the run is not physics.
+  void watch_contacts(double t);
+  std::string geom_owner(int geom) const;
+  bool deep_contact_reported = false;
   int piece_of(const PhysicalObject* object) const;
   int grip_of(const Gripper& gripper) const;
   /// Closes the gripper's weld on the piece as it lies in physics; the failure's reason, or "".
@@ -404,6 +409,33 @@ void PhysicsControl::Impl::watch_holds(double t) {
   }
 }
 
+std::string PhysicsControl::Impl::geom_owner(int geom) const {
+  const char* name = mj_id2name(m, mjOBJ_GEOM, geom);
+  if (name == nullptr) return "an unnamed geometry";
+  const std::string n = name;
+  return n.substr(0, n.rfind('#'));
+}
+
+void PhysicsControl::Impl::watch_contacts(double t) {
+  constexpr double kDeepContact = 0.02;  // [m]
+  if (deep_contact_reported) return;
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& k = d->contact[c];
+    if (k.dist >= -kDeepContact) continue;
+    deep_contact_reported = true;
+    std::string why = cat("physics at ", time_label(t), ": ", geom_owner(k.geom1), " and ", geom_owner(k.geom2),
+                          " overlap by ", number(-k.dist), " m, more than ", number(kDeepContact),
+                          " m no contact explains (a collision the kinematic model let through, or MuJoCo's)");
+    fail(why);
+    for (RobotPlant& r : robots)
+      if (!r.faulted) {
+        r.faulted = true;
+        controller.report_fault(*r.robot, why);
+      }
+    return;
+  }
+}
+
 void PhysicsControl::Impl::step(double t) {
   if (++cycles % cycles_per_step != 0) return;
   const auto start = std::chrono::steady_clock::now();
@@ -437,6 +469,7 @@ void PhysicsControl::Impl::step(double t) {
     }
   }
   watch_holds(t);
+  watch_contacts(t);
   if (const std::string w = warnings(d, warnings_seen); !w.empty()) {
     std::string why = cat("physics at ", time_label(t), ": ", w);
     fail(why);

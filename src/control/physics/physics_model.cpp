@@ -32,7 +32,20 @@ enum class Contact { none, full };
 
 /// One MJCF geom, or nothing for a mesh (MuJoCo would need the file; centric's meshes are for
 /// drawing and collision checks, the physics model goes without them) or a shape without volume.
-std::string geom(const Geometry& g, Contact contact, double density) {
+std::string xml_escaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '&') out += "&amp;";
+    else if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '"') out += "&quot;";
+    else out += c;
+  }
+  return out;
+}
+
+/// Geoms that touch are named "<object>#<index>", so that a contact names its objects.
+std::string geom(const Geometry& g, Contact contact, double density, const std::string& name = {}) {
   std::string type, size;
   if (!(volume(g.shape) > 0.0) && !std::holds_alternative<Mesh>(g.shape) && !std::holds_alternative<Capsule>(g.shape))
     return "";
@@ -51,7 +64,8 @@ std::string geom(const Geometry& g, Contact contact, double density) {
   } else {
     return "";
   }
-  std::string out = cat("<geom type=\"", type, "\" size=\"", size, "\"", placement(g.X_BG));
+  std::string out = cat("<geom", name.empty() ? "" : cat(" name=\"", xml_escaped(name), "\""), " type=\"", type,
+                        "\" size=\"", size, "\"", placement(g.X_BG));
   if (contact == Contact::none) out += " contype=\"0\" conaffinity=\"0\" group=\"1\"";
   if (density >= 0.0) out += cat(" density=\"", num(density), "\"");
   return out + "/>\n";
@@ -75,6 +89,31 @@ double lowest_point(const Pose& X_WB, const Geometry& g) {
   if (const auto* s = std::get_if<Sphere>(&g.shape)) return z - s->radius;
   if (const auto* k = std::get_if<Capsule>(&g.shape)) return z - k->radius - 0.5 * k->length;
   return z;
+}
+
+/// A static box lying flat (a table top, a pallet) is made at least this thick downwards and
+/// this much wider on every side. chosen: 0.2 m and 1 cm. MuJoCo 2.2.2's box-box collision makes
+/// spurious contacts a metre deep between a support and a box resting on it flush with its edge
+/// (side faces in one plane: boxes stored along a table's edge), and more readily on thin
+/// supports; what rests on the top face rests as before.
+constexpr double kSupportThickness = 0.2;
+constexpr double kSupportMargin = 0.01;
+
+Geometry support_slab(const Geometry& placed) {
+  const auto* b = std::get_if<Box>(&placed.shape);
+  if (b == nullptr) return placed;
+  Eigen::Index thin = 0;
+  b->size.minCoeff(&thin);
+  const Eigen::Vector3d axis = placed.X_BG.rotation() * Eigen::Vector3d::Unit(thin);
+  if (std::abs(axis.z()) < std::cos(1e-2)) return placed;
+  Geometry out = placed;
+  Box thick = *b;
+  const double grow = std::max(0.0, kSupportThickness - b->size[thin]);
+  thick.size = (b->size.array() + 2.0 * kSupportMargin).matrix();
+  thick.size[thin] = b->size[thin] + grow;
+  out.shape = thick;
+  out.X_BG = Pose::from_translation(0, 0, -0.5 * grow) * placed.X_BG;
+  return out;
 }
 
 }  // namespace
@@ -154,16 +193,20 @@ PhysicsModel write_physics_model(const World& world, const std::vector<const Rob
       p.body = cat("piece", std::to_string(out.pieces.size()));
       body << "<body name=\"" << p.body << "\"" << placement(world.pose(*o)) << ">\n<freejoint/>\n";
       if (o->mass().mass > 0.0) body << inertial(o->mass());
-      for (const Geometry& geo : o->geometry()) body << geom(geo, Contact::full, o->mass().mass > 0.0 ? -1.0 : 500.0);
+      int k = 0;
+      for (const Geometry& geo : o->geometry())
+        body << geom(geo, Contact::full, o->mass().mass > 0.0 ? -1.0 : 500.0, cat(o->name(), "#", std::to_string(k++)));
       body << "</body>\n";
       out.pieces.push_back(std::move(p));
     } else if (o->kind() == ObjectKind::Fixture) {
       const Pose X_WB = world.pose(*o);
+      int k = 0;
       for (const Geometry& geo : o->geometry()) {
         Geometry placed = geo;
         placed.X_BG = X_WB * geo.X_BG;
-        statics << geom(placed, Contact::full, -1.0);
-        floor = std::min(floor, lowest_point(X_WB, geo));
+        placed = support_slab(placed);
+        statics << geom(placed, Contact::full, -1.0, cat(o->name(), "#", std::to_string(k++)));
+        floor = std::min(floor, lowest_point(Pose::identity(), placed));
       }
     }
   }
@@ -177,7 +220,7 @@ PhysicsModel write_physics_model(const World& world, const std::vector<const Rob
       << "<size nconmax=\"" << contacts << "\" njmax=\"" << 4 * contacts + 12 * grippers.size() << "\"/>\n"
       << "<default><geom friction=\"0.8 0.005 0.0001\" solref=\"0.004 1\"/>"
       << "<equality solref=\"0.02 1\"/></default>\n"
-      << "<worldbody>\n<geom name=\"floor\" type=\"plane\" size=\"0 0 1\" pos=\"0 0 " << num(floor) << "\"/>\n"
+      << "<worldbody>\n<geom name=\"the floor#0\" type=\"plane\" size=\"0 0 1\" pos=\"0 0 " << num(floor) << "\"/>\n"
       << statics.str() << body.str() << "</worldbody>\n";
   if (!grippers.empty() && !out.pieces.empty()) {
     xml << "<equality>\n";
