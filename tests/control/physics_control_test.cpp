@@ -146,6 +146,27 @@ TEST(PhysicsControl, VacuumTooWeakForThePieceLetsItDropAndTheMotionFails) {
             cell.scene->world().pose(cell.scene->world().object("box1")).translation().z() - 0.05);
 }
 
+TEST(PhysicsControl, ParallelJawsHoldByFrictionAndLetGoOfAPieceTooHeavyForIt) {
+  // box1 weighs 24.5 N. Jaws clamping 14 N hold 2 x 0.8 x 14 = 22.4 N by friction: it slips out
+  // at once. Clamping 20 N (32 N) they carry it along its line and place it.
+  for (const double clamp : {14.0, 20.0}) {
+    scene::SceneDescription description = stacking_released_at("[0, 0, 0]");
+    scene::GripperDescription& jaws = description.grippers.front();
+    jaws.kind = scene::GripperKindName::parallel_jaw;
+    jaws.stroke = 0.35;
+    jaws.grip_force = clamp;
+    PhysicsCell cell(std::move(description));
+    const CommandStatus status = cell.run();
+    if (clamp == 14.0) {
+      EXPECT_EQ(status, CommandStatus::failed);
+      EXPECT_THAT(cell.reason, HasSubstr("box1 drops from gripper"));
+      EXPECT_THAT(cell.reason, HasSubstr("the jaws' friction holds 22.4 N"));
+    } else {
+      EXPECT_EQ(status, CommandStatus::succeeded) << cell.reason;
+    }
+  }
+}
+
 TEST(PhysicsControl, PieceKnockedByACarriedBoxIsReportedAndTheWorldModelHasItWhereItLies) {
   // A light, tall box3 in the way of box1's line, the collision guard off: box1 sweeps through
   // its top half.

@@ -3,13 +3,15 @@
 // MuJoCo model of the cell built from the world model is the plant, stepped at every control
 // cycle: the robots' joints are driven by a computed-torque servo tracking the commanded state,
 // workpieces are free bodies with their masses, fixtures and obstacles are static geometry, a
-// gripper holds by a weld (vacuum, and parallel jaws modelled the same way), gravity acts.
+// gripper holds by a weld (vacuum, and parallel jaws modelled the same way, their friction as the
+// weld's limit), gravity acts.
 //
 // The physics is the judge, so what it finds fails commands with the reason:
 //   - a tracking error above the limit, or a drive torque above the axis's published effort
 //     (saturation): the robot faults (SimControl::report_fault) and its execution fails;
 //   - a vacuum whose weld must pull more than the gripper's grip_force (its holding force; 0:
-//     unlimited) lets go: the piece drops;
+//     unlimited), or parallel jaws more than the friction of grip_force on both faces (2 x 0.8 x
+//     grip_force), let go while the piece touches nothing: it drops;
 //   - a held piece that slips from its gripper by more than slip_tolerance;
 //   - a contact deeper than 2 cm (a crash the kinematic model let through) stops the run, naming
 //     both objects;

@@ -141,6 +141,7 @@ struct PhysicsControl::Impl {
   /// of a millimetre): a crash, or the collision code failing; either way the run is not physics.
   void watch_contacts(double t);
   std::string geom_owner(int geom) const;
+  bool touches(int body) const;
   bool deep_contact_reported = false;
   int piece_of(const PhysicalObject* object) const;
   int grip_of(const Gripper& gripper) const;
@@ -362,10 +363,13 @@ void PhysicsControl::Impl::watch_holds(double t) {
   for (GripPlant& g : grips) {
     if (g.piece < 0) continue;
     Piece& p = pieces[static_cast<std::size_t>(g.piece)];
-    // A vacuum holds up to its holding force: the weld's force (its first three rows) beyond it
-    // and the piece drops.
-    const double holding = g.gripper->spec().grip_force;
-    if (g.gripper->kind() == GripperKind::Vacuum && holding > 0.0) {
+    // A vacuum holds up to its holding force, parallel jaws up to the friction of their clamping
+    // force on both faces: the weld's force (its first three rows) beyond it and the piece drops.
+    // Only while the piece touches nothing: pressed onto its target the gripper pushes, it does
+    // not pull (and what it hits on the way is a knock, a tracking error or a deep contact).
+    const bool vacuum = g.gripper->kind() == GripperKind::Vacuum;
+    const double holding = (vacuum ? 1.0 : 2.0 * physics_detail::kFriction) * g.gripper->spec().grip_force;
+    if (holding > 0.0 && !touches(p.body)) {
       double pull = 0.0;
       for (int row = 0; row < d->nefc; ++row)
         if (d->efc_type[row] == mjCNSTR_EQUALITY && d->efc_id[row] == g.weld) {
@@ -384,7 +388,8 @@ void PhysicsControl::Impl::watch_holds(double t) {
         }
         p.knocked = true;  // its fall is this failure
         std::string why = cat(p.object->name(), " drops from ", g.gripper->name(), " at ", time_label(t), ": it pulls ",
-                              number(pull), " N, the vacuum holds ", number(holding), " N");
+                              number(pull), vacuum ? " N, the vacuum holds " : " N, the jaws' friction holds ",
+                              number(holding), " N");
         fail(why);
         if (g.robot >= 0 && !robots[static_cast<std::size_t>(g.robot)].faulted) {
           robots[static_cast<std::size_t>(g.robot)].faulted = true;
@@ -407,6 +412,12 @@ void PhysicsControl::Impl::watch_holds(double t) {
       }
     }
   }
+}
+
+bool PhysicsControl::Impl::touches(int body) const {
+  for (int c = 0; c < d->ncon; ++c)
+    if (m->geom_bodyid[d->contact[c].geom1] == body || m->geom_bodyid[d->contact[c].geom2] == body) return true;
+  return false;
 }
 
 std::string PhysicsControl::Impl::geom_owner(int geom) const {

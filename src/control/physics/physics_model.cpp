@@ -218,7 +218,7 @@ PhysicsModel write_physics_model(const World& world, const std::vector<const Rob
       << "<compiler angle=\"radian\" inertiafromgeom=\"auto\" boundmass=\"0.001\" boundinertia=\"1e-06\"/>\n"
       << "<option timestep=\"" << num(options.timestep) << "\" gravity=\"0 0 -9.81\" integrator=\"Euler\"/>\n"
       << "<size nconmax=\"" << contacts << "\" njmax=\"" << 4 * contacts + 12 * grippers.size() << "\"/>\n"
-      << "<default><geom friction=\"0.8 0.005 0.0001\" solref=\"0.004 1\"/>"
+      << "<default><geom friction=\"" << num(kFriction) << " 0.005 0.0001\" solref=\"0.004 1\"/>"
       << "<equality solref=\"0.02 1\"/></default>\n"
       << "<worldbody>\n<geom name=\"the floor#0\" type=\"plane\" size=\"0 0 1\" pos=\"0 0 " << num(floor) << "\"/>\n"
       << statics.str() << body.str() << "</worldbody>\n";

@@ -9,6 +9,10 @@
 
 namespace centric::physics_detail {
 
+/// Coulomb friction of every contact (MuJoCo's default is 1; 0.8 is closer to cardboard and
+/// painted steel) and of parallel jaws on a piece.
+constexpr double kFriction = 0.8;
+
 struct RobotNames {
   const Robot* robot = nullptr;
   std::vector<std::string> joints, actuators;  // one per axis
