@@ -110,6 +110,7 @@ set_target_properties(centric PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # not simulate physics does not link MuJoCo.
 add_library(centric_physics
   control/physics/physics_model.cpp
+  control/physics/physics_plant.cpp
   control/physics/physics_control.cpp
 )
 add_library(centric::physics ALIAS centric_physics)

@@ -63,12 +63,17 @@ struct PhysicsCell {
   PhysicsReport last;
 };
 
-/// The stacking scene with its task written in: box1's bottom onto box2's top + offset, released.
-scene::SceneDescription stacking_released_at(const std::string& offset) {
+/// scenes/stacking.yaml as text, to be edited.
+std::string stacking_text() {
   std::ifstream in(kScenes + "stacking.yaml");
   std::stringstream text;
   text << in.rdbuf();
-  std::string s = text.str();
+  return text.str();
+}
+
+/// The stacking scene with its task written in: box1's bottom onto box2's top + offset, released.
+scene::SceneDescription stacking_released_at(const std::string& offset) {
+  std::string s = stacking_text();
   const std::string task_line = "task_file: tasks/stacking.yaml";
   s.replace(s.find(task_line), task_line.size(),
             "task:\n  - move: {frame: box1/bottom, onto: box2/top, offset: {xyz: " + offset +
@@ -170,10 +175,7 @@ TEST(PhysicsControl, ParallelJawsHoldByFrictionAndLetGoOfAPieceTooHeavyForIt) {
 TEST(PhysicsControl, PieceKnockedByACarriedBoxIsReportedAndTheWorldModelHasItWhereItLies) {
   // A light, tall box3 in the way of box1's line, the collision guard off: box1 sweeps through
   // its top half.
-  std::ifstream in(kScenes + "stacking.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
+  std::string s = stacking_text();
   s.replace(s.find("workpieces:\n"), 12,
             "collisions: {policy: off}\nworkpieces:\n  - {name: box3, size: [0.12, 0.12, 0.4], mass: 0.3, "
             "pose: {xyz: [0.14, -0.33, 0.2]}}\n");
@@ -189,10 +191,7 @@ TEST(PhysicsControl, PieceKnockedByACarriedBoxIsReportedAndTheWorldModelHasItWhe
 }
 
 TEST(PhysicsControl, PiecesThatOverlapMoreThanAnyContactExplainsStopTheRunNamingBoth) {
-  std::ifstream in(kScenes + "stacking.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
+  std::string s = stacking_text();
   s.replace(s.find("xyz: [0.7, -0.35, 0.15]"), 23, "xyz: [0.7, -0.35, 0.12]");  // box2 3 cm into the floor
   s.replace(s.find("task_file: tasks/stacking.yaml"), 30, "task:\n  - move: {frame: box1/bottom, onto: box2/top}\n");
   PhysicsCell cell(scene::parse_scene(s, kScenes + "sunk.yaml"));
