@@ -94,14 +94,17 @@ PhysicsControl::Impl::Impl(World& w, SimControl& c, std::vector<const Robot*> ro
   const bool substepping = std::abs(ratio - std::round(ratio)) <= 1e-9 && std::round(ratio) >= 1.0;
   const bool skipping = std::abs(inverse - std::round(inverse)) <= 1e-9 && std::round(inverse) >= 1.0;
   if (!(options.timestep > 0.0) || !(substepping || skipping))
-    throw ControlError(cat("physics: the control cycle ", number(controller.cycle()), " s is no whole multiple or fraction of the timestep ",
-                           number(options.timestep), " s"));
+    throw ControlError(cat("physics: the control cycle ", number(controller.cycle()),
+                           " s is no whole multiple or fraction of the timestep ", number(options.timestep), " s"));
   substeps = substepping ? static_cast<int>(std::round(ratio)) : 1;
   cycles_per_step = substepping ? 1 : static_cast<int>(std::round(inverse));
   mju_user_warning = quiet;
   names = physics_detail::write_physics_model(world, robot_list, grippers, options);
-  m = compile(names.xml);
-  d = mj_makeData(m);
+  model.reset(compile(names.xml));
+  m = model.get();
+  data.reset(mj_makeData(m));
+  d = data.get();
+  if (d == nullptr) throw ControlError("physics: MuJoCo could not allocate the cell's data");
 
   for (const physics_detail::RobotNames& rn : names.robots) {
     RobotPlant r;
@@ -142,12 +145,6 @@ PhysicsControl::Impl::Impl(World& w, SimControl& c, std::vector<const Robot*> ro
       const std::string why = weld(g, piece_of(g.gripper->held()));
       if (!why.empty()) throw ControlError(cat("physics: ", why));
     }
-  totals.objects.resize(pieces.size());
-}
-
-PhysicsControl::Impl::~Impl() {
-  mj_deleteData(d);
-  mj_deleteModel(m);
 }
 
 int PhysicsControl::Impl::piece_of(const PhysicalObject* object) const {

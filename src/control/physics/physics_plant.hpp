@@ -10,6 +10,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <memory>
 #include <mutex>
 #include <string>
 #include <unordered_map>
@@ -47,14 +48,22 @@ struct PhysicsControl::Impl {
   };
 
   Impl(World& w, SimControl& c, std::vector<const Robot*> robots, std::vector<Gripper*> grippers, PhysicsOptions o);
-  ~Impl();
 
   World& world;
   SimControl& controller;
   const PhysicsOptions options;
   physics_detail::PhysicsModel names;
-  mjModel* m = nullptr;
-  mjData* d = nullptr;
+  // Owned here, so that they go also when the constructor throws after compiling.
+  struct ModelDeleter {
+    void operator()(mjModel* p) const { mj_deleteModel(p); }
+  };
+  struct DataDeleter {
+    void operator()(mjData* p) const { mj_deleteData(p); }
+  };
+  std::unique_ptr<mjModel, ModelDeleter> model;
+  std::unique_ptr<mjData, DataDeleter> data;
+  mjModel* m = nullptr;  // model.get()
+  mjData* d = nullptr;   // data.get()
   int substeps = 1;         // MuJoCo steps per control cycle, or
   int cycles_per_step = 1;  // control cycles per MuJoCo step
   long long cycles = 0;
