@@ -17,6 +17,7 @@
 #include "centric/control/deadline_pacer.hpp"
 #include "centric/control/sim_control.hpp"
 #include "centric/motion/joint_trajectory.hpp"
+#include "centric/robot/model_limits.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -38,11 +39,7 @@ using centric::Robot;
 
 constexpr int kFifoPriority = 80;
 
-std::vector<JointLimits> limits_of(const Robot& r) {
-  std::vector<JointLimits> out;
-  for (const auto& j : r.model().joints) out.push_back(j.limits);
-  return out;
-}
+std::vector<JointLimits> limits_of(const Robot& r) { return joint_limits(r.model()); }
 
 JointVector random_goal(const Robot& r, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-0.4, 0.4);

@@ -15,6 +15,7 @@
 //
 // Usage: physics [--summary] [--runs N] [--scene NAME ...]   (NAME: a file in scenes/)
 #include "centric/control/physics_control.hpp"
+#include "centric/scene/physics_factory.hpp"
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_parser.hpp"
 
@@ -43,21 +44,9 @@ struct Run {
 
 Run run_once(const scene::SceneDescription& description, bool physics) {
   PhysicsControl* plant = nullptr;
-  scene::ControlFactory factory;
-  if (physics)
-    factory = [&plant](scene::SceneCell& cell) -> std::unique_ptr<RobotControl> {
-      std::vector<const Robot*> robots;
-      for (const auto& r : cell.robots()) robots.push_back(r.get());
-      std::vector<Gripper*> grippers;
-      for (const auto& g : cell.grippers()) grippers.push_back(g.get());
-      PhysicsOptions o;
-      o.tracking_error_limit = cell.description().control.following_error_limit;
-      auto c = std::make_unique<PhysicsControl>(cell.world(), cell.control(), robots, grippers, o);
-      plant = c.get();
-      return c;
-    };
   const auto w0 = std::chrono::steady_clock::now();
-  scene::SceneCell cell(description, Pacing::as_fast_as_possible, factory);
+  scene::SceneCell cell(description, Pacing::as_fast_as_possible,
+                        physics ? scene::physics_factory(plant) : scene::ControlFactory{});
   scene::Task task = cell.make_task();
   const double t0 = cell.control().now();
   task.root->execute();

@@ -112,6 +112,7 @@ add_library(centric_physics
   control/physics/physics_model.cpp
   control/physics/physics_plant.cpp
   control/physics/physics_control.cpp
+  scene/physics_factory.cpp
 )
 add_library(centric::physics ALIAS centric_physics)
 target_link_libraries(centric_physics PUBLIC centric PRIVATE mujoco::mujoco $<BUILD_INTERFACE:centric_warnings>)

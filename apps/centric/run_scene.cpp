@@ -1,13 +1,13 @@
 #include "centric/run_scene.hpp"
 
 #include "centric/collision_monitor.hpp"
-#include "centric/control/physics_control.hpp"
 #include "centric/joints_svg.hpp"
 #include "centric/progress.hpp"
 #include "centric/recorder.hpp"
 #include "centric/replay_html.hpp"
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_error.hpp"
+#include "centric/scene/physics_factory.hpp"
 #include "centric/scene/scene_parser.hpp"
 #include "centric/step_tracker.hpp"
 #include "centric/summary_json.hpp"
@@ -55,22 +55,9 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
       }
       description.control.cycle = 1.0 / options.rate;
     }
-    scene::ControlFactory factory;
-    if (options.physics)
-      factory = [&physics](scene::SceneCell& cell) -> std::unique_ptr<RobotControl> {
-        std::vector<const Robot*> robots;
-        for (const auto& r : cell.robots()) robots.push_back(r.get());
-        std::vector<Gripper*> grippers;
-        for (const auto& g : cell.grippers()) grippers.push_back(g.get());
-        PhysicsOptions o;
-        o.tracking_error_limit = cell.description().control.following_error_limit;
-        auto control = std::make_unique<PhysicsControl>(cell.world(), cell.control(), std::move(robots),
-                                                        std::move(grippers), o);
-        physics = control.get();
-        return control;
-      };
-    scene = std::make_unique<scene::SceneCell>(
-        std::move(description), options.realtime ? Pacing::wall_time : Pacing::as_fast_as_possible, std::move(factory));
+    scene = std::make_unique<scene::SceneCell>(std::move(description),
+                                               options.realtime ? Pacing::wall_time : Pacing::as_fast_as_possible,
+                                               options.physics ? scene::physics_factory(physics) : scene::ControlFactory{});
     task = scene->make_task();
   } catch (const scene::SceneError& e) {
     err << e.what() << '\n';
@@ -183,7 +170,7 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
   report.timeline = scene->timeline_log();
   if (physics) {
     report.physics = physics->report();
-    const PhysicsOptions tolerances;
+    const PhysicsOptions& tolerances = physics->options();
     for (const PhysicsObjectReport& o : report.physics->objects)
       if (report.succeeded &&
           (o.position_error > tolerances.position_tolerance || o.orientation_error > tolerances.orientation_tolerance)) {

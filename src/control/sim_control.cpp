@@ -2,6 +2,8 @@
 // stop/cancel requests, state, fault injection. The cycle itself is in sim_control_cycle.cpp.
 #include "centric/control/sim_control.hpp"
 
+#include "centric/robot/model_limits.hpp"
+
 #include "control_messages.hpp"
 #include "sim_control_impl.hpp"
 
@@ -111,7 +113,7 @@ void SimControl::add(const Robot& robot) {
   auto e = std::make_unique<Impl::RobotEntry>();
   e->robot = &robot;
   for (int i = 1; i <= robot.dof(); ++i) e->links.push_back(robot.link(i));
-  for (const JointModel& j : robot.model().joints) e->limits.push_back(j.limits);
+  e->limits = joint_limits(robot.model());
   e->q = robot.joint_positions();
   e->qd = JointVector::Zero(robot.dof());
   e->qdd = JointVector::Zero(robot.dof());

@@ -2,6 +2,7 @@
 
 #include "centric/error.hpp"
 #include "centric/motion/cartesian_error.hpp"
+#include "centric/robot/model_limits.hpp"
 
 #include <Eigen/LU>
 
@@ -259,8 +260,7 @@ BlendedMotion blend(const Trajectory& first, const Trajectory& second, double ra
 
 BlendedMotion blend(const Trajectory& first, const Trajectory& second, const Kinematics& kinematics, const Pose& X_FT,
                     double radius, const BlendOptions& options) {
-  std::vector<JointLimits> limits;
-  for (const JointModel& j : kinematics.model().joints) limits.push_back(j.limits);
+  const std::vector<JointLimits> limits = joint_limits(kinematics.model());
   check(first, second, radius, limits, options);
   const Eigen::Vector3d p_via = (kinematics.flange_pose(first.goal()) * X_FT).translation();
   return blend_by(first, second, limits, radius, options, [&](const JointVector& q) {

@@ -4,6 +4,7 @@
 #include "centric/motion/cartesian_error.hpp"
 #include "centric/robot/analytic_ik.hpp"
 #include "centric/robot/inverse_kinematics.hpp"
+#include "centric/robot/model_limits.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -467,10 +468,7 @@ SynchronizedCartesianMotion follow_paths(std::span<const CartesianTask> tasks, c
     if (worst.factor >= 1.0) {
       // The knots are the control cycles, so validate() should agree; it has the last word.
       for (std::size_t t = 0; t < tasks.size() && worst.factor >= 1.0; ++t) {
-        const auto& joints = tasks[t].kinematics->model().joints;
-        std::vector<JointLimits> limits;
-        for (const JointModel& j : joints) limits.push_back(j.limits);
-        const TrajectoryViolation v = validate(trajectories[t], limits, o.cycle);
+        const TrajectoryViolation v = validate(trajectories[t], joint_limits(tasks[t].kinematics->model()), o.cycle);
         if (v.ok()) continue;
         double s = 0.0, sd = 0.0, sdd = 0.0;  // where on the path
         profile.at(v.time, s, sd, sdd);

@@ -3,6 +3,7 @@
 #include "centric/control/stop_ramp.hpp"
 #include "centric/motion/time_shift.hpp"
 #include "centric/planning/motion_guard.hpp"
+#include "centric/robot/model_limits.hpp"
 #include "centric/robot/robot.hpp"
 #include "internal/concat.hpp"
 #include "wall_time.hpp"
@@ -15,12 +16,6 @@
 namespace centric {
 
 namespace {
-
-std::vector<JointLimits> model_limits(const Robot& robot) {
-  std::vector<JointLimits> out;
-  for (const JointModel& j : robot.model().joints) out.push_back(j.limits);
-  return out;
-}
 
 // The control time a watched motion's time 0 is at (a pending one starts at the next cycle).
 double start_of(const MotionGuard::Watched& w, double next_cycle) {
@@ -44,11 +39,11 @@ std::vector<Trajectory> predicted_stop(const MotionGuard::Watched& w, double tau
     return out;
   }
   if (w.robots.size() == 1 && w.trajectories[0].profiles() && tau < w.trajectories[0].duration()) {
-    out.emplace_back(plan_stop(*w.trajectories[0].profiles(), tau, model_limits(*w.robots[0])));
+    out.emplace_back(plan_stop(*w.trajectories[0].profiles(), tau, joint_limits(w.robots[0]->model())));
     return out;
   }
   std::vector<std::vector<JointLimits>> limits;
-  for (const Robot* r : w.robots) limits.push_back(model_limits(*r));
+  for (const Robot* r : w.robots) limits.push_back(joint_limits(r->model()));
   std::vector<StopMotion> motions;
   for (std::size_t i = 0; i < w.robots.size(); ++i) motions.push_back({&w.trajectories[i], limits[i]});
   StopPlan plan = plan_stop(motions, tau, cycle);

@@ -2,6 +2,7 @@
 
 #include "centric/planning/motion_guard.hpp"
 #include "centric/robot/analytic_ik.hpp"
+#include "centric/robot/model_limits.hpp"
 #include "centric/robot/reach.hpp"
 
 #include "centric/control/robot_control.hpp"
@@ -19,12 +20,6 @@ namespace centric {
 namespace {
 
 using internal::kg;
-
-std::vector<JointLimits> limits_of(const Robot& robot) {
-  std::vector<JointLimits> limits;
-  for (const JointModel& j : robot.model().joints) limits.push_back(j.limits);
-  return limits;
-}
 
 }  // namespace
 
@@ -272,7 +267,7 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
       note(internal::cat("cannot reach the retreat from ", piece.name(), " at ", site.frame, " at the place pose"));
       continue;
     }
-    const auto limits = limits_of(*m.robot);
+    const auto limits = joint_limits(m.robot->model());
     Candidate c;
     c.manipulator = m;
     c.site = site.frame;

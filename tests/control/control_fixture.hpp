@@ -5,6 +5,7 @@
 #include "centric/control/sim_control.hpp"
 #include "centric/motion/axis_profile.hpp"
 #include "centric/motion/joint_trajectory.hpp"
+#include "centric/robot/model_limits.hpp"
 #include "centric/robot/robot.hpp"
 
 #include <gtest/gtest.h>
@@ -22,11 +23,7 @@ inline constexpr bool kSanitized = true;
 inline constexpr bool kSanitized = false;
 #endif
 
-inline std::vector<JointLimits> limits_of(const Robot& r) {
-  std::vector<JointLimits> out;
-  for (const JointModel& j : r.model().joints) out.push_back(j.limits);
-  return out;
-}
+inline std::vector<JointLimits> limits_of(const Robot& r) { return joint_limits(r.model()); }
 
 inline JointTrajectory ptp(const Robot& r, const JointVector& from, const JointVector& to) {
   return plan_ptp(from, to, limits_of(r));

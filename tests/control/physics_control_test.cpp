@@ -4,7 +4,9 @@
 // drive too weak for the motion).
 #include "centric/control/physics_control.hpp"
 #include "centric/motion/joint_trajectory.hpp"
+#include "centric/robot/model_limits.hpp"
 #include "centric/robot/urdf_import.hpp"
+#include "centric/scene/physics_factory.hpp"
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_parser.hpp"
 
@@ -28,19 +30,9 @@ struct PhysicsCell {
   PhysicsControl* physics = nullptr;
   std::unique_ptr<scene::SceneCell> scene;
 
-  explicit PhysicsCell(scene::SceneDescription description) {
-    scene = std::make_unique<scene::SceneCell>(std::move(description), Pacing::as_fast_as_possible,
-                                               [this](scene::SceneCell& cell) -> std::unique_ptr<RobotControl> {
-                                                 std::vector<const Robot*> robots;
-                                                 for (const auto& r : cell.robots()) robots.push_back(r.get());
-                                                 std::vector<Gripper*> grippers;
-                                                 for (const auto& g : cell.grippers()) grippers.push_back(g.get());
-                                                 auto c = std::make_unique<PhysicsControl>(cell.world(), cell.control(),
-                                                                                           robots, grippers);
-                                                 physics = c.get();
-                                                 return c;
-                                               });
-  }
+  explicit PhysicsCell(scene::SceneDescription description)
+      : scene(std::make_unique<scene::SceneCell>(std::move(description), Pacing::as_fast_as_possible,
+                                                 scene::physics_factory(physics))) {}
   /// Runs the task; its final status.
   CommandStatus run() {
     scene::Task task = scene->make_task();
@@ -112,7 +104,7 @@ TEST(PhysicsControl, StackedBoxRestsOnTheOtherWhereTheKinematicModelPutItAndStay
   EXPECT_LT(r.max_tracking_error, 0.01);  // ... within the drive's limit
   EXPECT_GT(r.max_torque_ratio, 0.05);
   EXPECT_LT(r.max_torque_ratio, 1.0);
-  EXPECT_NEAR(r.simulated_time, cell.scene->control().now() - 0.0, 0.01);
+  EXPECT_NEAR(r.simulated_time, cell.scene->control().now(), 0.01);  // physics ran all the way
   EXPECT_THAT(cell.physics->model_xml(), HasSubstr("<freejoint/>"));
 }
 
@@ -221,9 +213,7 @@ TEST(PhysicsControl, DriveTooWeakForTheMotionSaturatesAndFailsTheExecution) {
   const JointVector start = robot.joint_positions();
   JointVector goal = start;
   goal[0] += 0.5;
-  std::vector<JointLimits> limits;
-  for (const JointModel& j : model.joints) limits.push_back(j.limits);
-  Execution e = physics.execute(robot, Trajectory(plan_ptp(start, goal, limits)));
+  Execution e = physics.execute(robot, Trajectory(plan_ptp(start, goal, joint_limits(model))));
   EXPECT_EQ(e.wait(), ExecutionStatus::failed);
   EXPECT_THAT(e.reason(), HasSubstr("weak joint"));
   EXPECT_THAT(e.reason(), HasSubstr("saturates"));

@@ -4,6 +4,7 @@
 #include "centric/control/stop_ramp.hpp"
 
 #include "centric/error.hpp"
+#include "centric/robot/model_limits.hpp"
 #include "centric/robot/robot_model.hpp"
 
 #include <gtest/gtest.h>
@@ -16,11 +17,7 @@ namespace {
 
 constexpr double kDt = 1e-3;
 
-std::vector<JointLimits> ur10e_limits() {
-  std::vector<JointLimits> out;
-  for (const JointModel& j : RobotModel::builtin("ur10e").joints) out.push_back(j.limits);
-  return out;
-}
+std::vector<JointLimits> ur10e_limits() { return joint_limits(RobotModel::builtin("ur10e")); }
 
 JointVector vec(std::initializer_list<double> v) {
   JointVector q(static_cast<Eigen::Index>(v.size()));

@@ -4,6 +4,7 @@
 
 #include "centric/motion/cartesian_motion.hpp"
 #include "centric/robot/kinematics.hpp"
+#include "centric/robot/model_limits.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -42,10 +43,6 @@ inline PathDeviation deviation(const Kinematics& kin, const Pose& X_FT, const Tr
   return d;
 }
 
-inline std::vector<JointLimits> model_limits(const Kinematics& kin) {
-  std::vector<JointLimits> l;
-  for (const JointModel& j : kin.model().joints) l.push_back(j.limits);
-  return l;
-}
+inline std::vector<JointLimits> model_limits(const Kinematics& kin) { return joint_limits(kin.model()); }
 
 }  // namespace centric::test_support

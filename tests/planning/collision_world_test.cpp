@@ -8,6 +8,7 @@
 
 #include "centric/motion/joint_trajectory.hpp"
 #include "centric/robot/gripper.hpp"
+#include "centric/robot/model_limits.hpp"
 #include "centric/robot/robot.hpp"
 #include "centric/world/workpiece.hpp"
 #include "centric/world/world.hpp"
@@ -126,8 +127,7 @@ TEST(CollisionWorld, IsFreeAgreesWithTheWorldMovedThereAtRandomConfigurations) {
 TEST(CollisionWorld, APtpIsCheckedDenselyAndTheFirstCollisionIsTimed) {
   ArmCell c;
   CollisionWorld cw(c.world, {&c.robot});
-  std::vector<JointLimits> limits;
-  for (const JointModel& j : c.robot.model().joints) limits.push_back(j.limits);
+  const std::vector<JointLimits> limits = joint_limits(c.robot.model());
   const JointVector home = c.robot.joint_positions();
   JointVector aside = home, round = home;
   aside[0] = 0.5;

@@ -6,6 +6,7 @@
 #include "centric/error.hpp"
 #include "centric/motion/joint_trajectory.hpp"
 #include "centric/motion/waypoint_motion.hpp"
+#include "centric/robot/model_limits.hpp"
 
 #include "arm_cell.hpp"
 #include "support/test_support.hpp"
@@ -19,11 +20,7 @@
 namespace centric {
 namespace {
 
-std::vector<JointLimits> limits_of(const Robot& robot) {
-  std::vector<JointLimits> out;
-  for (const JointModel& j : robot.model().joints) out.push_back(j.limits);
-  return out;
-}
+std::vector<JointLimits> limits_of(const Robot& robot) { return joint_limits(robot.model()); }
 
 // The box's eight corners and every link origin, in the world, with the robot at q.
 std::vector<Eigen::Vector3d> moving_points(ArmCell& c, const JointVector& q) {

@@ -116,6 +116,8 @@ class PhysicsControl final : public RobotControl {
   Pose physics_pose(const PhysicalObject& workpiece) const;
   /// The MJCF the model was compiled from.
   const std::string& model_xml() const;
+  /// What it was built with (tolerances, limits).
+  const PhysicsOptions& options() const;
 
   struct Impl;
 

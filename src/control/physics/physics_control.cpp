@@ -173,4 +173,6 @@ Pose PhysicsControl::physics_pose(const PhysicalObject& workpiece) const {
 
 const std::string& PhysicsControl::model_xml() const { return impl_->names.xml; }
 
+const PhysicsOptions& PhysicsControl::options() const { return impl_->options; }
+
 }  // namespace centric

@@ -378,18 +378,15 @@ void PhysicsControl::Impl::watch_contacts(double t) {
 void PhysicsControl::Impl::step(double t) {
   if (++cycles % cycles_per_step != 0) return;
   const auto start = std::chrono::steady_clock::now();
-  std::vector<RobotState> now;
-  now.reserve(robots.size());
-  for (const RobotPlant& r : robots) now.push_back(controller.state(*r.robot));
   std::lock_guard lock(mutex);
   for (int s = 0; s < substeps; ++s) {
     mj_step1(m, d);
     servo();
     mj_step2(m, d);
   }
-  for (std::size_t ri = 0; ri < robots.size(); ++ri) {
-    RobotPlant& r = robots[ri];
-    r.command = now[ri];
+  for (RobotPlant& r : robots) {
+    // This cycle's command: what the step just ran towards, the next step's reference.
+    r.command = controller.state(*r.robot);
     if (!r.command.fault.empty()) r.faulted = true;  // the control knows: one reason is enough
     for (std::size_t i = 0; i < r.qpos.size(); ++i) {
       const double e = std::abs(r.command.q[static_cast<Eigen::Index>(i)] - d->qpos[r.qpos[i]]);
