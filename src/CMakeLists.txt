@@ -18,7 +18,10 @@ add_library(centric
   robot/inverse_kinematics.cpp
   robot/kinematics.cpp
   robot/model_file.cpp
+  robot/limit_defaults.cpp
+  robot/payload_estimate.cpp
   robot/reach.cpp
+  robot/resource_path.cpp
   robot/robot.cpp
   robot/robot_model.cpp
   robot/urdf_import.cpp
@@ -63,6 +66,7 @@ add_library(centric
   command/shared_hold.cpp
   command/robot_strategy.cpp
   command/transformation.cpp
+  scene/robot_model_loader.cpp
   scene/scene_cell.cpp
   scene/scene_error.cpp
   scene/scene_names.cpp

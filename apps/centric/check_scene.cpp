@@ -30,6 +30,8 @@ int check_scene(const std::string& path, std::ostream& out, std::ostream& err) {
   out << path << ": ok: scene '" << d.name << "', " << d.robots.size() << " robot(s), " << d.grippers.size()
       << " gripper(s), " << d.workpieces.size() << " workpiece(s), " << d.fixtures.size() << " fixture(s) and obstacle(s), "
       << d.frames.size() << " frame(s), " << scene->make_task().steps.size() << " task step(s)\n";
+  // What the cell relies on that its files do not say (a URDF's missing limits, say).
+  for (const std::string& line : scene->defaults_used()) out << path << ": default: " << line << '\n';
   return exit_ok;
 }
 

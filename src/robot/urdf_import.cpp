@@ -1,13 +1,17 @@
 #include "centric/robot/urdf_import.hpp"
 
+#include "centric/robot/limit_defaults.hpp"
+#include "centric/robot/resource_path.hpp"
 #include "centric/robot/robot_errors.hpp"
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <set>
 #include <sstream>
 
 namespace centric {
@@ -62,7 +66,9 @@ Pose to_pose(const urdf::Pose& p) {
   return Pose(Eigen::Quaterniond(w, x, y, z).normalized(), Eigen::Vector3d(p.position.x, p.position.y, p.position.z));
 }
 
-std::optional<Shape> to_shape(const urdf::Geometry& g, const std::filesystem::path& folder) {
+// The shape of a URDF geometry; a mesh's file resolved and found on disk (ModelError naming the
+// link's line and every path tried otherwise).
+Shape to_shape(const urdf::Geometry& g, const ResourceLookup& lookup, const std::string& link_where) {
   switch (g.type) {
     case urdf::Geometry::BOX: {
       const auto& b = static_cast<const urdf::Box&>(g);
@@ -76,21 +82,142 @@ std::optional<Shape> to_shape(const urdf::Geometry& g, const std::filesystem::pa
       return Sphere{static_cast<const urdf::Sphere&>(g).radius};
     case urdf::Geometry::MESH: {
       const auto& m = static_cast<const urdf::Mesh&>(g);
-      std::string file = m.filename;
-      const bool has_scheme = file.find("://") != std::string::npos;
-      if (!has_scheme && !file.empty() && std::filesystem::path(file).is_relative()) file = (folder / file).string();
-      return Mesh{file, {m.scale.x, m.scale.y, m.scale.z}};
+      try {
+        return Mesh{resolve_resource(m.filename, lookup), {m.scale.x, m.scale.y, m.scale.z}};
+      } catch (const ModelError& e) {
+        throw ModelError(link_where + ": " + e.what());
+      }
     }
   }
-  return std::nullopt;
+  throw ModelError(link_where + ": a collision geometry of unknown type");
 }
 
-void add_collision(LinkModel& link, const urdf::Link& from, const Pose& X_LinkFrom, const std::filesystem::path& folder) {
-  std::vector<urdf::CollisionSharedPtr> all = from.collision_array;
-  if (all.empty() && from.collision) all.push_back(from.collision);
-  for (const auto& c : all)
-    if (c && c->geometry)
-      if (auto shape = to_shape(*c->geometry, folder)) link.collision.push_back({*shape, X_LinkFrom * to_pose(c->origin)});
+// One link's motion at the position a branch off the chain is frozen in: 0, or the limit
+// nearest to it.
+Pose frozen_motion(const urdf::Joint& j) {
+  if (j.type == urdf::Joint::FIXED) return Pose::identity();
+  double q = 0.0;
+  if (j.limits && j.type != urdf::Joint::CONTINUOUS) q = std::clamp(0.0, j.limits->lower, std::max(j.limits->lower, j.limits->upper));
+  const Eigen::Vector3d axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z).normalized();
+  if (j.type == urdf::Joint::PRISMATIC) return Pose::from_translation(q * axis);
+  if (j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS)
+    return Pose::from_rotation(Eigen::Quaterniond(Eigen::AngleAxisd(q, axis)));
+  return Pose::identity();
+}
+
+// Builds the chain's RobotModel link by link: every URDF link on the chain, and every branch off
+// it (a hand's fingers, a `base` frame), adds its collision geometry to the model link it moves
+// with.
+class ChainBuilder {
+ public:
+  ChainBuilder(const urdf::ModelInterface& urdf, const std::string& xml, const std::string& source,
+               ResourceLookup lookup, std::set<std::string> chain_links)
+      : urdf_(urdf), xml_(xml), source_(source), lookup_(std::move(lookup)), chain_(std::move(chain_links)) {}
+
+  // `link` moves with the model's last link, at X_LinkFrom in its frame.
+  void add(LinkModel& to, const urdf::Link& link, const Pose& X_LinkFrom) {
+    std::vector<urdf::CollisionSharedPtr> all = link.collision_array;
+    if (all.empty() && link.collision) all.push_back(link.collision);
+    const std::string at = where(xml_, source_, "link", link.name);
+    for (const auto& c : all)
+      if (c && c->geometry) to.collision.push_back({to_shape(*c->geometry, lookup_, at), X_LinkFrom * to_pose(c->origin)});
+    for (const auto& child : link.child_joints) {
+      if (chain_.count(child->child_link_name)) continue;
+      const auto below = urdf_.getLink(child->child_link_name);
+      if (below) add(to, *below, X_LinkFrom * to_pose(child->parent_to_joint_origin_transform) * frozen_motion(*child));
+    }
+  }
+
+ private:
+  const urdf::ModelInterface& urdf_;
+  const std::string& xml_;
+  const std::string& source_;
+  ResourceLookup lookup_;
+  std::set<std::string> chain_;
+};
+
+// The only leaf below the base, or ModelError listing them all.
+urdf::LinkConstSharedPtr only_leaf(const urdf::LinkConstSharedPtr& base, const std::string& xml, const std::string& source) {
+  std::vector<urdf::LinkConstSharedPtr> todo{base};
+  std::vector<urdf::LinkConstSharedPtr> leaves;
+  while (!todo.empty()) {
+    auto l = todo.back();
+    todo.pop_back();
+    if (l->child_links.empty()) leaves.push_back(l);
+    for (const auto& c : l->child_links) todo.push_back(c);
+  }
+  if (leaves.size() == 1) return leaves.front();
+  std::string list;
+  for (const auto& l : leaves) list += (list.empty() ? "'" : ", '") + l->name + "'";
+  throw ModelError(where(xml, source, "link", base->name) + ": the tree below '" + base->name + "' branches into " +
+                   std::to_string(leaves.size()) + " leaves (" + list +
+                   "); name the link at the end of the arm with tip_link (e.g. its flange or tool0); "
+                   "branches off the chain (fingers, frames) move with the link they hang from");
+}
+
+// The joints from the base down to the tip.
+std::vector<urdf::JointConstSharedPtr> chain_between(const urdf::LinkConstSharedPtr& base, const urdf::LinkConstSharedPtr& tip,
+                                                     const std::string& xml, const std::string& source) {
+  std::vector<urdf::JointConstSharedPtr> chain;
+  for (auto l = tip; l->name != base->name; l = l->getParent()) {
+    if (!l->parent_joint || !l->getParent())
+      throw ModelError(where(xml, source, "link", tip->name) + ": tip link '" + tip->name + "' is not below base link '" +
+                       base->name + "'");
+    chain.push_back(l->parent_joint);
+  }
+  std::reverse(chain.begin(), chain.end());
+  return chain;
+}
+
+JointModel moving_joint(const urdf::Joint& j, const Pose& X_PJ, const std::string& at) {
+  if (j.type != urdf::Joint::REVOLUTE && j.type != urdf::Joint::CONTINUOUS && j.type != urdf::Joint::PRISMATIC)
+    throw ModelError(at + ": joint '" + j.name + "' is floating, planar or of unknown type; a chain needs revolute, "
+                                                  "continuous, prismatic or fixed joints");
+  if (j.mimic) throw ModelError(at + ": joint '" + j.name + "' mimics another joint; mimic joints are not supported in a chain");
+  JointModel jm;
+  jm.name = j.name;
+  jm.type = j.type == urdf::Joint::PRISMATIC ? JointType::Prismatic : JointType::Revolute;
+  jm.X_PJ = X_PJ;
+  const Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
+  if (!(axis.norm() > 1e-12)) throw ModelError(at + ": joint '" + j.name + "' has a zero axis");
+  jm.axis = axis.normalized();
+  if (j.type == urdf::Joint::CONTINUOUS) {
+    jm.limits.lower = -std::numeric_limits<double>::infinity();
+    jm.limits.upper = std::numeric_limits<double>::infinity();
+  } else {
+    if (!j.limits) throw ModelError(at + ": joint '" + j.name + "' has no <limit> element");
+    jm.limits.lower = j.limits->lower;
+    jm.limits.upper = j.limits->upper;
+  }
+  if (j.limits) {
+    jm.limits.velocity = j.limits->velocity;
+    jm.limits.effort = j.limits->effort;
+  }
+  return jm;
+}
+
+std::optional<MassProperties> mass_of(const urdf::Link& link) {
+  if (!link.inertial) return std::nullopt;
+  const auto& in = *link.inertial;
+  MassProperties mp;
+  mp.mass = in.mass;
+  const Pose X_LI = to_pose(in.origin);
+  mp.p_BCom = X_LI.translation();
+  Eigen::Matrix3d I;
+  I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  const Eigen::Matrix3d R = X_LI.rotation_matrix();
+  mp.I_Com = R * I * R.transpose();
+  return mp;
+}
+
+void apply_derivative_limits(RobotModel& m, const UrdfImportOptions& options, const std::string& source) {
+  for (const auto& [joint, limits] : options.derivative_limits) {
+    auto it = std::find_if(m.joints.begin(), m.joints.end(), [&](const JointModel& jm) { return jm.name == joint; });
+    if (it == m.joints.end())
+      throw ModelError(source + ": derivative limits given for joint '" + joint + "', which is not a moving joint of the chain");
+    it->limits.acceleration = limits.acceleration;
+    it->limits.jerk = limits.jerk;
+  }
 }
 
 }  // namespace
@@ -103,41 +230,13 @@ RobotModel import_urdf(const std::string& xml, const UrdfImportOptions& options,
   const std::string base_name = options.base_link.empty() ? urdf_model->getRoot()->name : options.base_link;
   const urdf::LinkConstSharedPtr base = urdf_model->getLink(base_name);
   if (!base) throw ModelError(source + ": base link '" + base_name + "' is not in the URDF");
+  urdf::LinkConstSharedPtr tip = options.tip_link.empty() ? only_leaf(base, xml, source) : urdf_model->getLink(options.tip_link);
+  if (!tip) throw ModelError(source + ": tip link '" + options.tip_link + "' is not in the URDF");
+  const std::vector<urdf::JointConstSharedPtr> chain = chain_between(base, tip, xml, source);
 
-  urdf::LinkConstSharedPtr tip;
-  if (options.tip_link.empty()) {
-    // The only leaf below the base.
-    std::vector<urdf::LinkConstSharedPtr> todo{base};
-    std::vector<std::string> leaves;
-    while (!todo.empty()) {
-      auto l = todo.back();
-      todo.pop_back();
-      if (l->child_links.empty()) {
-        leaves.push_back(l->name);
-        tip = l;
-      }
-      for (const auto& c : l->child_links) todo.push_back(c);
-    }
-    if (leaves.size() != 1) {
-      std::string list;
-      for (const auto& n : leaves) list += (list.empty() ? "'" : ", '") + n + "'";
-      throw ModelError(where(xml, source, "link", base_name) + ": the tree below '" + base_name + "' branches into " +
-                       std::to_string(leaves.size()) + " leaves (" + list + "); name the tip link of the chain");
-    }
-  } else {
-    tip = urdf_model->getLink(options.tip_link);
-    if (!tip) throw ModelError(source + ": tip link '" + options.tip_link + "' is not in the URDF");
-  }
-
-  // Joints from the tip up to the base.
-  std::vector<urdf::JointConstSharedPtr> chain;
-  for (auto l = tip; l->name != base_name; l = l->getParent()) {
-    if (!l->parent_joint || !l->getParent())
-      throw ModelError(where(xml, source, "link", tip->name) + ": tip link '" + tip->name + "' is not below base link '" +
-                       base_name + "'");
-    chain.push_back(l->parent_joint);
-  }
-  std::reverse(chain.begin(), chain.end());
+  std::set<std::string> chain_links{base->name};
+  for (const auto& j : chain) chain_links.insert(j->child_link_name);
+  ChainBuilder links(*urdf_model, xml, source, ResourceLookup{folder, options.package_paths}, chain_links);
 
   RobotModel m;
   m.name = options.name.empty() ? urdf_model->getName() : options.name;
@@ -145,68 +244,28 @@ RobotModel import_urdf(const std::string& xml, const UrdfImportOptions& options,
   m.source = source;
   m.payload = options.payload;
   m.links.push_back({base->name, {}, std::nullopt});
-  add_collision(m.links.back(), *base, Pose::identity(), folder);
+  links.add(m.links.back(), *base, Pose::identity());
 
   Pose pending = Pose::identity();  // fixed joints since the last moving one
   for (const auto& j : chain) {
-    const std::string at = where(xml, source, "joint", j->name);
     const Pose X_origin = to_pose(j->parent_to_joint_origin_transform);
     const auto child = urdf_model->getLink(j->child_link_name);
     if (j->type == urdf::Joint::FIXED) {
       pending = pending * X_origin;
-      add_collision(m.links.back(), *child, pending, folder);
+      links.add(m.links.back(), *child, pending);
       continue;
     }
-    if (j->type != urdf::Joint::REVOLUTE && j->type != urdf::Joint::CONTINUOUS && j->type != urdf::Joint::PRISMATIC)
-      throw ModelError(at + ": joint '" + j->name + "' is floating, planar or of unknown type; a chain needs revolute, "
-                                                     "continuous, prismatic or fixed joints");
-    if (j->mimic) throw ModelError(at + ": joint '" + j->name + "' mimics another joint; mimic joints are not supported in a chain");
-    JointModel jm;
-    jm.name = j->name;
-    jm.type = j->type == urdf::Joint::PRISMATIC ? JointType::Prismatic : JointType::Revolute;
-    jm.X_PJ = pending * X_origin;
-    const Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
-    if (!(axis.norm() > 1e-12)) throw ModelError(at + ": joint '" + j->name + "' has a zero axis");
-    jm.axis = axis.normalized();
-    if (j->type == urdf::Joint::CONTINUOUS) {
-      jm.limits.lower = -std::numeric_limits<double>::infinity();
-      jm.limits.upper = std::numeric_limits<double>::infinity();
-    } else {
-      if (!j->limits) throw ModelError(at + ": joint '" + j->name + "' has no <limit> element");
-      jm.limits.lower = j->limits->lower;
-      jm.limits.upper = j->limits->upper;
-    }
-    if (j->limits) {
-      jm.limits.velocity = j->limits->velocity;
-      jm.limits.effort = j->limits->effort;
-    }
-    if (auto it = options.derivative_limits.find(j->name); it != options.derivative_limits.end()) {
-      jm.limits.acceleration = it->second.acceleration;
-      jm.limits.jerk = it->second.jerk;
-    }
-    m.joints.push_back(jm);
-    m.links.push_back({child->name, {}, std::nullopt});
-    add_collision(m.links.back(), *child, Pose::identity(), folder);
-    if (child->inertial) {
-      const auto& in = *child->inertial;
-      MassProperties mp;
-      mp.mass = in.mass;
-      const Pose X_LI = to_pose(in.origin);
-      mp.p_BCom = X_LI.translation();
-      Eigen::Matrix3d I;
-      I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-      const Eigen::Matrix3d R = X_LI.rotation_matrix();
-      mp.I_Com = R * I * R.transpose();
-      m.links.back().mass = mp;
-    }
+    m.joints.push_back(moving_joint(*j, pending * X_origin, where(xml, source, "joint", j->name)));
+    m.links.push_back({child->name, {}, mass_of(*child)});
+    links.add(m.links.back(), *child, Pose::identity());
     pending = Pose::identity();
   }
   if (m.joints.empty())
     throw ModelError(source + ": no moving joint between '" + base_name + "' and '" + tip->name + "'");
   m.X_LF = pending;
-  for (const auto& [joint, limits] : options.derivative_limits)
-    if (std::none_of(m.joints.begin(), m.joints.end(), [&](const JointModel& jm) { return jm.name == joint; }))
-      throw ModelError(source + ": derivative limits given for joint '" + joint + "', which is not a moving joint of the chain");
+  apply_derivative_limits(m, options, source);
+  if (options.default_limits)
+    for (std::string& line : fill_missing_limits(m)) m.defaults.push_back(std::move(line));
   try {
     m.validate();
   } catch (const ModelError& e) {

@@ -1,14 +1,15 @@
 #include "centric/scene/scene_cell.hpp"
 
+#include "centric/planning/collision_world.hpp"
 #include "centric/planning/motion_guard.hpp"
 
 #include "centric/robot/robot_model.hpp"
-#include "centric/robot/urdf_import.hpp"
 #include "centric/scene/scene_error.hpp"
 #include "centric/task/pick_strategy.hpp"
 #include "centric/world/frame_errors.hpp"
 #include "centric/world/workpiece.hpp"
 #include "internal/concat.hpp"
+#include "scene/robot_model_loader.hpp"
 #include "scene/scene_problems.hpp"
 #include "scene/scene_timeline.hpp"
 #include "scene/static_object.hpp"
@@ -86,14 +87,12 @@ void SceneCell::build() {
     add_node({r.name, is_world(r.base.parent) ? "" : owner_of(r.base.parent), r.base.where, [&, r] {
                 const auto parent = resolve(r.base.parent, r.base.where);
                 if (!parent) return;
-                RobotModel model;
-                try {
-                  model = r.urdf.empty() ? RobotModel::builtin(r.model) : import_urdf_file(r.urdf_resolved);
-                } catch (const Error& e) {
-                  problems.add(r.model_where, internal::cat("robot '", r.name, "': ", e.what()));
-                  return;
-                }
-                auto robot = std::make_unique<Robot>(world_, r.name, std::move(model), *parent, r.base.pose);
+                auto loaded = detail::load_robot_model(r, problems);
+                if (!loaded) return;
+                if (description_.collisions.policy != CollisionPolicy::off)
+                  detail::require_collision_geometry(r, loaded->model, problems);
+                defaults_.insert(defaults_.end(), loaded->defaults.begin(), loaded->defaults.end());
+                auto robot = std::make_unique<Robot>(world_, r.name, std::move(loaded->model), *parent, r.base.pose);
                 if (r.joints) {
                   const auto& q = *r.joints;
                   if (static_cast<int>(q.size()) != robot->dof()) {
@@ -252,6 +251,8 @@ void SceneCell::build() {
   };
   for (std::size_t i = 0; i < nodes.size(); ++i) visit(i);
   problems.throw_if_any();
+  report_start_overlaps(problems);
+  problems.throw_if_any();
   std::vector<detail::Timeline::Event> events = detail::Timeline::check(description_, world_, problems);
   problems.throw_if_any();
 
@@ -296,6 +297,33 @@ void SceneCell::build() {
         std::make_shared<MotionGuard>(world_, std::move(robots), std::move(grippers), guard, std::move(obstacles)));
   }
   timeline_ = std::make_unique<detail::Timeline>(world_, *control_, cell_->motion_guard(), std::move(events));
+}
+
+// A cell whose bodies interpenetrate as built cannot exist: each such pair is a problem, at the
+// place in the file where the first of the two is written.
+void SceneCell::report_start_overlaps(Problems& problems) const {
+  std::vector<const Robot*> robots;
+  for (const auto& r : robots_) robots.push_back(r.get());
+  CollisionWorld collisions(world_, robots);
+  std::vector<const Gripper*> grippers;
+  for (const auto& g : grippers_) grippers.push_back(g.get());
+  collisions.track_grippers(std::move(grippers));
+  collisions.update();
+  for (const CollisionPair& pair : collisions.collisions())
+    problems.add(where_written(owner_of(pair.a)), internal::cat("the cell cannot exist as written: ", pair.describe(),
+                                                                " at the start (move one of them)"));
+}
+
+SourceLocation SceneCell::where_written(const std::string& object) const {
+  for (const auto& r : description_.robots)
+    if (r.name == object) return r.base.where;
+  for (const auto& g : description_.grippers)
+    if (g.name == object) return g.where;
+  for (const auto& w : description_.workpieces)
+    if (w.name == object) return w.where;
+  for (const auto& f : description_.fixtures)
+    if (f.name == object) return f.where;
+  return {description_.file, 0, 0};
 }
 
 std::vector<TimelineRecord> SceneCell::timeline_log() const { return timeline_->log(); }

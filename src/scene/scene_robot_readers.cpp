@@ -18,20 +18,78 @@ std::string resolve_relative_to(const std::string& directory, const std::string&
   return (std::filesystem::path(directory) / p).string();
 }
 
+
+// `urdf: FILE` or `urdf: {file, base_link, tip_link, package_paths: {package: folder}}`.
+std::optional<UrdfDescription> read_urdf(ElementContext& c, const MapReader& robot) {
+  const YAML::Node* node = robot.find("urdf");
+  if (!node) return std::nullopt;
+  UrdfDescription u;
+  if (node->IsScalar()) {
+    u.file = robot.string("urdf").value_or("");
+  } else {
+    const MapReader m(c.diagnostics, *node, robot.value_where("urdf"), cat("'urdf' of ", robot.what()),
+                      {"file", "base_link", "tip_link", "package_paths"});
+    if (!m.is_map()) return std::nullopt;
+    if (m.require("file")) u.file = m.string("file").value_or("");
+    u.base_link = m.string("base_link").value_or("");
+    u.tip_link = m.string("tip_link").value_or("");
+    if (const YAML::Node* packages = m.find("package_paths")) {
+      const MapReader p(c.diagnostics, *packages, m.value_where("package_paths"), cat("'package_paths' of ", robot.what()),
+                          MapReader::AnyKeys{});
+      for (std::string_view package : p.keys())
+        if (auto folder = p.string(package)) u.package_paths[std::string(package)] = resolve_relative_to(c.scene_directory, *folder);
+    }
+  }
+  if (u.file.empty()) return std::nullopt;
+  u.file_resolved = resolve_relative_to(c.scene_directory, u.file);
+  return u;
+}
+
+// One positive number for every joint, or a list of them (one per joint; the count is checked
+// against the model when the cell is built).
+std::vector<double> read_per_joint(const MapReader& m, std::string_view key) {
+  const YAML::Node* node = m.find(key);
+  if (!node) return {};
+  if (node->IsScalar()) {
+    const auto v = m.number(key, Range::positive);
+    return v ? std::vector<double>{*v} : std::vector<double>{};
+  }
+  const auto values = m.numbers(key);
+  if (!values || values->empty()) return {};
+  for (double v : *values)
+    if (!(v > 0.0)) {
+      m.diagnostics().error(m.value_where(key), cat("every value of '", key, "' of ", m.what(), " must be > 0"));
+      return {};
+    }
+  return *values;
+}
+
+LimitOverrides read_limits(ElementContext& c, const MapReader& robot) {
+  LimitOverrides l;
+  const YAML::Node* node = robot.find("limits");
+  if (!node) return l;
+  const MapReader m(c.diagnostics, *node, robot.value_where("limits"), cat("'limits' of ", robot.what()),
+                    {"velocity", "acceleration", "jerk"});
+  if (!m.is_map()) return l;
+  l.velocity = read_per_joint(m, "velocity");
+  l.acceleration = read_per_joint(m, "acceleration");
+  l.jerk = read_per_joint(m, "jerk");
+  return l;
+}
+
 }  // namespace
 
 RobotDescription read_robot(ElementContext& c, const YAML::Node& node, std::size_t index) {
   RobotDescription r;
   r.where = c.diagnostics.at(node);
   const MapReader m(c.diagnostics, node, r.where, element_label(node, "robot", index),
-                    {"name", "model", "urdf", "base", "joints"});
+                    {"name", "model", "urdf", "base", "joints", "limits", "payload"});
   if (!m.is_map()) return r;
   read_and_register_name(m, c.names, r.name);
   if (m.exclusive("model", "urdf") && !m.has("model") && !m.has("urdf"))
     c.diagnostics.error(m.where(), cat(m.what(), " has neither 'model' nor 'urdf' (give one)"));
   r.model = m.string("model").value_or("");
-  r.urdf = m.string("urdf").value_or("");
-  if (!r.urdf.empty()) r.urdf_resolved = resolve_relative_to(c.scene_directory, r.urdf);
+  r.urdf = read_urdf(c, m);
   r.model_where = m.value_where(m.has("urdf") ? "urdf" : "model");
   if (auto base = read_placement(m, "base"))
     r.base = *base;
@@ -39,6 +97,10 @@ RobotDescription read_robot(ElementContext& c, const YAML::Node& node, std::size
     r.base.where = r.where;
   r.joints = m.numbers("joints");
   r.joints_where = m.value_where("joints");
+  r.limits = read_limits(c, m);
+  r.limits_where = m.value_where("limits");
+  r.payload = m.number("payload", Range::non_negative);
+  r.payload_where = m.value_where("payload");
   return r;
 }
 

@@ -123,6 +123,13 @@ std::optional<double> read_number(Diagnostics& diagnostics, const YAML::Node& va
 
 MapReader::MapReader(Diagnostics& diagnostics, const YAML::Node& node, SourceLocation where, std::string what,
                      std::vector<std::string_view> allowed)
+    : MapReader(diagnostics, node, std::move(where), std::move(what), &allowed) {}
+
+MapReader::MapReader(Diagnostics& diagnostics, const YAML::Node& node, SourceLocation where, std::string what, AnyKeys)
+    : MapReader(diagnostics, node, std::move(where), std::move(what), nullptr) {}
+
+MapReader::MapReader(Diagnostics& diagnostics, const YAML::Node& node, SourceLocation where, std::string what,
+                     const std::vector<std::string_view>* allowed)
     : diagnostics_(&diagnostics), what_(std::move(what)), where_(std::move(where)) {
   if (!node.IsMap()) {
     diagnostics.error(where_, cat(what_, " must be a mapping, got ", describe(node)));
@@ -141,11 +148,12 @@ MapReader::MapReader(Diagnostics& diagnostics, const YAML::Node& node, SourceLoc
                                                  diagnostics.at(first->key_node).to_string(), ")"));
       continue;
     }
-    bool known = false;
-    for (std::string_view a : allowed) known = known || a == name;
+    bool known = !allowed;
+    if (allowed)
+      for (std::string_view a : *allowed) known = known || a == name;
     if (!known) {
       diagnostics.error(diagnostics.at(key),
-                        cat("unknown key ", quoted(name), " in ", what_, " (expected one of: ", join(allowed), ")"));
+                        cat("unknown key ", quoted(name), " in ", what_, " (expected one of: ", join(*allowed), ")"));
       continue;
     }
     entries_.push_back({name, key, kv.second});

@@ -66,6 +66,9 @@ class MapReader {
   /// by the caller since an empty value's own mark points past it).
   MapReader(Diagnostics& diagnostics, const YAML::Node& node, SourceLocation where, std::string what,
             std::vector<std::string_view> allowed);
+  /// A mapping whose keys are names the user chooses (package names, say): any key is accepted.
+  struct AnyKeys {};
+  MapReader(Diagnostics& diagnostics, const YAML::Node& node, SourceLocation where, std::string what, AnyKeys);
 
   bool is_map() const { return is_map_; }
   const std::string& what() const { return what_; }
@@ -96,6 +99,8 @@ class MapReader {
     std::string key;
     YAML::Node key_node, value;
   };
+  MapReader(Diagnostics& diagnostics, const YAML::Node& node, SourceLocation where, std::string what,
+            const std::vector<std::string_view>* allowed);
   const Entry* entry(std::string_view key) const;
   /// "'mass' of workpiece 'box1'".
   std::string subject(std::string_view key) const;

@@ -10,6 +10,13 @@ add_test(NAME app.cli_check_stacking COMMAND centric_cli check ${PROJECT_SOURCE_
 set_tests_properties(app.cli_check_stacking PROPERTIES PASS_REGULAR_EXPRESSION "stacking.yaml: ok: scene 'stacking'")
 add_test(NAME app.cli_frames_stacking COMMAND centric_cli frames ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml)
 set_tests_properties(app.cli_frames_stacking PROPERTIES PASS_REGULAR_EXPRESSION "box1/bottom")
+# A URDF robot of the user's own: check lists the defaults it relies on, run runs it checked.
+add_test(NAME app.cli_check_own_arm COMMAND centric_cli check ${PROJECT_SOURCE_DIR}/scenes/own_arm.yaml)
+set_tests_properties(app.cli_check_own_arm PROPERTIES PASS_REGULAR_EXPRESSION
+  "own_arm.yaml: default: robot 'arm': joint 'shoulder_pan_joint': acceleration 6.3 rad/s\\^2 \\(2 x velocity\\), jerk 63 rad/s\\^3.*own_arm.yaml: default: robot 'arm': payload [0-9.]+ kg")
+add_test(NAME app.cli_run_own_arm
+         COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/own_arm.yaml --quiet --collisions
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_own_arm)
 set_tests_properties(app.cli_run_stacking PROPERTIES FIXTURES_SETUP stacking_replay)
 
 # The real run's replay draws in a browser: ur10e's chain (base, 6 links, flange), the gripper

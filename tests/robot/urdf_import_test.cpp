@@ -16,6 +16,8 @@
 #include <random>
 #include <sstream>
 
+#include <unistd.h>
+
 namespace centric {
 namespace {
 
@@ -46,11 +48,33 @@ const char* kSmallArm = R"(<?xml version="1.0"?>
 </robot>
 )";
 
+// kSmallArm as a file beside its mesh (meshes must exist to import), once per process.
+struct TempFolder {
+  std::filesystem::path path;
+  explicit TempFolder(const std::string& name)
+      : path(std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path);
+    std::filesystem::create_directories(path);
+  }
+  ~TempFolder() { std::filesystem::remove_all(path); }
+};
+
+const std::filesystem::path& small_arm_file() {
+  static const TempFolder folder("centric_small_arm");
+  static const std::filesystem::path file = [] {
+    std::filesystem::create_directories(folder.path / "meshes");
+    std::ofstream(folder.path / "meshes" / "l2.stl") << "solid empty\nendsolid empty\n";
+    std::ofstream(folder.path / "small_arm.urdf") << kSmallArm;
+    return folder.path / "small_arm.urdf";
+  }();
+  return file;
+}
+
 TEST(UrdfImport, SmallArmKnownValues) {
   UrdfImportOptions options;
   options.payload = 3.0;
   options.derivative_limits["j1"] = JointLimits{.acceleration = 10, .jerk = 100};
-  const RobotModel m = import_urdf(kSmallArm, options, "/robots/small_arm.urdf");
+  const RobotModel m = import_urdf_file(small_arm_file().string(), options);
   ASSERT_EQ(m.dof(), 3);
   EXPECT_EQ(m.name, "small_arm");
   EXPECT_EQ(m.joints[0].name, "j1");
@@ -58,7 +82,13 @@ TEST(UrdfImport, SmallArmKnownValues) {
   EXPECT_EQ(m.joints[0].limits.lower, -3.0);
   EXPECT_EQ(m.joints[0].limits.acceleration, 10.0);
   EXPECT_EQ(m.joints[0].limits.jerk, 100.0);
-  EXPECT_EQ(m.joints[1].limits.acceleration, 0.0);  // not given
+  // Not given: the documented defaults, and said so.
+  EXPECT_EQ(m.joints[1].limits.acceleration, 6.0);  // 2 x velocity
+  EXPECT_EQ(m.joints[1].limits.jerk, 60.0);         // 10 x acceleration
+  EXPECT_EQ(m.joints[2].limits.acceleration, 1.0);
+  ASSERT_EQ(m.defaults.size(), 2u);
+  EXPECT_EQ(m.defaults[0], "joint 'j2': acceleration 6 rad/s^2 (2 x velocity), jerk 60 rad/s^3 (10 x acceleration)");
+  EXPECT_EQ(m.defaults[1], "joint 'j3': acceleration 1 m/s^2 (2 x velocity), jerk 10 m/s^3 (10 x acceleration)");
   EXPECT_TRUE(std::isinf(m.joints[1].limits.upper));
   EXPECT_EQ(m.joints[1].limits.velocity, 3.0);
   EXPECT_EQ(m.payload, 3.0);
@@ -73,7 +103,7 @@ TEST(UrdfImport, SmallArmKnownValues) {
   EXPECT_TRUE(m.links[0].collision[1].X_BG.is_approx(Pose::from_translation(0, 0, 0.15), 1e-15));
   const auto* mesh = std::get_if<Mesh>(&m.links[2].collision.at(0).shape);
   ASSERT_NE(mesh, nullptr);
-  EXPECT_EQ(mesh->path, "/robots/meshes/l2.stl");
+  EXPECT_EQ(std::filesystem::path(mesh->path), small_arm_file().parent_path() / "meshes" / "l2.stl");
   EXPECT_DOUBLE_EQ(mesh->scale.x(), 0.001);
   ASSERT_TRUE(m.links[3].mass.has_value());
   EXPECT_DOUBLE_EQ(m.links[3].mass->mass, 2.5);
@@ -95,7 +125,7 @@ TEST(UrdfImport, BaseAndTipSelectASubChain) {
   UrdfImportOptions options;
   options.base_link = "l1";
   options.tip_link = "l3";
-  const RobotModel m = import_urdf(kSmallArm, options);
+  const RobotModel m = import_urdf_file(small_arm_file().string(), options);
   ASSERT_EQ(m.dof(), 2);
   EXPECT_EQ(m.joints[0].name, "j2");
   EXPECT_EQ(m.links.front().name, "l1");
@@ -156,7 +186,82 @@ TEST(UrdfImport, ErrorsNameTheElement) {
 
   UrdfImportOptions typo;
   typo.derivative_limits["j9"] = JointLimits{.acceleration = 1, .jerk = 1};
-  EXPECT_TRUE(throws<ModelError>([&] { (void)import_urdf(kSmallArm, typo, "s.urdf"); }, {"'j9'", "not a moving joint"}));
+  EXPECT_TRUE(throws<ModelError>([&] { (void)import_urdf_file(small_arm_file().string(), typo); }, {"'j9'", "not a moving joint"}));
+}
+
+// A hand below the tip: its fixed frame and two prismatic fingers (one mimics the other) are
+// frozen at the fingers' zero and move with the last link.
+TEST(UrdfImport, BranchesOffTheChainMoveWithTheLinkTheyHangFrom) {
+  const std::string hand = R"(<robot name="h">
+<link name="base"/><link name="arm"/><link name="flange"/>
+<link name="palm"><collision><geometry><box size="0.1 0.1 0.02"/></geometry></collision></link>
+<link name="finger_a"><collision><origin xyz="0 0 0.03"/><geometry><box size="0.01 0.01 0.04"/></geometry></collision></link>
+<link name="finger_b"><collision><origin xyz="0 0 0.03"/><geometry><box size="0.01 0.01 0.04"/></geometry></collision></link>
+<joint name="j" type="revolute"><parent link="base"/><child link="arm"/><origin xyz="0 0 0.5"/><axis xyz="0 1 0"/>
+  <limit lower="-2" upper="2" velocity="1" effort="10"/></joint>
+<joint name="to_flange" type="fixed"><parent link="arm"/><child link="flange"/><origin xyz="0.4 0 0"/></joint>
+<joint name="to_palm" type="fixed"><parent link="flange"/><child link="palm"/><origin xyz="0 0 0.01" rpy="0 0 1.5707963267948966"/></joint>
+<joint name="ja" type="prismatic"><parent link="palm"/><child link="finger_a"/><origin xyz="0 0.02 0"/><axis xyz="0 1 0"/>
+  <limit lower="0.005" upper="0.04" velocity="0.1" effort="20"/></joint>
+<joint name="jb" type="prismatic"><parent link="palm"/><child link="finger_b"/><origin xyz="0 -0.02 0"/><axis xyz="0 -1 0"/>
+  <limit lower="0" upper="0.04" velocity="0.1" effort="20"/><mimic joint="ja"/></joint>
+</robot>)";
+  UrdfImportOptions options;
+  options.tip_link = "flange";
+  const RobotModel m = import_urdf(hand, options, "h.urdf");
+  ASSERT_EQ(m.dof(), 1);
+  EXPECT_TRUE(m.X_LF.is_approx(Pose::from_translation(0.4, 0, 0), 1e-15));
+  const auto& shapes = m.links.back().collision;
+  ASSERT_EQ(shapes.size(), 3u);
+  const Pose X_palm = Pose::from_xyz_rpy(0.4, 0, 0.01, 0, 0, kPi / 2);
+  EXPECT_TRUE(shapes[0].X_BG.is_approx(X_palm, 1e-12));
+  // Finger a at its lower limit (0 is outside its range), finger b at 0; the palm is turned 90°.
+  EXPECT_TRUE(shapes[1].X_BG.is_approx(X_palm * Pose::from_translation(0, 0.025, 0.03), 1e-12)) << shapes[1].X_BG;
+  EXPECT_TRUE(shapes[2].X_BG.is_approx(X_palm * Pose::from_translation(0, -0.02, 0.03), 1e-12)) << shapes[2].X_BG;
+}
+
+// package://, file:// and relative mesh names; a missing one names the link's line and each path tried.
+TEST(UrdfImport, MeshesAreFoundWhereRosWouldFindThem) {
+  const TempFolder root("centric_packages");
+  const auto package = root.path / "ws" / "src" / "cell_description";
+  std::filesystem::create_directories(package / "urdf");
+  std::filesystem::create_directories(package / "meshes");
+  std::filesystem::create_directories(root.path / "elsewhere" / "meshes");
+  for (const auto& f : {package / "meshes" / "a.stl", package / "urdf" / "b.stl", root.path / "elsewhere" / "meshes" / "a.stl"})
+    std::ofstream(f) << "solid x\nendsolid x\n";
+  const auto urdf = [&](const std::string& mesh) {
+    return "<robot name='m'>\n<link name='base'/>\n<link name='l'><collision><geometry><mesh filename='" + mesh +
+           "'/></geometry></collision></link>\n<joint name='j' type='revolute'><parent link='base'/><child link='l'/>"
+           "<axis xyz='0 0 1'/><limit lower='-1' upper='1' velocity='1' effort='1'/></joint>\n</robot>";
+  };
+  const auto mesh_of = [&](const std::string& mesh, const UrdfImportOptions& options = {}) {
+    std::ofstream(package / "urdf" / "m.urdf") << urdf(mesh);
+    const RobotModel m = import_urdf_file((package / "urdf" / "m.urdf").string(), options);
+    return std::filesystem::path(std::get<Mesh>(m.links.back().collision.at(0).shape).path);
+  };
+  EXPECT_EQ(mesh_of("package://cell_description/meshes/a.stl"), package / "meshes" / "a.stl");  // an ancestor folder
+  EXPECT_EQ(mesh_of("b.stl"), package / "urdf" / "b.stl");
+  EXPECT_EQ(mesh_of("file://" + (package / "meshes" / "a.stl").string()), package / "meshes" / "a.stl");
+  UrdfImportOptions given;
+  given.package_paths["cell_description"] = (root.path / "elsewhere").string();
+  EXPECT_EQ(mesh_of("package://cell_description/meshes/a.stl", given), root.path / "elsewhere" / "meshes" / "a.stl");
+  EXPECT_TRUE(throws<ModelError>([&] { (void)mesh_of("package://cell_description/meshes/gone.stl", given); },
+                                 {"m.urdf:3: mesh 'package://cell_description/meshes/gone.stl' not found; tried ",
+                                  (root.path / "elsewhere" / "meshes" / "gone.stl").string(),
+                                  (package / "meshes" / "gone.stl").string()}));
+  EXPECT_TRUE(throws<ModelError>([&] { (void)mesh_of("package://other_description/x.stl"); },
+                                 {"m.urdf:3", "'package://other_description/x.stl' not found"}));
+}
+
+TEST(UrdfImport, AJointWithoutVelocityLimitCannotGetDerivedLimits) {
+  const std::string slow = R"(<robot name="s"><link name="a"/><link name="b"/>
+<joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+<limit lower="-1" upper="1" velocity="0" effort="10"/></joint></robot>)";
+  EXPECT_TRUE(throws<ModelError>([&] { (void)import_urdf(slow, {}, "s.urdf"); },
+                                 {"joint 'j'", "has no velocity limit", "limits.velocity"}));
+  UrdfImportOptions raw;
+  raw.default_limits = false;
+  EXPECT_EQ(import_urdf(slow, raw, "s.urdf").joints.at(0).limits.acceleration, 0.0);
 }
 
 }  // namespace

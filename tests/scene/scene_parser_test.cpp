@@ -131,7 +131,7 @@ TEST(SceneParser, FullSceneReadsIntoTheExpectedValues) {
   const RobotDescription& ur = s.robots[0];
   EXPECT_EQ(ur.name, "ur10e");
   EXPECT_EQ(ur.model, "ur10e");
-  EXPECT_TRUE(ur.urdf.empty());
+  EXPECT_FALSE(ur.urdf.has_value());
   EXPECT_EQ(ur.base.parent, "");
   EXPECT_TRUE(ur.base.pose.is_approx(Pose::from_xyz_rpy(0, 0, 0.8, 0, 0, kPi / 2), kTol, kTol));
   ASSERT_TRUE(ur.joints.has_value());
@@ -141,8 +141,9 @@ TEST(SceneParser, FullSceneReadsIntoTheExpectedValues) {
   EXPECT_EQ(ur.joints_where.to_string(), "cells/full.yaml:10:13");
   const RobotDescription& arm = s.robots[1];
   EXPECT_TRUE(arm.model.empty());
-  EXPECT_EQ(arm.urdf, "models/arm.urdf");
-  EXPECT_EQ(arm.urdf_resolved, "cells/models/arm.urdf");  // next to the scene file
+  ASSERT_TRUE(arm.urdf.has_value());
+  EXPECT_EQ(arm.urdf->file, "models/arm.urdf");
+  EXPECT_EQ(arm.urdf->file_resolved, "cells/models/arm.urdf");  // next to the scene file
   EXPECT_EQ(arm.model_where.to_string(), "cells/full.yaml:12:11");
   EXPECT_FALSE(arm.joints.has_value());
   EXPECT_TRUE(arm.base.pose.is_approx(Pose::identity(), 0, 0));
@@ -348,9 +349,10 @@ timeline:
 
 TEST(SceneParser, AbsoluteUrdfPathsStayAsWritten) {
   const SceneDescription s = parse_scene("robots:\n  - {name: r, urdf: /opt/r.urdf}\n", "cells/t.yaml");
-  EXPECT_EQ(s.robots[0].urdf_resolved, "/opt/r.urdf");
+  ASSERT_TRUE(s.robots[0].urdf.has_value());
+  EXPECT_EQ(s.robots[0].urdf->file_resolved, "/opt/r.urdf");
   const SceneDescription here = parse_scene("robots:\n  - {name: r, urdf: r.urdf}\n", "t.yaml");
-  EXPECT_EQ(here.robots[0].urdf_resolved, "r.urdf");
+  EXPECT_EQ(here.robots[0].urdf.value().file_resolved, "r.urdf");
 }
 
 TEST(SceneParser, WorkpieceFramesMayBeNamedLikeFramesOfOtherObjects) {
@@ -788,7 +790,8 @@ task:
   ASSERT_EQ(d.size(), 3u);
   EXPECT_EQ(d[0].to_string(), "t.yaml:5:11: error: 'mass' of workpiece 'box1' must be > 0, got -2");
   EXPECT_EQ(d[1].to_string(),
-            "t.yaml:10:5: error: unknown key 'colour' in robot 'r' (expected one of: name, model, urdf, base, joints)");
+            "t.yaml:10:5: error: unknown key 'colour' in robot 'r' (expected one of: name, model, urdf, base, joints, "
+            "limits, payload)");
   EXPECT_EQ(d[2].to_string(), "t.yaml:12:41: error: 'speed' of move at task[0] must be in (0, 1], got 2");
   try {
     parse_scene(text, "t.yaml");

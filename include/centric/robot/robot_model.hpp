@@ -62,6 +62,9 @@ struct RobotModel {
   double reach = 0.0;            // published reach [m]
   std::optional<OpwParameters> opw;
   std::optional<UrParameters> ur;
+  /// What the description did not give and a documented default filled in, one line each
+  /// ("joint 'j1': acceleration 4.35 rad/s^2 (2 x velocity)"); `centric check` lists them.
+  std::vector<std::string> defaults;
 
   int dof() const { return static_cast<int>(joints.size()); }
   /// Throws ModelError naming the joint or link at fault.

@@ -1,8 +1,11 @@
 // URDF import: a serial chain of any URDF robot description as a RobotModel.
-// Fixed joints are folded into their neighbours; link collision geometry is kept (meshes with
-// their file names, relative paths resolved against the URDF's folder). URDF has no
-// acceleration or jerk limits and no rated payload: give them in the options, or they stay
-// "not given" (0).
+// Fixed joints are folded into their neighbours; branches off the chain (a hand's fingers, a
+// `base` or `tool0` frame) are frozen at their joints' zero (or the limit nearest to it) and
+// move with the link they hang from. Link collision geometry is kept; mesh files are resolved
+// (`package://`, `file://`, relative to the URDF's folder: resource_path.hpp) and must exist.
+// URDF has no acceleration or jerk limits and no rated payload: limits not given in the options
+// are filled with the documented defaults (limit_defaults.hpp, listed in RobotModel::defaults);
+// the payload stays as given (payload_estimate.hpp estimates one).
 #pragma once
 
 #include "centric/robot/robot_model.hpp"
@@ -14,11 +17,15 @@ namespace centric {
 
 struct UrdfImportOptions {
   std::string base_link;  // empty: the URDF's root link
-  std::string tip_link;   // empty: the only leaf below the base (an error if there are several)
+  std::string tip_link;   // empty: the only leaf below the base (an error listing them if there are several)
   std::string name;       // model id; empty: the URDF robot name
   double payload = 0.0;   // [kg]
   /// Per joint name: acceleration and jerk limits (other fields are ignored).
   std::map<std::string, JointLimits> derivative_limits;
+  /// Package name -> its folder, for `package://<package>/...` meshes.
+  std::map<std::string, std::string> package_paths;
+  /// Fill acceleration and jerk limits the URDF and derivative_limits leave out (limit_defaults.hpp).
+  bool default_limits = true;
 };
 
 /// Throws ModelError naming the file, the element (joint, link) and, where it can be found,

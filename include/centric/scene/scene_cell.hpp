@@ -58,6 +58,7 @@ struct TimelineRecord {
   int stopped = 0;    // running motions the motion guard stopped because of it
 };
 
+class Problems;
 namespace detail {
 class Timeline;
 }
@@ -102,6 +103,10 @@ class SceneCell {
   };
   const std::vector<Entry>& objects() const { return objects_; }
 
+  /// What the scene relies on that its files do not give: each default filled in (a URDF
+  /// robot's acceleration and jerk limits, its payload), one line each, for `centric check`.
+  const std::vector<std::string>& defaults_used() const { return defaults_; }
+
   /// What the timeline did so far (from any thread).
   std::vector<TimelineRecord> timeline_log() const;
   /// The obstacles the timeline puts down while the task runs (they are not in objects()).
@@ -113,12 +118,15 @@ class SceneCell {
 
  private:
   void build();
+  void report_start_overlaps(Problems& problems) const;
+  SourceLocation where_written(const std::string& object) const;
 
   SceneDescription description_;
   World world_;
   std::vector<std::unique_ptr<Robot>> robots_;
   std::vector<std::unique_ptr<Gripper>> grippers_;
   std::vector<Entry> objects_;
+  std::vector<std::string> defaults_;
   std::unique_ptr<SimControl> control_;
   ControlFactory control_factory_;
   std::unique_ptr<RobotControl> backend_;  // after the controller it wraps: it goes first

@@ -7,9 +7,11 @@
 
 #include "centric/math/pose.hpp"
 #include "centric/planning/collision_policy.hpp"
+#include "centric/robot/limit_defaults.hpp"
 
 #include <Eigen/Core>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -35,14 +37,24 @@ struct Placement {
   SourceLocation where;
 };
 
+/// `urdf:` of a robot: a file name, or {file, base_link, tip_link, package_paths}.
+struct UrdfDescription {
+  std::string file;           // as written (relative paths are relative to the scene file)
+  std::string file_resolved;  // absolute or relative to the working directory
+  std::string base_link;      // empty: the URDF's root
+  std::string tip_link;       // empty: the only leaf below the base
+  std::map<std::string, std::string> package_paths;  // package -> folder (resolved like file)
+};
+
 struct RobotDescription {
   std::string name;
   std::string model;  // built-in model name, or empty when `urdf` is given
-  std::string urdf;   // path as written (relative paths are relative to the scene file)
-  std::string urdf_resolved;  // absolute or relative to the working directory
+  std::optional<UrdfDescription> urdf;
   Placement base;
   std::optional<std::vector<double>> joints;  // initial positions [rad or m]; default: home
-  SourceLocation where, model_where, joints_where;
+  LimitOverrides limits;                      // over the model's own (limit_defaults.hpp)
+  std::optional<double> payload;              // rated payload [kg] over the model's own
+  SourceLocation where, model_where, joints_where, limits_where, payload_where;
 };
 
 enum class GripperKindName { vacuum, parallel_jaw };

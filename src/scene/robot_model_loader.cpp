@@ -1,0 +1,88 @@
+#include "scene/robot_model_loader.hpp"
+
+#include "centric/robot/limit_defaults.hpp"
+#include "centric/robot/payload_estimate.hpp"
+#include "centric/robot/urdf_import.hpp"
+#include "internal/concat.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+namespace centric::scene::detail {
+namespace {
+
+using internal::cat;
+
+std::string kilograms(double kg) {
+  std::ostringstream os;
+  os.precision(3);
+  os << kg << " kg";
+  return os.str();
+}
+
+RobotModel read_model(const RobotDescription& r) {
+  if (!r.urdf) return RobotModel::builtin(r.model);
+  UrdfImportOptions options;
+  options.base_link = r.urdf->base_link;
+  options.tip_link = r.urdf->tip_link;
+  options.package_paths = r.urdf->package_paths;
+  options.default_limits = false;  // the scene's limits go first
+  return import_urdf_file(r.urdf->file_resolved, options);
+}
+
+// The payload the entry gives, else the model's, else an estimate from the joint efforts.
+void settle_payload(const RobotDescription& r, LoadedRobotModel& loaded) {
+  RobotModel& m = loaded.model;
+  if (r.payload) {
+    m.payload = *r.payload;
+    return;
+  }
+  if (m.payload > 0.0) return;
+  const std::string who = cat("robot '", r.name, "': ");
+  if (const auto estimate = estimate_payload(m)) {
+    m.payload = *estimate;
+    loaded.defaults.push_back(cat(who, "payload ", kilograms(*estimate),
+                                  " (not given: estimated as half of what the joint efforts hold statically; give 'payload')"));
+  } else {
+    loaded.defaults.push_back(cat(who, "payload 0 kg (neither given nor estimable: the joints have no effort limits; "
+                                       "give 'payload', or the robot carries nothing)"));
+  }
+}
+
+}  // namespace
+
+std::optional<LoadedRobotModel> load_robot_model(const RobotDescription& r, Problems& problems) {
+  LoadedRobotModel loaded;
+  try {
+    loaded.model = read_model(r);
+  } catch (const Error& e) {
+    problems.add(r.model_where, cat("robot '", r.name, "': ", e.what()));
+    return std::nullopt;
+  }
+  try {
+    apply_limit_overrides(loaded.model, r.limits);
+  } catch (const Error& e) {
+    problems.add(r.limits_where, cat("robot '", r.name, "': ", e.what()));
+    return std::nullopt;
+  }
+  try {
+    for (const std::string& line : fill_missing_limits(loaded.model)) loaded.defaults.push_back(cat("robot '", r.name, "': ", line));
+  } catch (const Error& e) {
+    problems.add(r.model_where, cat("robot '", r.name, "': ", e.what()));
+    return std::nullopt;
+  }
+  settle_payload(r, loaded);
+  return loaded;
+}
+
+void require_collision_geometry(const RobotDescription& r, const RobotModel& model, Problems& problems) {
+  const bool any = std::any_of(model.links.begin(), model.links.end(), [](const LinkModel& l) { return !l.collision.empty(); });
+  if (any) return;
+  std::string links;
+  for (const LinkModel& l : model.links) links += (links.empty() ? "'" : ", '") + l.name + "'";
+  problems.add(r.model_where, cat("robot '", r.name, "' has no collision geometry (none of its links ", links,
+                                  " has any), so its motions cannot be checked; add <collision> elements to its "
+                                  "description, or set collisions: {policy: off}"));
+}
+
+}  // namespace centric::scene::detail

@@ -1,0 +1,198 @@
+// A user's own robot in a scene: a URDF package written the way public ones are
+// (support/demo_arm_package.hpp: a world root, base/ee_link/tool0 leaves, a hand with prismatic
+// fingers, package:// meshes, no acceleration or jerk limits, no payload) runs the same
+// pick-and-place task a built-in robot runs, with no keys beyond naming its tip; what the scene
+// relies on by default is listed; what is wrong is reported at its line.
+#include "centric/scene/scene_cell.hpp"
+#include "centric/scene/scene_error.hpp"
+#include "centric/scene/scene_parser.hpp"
+#include "support/demo_arm_package.hpp"
+#include "support/every_cycle.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <unistd.h>
+
+namespace centric::scene {
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+// Runs the cell's task, checked at every cycle by a CollisionWorld of its own; expects it done
+// with every `bottom` standing on its `top` and no collision or limit at any cycle.
+void run_and_expect_stacked(SceneCell& cell, const std::vector<std::pair<std::string, std::string>>& stacked) {
+  Task task = cell.make_task();
+  test::EveryCycle check(cell, {});
+  task.root->execute();
+  task.root->wait();
+  cell.control().wait_idle();
+  ASSERT_EQ(task.root->status(), CommandStatus::succeeded) << task.root->reason();
+  const FrameGraph& f = cell.world().frames();
+  for (const auto& [top, bottom] : stacked) {
+    const Pose e = f.lookup(f.id(top), f.id(bottom));
+    EXPECT_LE(e.translation().norm(), 1e-6) << bottom;
+    EXPECT_LE(angular_distance(e, Pose::identity()), 1e-6) << bottom;
+  }
+  EXPECT_GT(check.cycles(), 1000);
+  EXPECT_EQ(check.collisions(), 0u) << check.describe();
+  EXPECT_LE(check.velocity_ratio(), 1.0 + 1e-9);
+  EXPECT_LE(check.acceleration_ratio(), 1.0 + 1e-9);
+}
+
+class UrdfCell : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() / ("centric_urdf_cell_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    urdf_ = test_support::write_demo_arm_package(root_ / "src");
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  // The cell of scenes/variations/base.yaml sized for a 0.85 m arm; `urdf` is the robot's key.
+  std::string scene(const std::string& urdf, const std::string& extra = "") const {
+    return "scene: own-arm\nrobots:\n  - name: arm\n    urdf: " + urdf +
+           "\n    joints: [0.0, -1.9, 1.9, -1.5707963267948966, -1.5707963267948966, 0.0]\n" + extra +
+           "grippers:\n"
+           "  - {name: cup, kind: vacuum, mount: arm, tcp: {xyz: [0, 0, 0.12]}, mass: 0.4, size: [0.08, 0.08, 0.12], "
+           "max_payload: 4}\n"
+           "workpieces:\n"
+           "  - {name: box1, size: [0.2, 0.2, 0.15], mass: 1.5, pose: {xyz: [0.45, -0.3, 0.075]}}\n"
+           "  - {name: box2, size: [0.25, 0.25, 0.2], mass: 2.0, pose: {xyz: [0.4, 0.35, 0.1], rpy: [0, 0, 0.3]}}\n"
+           "task:\n  - move: {frame: box1/bottom, onto: box2/top}\n";
+  }
+  SceneDescription parse(const std::string& text) const { return parse_scene(text, (root_ / "cell.yaml").string()); }
+  // Every problem the parser and the cell's checks report, or "".
+  std::string problems_of(const std::string& text) const {
+    try {
+      SceneCell cell(parse(text));
+    } catch (const SceneError& e) {
+      return e.what();
+    }
+    return "";
+  }
+
+  fs::path root_, urdf_;
+};
+
+TEST_F(UrdfCell, ABranchingTreeWithoutTipListsTheLeavesAndNamesTheKey) {
+  const std::string what = problems_of((scene(urdf_.string())));
+  EXPECT_THAT(what, HasSubstr("demo_arm.urdf:"));
+  EXPECT_THAT(what, HasSubstr("the tree below 'world' branches into 4 leaves"));
+  for (const char* leaf : {"'base'", "'ee_link'", "'left_finger'", "'right_finger'"}) EXPECT_THAT(what, HasSubstr(leaf));
+  EXPECT_THAT(what, HasSubstr("tip_link"));
+}
+
+TEST_F(UrdfCell, LoadsWithItsTipAndFillsWhatTheUrdfDoesNotCarry) {
+  SceneCell cell(parse(scene("{file: " + urdf_.string() + ", tip_link: tool0}")));
+  const Robot& arm = *cell.robots().at(0);
+  ASSERT_EQ(arm.dof(), 6);
+  const RobotModel& m = arm.kinematics().model();
+  for (const JointModel& j : m.joints) {
+    EXPECT_DOUBLE_EQ(j.limits.acceleration, 2.0 * j.limits.velocity) << j.name;
+    EXPECT_DOUBLE_EQ(j.limits.jerk, 20.0 * j.limits.velocity) << j.name;
+  }
+  // The fingers and the hand move with the last link; the package's meshes were found.
+  const auto& last = m.links.back().collision;
+  ASSERT_EQ(last.size(), 4u);  // flange, hand, two fingers
+  for (const Geometry& g : last) {
+    const auto* mesh = std::get_if<Mesh>(&g.shape);
+    ASSERT_NE(mesh, nullptr);
+    EXPECT_TRUE(fs::is_regular_file(mesh->path)) << mesh->path;
+  }
+  // Said, one line each: six joints' limits and the payload.
+  const auto& defaults = cell.defaults_used();
+  ASSERT_EQ(defaults.size(), 7u);
+  EXPECT_THAT(defaults[0], HasSubstr("robot 'arm': joint 'shoulder_pan_joint': acceleration 6.3 rad/s^2 (2 x velocity)"));
+  EXPECT_THAT(defaults[0], HasSubstr("jerk 63 rad/s^3 (10 x acceleration)"));
+  EXPECT_THAT(defaults[6], HasSubstr("payload"));
+  EXPECT_GT(m.payload, 2.0);   // the task's boxes with the cup
+  EXPECT_LT(m.payload, 12.0);  // a UR5 is rated 5 kg
+}
+
+TEST_F(UrdfCell, RunsThePickAndPlaceTaskOfABuiltinRobot) {
+  SceneCell cell(parse(scene("{file: " + urdf_.string() + ", tip_link: tool0}")));
+  run_and_expect_stacked(cell, {{"box2/top", "box1/bottom"}});
+}
+
+TEST_F(UrdfCell, ScenesLimitsAndPayloadGoOverTheDefaults) {
+  const std::string extra = "    limits: {acceleration: 3.0, jerk: [30, 30, 30, 60, 60, 60], velocity: 2.0}\n    payload: 5\n";
+  SceneCell cell(parse(scene("{file: " + urdf_.string() + ", tip_link: tool0}", extra)));
+  const RobotModel& m = cell.robots().at(0)->kinematics().model();
+  EXPECT_DOUBLE_EQ(m.joints[0].limits.velocity, 2.0);
+  EXPECT_DOUBLE_EQ(m.joints[2].limits.acceleration, 3.0);
+  EXPECT_DOUBLE_EQ(m.joints[4].limits.jerk, 60.0);
+  EXPECT_DOUBLE_EQ(m.payload, 5.0);
+  EXPECT_TRUE(cell.defaults_used().empty());
+}
+
+TEST_F(UrdfCell, WrongLimitsAreReportedAtTheirLine) {
+  const std::string counted = problems_of((scene("{file: " + urdf_.string() + ", tip_link: tool0}",
+                                                      "    limits: {acceleration: [1, 2, 3]}\n")));
+  EXPECT_THAT(counted, HasSubstr("cell.yaml:6:"));
+  EXPECT_THAT(counted, HasSubstr("limits.acceleration gives 3 values for the 6 joints"));
+  const std::string faster = problems_of((scene("{file: " + urdf_.string() + ", tip_link: tool0}",
+                                                     "    limits: {velocity: 4}\n")));
+  EXPECT_THAT(faster, HasSubstr("limits.velocity 4 rad/s of joint 'shoulder_pan_joint' is above the model's own velocity limit 3.15"));
+  const std::string negative = problems_of((scene(urdf_.string(), "    limits: {jerk: -1}\n")));
+  EXPECT_THAT(negative, HasSubstr("'jerk' of 'limits' of robot 'arm' must be > 0"));
+}
+
+TEST_F(UrdfCell, AMissingMeshNamesTheUrdfLineAndThePathsTried) {
+  fs::remove(urdf_.parent_path().parent_path() / "meshes" / "hand.stl");
+  const std::string what = problems_of((scene("{file: " + urdf_.string() + ", tip_link: tool0}")));
+  const std::string urdf = test_support::demo_arm_urdf();
+  const auto line = 1 + std::count(urdf.begin(), urdf.begin() + static_cast<std::ptrdiff_t>(urdf.find("<link name=\"hand\">")), '\n');
+  EXPECT_THAT(what, HasSubstr("demo_arm.urdf:" + std::to_string(line) + ": mesh 'package://demo_arm_description/meshes/hand.stl' not found"));
+  EXPECT_THAT(what, HasSubstr((root_ / "src" / "demo_arm_description" / "meshes" / "hand.stl").string()));
+}
+
+TEST_F(UrdfCell, PackagePathsFindAPackageOutsideTheUrdfsFolder) {
+  // The URDF moved out of its package: only package_paths (relative to the scene) finds the meshes.
+  const fs::path moved = root_ / "robot.urdf";
+  fs::rename(urdf_, moved);
+  EXPECT_THAT(problems_of((scene("{file: robot.urdf, tip_link: tool0}"))), HasSubstr("not found"));
+  SceneCell cell(parse(scene("{file: robot.urdf, tip_link: tool0, package_paths: {demo_arm_description: src/demo_arm_description}}")));
+  const auto* mesh = std::get_if<Mesh>(&cell.robots().at(0)->kinematics().model().links.back().collision.at(0).shape);
+  ASSERT_NE(mesh, nullptr);
+  EXPECT_EQ(fs::path(mesh->path), (root_ / "src" / "demo_arm_description" / "meshes" / "flange.stl").lexically_normal());
+}
+
+TEST_F(UrdfCell, ARobotWithoutCollisionGeometryIsRefusedWhereMotionsAreChecked) {
+  std::ofstream(root_ / "bare.urdf") << R"(<robot name="bare"><link name="a"/><link name="b"/>
+    <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" velocity="1" effort="10"/></joint></robot>)";
+  const std::string text = "robots:\n  - {name: bare, urdf: bare.urdf}\n";
+  EXPECT_THAT(problems_of((text)), HasSubstr("robot 'bare' has no collision geometry (none of its links 'a', 'b' has any)"));
+  EXPECT_EQ(problems_of((text + "collisions: {policy: off}\n")), "");
+}
+
+TEST_F(UrdfCell, PiecesThatInterpenetrateAtTheStartAreRefused) {
+  const std::string text =
+      "robots:\n  - {name: r, model: ur10e}\n"
+      "workpieces:\n  - {name: a, size: [0.2, 0.2, 0.2], mass: 1, pose: {xyz: [0.8, 0, 0.1]}}\n"
+      "  - {name: b, size: [0.2, 0.2, 0.2], mass: 1, pose: {xyz: [0.8, 0.15, 0.1]}}\n";
+  const std::string what = problems_of((text));
+  EXPECT_THAT(what, HasSubstr("cell.yaml:4:"));
+  EXPECT_THAT(what, HasSubstr("the cell cannot exist as written: a and b: 50.0 mm deep at the start"));
+  // Touching is not interpenetrating: side by side, flush.
+  EXPECT_EQ(problems_of((text.substr(0, text.find("0.15")) + "0.2, 0.1]}}\n")), "");
+}
+
+// The shipped scene: the package's arm runs the variation matrix's task file (two boxes onto two
+// others), checked at every cycle, with the defaults it relies on listed.
+TEST(OwnArmScene, RunsTheVariationTaskFileWithTheUrdfArm) {
+  SceneCell cell(load_scene(std::string(CENTRIC_SOURCE_DIR) + "/scenes/own_arm.yaml"));
+  EXPECT_EQ(cell.defaults_used().size(), 7u);
+  run_and_expect_stacked(cell, {{"box2/top", "box1/bottom"}, {"box4/top", "box3/bottom"}});
+}
+
+}  // namespace
+}  // namespace centric::scene
