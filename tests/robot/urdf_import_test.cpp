@@ -1,6 +1,7 @@
 // URDF import: chains with fixed, revolute, continuous and prismatic joints, collision geometry,
 // and the errors of malformed or ambiguous descriptions.
 #include "centric/robot/kinematics.hpp"
+#include "centric/robot/payload_estimate.hpp"
 #include "centric/robot/robot_errors.hpp"
 #include "centric/robot/urdf_import.hpp"
 
@@ -262,6 +263,29 @@ TEST(UrdfImport, AJointWithoutVelocityLimitCannotGetDerivedLimits) {
   UrdfImportOptions raw;
   raw.default_limits = false;
   EXPECT_EQ(import_urdf(slow, raw, "s.urdf").joints.at(0).limits.acceleration, 0.0);
+}
+
+// The payload estimate for a URDF without one: the UR5's masses and torques (the demo package)
+// give about its rated 5 kg; the built-in models' torques alone give their rating within 2x.
+TEST(PayloadEstimate, IsCloseToTheRatedPayloadOfKnownArms) {
+  UrdfImportOptions options;
+  options.tip_link = "tool0";
+  const RobotModel demo = import_urdf_file(
+      std::string(CENTRIC_SOURCE_DIR) + "/models/demo_arm_description/urdf/demo_arm.urdf", options);
+  const auto estimate = estimate_payload(demo);
+  ASSERT_TRUE(estimate.has_value());
+  EXPECT_NEAR(*estimate, 5.0, 0.5);
+  EXPECT_DOUBLE_EQ(*estimate_payload(demo), *estimate);  // seeded: the same every time
+  for (const std::string& name : RobotModel::builtin_names()) {
+    const RobotModel m = RobotModel::builtin(name);
+    const auto e = estimate_payload(m);
+    ASSERT_TRUE(e.has_value()) << name;
+    EXPECT_GE(*e, 0.5 * m.payload) << name;
+    EXPECT_LE(*e, 2.0 * m.payload) << name;
+  }
+  RobotModel weak = demo;
+  for (JointModel& j : weak.joints) j.limits.effort = 0.0;
+  EXPECT_FALSE(estimate_payload(weak).has_value());
 }
 
 }  // namespace
