@@ -25,6 +25,9 @@ std::vector<ShapeSample> shapes_of(const std::vector<Geometry>& geometry) {
     } else if (const auto* sp = std::get_if<Sphere>(&g.shape)) {
       s.type = ShapeSample::Type::sphere;
       s.size = {sp->radius, sp->radius, sp->radius};
+    } else if (const auto* cap = std::get_if<Capsule>(&g.shape)) {
+      s.type = ShapeSample::Type::capsule;
+      s.size = {cap->radius, cap->radius, cap->length};
     } else {
       continue;  // meshes are not drawn yet
     }
@@ -96,8 +99,11 @@ Recorder::Recorder(scene::SceneCell& scene, int every)
       jt.max_acceleration = j.limits.acceleration;
       track.joints.push_back(std::move(jt));
     }
-    track.chain.push_back(add_body(robot->base(), "link", {}, false));
-    for (int i = 1; i <= robot->dof(); ++i) track.chain.push_back(add_body(robot->link(i), "link", {}, false));
+    // Each link drawn as its collision shapes, in the link's frame.
+    const auto& links = robot->model().links;
+    track.chain.push_back(add_body(robot->base(), "link", shapes_of(links.front().collision), false));
+    for (int i = 1; i <= robot->dof(); ++i)
+      track.chain.push_back(add_body(robot->link(i), "link", shapes_of(links[static_cast<std::size_t>(i)].collision), false));
     track.chain.push_back(add_body(robot->flange(), "link", {}, false));
     recording_.robots.push_back(std::move(track));
   }

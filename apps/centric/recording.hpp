@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -30,9 +31,19 @@ struct RobotTrack {
 };
 
 struct ShapeSample {
-  enum class Type { box, cylinder, sphere } type = Type::box;
-  std::array<double, 3> size{};  // box: edge lengths; cylinder: radius, radius, length; sphere: r, r, r
+  enum class Type { box, cylinder, sphere, capsule, mesh } type = Type::box;
+  /// box: edge lengths; cylinder, capsule: radius, radius, length; sphere: r, r, r; mesh: scale
+  std::array<double, 3> size{};
   PoseSample pose{0, 0, 0, 1, 0, 0, 0};  // in the body's frame
+  int mesh = -1;                          // a mesh: index into Recording::meshes
+};
+
+/// A triangle mesh as a viewer draws it: vertices (x, y, z each) and triangles (three vertex
+/// indices each), unscaled, stored once however many shapes use it.
+struct MeshSample {
+  std::string path;
+  std::vector<float> vertices;
+  std::vector<std::uint32_t> triangles;
 };
 
 struct BodyTrack {
@@ -54,6 +65,7 @@ struct Recording {
   std::vector<double> t;  // sample times [s]
   std::vector<RobotTrack> robots;
   std::vector<BodyTrack> bodies;
+  std::vector<MeshSample> meshes;
   /// Task progress for a viewer's caption: the command running at each sample (index into
   /// `commands`, -1: none).
   std::vector<std::string> commands;

@@ -16,6 +16,8 @@ const char* shape_type_name(ShapeSample::Type type) {
     case ShapeSample::Type::box: return "box";
     case ShapeSample::Type::cylinder: return "cylinder";
     case ShapeSample::Type::sphere: return "sphere";
+    case ShapeSample::Type::capsule: return "capsule";
+    case ShapeSample::Type::mesh: return "mesh";
   }
   return "box";
 }
@@ -34,7 +36,9 @@ json robot_json(const RobotTrack& robot) {
 json body_json(const BodyTrack& body) {
   json shapes = json::array();
   for (const ShapeSample& s : body.shapes) {
-    shapes.push_back({{"type", shape_type_name(s.type)}, {"size", s.size}, {"pose", s.pose}});
+    json shape{{"type", shape_type_name(s.type)}, {"size", s.size}, {"pose", s.pose}};
+    if (s.type == ShapeSample::Type::mesh) shape["mesh"] = s.mesh;
+    shapes.push_back(std::move(shape));
   }
   json out{{"name", body.name}, {"kind", body.kind}, {"fixed", body.fixed}, {"shapes", shapes}, {"poses", body.poses}};
   if (!body.present.empty()) out["present"] = std::vector<int>(body.present.begin(), body.present.end());
@@ -77,8 +81,10 @@ std::string replay_json(const Recording& r) {
   for (const RobotTrack& robot : r.robots) robots.push_back(robot_json(robot));
   json bodies = json::array();
   for (const BodyTrack& body : r.bodies) bodies.push_back(body_json(body));
+  json meshes = json::array();
+  for (const MeshSample& m : r.meshes) meshes.push_back({{"vertices", m.vertices}, {"triangles", m.triangles}});
   const json doc = {{"scene", r.scene}, {"cycle", r.cycle}, {"decimation", r.decimation},
-                    {"t", r.t}, {"robots", robots}, {"bodies", bodies},
+                    {"t", r.t}, {"robots", robots}, {"bodies", bodies}, {"meshes", meshes},
                     {"commands", r.commands}, {"command_at", r.command_at}};
   // Bad UTF-8 in a name must not stop the outputs of a finished run: replace it.
   return doc.dump(-1, ' ', false, json::error_handler_t::replace);

@@ -404,8 +404,8 @@ void check_inputs(std::span<const CartesianTask> tasks, const JointLimits& s, co
     for (int i = 0; i < kin.dof(); ++i) {
       const JointLimits& l = kin.model().joints[static_cast<std::size_t>(i)].limits;
       if (!(l.velocity > 0.0) || !(l.acceleration > 0.0) || !(l.jerk > 0.0))
-        bad(cat("follow_paths: joint ", std::to_string(i + 1), " of ", kin.model().name,
-                " has no velocity, acceleration or jerk limit"));
+        bad(cat("follow_paths: joint ", std::to_string(i + 1), " ('", kin.model().joints[static_cast<std::size_t>(i)].name,
+                "') of ", kin.model().name, " has no velocity, acceleration or jerk limit"));
     }
   }
 }

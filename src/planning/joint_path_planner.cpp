@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <mutex>
+#include <numbers>
 #include <utility>
 
 namespace centric {
@@ -195,9 +196,12 @@ JointPath plan_joint_path(const CollisionWorld& world, const Robot& robot, const
   auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(n));
   ob::RealVectorBounds bounds(static_cast<unsigned>(n));
   for (int i = 0; i < n; ++i) {
+    // A joint without limits (URDF "continuous") is searched over the turn either side of its
+    // start and goal: a path never needs more, and OMPL samples only within finite bounds.
     const JointLimits& l = robot.model().joints[static_cast<std::size_t>(i)].limits;
-    bounds.setLow(static_cast<unsigned>(i), l.lower);
-    bounds.setHigh(static_cast<unsigned>(i), l.upper);
+    const double turn = 2.0 * std::numbers::pi;
+    bounds.setLow(static_cast<unsigned>(i), std::isfinite(l.lower) ? l.lower : std::min(start[i], goal[i]) - turn);
+    bounds.setHigh(static_cast<unsigned>(i), std::isfinite(l.upper) ? l.upper : std::max(start[i], goal[i]) + turn);
   }
   space->setBounds(bounds);
   const unsigned seed = options.seed;

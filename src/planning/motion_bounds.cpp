@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace centric::collision_detail {
 
@@ -91,17 +92,20 @@ bool never_meet(const Robot& robot, int c, const std::vector<ShapeEntry>& a, con
     }
   }
   if (!(reach > 0.0)) return false;
+  // A revolute joint repeats every turn: one without limits is swept over one.
   const JointLimits& l = joints[static_cast<std::size_t>(c - 2)].limits;
+  const bool bounded = std::isfinite(l.lower) && std::isfinite(l.upper);
+  const double lower = bounded ? l.lower : -std::numbers::pi, upper = bounded ? l.upper : std::numbers::pi;
   int steps = 0;
-  for (double t = l.lower;; ++steps) {
-    q[c - 2] = std::min(t, l.upper);
+  for (double t = lower;; ++steps) {
+    q[c - 2] = std::min(t, upper);
     robot.kinematics().forward(q, X);
     double g = std::numeric_limits<double>::infinity();
     for (const ShapeEntry& sa : a)
       for (const ShapeEntry& sb : b)
         g = std::min(g, gap(place(sa, X[static_cast<std::size_t>(c - 2)]), place(sb, X[static_cast<std::size_t>(c)])));
     if (!(g > 1e-5) || steps >= 100000) return false;
-    if (t >= l.upper) return true;
+    if (t >= upper) return true;
     t += g / reach;  // b's points move at most reach per radian relative to a
   }
 }

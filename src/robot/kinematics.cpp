@@ -181,7 +181,11 @@ JointVector Kinematics::upper_limits() const {
   return v;
 }
 
-JointVector Kinematics::middle() const { return 0.5 * (lower_limits() + upper_limits()); }
+JointVector Kinematics::middle() const {
+  JointVector q(dof_);
+  for (int i = 0; i < dof_; ++i) q[i] = model_.joints[static_cast<std::size_t>(i)].limits.middle();
+  return q;
+}
 
 Jacobian express_in(const Eigen::Matrix3d& R_AB, const Jacobian& J_B) {
   Jacobian J_A(6, J_B.cols());

@@ -1,18 +1,33 @@
 #include "centric/robot/robot.hpp"
 
 #include "centric/error.hpp"
+#include "centric/robot/robot_errors.hpp"
 
 #include <sstream>
+#include <utility>
 
 namespace centric {
 namespace {
 // Zero where the range allows it, else the middle of the range.
 double home_value(const JointLimits& l) { return l.contains(0.0) ? 0.0 : l.middle(); }
+
+// A robot the control drives needs every joint's velocity, acceleration and jerk limit: one that
+// is "not given" (0, a URDF's acceleration and jerk) is refused here, named, not in a planner.
+void require_motion_limits(const RobotModel& m, const std::string& robot) {
+  for (const JointModel& j : m.joints)
+    for (const auto& [value, what] : {std::pair{j.limits.velocity, "velocity"}, std::pair{j.limits.acceleration, "acceleration"},
+                                      std::pair{j.limits.jerk, "jerk"}})
+      if (!(value > 0.0))
+        throw ModelError("robot '" + robot + "': joint '" + j.name + "' has no " + what +
+                         " limit (0: not given); fill_missing_limits() gives documented defaults, a scene's robot "
+                         "takes 'limits'");
+}
 }  // namespace
 
 Robot::Robot(World& world, std::string name, RobotModel model, FrameId parent, const Pose& X_PB)
     : world_(&world), kinematics_(std::move(model)) {
   const RobotModel& m = kinematics_.model();
+  require_motion_limits(m, name);
   ObjectDescription d;
   d.name = std::move(name);
   d.kind = ObjectKind::Robot;

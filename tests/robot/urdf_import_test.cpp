@@ -1,6 +1,8 @@
 // URDF import: chains with fixed, revolute, continuous and prismatic joints, collision geometry,
 // and the errors of malformed or ambiguous descriptions.
 #include "centric/robot/kinematics.hpp"
+#include "centric/robot/robot.hpp"
+#include "centric/world/world.hpp"
 #include "centric/robot/payload_estimate.hpp"
 #include "centric/robot/robot_errors.hpp"
 #include "centric/robot/urdf_import.hpp"
@@ -286,6 +288,20 @@ TEST(PayloadEstimate, IsCloseToTheRatedPayloadOfKnownArms) {
   RobotModel weak = demo;
   for (JointModel& j : weak.joints) j.limits.effort = 0.0;
   EXPECT_FALSE(estimate_payload(weak).has_value());
+}
+
+// A URDF imported without the defaults cannot make a robot the control drives: refused where it
+// is made, naming the joint, not later in a planner by axis number.
+TEST(UrdfImport, ARobotWithoutAccelerationLimitsIsRefusedNamingTheJoint) {
+  UrdfImportOptions raw;
+  raw.default_limits = false;
+  const RobotModel model = import_urdf_file(small_arm_file().string(), raw);
+  World world;
+  EXPECT_TRUE(throws<ModelError>([&] { Robot robot(world, "arm", model, Pose::identity()); },
+                                 {"robot 'arm': joint 'j1' has no acceleration limit (0: not given)"}));
+  EXPECT_EQ(world.find_object("arm"), nullptr);
+  Robot robot(world, "arm", import_urdf_file(small_arm_file().string()), Pose::identity());
+  EXPECT_EQ(robot.dof(), 3);
 }
 
 }  // namespace

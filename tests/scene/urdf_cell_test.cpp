@@ -3,6 +3,8 @@
 // fingers, package:// meshes, no acceleration or jerk limits, no payload) runs the same
 // pick-and-place task a built-in robot runs, with no keys beyond naming its tip; what the scene
 // relies on by default is listed; what is wrong is reported at its line.
+#include "centric/command/cell.hpp"
+#include "centric/planning/motion_guard.hpp"
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_error.hpp"
 #include "centric/scene/scene_parser.hpp"
@@ -12,6 +14,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -192,6 +195,23 @@ TEST(OwnArmScene, RunsTheVariationTaskFileWithTheUrdfArm) {
   SceneCell cell(load_scene(std::string(CENTRIC_SOURCE_DIR) + "/scenes/own_arm.yaml"));
   EXPECT_EQ(cell.defaults_used().size(), 7u);
   run_and_expect_stacked(cell, {{"box2/top", "box1/bottom"}, {"box4/top", "box3/bottom"}});
+}
+
+// Continuous joints (no limits, as many URDFs give wrists) in a cell where the transfer must be
+// planned around a wall: the planner searches them over a turn either side.
+TEST_F(UrdfCell, ContinuousJointsArePlannedAroundAnObstacle) {
+  std::string urdf = test_support::demo_arm_urdf();
+  for (const char* joint : {"shoulder_pan_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"}) {
+    const auto at = urdf.find(std::string("<joint name=\"") + joint + "\" type=\"revolute\"");
+    ASSERT_NE(at, std::string::npos) << joint;
+    urdf.replace(urdf.find("revolute", at), 8, "continuous");
+  }
+  std::ofstream(urdf_) << urdf;
+  const std::string wall = "obstacles:\n  - {name: wall, pose: {xyz: [0.5, 0.03, 0.2]}, shapes: [{box: [0.4, 0.04, 0.4]}]}\n";
+  SceneCell cell(parse(scene("{file: " + urdf_.string() + ", tip_link: tool0}") + wall));
+  EXPECT_TRUE(std::isinf(cell.robots().at(0)->kinematics().model().joints[0].limits.upper));
+  run_and_expect_stacked(cell, {{"box2/top", "box1/bottom"}});
+  EXPECT_GE(cell.cell().motion_guard()->totals().planned, 1);
 }
 
 }  // namespace

@@ -108,13 +108,21 @@ function main(THREE, rec) {
       transparent: opacity < 1, opacity, depthWrite: opacity >= 1,
     });
   }
+  // Triangle meshes are stored once per file (rec.meshes) and drawn scaled per shape.
+  const meshGeometries = (rec.meshes || []).map((m) => {
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.Float32BufferAttribute(m.vertices, 3));
+    g.setIndex(m.triangles);
+    g.computeVertexNormals();
+    return g;
+  });
   function geometryOf(shape) {
     const s = shape.size;
     if (shape.type === 'sphere') return new THREE.SphereGeometry(s[0], 24, 16);
-    if (shape.type === 'cylinder') {
-      // three.js cylinders run along y; centric's (like URDF's) along z.
-      return new THREE.CylinderGeometry(s[0], s[1], s[2], 28).rotateX(Math.PI / 2);
-    }
+    // three.js cylinders and capsules run along y; centric's (like URDF's) along z.
+    if (shape.type === 'cylinder') return new THREE.CylinderGeometry(s[0], s[1], s[2], 28).rotateX(Math.PI / 2);
+    if (shape.type === 'capsule') return new THREE.CapsuleGeometry(s[0], s[2], 8, 24).rotateX(Math.PI / 2);
+    if (shape.type === 'mesh' && meshGeometries[shape.mesh]) return meshGeometries[shape.mesh].clone().scale(s[0], s[1], s[2]);
     return new THREE.BoxGeometry(s[0], s[1], s[2]);
   }
   function styleOf(b, workpieceIndex) {
@@ -123,7 +131,7 @@ function main(THREE, rec) {
       case 'gripper': return { color: COLORS.gripper, fallback: [0.05, 0.05, 0.06] };
       case 'fixture': return { color: COLORS.fixture, fallback: [0.1, 0.1, 0.01] };
       case 'obstacle': return { color: COLORS.obstacle, opacity: 0.38, edges: true, fallback: [0.1, 0.1, 0.1] };
-      case 'link': return { color: COLORS.link, opacity: 0.45 };
+      case 'link': return { color: COLORS.link, opacity: (b.shapes || []).length ? 1 : 0.45 };
       default: return { color: COLORS.frame };
     }
   }
@@ -186,8 +194,14 @@ function main(THREE, rec) {
   const unitSphere = new THREE.SphereGeometry(1, 20, 14);
   const arms = [];
   for (const robot of rec.robots || []) {
-    const chain = (robot.chain || []).filter((k) => k >= 0 && k < drawn.length).map((k) => drawn[k].group);
+    const links = (robot.chain || []).filter((k) => k >= 0 && k < drawn.length);
+    const chain = links.map((k) => drawn[k].group);
     if (chain.length === 0) continue;
+    // A robot whose links have shapes is drawn as those solids; segments only stand in for none.
+    if (links.some((k) => (drawn[k].body.shapes || []).length > 0)) {
+      labelled.push([chain[0], robot.name || robot.model || 'robot', 0.1]);
+      continue;
+    }
     const radius = Math.max(0.02, span * 0.012);
     const segments = [];
     for (let k = 0; k + 1 < chain.length; ++k) {

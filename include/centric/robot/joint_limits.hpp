@@ -16,7 +16,12 @@ struct JointLimits {
   double effort = 0.0;        // [Nm] or [N]
 
   bool contains(double q, double tolerance = 0.0) const { return q >= lower - tolerance && q <= upper + tolerance; }
-  double middle() const { return 0.5 * (lower + upper); }
+  /// The middle of the range; for a joint without limits (URDF "continuous") 0, for a range
+  /// open on one side its finite end: a position the joint can take, never NaN.
+  double middle() const {
+    const bool low = lower > -std::numeric_limits<double>::infinity(), high = upper < std::numeric_limits<double>::infinity();
+    return low && high ? 0.5 * (lower + upper) : low ? lower : high ? upper : 0.0;
+  }
   bool operator==(const JointLimits&) const = default;
 };
 

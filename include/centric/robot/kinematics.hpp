@@ -44,7 +44,7 @@ class Kinematics {
   bool within_limits(const JointVector& q, double tolerance = 0.0) const;
   JointVector lower_limits() const;
   JointVector upper_limits() const;
-  /// The middle of every joint range.
+  /// The middle of every joint range (JointLimits::middle: finite for joints without limits too).
   JointVector middle() const;
 
  private:

@@ -22,7 +22,7 @@ class Robot {
  public:
   /// Adds the robot to `world` under `parent` at X_PB, in its home configuration (each joint
   /// at zero where its range allows, else at the middle of its range). Throws InvalidObject (name taken),
-  /// ModelError (model invalid).
+  /// ModelError (model invalid, or a joint without a velocity, acceleration or jerk limit).
   Robot(World& world, std::string name, RobotModel model, FrameId parent, const Pose& X_PB);
   Robot(World& world, std::string name, RobotModel model, const Pose& X_WB)
       : Robot(world, std::move(name), std::move(model), world.frames().world(), X_WB) {}
