@@ -37,6 +37,8 @@ find_package(Threads REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(fcl REQUIRED)  # collision geometry (planning/)
+find_package(assimp REQUIRED)  # mesh files: STL, OBJ, DAE (world/)
+find_package(Qhull REQUIRED)   # convex hulls of collision meshes (planning/)
 # Joint-space path search (planning/). Found directly: Debian's omplConfig.cmake names the
 # Boost development libraries, which libompl.so does not need to be linked against.
 find_path(OMPL_INCLUDE_DIR ompl/config.h PATH_SUFFIXES ompl-1.6 ompl-1.5 REQUIRED)

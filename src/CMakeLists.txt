@@ -4,6 +4,9 @@ add_library(centric
   world/closest_name.cpp
   world/geometry.cpp
   world/mass_properties.cpp
+  world/mesh_cache.cpp
+  world/mesh_mass.cpp
+  world/triangle_mesh.cpp
   world/object_description.cpp
   world/physical_object.cpp
   world/workpiece.cpp
@@ -96,7 +99,8 @@ target_include_directories(centric PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(centric PUBLIC cxx_std_20)
 target_link_libraries(centric PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE yaml-cpp ${urdfdom_LIBRARIES} fcl ${OMPL_LIBRARY} $<BUILD_INTERFACE:centric_warnings>)
+  PRIVATE yaml-cpp ${urdfdom_LIBRARIES} fcl ${OMPL_LIBRARY} assimp::assimp
+  $<BUILD_INTERFACE:centric_warnings>)
 target_include_directories(centric SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS} ${OMPL_INCLUDE_DIR})
 # Private headers shared by several modules ("internal/concat.hpp").
 target_include_directories(centric PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

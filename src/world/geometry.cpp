@@ -1,6 +1,7 @@
 #include "centric/world/geometry.hpp"
 
 #include "centric/error.hpp"
+#include "centric/world/mesh_mass.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -59,9 +60,7 @@ double volume(const Shape& shape) {
                         [](const Capsule& c) {
                           return std::numbers::pi * c.radius * c.radius * (c.length + 4.0 / 3.0 * c.radius);
                         },
-                        [](const Mesh& m) -> double {
-                          throw InvalidArgument("volume of mesh '" + m.path + "' is not known without loading it");
-                        },
+                        [](const Mesh& m) { return enclosed_volume(load_mesh(m), "mesh '" + m.path + "'"); },
                     },
                     shape);
 }

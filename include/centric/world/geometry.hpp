@@ -50,7 +50,8 @@ struct Geometry {
 /// `what` names the owner in the message ("object 'box1' geometry 0").
 void validate(const Shape& shape, const std::string& what);
 
-/// Volume [m^3]; throws InvalidArgument for a mesh (its volume needs the file).
+/// Volume [m^3]; a mesh's is what its file's closed surface encloses (load_mesh, enclosed_volume:
+/// MeshFileError for a file that cannot be used, InvalidArgument for an open surface).
 double volume(const Shape& shape);
 
 /// "box 0.4 x 0.3 x 0.2", "cylinder r 0.1 l 0.5", ...
