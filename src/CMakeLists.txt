@@ -85,6 +85,7 @@ add_library(centric
   task/selection.cpp
   task/service_directory.cpp
   planning/collision_shape.cpp
+  planning/convex_hull.cpp
   planning/collision_world.cpp
   planning/motion_bounds.cpp
   planning/edge_check.cpp
@@ -99,7 +100,7 @@ target_include_directories(centric PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(centric PUBLIC cxx_std_20)
 target_link_libraries(centric PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE yaml-cpp ${urdfdom_LIBRARIES} fcl ${OMPL_LIBRARY} assimp::assimp
+  PRIVATE yaml-cpp ${urdfdom_LIBRARIES} fcl ${OMPL_LIBRARY} assimp::assimp Qhull::qhull_r
   $<BUILD_INTERFACE:centric_warnings>)
 target_include_directories(centric SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS} ${OMPL_INCLUDE_DIR})
 # Private headers shared by several modules ("internal/concat.hpp").

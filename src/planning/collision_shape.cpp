@@ -1,15 +1,20 @@
 #include "collision_shape.hpp"
 
+#include "convex_hull.hpp"
+
 #include "centric/planning/primitive_distance.hpp"
+#include "centric/world/triangle_mesh.hpp"
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
+#include <cmath>
 #include <variant>
 
 namespace centric::collision_detail {
@@ -28,6 +33,28 @@ Geom to_fcl(const Shape& shape, double inset) {
   if (const auto* s = std::get_if<Sphere>(&shape)) return std::make_shared<fcl::Sphered>(in(s->radius, inset));
   if (const auto* c = std::get_if<Capsule>(&shape)) return std::make_shared<fcl::Capsuled>(in(c->radius, inset), c->length);
   return nullptr;
+}
+
+std::shared_ptr<fcl::Convexd> to_fcl(const ConvexHull& hull) {
+  auto faces = std::make_shared<std::vector<int>>();
+  faces->reserve(4 * hull.triangles.size());
+  for (const auto& t : hull.triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+  return std::make_shared<fcl::Convexd>(std::make_shared<const std::vector<Eigen::Vector3d>>(hull.vertices),
+                                        static_cast<int>(hull.triangles.size()), std::move(faces));
+}
+
+// A mesh as FCL convexes: its hull, the hull inset (kept as is where too thin), padded.
+void add_hull(ShapeEntry& s, const Mesh& mesh, double inset, double clearance) {
+  const ConvexHull hull = convex_hull(load_mesh(mesh).vertices, "mesh '" + mesh.path + "'");
+  const std::optional<ConvexHull> core = offset_hull(hull, -inset);
+  const ConvexHull& core_hull = core ? *core : hull;
+  s.geom = to_fcl(hull);
+  s.core = to_fcl(core_hull);
+  s.corners = std::make_shared<const std::vector<Eigen::Vector3d>>(core_hull.vertices);
+  if (clearance > 0.0) {
+    const std::optional<ConvexHull> padded = offset_hull(hull, clearance);
+    s.padded = padded ? to_fcl(*padded) : s.geom;
+  }
 }
 
 Eigen::Vector3d box_half(const Box& b, double inset) {
@@ -80,16 +107,18 @@ bool fcl_collide(const fcl::CollisionGeometryd* a, const fcl::Transform3d& Ta, c
 
 }  // namespace
 
-std::optional<ShapeEntry> make_shape(const Shape& shape, const Pose& X_BG, double inset, double clearance) {
-  Geom geom = to_fcl(shape, 0.0);
-  if (!geom) return std::nullopt;
-  geom->computeLocalAABB();
+ShapeEntry make_shape(const Shape& shape, const Pose& X_BG, double inset, double clearance) {
   ShapeEntry s;
-  s.core = to_fcl(shape, inset);
-  s.padded = clearance > 0.0 ? to_fcl(shape, -clearance) : nullptr;
-  s.centre_G = geom->aabb_local.center();
-  s.half_G = 0.5 * (geom->aabb_local.max_ - geom->aabb_local.min_);
-  s.geom = std::move(geom);
+  if (const auto* m = std::get_if<Mesh>(&shape)) {
+    add_hull(s, *m, inset, clearance);
+  } else {
+    s.geom = to_fcl(shape, 0.0);
+    s.core = to_fcl(shape, inset);
+    s.padded = clearance > 0.0 ? to_fcl(shape, -clearance) : nullptr;
+  }
+  s.geom->computeLocalAABB();
+  s.centre_G = s.geom->aabb_local.center();
+  s.half_G = 0.5 * (s.geom->aabb_local.max_ - s.geom->aabb_local.min_);
   s.X_BG = X_BG;
   s.T_BG.linear() = X_BG.rotation_matrix();
   s.T_BG.translation() = X_BG.translation();
@@ -158,7 +187,8 @@ double depth(const Placed& a, const Placed& b) {
   fcl::CollisionResultd contacts;
   fcl::collide(a.shape->geom.get(), a.T, b.shape->geom.get(), b.T, request, contacts);
   double d = 0.0;
-  for (std::size_t i = 0; i < contacts.numContacts(); ++i) d = std::max(d, contacts.getContact(i).penetration_depth);
+  // FCL 0.7's EPA gives some convex pairs' depth with a negative sign: the size is the depth.
+  for (std::size_t i = 0; i < contacts.numContacts(); ++i) d = std::max(d, std::abs(contacts.getContact(i).penetration_depth));
   return d;
 }
 

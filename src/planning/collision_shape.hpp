@@ -1,7 +1,8 @@
 // CollisionWorld's shapes: each with its FCL geometries (as given, its core inset by half the
 // contact tolerance, padded by the clearance) and, for boxes, capsules and spheres, the same as
 // closed-form primitives (primitive_distance.hpp), which the per-configuration checks use
-// instead of FCL's GJK. Internal to src/planning.
+// instead of FCL's GJK. A mesh is its convex hull (fcl::Convex), its core and padding that hull
+// with its faces moved in or out; FCL's GJK checks it against anything. Internal to src/planning.
 #pragma once
 
 #include "centric/math/pose.hpp"
@@ -10,7 +11,7 @@
 #include <fcl/geometry/collision_geometry.h>
 
 #include <memory>
-#include <optional>
+#include <vector>
 
 namespace centric::collision_detail {
 
@@ -30,10 +31,14 @@ struct ShapeEntry {
   double half_length = 0.0;
   Eigen::Vector3d core_half = Eigen::Vector3d::Zero(), pad_half = Eigen::Vector3d::Zero();
   double core_radius = 0.0, pad_radius = 0.0;
+  // A mesh's hull: the corners of its core, whose motion bounds every point's (else null).
+  std::shared_ptr<const std::vector<Eigen::Vector3d>> corners;
 };
 
-/// The entry for `shape` placed at X_BG in its body; nullopt for meshes (not loaded yet).
-std::optional<ShapeEntry> make_shape(const Shape& shape, const Pose& X_BG, double inset, double clearance);
+/// The entry for `shape` placed at X_BG in its body. A mesh is loaded (load_mesh) and checked as
+/// its convex hull; throws MeshFileError for a file that cannot be used, InvalidArgument for a
+/// flat mesh.
+ShapeEntry make_shape(const Shape& shape, const Pose& X_BG, double inset, double clearance);
 
 /// A shape placed in the world: its transform and world-aligned bounding box.
 struct Placed {

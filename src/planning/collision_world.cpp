@@ -6,11 +6,13 @@
 #include "centric/error.hpp"
 #include "centric/robot/gripper.hpp"
 #include "centric/robot/robot.hpp"
+#include "centric/world/triangle_mesh.hpp"
 #include "centric/world/world.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <span>
 #include <type_traits>
@@ -33,7 +35,9 @@ std::vector<double> signature(const std::vector<Geometry>& geometry) {
           if constexpr (std::is_same_v<T, Box>) out.insert(out.end(), {x.size.x(), x.size.y(), x.size.z()});
           if constexpr (std::is_same_v<T, Cylinder> || std::is_same_v<T, Capsule>) out.insert(out.end(), {x.radius, x.length});
           if constexpr (std::is_same_v<T, Sphere>) out.push_back(x.radius);
-          if constexpr (std::is_same_v<T, Mesh>) out.insert(out.end(), {x.scale.x(), x.scale.y(), x.scale.z()});
+          if constexpr (std::is_same_v<T, Mesh>)  // another file is another shape
+            out.insert(out.end(), {x.scale.x(), x.scale.y(), x.scale.z(),
+                                   static_cast<double>(std::hash<std::string>{}(x.path))});
         },
         g.shape);
     const auto& t = g.X_BG.translation();
@@ -117,10 +121,18 @@ struct CollisionWorld::Impl {
     return nullptr;
   }
 
-  // Appends the shapes FCL can check (meshes are not loaded yet).
-  void add_shapes(std::vector<ShapeEntry>& to, const std::vector<Geometry>& geometry) const {
-    for (const Geometry& g : geometry)
-      if (auto s = make_shape(g.shape, g.X_BG, 0.5 * options.contact_tolerance, options.clearance)) to.push_back(std::move(*s));
+  // Appends the shapes of `owner`'s geometry; a mesh file that cannot be used is an error that
+  // names the path tried and the body.
+  void add_shapes(std::vector<ShapeEntry>& to, const std::vector<Geometry>& geometry, const std::string& owner) const {
+    for (const Geometry& g : geometry) {
+      try {
+        to.push_back(make_shape(g.shape, g.X_BG, 0.5 * options.contact_tolerance, options.clearance));
+      } catch (const MeshFileError& e) {
+        throw MeshFileError(e.path(), e.reason() + " (collision geometry of '" + owner + "')");
+      } catch (const InvalidArgument& e) {
+        throw InvalidArgument(std::string(e.what()) + " (collision geometry of '" + owner + "')");
+      }
+    }
   }
 
   // Whether the pair keeps the clearance (min_clearance, is_clear): a robot's link and a body it
@@ -153,24 +165,21 @@ struct CollisionWorld::Impl {
         b.link = i;
         b.carrier = r;
         b.carrier_link = i;
-        add_shapes(b.shapes, links[static_cast<std::size_t>(i)].collision);
+        add_shapes(b.shapes, links[static_cast<std::size_t>(i)].collision, b.name);
+        if (b.shapes.empty()) skipped.push_back(b.name);
         bodies.push_back(std::move(b));
       }
     }
     for (const PhysicalObject* o : world->objects()) {
       if (o->kind() == ObjectKind::Robot || find(o->name())) continue;
-      if (std::find(skipped.begin(), skipped.end(), o->name()) != skipped.end()) continue;
       Body b;
       b.name = o->name();
       b.frame = o->base();
       b.object = o;
       b.obstacle = std::find(obstacle_names.begin(), obstacle_names.end(), b.name) != obstacle_names.end();
       b.signature = signature(o->geometry());
-      add_shapes(b.shapes, o->geometry());
-      if (b.shapes.empty()) {
-        if (!o->geometry().empty()) skipped.push_back(o->name());  // shapeless frames are not bodies
-        continue;
-      }
+      add_shapes(b.shapes, o->geometry(), b.name);
+      if (b.shapes.empty()) continue;  // shapeless frames are not bodies
       bodies.push_back(std::move(b));
     }
   }
@@ -183,7 +192,7 @@ struct CollisionWorld::Impl {
       if (now == b.signature) continue;
       b.signature = std::move(now);
       b.shapes.clear();
-      add_shapes(b.shapes, b.object->geometry());
+      add_shapes(b.shapes, b.object->geometry(), b.name);
     }
   }
 

@@ -8,10 +8,11 @@ namespace centric::collision_detail {
 
 namespace {
 
-// The points of a shape's core whose motion bounds every point's: a segment's ends, a box's
-// corners (else its bounding box's).
+// The points of a shape's core whose motion bounds every point's: a segment's ends, a mesh hull's
+// corners, a box's corners (else its bounding box's).
 std::vector<Eigen::Vector3d> key_points(const ShapeEntry& s) {
   if (s.kind == ShapeEntry::Kind::segment) return {Eigen::Vector3d(0, 0, -s.half_length), Eigen::Vector3d(0, 0, s.half_length)};
+  if (s.corners) return *s.corners;
   std::vector<Eigen::Vector3d> out;
   for (int c = 0; c < 8; ++c)
     out.push_back(s.centre_G + Eigen::Vector3d(c & 1 ? s.half_G.x() : -s.half_G.x(), c & 2 ? s.half_G.y() : -s.half_G.y(),

@@ -1,8 +1,10 @@
 // CollisionWorld: the cell's collision geometry, read off the world model: every link of the
 // robots given (their models' collision geometry), and every other object's shapes (grippers,
 // workpieces, fixtures, obstacles). Boxes, capsules and spheres are checked in closed form
-// (primitive_distance.hpp), other shapes and penetration depths by FCL; the world model stays the
-// single source of truth: update() reads the poses again, and which pieces hang from which gripper.
+// (primitive_distance.hpp), other shapes and penetration depths by FCL; a mesh (STL, OBJ, DAE) is
+// loaded once (load_mesh) and checked as its convex hull, by FCL's GJK against anything. The world
+// model stays the single source of truth: update() reads the poses again, and which pieces hang
+// from which gripper.
 //
 // Allowed contacts (never reported): a robot's adjacent links and the link pairs that overlap in
 // the configuration the robots are in when the CollisionWorld is built (a capsule cover overlaps
@@ -16,8 +18,8 @@
 // q with everything else where it is (is_free, first_collision): the robot's links and whatever
 // hangs below its flange move, computed from its kinematics without touching the frame graph,
 // so a planner can ask from any thread while the world is read-only. update() is not
-// thread-safe against queries. Meshes are not loaded yet: objects made only of meshes are
-// skipped (skipped() names them).
+// thread-safe against queries. A mesh file that cannot be used (missing, unreadable, empty, flat)
+// is an error when the shapes are made (construction, update()), naming the path and the body.
 #pragma once
 
 #include "centric/motion/trajectory.hpp"
@@ -140,7 +142,8 @@ class CollisionWorld {
   void allow(std::string_view a, std::string_view b);
   /// Names of the bodies checked.
   std::vector<std::string> bodies() const;
-  /// Objects that have no shape FCL can check (only meshes).
+  /// The robots' links that have no collision geometry, so nothing is checked for them
+  /// ("ur5/link0"); objects without shapes are frames, not bodies, and are not named.
   const std::vector<std::string>& skipped() const;
 
  private:

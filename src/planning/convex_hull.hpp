@@ -1,0 +1,30 @@
+// The convex hull of a mesh's vertices, by qhull, and the same hull with its faces moved out or
+// in: CollisionWorld checks a mesh as its hull, inset by half the contact tolerance (its core) or
+// padded by the clearance, as it does a box. Internal to src/planning.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace centric::collision_detail {
+
+struct ConvexHull {
+  std::vector<Eigen::Vector3d> vertices;           // the hull's corners only
+  std::vector<std::array<int, 3>> triangles;       // counter-clockwise seen from outside
+  std::vector<Eigen::Vector3d> normals;            // per triangle, unit, outwards
+  std::vector<double> offsets;                     // per triangle: normal . x <= offset inside
+};
+
+/// The hull of `points`; InvalidArgument naming `what` when they span no volume (fewer than
+/// four, or all in one plane: a flat mesh bounds nothing a collision check could use).
+ConvexHull convex_hull(const std::vector<Eigen::Vector3d>& points, const std::string& what);
+
+/// `hull` with every face's plane moved outwards by `by` [m] (inwards for by < 0): the corners
+/// stay sharp, as a padded box's do. nullopt when moving inwards leaves nothing.
+std::optional<ConvexHull> offset_hull(const ConvexHull& hull, double by);
+
+}  // namespace centric::collision_detail
