@@ -13,8 +13,11 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <variant>
 
 namespace centric::collision_detail {
@@ -43,6 +46,36 @@ std::shared_ptr<fcl::Convexd> to_fcl(const ConvexHull& hull) {
                                         static_cast<int>(hull.triangles.size()), std::move(faces));
 }
 
+// A capsule around the points: its axis their principal one, its radius their largest distance
+// from it, its ends as close together as that radius allows.
+void cover_points(ShapeEntry& s, const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& p : points) scatter += (p - mean) * (p - mean).transpose();
+  const Eigen::Vector3d u = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(2).normalized();
+  double r = 0.0;
+  for (const Eigen::Vector3d& p : points) r = std::max(r, ((p - mean) - (p - mean).dot(u) * u).norm());
+  // A point at t along the axis, d from it, lies within r of the segment [lo, hi] when
+  // lo <= t + sqrt(r^2 - d^2) and t - sqrt(r^2 - d^2) <= hi.
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Eigen::Vector3d& p : points) {
+    const double t = (p - mean).dot(u), d = ((p - mean) - t * u).norm();
+    const double slack = std::sqrt(std::max(0.0, r * r - d * d));
+    lo = std::min(lo, t + slack);
+    hi = std::max(hi, t - slack);
+  }
+  if (lo > hi) {  // a ball about the middle covers them
+    lo = hi = 0.5 * (lo + hi);
+    for (const Eigen::Vector3d& p : points) r = std::max(r, (p - (mean + lo * u)).norm());
+  }
+  s.cover_centre = mean + 0.5 * (lo + hi) * u;
+  s.cover_axis = u;
+  s.cover_half = 0.5 * (hi - lo);
+  s.cover_radius = r * (1.0 + 1e-12) + 1e-12;  // rounding never uncovers a corner
+}
+
 // A mesh as FCL convexes: its hull, the hull inset (kept as is where too thin), padded.
 void add_hull(ShapeEntry& s, const Mesh& mesh, double inset, double clearance) {
   const ConvexHull hull = convex_hull(load_mesh(mesh).vertices, "mesh '" + mesh.path + "'");
@@ -51,9 +84,15 @@ void add_hull(ShapeEntry& s, const Mesh& mesh, double inset, double clearance) {
   s.geom = to_fcl(hull);
   s.core = to_fcl(core_hull);
   s.corners = std::make_shared<const std::vector<Eigen::Vector3d>>(core_hull.vertices);
+  cover_points(s, hull.vertices);
+  s.cover_pad_radius = s.cover_radius;
   if (clearance > 0.0) {
     const std::optional<ConvexHull> padded = offset_hull(hull, clearance);
     s.padded = padded ? to_fcl(*padded) : s.geom;
+    // Its corners reach out further than the clearance where faces meet at sharp angles.
+    const Eigen::Vector3d p0 = s.cover_centre - s.cover_half * s.cover_axis, p1 = s.cover_centre + s.cover_half * s.cover_axis;
+    for (const Eigen::Vector3d& v : padded ? padded->vertices : hull.vertices)
+      s.cover_pad_radius = std::max(s.cover_pad_radius, primitive::segment_segment(v, v, p0, p1) * (1.0 + 1e-12) + 1e-12);
   }
 }
 
@@ -91,6 +130,33 @@ double primitive_gap(const Placed& a, const Placed& b, bool padded) {
     return primitive::segment_box(y.p0, y.p1, a.T.linear(), a.T.translation(), ha) - sb.core_radius;
   }
   return primitive::box_box_gap(a.T.linear(), a.T.translation(), ha, b.T.linear(), b.T.translation(), sb.core_half);
+}
+
+// Whether a's cover (padded: of its padded shape) and b's cover or primitive are apart: then so
+// are the shapes, without GJK. False when either has neither.
+bool covers_apart(const Placed& a, const Placed& b, bool padded) {
+  const auto cover = [](const Placed& p, bool pad, Segment& seg, double& radius) {
+    const ShapeEntry& s = *p.shape;
+    if (s.kind == Kind::segment) {
+      seg = segment_of(p);
+      radius = pad ? s.pad_radius : s.core_radius;
+      return true;
+    }
+    if (s.cover_radius < 0.0) return false;
+    const Eigen::Vector3d c = p.T * s.cover_centre, h = p.T.linear() * (s.cover_half * s.cover_axis);
+    seg = {c - h, c + h};
+    radius = pad ? s.cover_pad_radius : s.cover_radius;
+    return true;
+  };
+  Segment x, y;
+  double rx = 0.0, ry = 0.0;
+  const bool ax = cover(a, padded, x, rx), by = cover(b, false, y, ry);
+  if (ax && by) return primitive::segment_segment(x.p0, x.p1, y.p0, y.p1) > rx + ry;
+  if (ax && b.shape->kind == Kind::box)
+    return primitive::segment_box(x.p0, x.p1, b.T.linear(), b.T.translation(), b.shape->core_half) > rx;
+  if (by && a.shape->kind == Kind::box)
+    return primitive::segment_box(y.p0, y.p1, a.T.linear(), a.T.translation(), padded ? a.shape->pad_half : a.shape->core_half) > ry;
+  return false;
 }
 
 bool primitives(const Placed& a, const Placed& b) {
@@ -135,6 +201,11 @@ ShapeEntry make_shape(const Shape& shape, const Pose& X_BG, double inset, double
     s.kind = Kind::segment;
     s.core_radius = in(p->radius, inset);
     s.pad_radius = in(p->radius, -clearance);
+  } else if (const auto* cyl = std::get_if<Cylinder>(&shape)) {
+    s.cover_half = 0.5 * cyl->length;  // the capsule of its radius and length holds it
+    s.cover_radius = cyl->radius;
+    // Padded, it is clearance longer at each end too: its rim reaches that far past the ends.
+    s.cover_pad_radius = std::hypot(cyl->radius + clearance, clearance);
   }
   return s;
 }
@@ -163,12 +234,14 @@ Placed place(const ShapeEntry& s, const Eigen::Isometry3d& T_WB) {
 bool collide(const Placed& a, const Placed& b) {
   if (!boxes_overlap(a, b)) return false;
   if (primitives(a, b)) return primitive_gap(a, b, false) < 0.0;
+  if (covers_apart(a, b, false)) return false;
   return fcl_collide(a.shape->core.get(), a.T, b.shape->core.get(), b.T);
 }
 
 bool closer_than(const Placed& a, const Placed& b, double pad) {
   if (!boxes_overlap(a, b, pad)) return false;
   if (primitives(a, b)) return primitive_gap(a, b, true) < 0.0;
+  if (covers_apart(a, b, true)) return false;
   return fcl_collide(a.shape->padded.get(), a.T, b.shape->core.get(), b.T);
 }
 

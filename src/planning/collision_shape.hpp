@@ -33,6 +33,12 @@ struct ShapeEntry {
   double core_radius = 0.0, pad_radius = 0.0;
   // A mesh's hull: the corners of its core, whose motion bounds every point's (else null).
   std::shared_ptr<const std::vector<Eigen::Vector3d>> corners;
+  // For shapes FCL checks (kind other): a capsule around the shape as given, the segment
+  // cover_centre +- cover_half cover_axis (in its frame) grown by cover_radius (its padded
+  // shape's: cover_pad_radius); a pair whose covers (or cover and primitive) are apart needs no
+  // GJK. cover_radius < 0: none.
+  Eigen::Vector3d cover_centre = Eigen::Vector3d::Zero(), cover_axis = Eigen::Vector3d::UnitZ();
+  double cover_half = 0.0, cover_radius = -1.0, cover_pad_radius = -1.0;
 };
 
 /// The entry for `shape` placed at X_BG in its body. A mesh is loaded (load_mesh) and checked as

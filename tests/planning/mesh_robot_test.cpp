@@ -152,5 +152,41 @@ TEST(MeshRobot, QuickChecksAgreeWithTheWorldMovedThereAndFreeSpansAreFree) {
   EXPECT_GT(blocked, 20);
 }
 
+TEST(MeshRobot, IsClearKeepsTheClearanceFromMeshesAndCylinders) {
+  test_support::MeshArm arm;
+  arm.world.add_object(post({0.3, 0.3, 1.5}), Pose::from_translation(0.2, 0.75, 0.75));
+  ObjectDescription drum = post({1, 1, 1}, "drum");
+  drum.geometry = {Geometry{Cylinder{0.2, 0.8}, Pose::identity()}};
+  arm.world.add_object(drum, Pose::from_xyz_rpy(0.6, -0.3, 0.6, 0.3, 0, 0));
+  ObjectDescription bracket = post({1, 1, 1}, "bracket");
+  bracket.geometry = {Geometry{Mesh{arm.dir.file("part.stl"), {1.5, 2.0, 3.0}}, Pose::identity()}};
+  arm.world.add_object(bracket, Pose::from_xyz_rpy(-0.4, -0.4, 0.8, 0.2, 0.4, 0.6));
+  const double clearance = 0.03;
+  CollisionWorld cw(arm.world, {&arm.robot}, CollisionOptions{1e-4, clearance});
+  cw.set_obstacles({"post", "drum", "bracket"});
+  std::mt19937 rng(3);
+  int near = 0, far = 0;
+  for (int k = 0; k < 400; ++k) {
+    const JointVector q = test_support::random_within_limits(arm.robot.kinematics(), rng);
+    const bool clear = cw.is_clear(arm.robot, q);
+    arm.robot.set_joint_positions(q);
+    cw.update();
+    if (!cw.collisions().empty()) continue;
+    const auto closest = cw.min_clearance();
+    ASSERT_TRUE(closest);
+    // Closer than the clearance: not clear. Farther than twice it: clear (a padded shape's
+    // corners stay sharp, reaching out up to sqrt(3) times the clearance at a box's).
+    if (closest->distance < clearance) {
+      ++near;
+      EXPECT_FALSE(clear) << closest->describe();
+    } else if (closest->distance > 2.0 * clearance) {
+      ++far;
+      EXPECT_TRUE(clear) << closest->describe();
+    }
+  }
+  EXPECT_GT(near, 10);
+  EXPECT_GT(far, 10);
+}
+
 }  // namespace
 }  // namespace centric
