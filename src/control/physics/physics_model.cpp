@@ -47,7 +47,8 @@ std::string xml_escaped(const std::string& text) {
 /// Geoms that touch are named "<object>#<index>", so that a contact names its objects.
 std::string geom(const Geometry& g, Contact contact, double density, const std::string& name = {}) {
   std::string type, size;
-  if (!(volume(g.shape) > 0.0) && !std::holds_alternative<Mesh>(g.shape) && !std::holds_alternative<Capsule>(g.shape))
+  // Meshes first: their volume would read the file, for a geom that is not written.
+  if (!std::holds_alternative<Mesh>(g.shape) && !std::holds_alternative<Capsule>(g.shape) && !(volume(g.shape) > 0.0))
     return "";
   if (const auto* b = std::get_if<Box>(&g.shape)) {
     type = "box";
