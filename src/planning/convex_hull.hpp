@@ -1,6 +1,9 @@
 // The convex hull of a mesh's vertices, by qhull, and the same hull with its faces moved out or
 // in: CollisionWorld checks a mesh as its hull, inset by half the contact tolerance (its core) or
-// padded by the clearance, as it does a box. Internal to src/planning.
+// padded by the clearance, as it does a box. qhull rather than a quickhull of our own: meshes are
+// full of coplanar and nearly coplanar triangles (every flat face of a part), where a hull
+// algorithm's robustness is the whole difficulty, and qhull is installed for MuJoCo already.
+// Internal to src/planning.
 #pragma once
 
 #include <Eigen/Core>
