@@ -6,6 +6,7 @@
 #include "centric/planning/primitive_distance.hpp"
 #include "centric/robot/gripper.hpp"
 #include "centric/robot/robot.hpp"
+#include "centric/world/mesh_cache.hpp"
 #include "centric/world/workpiece.hpp"
 #include "centric/world/world.hpp"
 #include "convex_hull.hpp"
@@ -236,6 +237,26 @@ TEST_F(TwoMeshes, AgainstEveryPrimitiveTheDistanceIsFcls) {
     EXPECT_GE(apart, 10);
     EXPECT_GE(apart + deep, 15);
   }
+}
+
+TEST(MeshBodies, AFileManyBodiesShareIsReadOnce) {
+  TempDir dir;
+  test_support::write_stl_binary(dir.file("crate.stl"), test_support::box_mesh({0.5, 0.25, 0.125}));
+  World world;
+  for (int i = 0; i < 5; ++i)
+    world.add_object(fixture("crate" + std::to_string(i), Mesh{dir.file("crate.stl"), Eigen::Vector3d::Constant(1.0 + i)}),
+                     Pose::from_translation(3.0 * i, 0, 0));
+  const std::size_t before = MeshCache::shared().reads();
+  CollisionWorld first(world, {});
+  CollisionWorld second(world, {});
+  EXPECT_EQ(MeshCache::shared().reads() - before, 1u);
+  EXPECT_EQ(first.bodies().size(), 5u);
+  // Each with its own scale: crate i is 0.5 (1 + i) m long, 3 m from the next; crates 3 and 4
+  // (2 and 2.5 m long) are the closest, 0.75 m apart.
+  const auto closest = first.min_distance();
+  ASSERT_TRUE(closest);
+  EXPECT_EQ(closest->a + " " + closest->b, "crate3 crate4");
+  EXPECT_NEAR(closest->distance, 0.75, kGjkTol);
 }
 
 TEST(MeshBodies, AMeshFileThatCannotBeUsedNamesThePathAndTheBody) {
