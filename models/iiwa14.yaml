@@ -17,6 +17,9 @@
 #       820 mm = 420 + 400 (A2 to the wrist point A6). Beware: KUKA's ROS 2 description
 #       (kroshu) lbr_iiwa14_r820_macro.xacro has 340 / 400 / 400 / 152 mm, i.e. the iiwa 7 R800
 #       arm lengths with a media-flange height, not the 14 R820's.
+#   [4] RobotLocomotion/drake manipulation/models/iiwa_description/urdf/
+#       iiwa14_primitive_collision.urdf: the cylinders Drake uses as the iiwa 14's collision
+#       geometry (radii of the base, the housings and the forearm; link collision below).
 # Kinematics: classic DH written for this file from [1] and [3]: all a = 0, alpha alternating so that
 # the joint axes alternate vertical / horizontal, every theta offset 0 (KUKA's zero: arm
 # straight up). The sign of every alpha is chosen so that each joint turns the way KUKA's
@@ -34,7 +37,23 @@ manufacturer: KUKA
 model: LBR iiwa 14 R820
 payload: 14.0               # [kg] rated payload [1]
 reach: 0.820                # [m] [1]
-collision_radii: [0.1, 0.09, 0.09, 0.08, 0.08, 0.07, 0.07, 0.05]   # [m] capsules along the chain's segments, base first (chosen to cover the links; see models/README.md)
+# Collision geometry: capsules in the link frames (link i turns with joint i; its origin on the
+# axis, z along it: link 3 and 5 run up the upper arm and the forearm; 2 and 4 are the joint
+# housings of A2 and A4, the arm leaving them along -y and +y; 6 is the wrist's, 7 the flange). Radii from [4]'s
+# primitive collision cylinders (base 0.1, A1-A2 housings 0.101, A3-A4 0.092, forearm 0.07-0.08,
+# wrist 0.075), lengths along the link lengths of [3]; chosen: where the housings sit along
+# each link, by eye from the arm's outline. The base capsule lies 1 mm above the mounting face:
+# nothing reaches below z = 0 of the base (a capsule has no flat bottom: the rim of the base's
+# lowest 0.1 m is left uncovered, where only a pedestal can be). A cover, not measured.
+collision_capsules:        # [m] {link: 0 base .. 7, from, to: [x, y, z] in the link frame, radius}
+  - {link: 0, from: [-0.05, 0, 0.101], to: [0.02, 0, 0.101], radius: 0.1}
+  - {link: 1, from: [0, -0.014, 0.2], to: [0, -0.014, 0.34], radius: 0.101}
+  - {link: 2, from: [0, 0, 0], to: [0, -0.2, 0], radius: 0.101}
+  - {link: 3, from: [0, 0, 0.2], to: [0, 0, 0.4], radius: 0.092}
+  - {link: 4, from: [0, 0, 0], to: [0, 0.19, 0], radius: 0.092}
+  - {link: 5, from: [0, 0, 0.2], to: [0, 0, 0.38], radius: 0.08}
+  - {link: 6, from: [0, 0, -0.03], to: [0, 0, 0.03], radius: 0.075}
+  - {link: 7, from: [0, 0, 0.03], to: [0, 0, 0.076], radius: 0.05}
 chain: dh                   # dh: X_prev,i = Rz(theta + q) Tz(d) Tx(a) Rx(alpha)   (classic)
                             # modified_dh: X_prev,i = Rx(alpha) Tx(a) Rz(theta + q) Tz(d)  (Craig)
 joints:

@@ -43,7 +43,32 @@ payload: 210.0              # [kg] rated payload [4]
 reach: 2.700                # [m] nominal, from the designation [4]. The data sheet's "maximum
                             # reach" could not be retrieved here. Geometry [1]: A1 axis to wrist
                             # point, arm stretched, 0.330 + 1.150 + hypot(1.220, 0.115) = 2.7054 m.
-collision_radii: [0.35, 0.3, 0.22, 0.18, 0.15, 0.12, 0.1]   # [m] capsules along the chain's segments, base first (chosen to cover the links; see models/README.md)
+# Collision geometry: capsules in the link frames (link i turns with joint i; its origin on the
+# axis, z along it). At the zero pose: link 1 (the rotating column) carries A2 at (0.330, 0,
+# 0.645) with A2's axis along y; link 2 (the link arm) runs along its x to A3; link 3 (the arm
+# housing at A3, with the wrist motors behind it) has A4 0.115 above A3, i.e. at -y; link 4
+# (the forearm) runs along its -z from there 1.220 m to the wrist point; link 5 is the A5
+# housing at the wrist point (axis along its z); link 6 the A6 flange, along its -z to the
+# flange face at -0.215 (its capsule ends there). Lengths and joint positions are KUKA's [1]; chosen: the radii and
+# where the housings sit, estimated from the arm's outline as KUKA draws the KR QUANTEC (a base
+# frame about 0.75 m across, a column about 0.65 m across, a link arm about 0.35 m deep, a
+# forearm tube narrowing from about 0.34 to 0.26 m, a wrist about 0.24 m across), rounded up.
+# The base's capsules end 1 mm above the mounting face: nothing reaches below z = 0 of the base
+# (a capsule has no flat bottom: the rim of the base frame's lowest 0.2 m is left uncovered,
+# where only the foundation can be). A cover, not measured; the old cover along the chain's
+# segments had a 0.15 m forearm and a 0.12 m wrist sphere.
+collision_capsules:        # [m] {link: 0 base .. 6, from, to: [x, y, z] in the link frame, radius}
+  - {link: 0, from: [-0.175, 0, 0.201], to: [0.175, 0, 0.201], radius: 0.2}
+  - {link: 0, from: [0, -0.175, 0.201], to: [0, 0.175, 0.201], radius: 0.2}
+  - {link: 1, from: [0, 0, 0.331], to: [0, 0, 0.45], radius: 0.33}
+  - {link: 1, from: [0.33, -0.25, 0.645], to: [0.33, 0.25, 0.645], radius: 0.22}
+  - {link: 2, from: [0, 0, 0], to: [1.15, 0, 0], radius: 0.175}
+  - {link: 3, from: [-0.3, -0.115, 0], to: [0.25, -0.115, 0], radius: 0.2}
+  - {link: 3, from: [0, 0, -0.15], to: [0, 0, 0.15], radius: 0.18}
+  - {link: 4, from: [0, 0, -0.25], to: [0, 0, -0.75], radius: 0.17}
+  - {link: 4, from: [0, 0, -0.75], to: [0, 0, -1.05], radius: 0.13}
+  - {link: 5, from: [0, 0, -0.04], to: [0, 0, 0.04], radius: 0.12}
+  - {link: 6, from: [0, 0, -0.06], to: [0, 0, -0.115], radius: 0.1}
 chain: dh                   # dh: X_prev,i = Rz(theta + q) Tz(d) Tx(a) Rx(alpha)   (classic)
                             # modified_dh: X_prev,i = Rx(alpha) Tx(a) Rz(theta + q) Tz(d)  (Craig)
 joints:

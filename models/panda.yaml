@@ -12,7 +12,11 @@
 #       frankaemika/franka_ros franka_description/robots/panda/joint_limits.yaml.)
 #   [3] Franka Emika Panda product datasheet. (Rated payload 3 kg, maximum reach 855 mm. The
 #       datasheet PDF was not readable here; secondary descriptions quote 855 mm, a few 850 mm.)
-# Everything below is published; nothing is "chosen".
+#   [4] Franka's ROS description, frankaemika/franka_ros franka_description/robots/
+#       panda_arm.xacro: the `self_collision_geometries` capsules of panda_link0..7 (the
+#       volumes Franka's own software keeps apart). (Link collision capsules below.)
+# Everything below is published; nothing is "chosen" (the collision capsules' shifts off the
+# mounting face are said where they are).
 # The flange row of [1] (d = 0.107 m) is the `flange` transform. The Franka Hand offset that
 # Franka's docs also give (0.1034 m, rotated -45 deg about z) is NOT included: the gripper is a
 # separate tool. At q = 0 the flange is at (0.088, 0, 0.926) m, z pointing down.
@@ -21,7 +25,24 @@ manufacturer: Franka Emika
 model: Panda
 payload: 3.0                # [kg] rated payload [3]
 reach: 0.855                # [m] [3]
-collision_radii: [0.08, 0.07, 0.07, 0.065, 0.065, 0.06, 0.06, 0.05]   # [m] capsules along the chain's segments, base first (chosen to cover the links; see models/README.md)
+# Collision geometry: capsules in the link frames, which are Franka's own link frames
+# (panda_link0..7 of franka_description: the modified DH frames of [1]). Every capsule is one
+# of Franka's self-collision capsules [4] (centre, axis, length and radius as published, without
+# their safety margin), except where it reached below the mounting face: link 0's lies 1 mm
+# higher and link 1's lower end is raised to 1 mm above z = 0 of the base (Franka's went 0.06 m
+# below it), so the arm stands on a pedestal flush with its base. Link 7's second capsule is
+# turned by the 45 deg Franka puts on that link's self-collision frame.
+collision_capsules:        # [m] {link: 0 base .. 7, from, to: [x, y, z] in the link frame, radius}
+  - {link: 0, from: [-0.09, 0, 0.061], to: [-0.06, 0, 0.061], radius: 0.06}
+  - {link: 1, from: [0, 0, -0.272], to: [0, 0, -0.05], radius: 0.06}
+  - {link: 2, from: [0, 0, -0.06], to: [0, 0, 0.06], radius: 0.06}
+  - {link: 3, from: [0, 0, -0.22], to: [0, 0, -0.07], radius: 0.06}
+  - {link: 4, from: [0, 0, -0.06], to: [0, 0, 0.06], radius: 0.06}
+  - {link: 5, from: [0, 0, -0.31], to: [0, 0, -0.21], radius: 0.06}
+  - {link: 5, from: [0, 0.08, -0.2], to: [0, 0.08, -0.06], radius: 0.025}
+  - {link: 6, from: [0, 0, -0.07], to: [0, 0, 0.01], radius: 0.05}
+  - {link: 7, from: [0, 0, -0.06], to: [0, 0, 0.08], radius: 0.04}
+  - {link: 7, from: [0.038891, 0.038891, 0.082], to: [0.045962, 0.045962, 0.082], radius: 0.03}
 chain: modified_dh          # dh: X_prev,i = Rz(theta + q) Tz(d) Tx(a) Rx(alpha)   (classic)
                             # modified_dh: X_prev,i = Rx(alpha) Tx(a) Rz(theta + q) Tz(d)  (Craig)
 joints:

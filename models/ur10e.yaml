@@ -31,9 +31,12 @@ reach: 1.300                # [m] [4]
 # segments, at 0.176 and 0.039 m along the shoulder's axis (the arm's shoulder offset and that
 # less the elbow offset), with the shoulder, elbow and wrist housings as short capsules across;
 # radii from the arm's outer dimensions, rounded up. Approximate, a cover of the real arm.
+# Nothing reaches below the mounting face (z = 0 of the base): the base and shoulder capsules
+# end 1 mm above it, so the arm stands on a pedestal flush with its base (a capsule has no flat
+# bottom: the rim of the base's lowest 0.1 m is left uncovered, where only the pedestal can be).
 collision_capsules:        # [m] {link: 0 base .. 6, from, to: [x, y, z] in the link frame, radius}
-  - {link: 0, from: [0, 0, 0.0475], to: [0, 0, 0.057], radius: 0.095}
-  - {link: 1, from: [0, 0, 0.057], to: [0, 0, 0.1807], radius: 0.075}
+  - {link: 0, from: [0, 0, 0.096], to: [0, 0, 0.1], radius: 0.095}
+  - {link: 1, from: [0, 0, 0.076], to: [0, 0, 0.1807], radius: 0.075}
   - {link: 1, from: [0, -0.101, 0.1807], to: [0, -0.191, 0.1807], radius: 0.075}
   - {link: 2, from: [0, 0, 0.176], to: [-0.6127, 0, 0.176], radius: 0.06}
   - {link: 2, from: [-0.6127, 0, 0.191], to: [-0.6127, 0, 0.059], radius: 0.065}

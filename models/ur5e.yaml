@@ -30,9 +30,12 @@ reach: 0.850                # [m] [4]
 # segments, at 0.138 and 0.007 m along the shoulder's axis (the arm's shoulder offset and that
 # less the elbow offset), with the shoulder, elbow and wrist housings as short capsules across;
 # radii from the arm's outer dimensions, rounded up. Approximate, a cover of the real arm.
+# Nothing reaches below the mounting face (z = 0 of the base): the base and shoulder capsules
+# end 1 mm above it, so the arm stands on a pedestal flush with its base (a capsule has no flat
+# bottom: the rim of the base's lowest 0.08 m is left uncovered, where only the pedestal can be).
 collision_capsules:        # [m] {link: 0 base .. 6, from, to: [x, y, z] in the link frame, radius}
-  - {link: 0, from: [0, 0, 0.0375], to: [0, 0, 0.045], radius: 0.075}
-  - {link: 1, from: [0, 0, 0.045], to: [0, 0, 0.1625], radius: 0.062}
+  - {link: 0, from: [0, 0, 0.076], to: [0, 0, 0.08], radius: 0.075}
+  - {link: 1, from: [0, 0, 0.063], to: [0, 0, 0.1625], radius: 0.062}
   - {link: 1, from: [0, -0.076, 0.1625], to: [0, -0.153, 0.1625], radius: 0.062}
   - {link: 2, from: [0, 0, 0.138], to: [-0.425, 0, 0.138], radius: 0.048}
   - {link: 2, from: [-0.425, 0, 0.153], to: [-0.425, 0, 0.027], radius: 0.052}

@@ -2,3 +2,4 @@ centric_test(robot_tests robot_test.cpp inverse_kinematics_test.cpp reach_test.c
 centric_test(kinematics_kdl_tests kinematics_kdl_test.cpp)
 target_link_libraries(kinematics_kdl_tests PRIVATE centric_kdl_peer)
 centric_test(analytic_ik_tests analytic_ik_test.cpp)
+centric_test(link_geometry_tests link_geometry_test.cpp)

@@ -18,3 +18,4 @@ target_compile_definitions(runtime_obstacle_tests PRIVATE CENTRIC_SOURCE_DIR="${
 centric_test(crossing_tests ${CMAKE_CURRENT_SOURCE_DIR}/crossing_test.cpp)
 target_link_libraries(crossing_tests PRIVATE GTest::gmock)
 target_compile_definitions(crossing_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+centric_test(pedestal_tests ${CMAKE_CURRENT_SOURCE_DIR}/pedestal_test.cpp)
