@@ -11,8 +11,8 @@
 //   wall_s                wall time of the same span [s]
 // Two robots against one: the same task on the same cell with every workpiece made light enough
 // for one manipulator (--light-mass, so nothing has to be shared), once with all robots and once
-// with the first robot only (the others and their grippers removed). speedup = one robot's
-// sim_duration_s / all robots' sim_duration_s.
+// with the first robot only (the others, their grippers and the `with:` hints naming them
+// removed). speedup = one robot's sim_duration_s / all robots' sim_duration_s.
 //
 // Usage: palletizing [--summary] [--scene FILE] [--runs N] [--light-mass KG]
 #include "centric/command/cell.hpp"
@@ -27,6 +27,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <variant>
 #include <vector>
 
 #ifndef CENTRIC_SOURCE_DIR
@@ -91,10 +92,20 @@ SceneDescription light(SceneDescription d, double mass) {
   return d;
 }
 
+// `with:` hints that name a robot no longer in the cell are dropped: the one robot does it all.
+void drop_hints_except(std::vector<centric::scene::TaskStep>& steps, const std::string& keep) {
+  for (auto& s : steps) {
+    if (auto* move = std::get_if<centric::scene::MoveStep>(&s.step); move && move->with != keep) move->with.clear();
+    if (auto* seq = std::get_if<centric::scene::SequenceStep>(&s.step)) drop_hints_except(seq->steps, keep);
+    if (auto* par = std::get_if<centric::scene::ParallelStep>(&s.step)) drop_hints_except(par->steps, keep);
+  }
+}
+
 SceneDescription first_robot_only(SceneDescription d) {
   const std::string keep = d.robots.front().name;
   d.robots.resize(1);
   std::erase_if(d.grippers, [&](const auto& g) { return g.mount != keep; });
+  drop_hints_except(d.task, keep);
   return d;
 }
 

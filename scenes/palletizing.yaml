@@ -1,23 +1,39 @@
 # Two KUKA KR 210 R2700-2 palletize 26 boxes from two tables onto a Euro pallet: two 300 kg
 # crates that neither robot carries alone (210 kg rated, less the 40 kg tool) are shared by
-# both and form the bottom layer, then 24 boxes of 15 kg go on top in two layers of twelve,
-# each table's boxes onto its crate, both tables at once. The task names boxes and frames only.
+# both and form the bottom layer, then 24 boxes of 15 kg go on top in two layers of twelve.
+# The task names boxes and frames only, and which robot works which end of the pallet.
 # The pattern leaves 5 mm between neighbours (crates on the pallet, boxes on a crate), as real
 # patterns do: pieces placed touching jam against each other (physics shows it).
+#
+# The cell is checked (the default policy, plan: every motion is collision-free before it
+# runs, `centric run --collisions` finds nothing). Why it is laid out as it is:
+# - The crates are shared end-on: the left robot holds a crate by its end face (grip_nx), the
+#   right one by its top. Two crates side by side leave no room for a tool at their long faces
+#   (a 0.3 m cup and the wrist behind it need half a metre), and the top has one grip site.
+#   The left robot stands 0.6 m back from where the pallet's end would put its wrist inside its
+#   own column (at x = 0 the wrist would be 0.28 m from A1 at the place).
+# - The right robot is listed first: alone it reaches every box (bench/palletizing's one-robot
+#   run); the left one, further back, does not reach the far corners of the tables.
+# - Each robot works its own end of the pallet (`with:`), and the layers go in three phases
+#   that keep the two apart: the left robot takes crate_a's middle while the right one takes
+#   crate_b's far end, then crate_a's near end against crate_b's middle, then crate_b's near end
+#   against crate_a's far end. Each phase is a parallel block, so the robots meet at its end
+#   instead of drifting into each other's half (left to themselves they came to rest in each
+#   other's way: a robot standing at a place blocks the other's goal, and waiting does not help).
+# - Lines may detour (`line_detours`): a pick's own approach, place or retreat that is blocked
+#   becomes a planned path that ends on the line.
 scene: palletizing
 
-# Trajectories go unchecked here for now: checked, no arm configuration of the right KR 210
-# carries crate_a clear of crate_b (its wrist's capsule touches it), so no team is found; and
-# unchecked, approaches pass through neighbouring boxes (ROADMAP.md, collision-free motion).
-collisions: {policy: off}
+collisions: {policy: plan, line_detours: true}
 
 robots:
-  - name: left
-    model: kr210_r2700_2
-    joints: [1.5707963267948966, -1.5707963267948966, 1.5707963267948966, 0.0, 1.5707963267948966, 0.0]
   - name: right
     model: kr210_r2700_2
     base: {xyz: [2.6, 0, 0], rpy: [0, 0, 3.141592653589793]}
+    joints: [1.5707963267948966, -1.5707963267948966, 1.5707963267948966, 0.0, 1.5707963267948966, 0.0]
+  - name: left
+    model: kr210_r2700_2
+    base: {xyz: [-0.6, 0, 0]}
     joints: [1.5707963267948966, -1.5707963267948966, 1.5707963267948966, 0.0, 1.5707963267948966, 0.0]
 
 # The cups' holding force: 4000 N, twice the weight of their 200 kg payload (vacuum grippers are
@@ -91,30 +107,49 @@ workpieces:
 task:
   - move: {frame: crate_a/bottom, onto: pallet/left_half}
   - move: {frame: crate_b/bottom, onto: pallet/right_half}
+  # bottom layer, phase 1: crate_a's middle (left) | crate_b's far end (right)
   - parallel:
       - sequence:
-          - move: {frame: a7/bottom, onto: crate_a/slot1}
-          - move: {frame: a8/bottom, onto: crate_a/slot2}
-          - move: {frame: a9/bottom, onto: crate_a/slot3}
-          - move: {frame: a10/bottom, onto: crate_a/slot4}
-          - move: {frame: a11/bottom, onto: crate_a/slot5}
-          - move: {frame: a12/bottom, onto: crate_a/slot6}
-          - move: {frame: a1/bottom, onto: a7/top}
-          - move: {frame: a2/bottom, onto: a8/top}
-          - move: {frame: a3/bottom, onto: a9/top}
-          - move: {frame: a4/bottom, onto: a10/top}
-          - move: {frame: a5/bottom, onto: a11/top}
-          - move: {frame: a6/bottom, onto: a12/top}
+          - move: {frame: a8/bottom, onto: crate_a/slot2, with: left}
+          - move: {frame: a11/bottom, onto: crate_a/slot5, with: left}
       - sequence:
-          - move: {frame: b7/bottom, onto: crate_b/slot1}
-          - move: {frame: b8/bottom, onto: crate_b/slot2}
-          - move: {frame: b9/bottom, onto: crate_b/slot3}
-          - move: {frame: b10/bottom, onto: crate_b/slot4}
-          - move: {frame: b11/bottom, onto: crate_b/slot5}
-          - move: {frame: b12/bottom, onto: crate_b/slot6}
-          - move: {frame: b1/bottom, onto: b7/top}
-          - move: {frame: b2/bottom, onto: b8/top}
-          - move: {frame: b3/bottom, onto: b9/top}
-          - move: {frame: b4/bottom, onto: b10/top}
-          - move: {frame: b5/bottom, onto: b11/top}
-          - move: {frame: b6/bottom, onto: b12/top}
+          - move: {frame: b9/bottom, onto: crate_b/slot3, with: right}
+          - move: {frame: b12/bottom, onto: crate_b/slot6, with: right}
+  # phase 2: crate_a's near end (left) | crate_b's middle (right)
+  - parallel:
+      - sequence:
+          - move: {frame: a7/bottom, onto: crate_a/slot1, with: left}
+          - move: {frame: a10/bottom, onto: crate_a/slot4, with: left}
+      - sequence:
+          - move: {frame: b8/bottom, onto: crate_b/slot2, with: right}
+          - move: {frame: b11/bottom, onto: crate_b/slot5, with: right}
+  # phase 3: crate_b's near end (left) | crate_a's far end (right)
+  - parallel:
+      - sequence:
+          - move: {frame: b7/bottom, onto: crate_b/slot1, with: left}
+          - move: {frame: b10/bottom, onto: crate_b/slot4, with: left}
+      - sequence:
+          - move: {frame: a9/bottom, onto: crate_a/slot3, with: right}
+          - move: {frame: a12/bottom, onto: crate_a/slot6, with: right}
+  # top layer, the same three phases
+  - parallel:
+      - sequence:
+          - move: {frame: a2/bottom, onto: a8/top, with: left}
+          - move: {frame: a5/bottom, onto: a11/top, with: left}
+      - sequence:
+          - move: {frame: b3/bottom, onto: b9/top, with: right}
+          - move: {frame: b6/bottom, onto: b12/top, with: right}
+  - parallel:
+      - sequence:
+          - move: {frame: a1/bottom, onto: a7/top, with: left}
+          - move: {frame: a4/bottom, onto: a10/top, with: left}
+      - sequence:
+          - move: {frame: b2/bottom, onto: b8/top, with: right}
+          - move: {frame: b5/bottom, onto: b11/top, with: right}
+  - parallel:
+      - sequence:
+          - move: {frame: b1/bottom, onto: b7/top, with: left}
+          - move: {frame: b4/bottom, onto: b10/top, with: left}
+      - sequence:
+          - move: {frame: a3/bottom, onto: a9/top, with: right}
+          - move: {frame: a6/bottom, onto: a12/top, with: right}

@@ -124,6 +124,38 @@ bool free_to_take(MotionGuard& guard, const Manipulator& m, const Pose& X_B_pick
   return true;
 }
 
+// Whether a body of the pair belongs to another manipulator (its robot's links, its gripper):
+// those move on before the piece gets to its place, so they do not block it now.
+bool with_another_manipulator(const CollisionPair& pair, const Manipulator& m, const std::vector<Manipulator>& all) {
+  for (const Manipulator& o : all) {
+    if (o.robot == m.robot) continue;
+    const std::string link = o.robot->name() + "/";
+    for (const std::string* body : {&pair.a, &pair.b})
+      if (body->starts_with(link) || *body == o.gripper->name()) return true;
+  }
+  return false;
+}
+
+// Some arm configuration reaches the place pose and the retreat from it with nothing static in
+// the way (a side grip whose wrist would stand in a neighbour is not offered; other robots are
+// left out, they move meanwhile); else the note says what blocks.
+template <class Note>
+bool free_to_place(MotionGuard& guard, const Manipulator& m, const std::vector<Manipulator>& all,
+                   const Pose& X_B_place, const Pose& X_B_retreat, const JointVector& seed, const std::string& site,
+                   const std::string& piece, const Note& note) {
+  for (const auto& [X, what] : {std::pair{&X_B_place, "the place of "}, std::pair{&X_B_retreat, "the retreat from "}}) {
+    std::vector<CollisionPair> hits;
+    if (guard.free_configuration(*m.robot, *X, seed, m.X_FT, &hits)) continue;
+    if (!hits.empty() && std::all_of(hits.begin(), hits.end(), [&](const CollisionPair& h) {
+          return with_another_manipulator(h, m, all);
+        }))
+      continue;
+    note(internal::cat(what, piece, " at ", site, " is blocked", hits.empty() ? "" : ": ", hits.empty() ? "" : hits.front().describe()));
+    return false;
+  }
+  return true;
+}
+
 // For a piece carried together (its line keeps each holder's arm configuration from the grip
 // on): of the configurations at the grip, nearest first, one with which the robot, alone in
 // the cell as it is now, is free at the approach, the grip, above it, halfway across, above the
@@ -267,6 +299,10 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
       note(internal::cat("cannot reach the retreat from ", piece.name(), " at ", site.frame, " at the place pose"));
       continue;
     }
+    if (request.guard && share == 1 &&
+        !free_to_place(*request.guard, m, manipulators_, X_BW * X_W_place, X_BW * X_W_place * back, place.q,
+                       site.frame, piece.name(), note))
+      continue;
     const auto limits = joint_limits(m.robot->model());
     Candidate c;
     c.manipulator = m;

@@ -34,13 +34,14 @@ add_test(NAME app.cli_run_variations_no-capable-robot
 set_tests_properties(app.cli_run_variations_no-capable-robot PROPERTIES
   PASS_REGULAR_EXPRESSION "task failed: .*no manipulator can carry box1.*payload 11.7 kg < 40 kg")
 
-# The palletizing cell: two KR 210, 26 boxes, the crates shared (a trace row every 20 cycles,
-# to keep the 96 s run's trace small).
+# The palletizing cell: two KR 210, 26 boxes, the crates shared, every motion checked and the
+# run checked for collisions (every 10 cycles; palletizing_tests checks every cycle). A trace
+# row every 20 cycles keeps the 135 s run's trace small.
 add_test(NAME app.cli_run_palletizing
-         COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/palletizing.yaml --trace-every 20
+         COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/palletizing.yaml --trace-every 20 --collisions
                  --out ${CMAKE_CURRENT_BINARY_DIR}/cli_palletizing)
 set_tests_properties(app.cli_run_palletizing PROPERTIES
-  PASS_REGULAR_EXPRESSION "succeeded: 29 step\\(s\\) by left, right" TIMEOUT 600)
+  PASS_REGULAR_EXPRESSION "succeeded: 44 step\\(s\\) by right, left" TIMEOUT 600)
 
 # Issue 8's scene as a user runs it: the stacking task around a wall, checked at every cycle.
 add_test(NAME app.cli_run_obstacle

@@ -1,10 +1,12 @@
-// scenes/palletizing.yaml: two KR 210 build a pallet of 26 boxes from two tables. The crates
-// neither robot carries alone are shared by both; every box ends where the task put it, within
-// 1e-6 m; both robots work, never on the same box, and the whole pallet takes well under what
-// one robot alone would need.
+// scenes/palletizing.yaml: two KR 210 build a pallet of 26 boxes from two tables, every motion
+// checked (the default policy, plan). The crates neither robot carries alone are shared by
+// both; every box ends where the task put it, within 1e-6 m; both robots work, never on the
+// same box; an independent CollisionWorld sees no collision at any control cycle; and the
+// whole pallet takes well under what one robot alone would need.
 #include "centric/command/cell.hpp"
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_parser.hpp"
+#include "support/every_cycle.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -38,21 +40,40 @@ class Palletizing : public ::testing::Test {
   static void SetUpTestSuite() {
     scene_ = new SceneCell(load_scene(kScene));
     task_ = new Task(scene_->make_task());
+    check_ = new test::EveryCycle(*scene_, {});
     task_->root->execute();
     task_->root->wait();
     scene_->control().wait_idle();
   }
   static void TearDownTestSuite() {
+    delete check_;
     delete task_;
     delete scene_;
   }
+  static void IsCheckedAndNothingCollidesAtAnyControlCycle();
+  static void SucceedsWithEveryBoxWhereTheTaskPutIt();
+  static void BothRobotsShareEachCrate();
+  static void EveryLightBoxIsTakenByOneRobotAndBothWork();
+  static void TheTwoTablesAreWorkedAtOnce();
   static SceneCell* scene_;
   static Task* task_;
+  static test::EveryCycle* check_;
 };
 SceneCell* Palletizing::scene_ = nullptr;
 Task* Palletizing::task_ = nullptr;
+test::EveryCycle* Palletizing::check_ = nullptr;
 
-TEST_F(Palletizing, SucceedsWithEveryBoxWhereTheTaskPutIt) {
+void Palletizing::IsCheckedAndNothingCollidesAtAnyControlCycle() {
+  EXPECT_EQ(scene_->description().collisions.policy, CollisionPolicy::plan);
+  // The whole run, one sample a cycle: about 135 s at 1 kHz.
+  EXPECT_GT(check_->cycles(), 130000);
+  EXPECT_EQ(check_->collisions(), 0u) << check_->describe();
+  EXPECT_GT(check_->clearance(), 0.005) << check_->describe();  // 6.4 mm: the wrists while the crates are shared
+  EXPECT_LE(check_->velocity_ratio(), 1.0 + 1e-9);
+  EXPECT_LE(check_->acceleration_ratio(), 1.0 + 1e-9);
+}
+
+void Palletizing::SucceedsWithEveryBoxWhereTheTaskPutIt() {
   ASSERT_EQ(task_->root->status(), CommandStatus::succeeded) << task_->root->reason();
   const World& world = scene_->world();
   ASSERT_EQ(scene_->description().workpieces.size(), 26u);
@@ -71,7 +92,7 @@ TEST_F(Palletizing, SucceedsWithEveryBoxWhereTheTaskPutIt) {
   for (const auto& g : scene_->grippers()) EXPECT_FALSE(g->holding()) << g->name();
 }
 
-TEST_F(Palletizing, BothRobotsShareEachCrate) {
+void Palletizing::BothRobotsShareEachCrate() {
   for (int i = 0; i < 2; ++i) {
     const Command& crate = *task_->steps[static_cast<std::size_t>(i)].command;
     EXPECT_THAT(chosen(crate), ::testing::UnorderedElementsAre("left", "right")) << crate.trace().to_text();
@@ -79,7 +100,7 @@ TEST_F(Palletizing, BothRobotsShareEachCrate) {
   }
 }
 
-TEST_F(Palletizing, EveryLightBoxIsTakenByOneRobotAndBothWork) {
+void Palletizing::EveryLightBoxIsTakenByOneRobotAndBothWork() {
   std::map<std::string, int> boxes_per_robot;
   int moves = 0;
   for (const TaskEntry& e : task_->steps) {
@@ -94,13 +115,38 @@ TEST_F(Palletizing, EveryLightBoxIsTakenByOneRobotAndBothWork) {
   EXPECT_GE(boxes_per_robot["right"], 8);
 }
 
-TEST_F(Palletizing, TheTwoTablesAreWorkedAtOnce) {
-  // The parallel block's sequences overlap in time: the whole run (about 114 s) takes far less
-  // than the crates (about 17 s) and the 24 boxes one after the other (about 7.5 s each).
+void Palletizing::TheTwoTablesAreWorkedAtOnce() {
+  // The parallel blocks' sequences overlap in time: the whole run (about 135 s) takes far less
+  // than the crates (about 33 s) and the 24 boxes one after the other (about 7.5 s each).
   const double total = scene_->control().now();
-  EXPECT_LT(total, 130.0);
+  EXPECT_LT(total, 150.0);
   EXPECT_GT(total, 60.0);
   EXPECT_GT(scene_->cell().planning().commands, 26u * 8u);  // every pick's steps were planned
+}
+
+// One test, so that the cell is run once: each test of a suite runs in its own process under
+// CTest, and the checked run costs about 15 s.
+TEST_F(Palletizing, BuildsThePalletCheckedAtEveryCycle) {
+  {
+    SCOPED_TRACE("IsCheckedAndNothingCollidesAtAnyControlCycle");
+    IsCheckedAndNothingCollidesAtAnyControlCycle();
+  }
+  {
+    SCOPED_TRACE("SucceedsWithEveryBoxWhereTheTaskPutIt");
+    SucceedsWithEveryBoxWhereTheTaskPutIt();
+  }
+  {
+    SCOPED_TRACE("BothRobotsShareEachCrate");
+    BothRobotsShareEachCrate();
+  }
+  {
+    SCOPED_TRACE("EveryLightBoxIsTakenByOneRobotAndBothWork");
+    EveryLightBoxIsTakenByOneRobotAndBothWork();
+  }
+  {
+    SCOPED_TRACE("TheTwoTablesAreWorkedAtOnce");
+    TheTwoTablesAreWorkedAtOnce();
+  }
 }
 
 }  // namespace
