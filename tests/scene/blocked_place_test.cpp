@@ -1,0 +1,65 @@
+// A grip site is offered only if some arm configuration places the piece with it, and backs off
+// from the place, clear of the cell: a box that can be taken only at its sides (a shelf above it
+// keeps the tool off its top), to be put into a pocket whose walls leave no room for a tool at
+// its sides, is refused before anything moves, the refusal naming the pocket at the place.
+#include "centric/command/cell.hpp"
+#include "centric/scene/scene_cell.hpp"
+#include "centric/scene/scene_parser.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace centric::scene {
+namespace {
+
+const std::string kCell = R"(
+scene: pocket
+collisions: {policy: plan}
+robots:
+  - name: ur10e
+    model: ur10e
+    joints: [0.3, -1.9, 1.9, -1.57, -1.5707963267948966, 0.0]
+grippers:
+  - {name: gripper, kind: vacuum, mount: ur10e, tcp: {xyz: [0, 0, 0.12]}, mass: 0.8, size: [0.1, 0.1, 0.12], max_payload: 8, grip_force: 300}
+obstacles:
+  - name: shelf
+    pose: {xyz: [0.7, -0.3, 0.52]}
+    shapes: [{box: [0.4, 0.4, 0.04]}]
+  - name: pocket
+    pose: {xyz: [0.7, 0.35, 0.1]}
+    shapes:
+      - {box: [0.02, 0.3, 0.2], xyz: [0.12, 0, 0]}
+      - {box: [0.02, 0.3, 0.2], xyz: [-0.12, 0, 0]}
+      - {box: [0.22, 0.02, 0.2], xyz: [0, 0.12, 0]}
+      - {box: [0.22, 0.02, 0.2], xyz: [0, -0.12, 0]}
+frames:
+  - {name: spot, xyz: [0.7, 0.35, 0]}
+workpieces:
+  - {name: box1, size: [0.2, 0.2, 0.2], mass: 2.0, pose: {xyz: [0.7, -0.3, 0.1]}}
+task:
+  - move: {frame: box1/bottom, onto: spot}
+)";
+
+TEST(BlockedPlace, ASiteWhosePlaceOnlyACollidingToolReachesIsNotOfferedAndNothingMoves) {
+  SceneCell scene(parse_scene(kCell, "pocket.yaml"));
+  const JointVector q0 = scene.robots().front()->joint_positions();
+  const Pose box0 = scene.world().pose(scene.world().object("box1"));
+  Task task = scene.make_task();
+  task.root->execute();
+  task.root->wait();
+  scene.control().wait_idle();
+  ASSERT_EQ(task.root->status(), CommandStatus::failed);
+  // The side sites the shelf leaves are refused at the place, naming the tool in the pocket.
+  EXPECT_THAT(task.root->reason(), ::testing::HasSubstr("the place of box1 at grip_px is blocked: gripper and pocket"));
+  EXPECT_THAT(task.root->reason(), ::testing::HasSubstr("the place of box1 at grip_nx is blocked: gripper and pocket"));
+  EXPECT_THAT(task.root->reason(), ::testing::HasSubstr("the approach to box1 at grip_top is blocked"));
+  // Before anything moved.
+  EXPECT_LE((scene.robots().front()->joint_positions() - q0).norm(), 1e-12);
+  EXPECT_LE(translation_distance(scene.world().pose(scene.world().object("box1")), box0), 1e-12);
+  EXPECT_EQ(scene.control().now(), 0.0);
+}
+
+}  // namespace
+}  // namespace centric::scene
