@@ -10,8 +10,11 @@
 # - The crates are shared end-on: the left robot holds a crate by its end face (grip_nx), the
 #   right one by its top. Two crates side by side leave no room for a tool at their long faces
 #   (a 0.3 m cup and the wrist behind it need half a metre), and the top has one grip site.
-#   The left robot stands 0.6 m back from where the pallet's end would put its wrist inside its
-#   own column (at x = 0 the wrist would be 0.28 m from A1 at the place).
+#   The left robot stands at x = -0.6: at x = 0 its wrist, behind the cup on the crate's end,
+#   would be 0.28 m from its own A1 axis at the place, inside its column.
+# - Under `centric run --physics` this cell still fails (3.2 s): held by its end face, half a
+#   crate 0.6 m beyond the cup needs 3,400 Nm of the left robot's A5, which gives 1,398 Nm.
+#   Two grip sites on a crate's top would let both cups hold it from above (ROADMAP.md).
 # - The right robot is listed first: alone it reaches every box (bench/palletizing's one-robot
 #   run); the left one, further back, does not reach the far corners of the tables.
 # - Each robot works its own end of the pallet (`with:`), and the layers go in three phases
