@@ -3,3 +3,4 @@ target_compile_definitions(robot_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOU
 centric_test(kinematics_kdl_tests kinematics_kdl_test.cpp)
 target_link_libraries(kinematics_kdl_tests PRIVATE centric_kdl_peer)
 centric_test(analytic_ik_tests analytic_ik_test.cpp)
+centric_test(link_geometry_tests link_geometry_test.cpp)

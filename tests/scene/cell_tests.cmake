@@ -21,3 +21,6 @@ target_compile_definitions(urdf_cell_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT
 centric_test(crossing_tests ${CMAKE_CURRENT_SOURCE_DIR}/crossing_test.cpp)
 target_link_libraries(crossing_tests PRIVATE GTest::gmock)
 target_compile_definitions(crossing_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+centric_test(pedestal_tests ${CMAKE_CURRENT_SOURCE_DIR}/pedestal_test.cpp)
+centric_test(blocked_place_tests ${CMAKE_CURRENT_SOURCE_DIR}/blocked_place_test.cpp)
+target_link_libraries(blocked_place_tests PRIVATE GTest::gmock)
