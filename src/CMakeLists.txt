@@ -7,6 +7,7 @@ add_library(centric
   world/object_description.cpp
   world/physical_object.cpp
   world/workpiece.cpp
+  world/grip_sites.cpp
   world/world.cpp
   world/frame_graph.cpp
   world/frame_graph_dump.cpp

@@ -119,6 +119,9 @@ void World::resize_box(const PhysicalObject& object, const Eigen::Vector3d& size
   const ObjectDescription& old = object.description();
   const bool one_box = old.geometry.size() == 1 && std::holds_alternative<Box>(old.geometry.front().shape) &&
                        old.geometry.front().X_BG.is_approx(Pose::identity(), 0.0, 0.0);
+  if (old.kind == ObjectKind::Workpiece && !one_box && old.geometry.size() == 1)
+    throw InvalidArgument(who + " is a workpiece of shape " + describe(old.geometry.front().shape) +
+                          "; resize_box measures box workpieces only");
   if (old.kind != ObjectKind::Workpiece || !one_box) throw InvalidArgument(who + " is no box workpiece");
   if (!(size.minCoeff() > 0.0) || !size.allFinite())
     throw InvalidArgument(who + ": edge lengths must be positive, got [" + std::to_string(size.x()) + ", " +

@@ -1,4 +1,4 @@
 centric_test(frame_graph_tests frame_graph_test.cpp frame_graph_property_test.cpp frame_graph_concurrency_test.cpp)
-centric_test(object_tests physical_object_test.cpp)
+centric_test(object_tests physical_object_test.cpp cylinder_workpiece_test.cpp)
 centric_test(frame_graph_tf2_tests frame_graph_tf2_test.cpp)
 target_link_libraries(frame_graph_tf2_tests PRIVATE centric_tf2_peer)

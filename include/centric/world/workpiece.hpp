@@ -1,7 +1,6 @@
 // Workpiece: the things a task moves. A workpiece knows its frames and how it may be gripped.
 //
-// Box convention (all of a box's frames are parallel to its base frame, z up, unless named
-// grip_*):
+// Every workpiece has a base frame at its centre and three frames parallel to it, z up:
 //
 //             top  (0, 0, +h/2)       putting box1/bottom onto box2/top makes the two frames
 //          +--------+                 coincide: box1 then stands upright on box2, same yaw,
@@ -9,10 +8,27 @@
 //          +--------+
 //            bottom (0, 0, -h/2)
 //
-// Grip frames sit at a face centre with z pointing into the box (a TCP's approach direction):
-// grip_top (vacuum, or parallel jaws closing along its y, i.e. across the box's y extent) and
-// grip_px, grip_nx, grip_py, grip_ny on the +x, -x, +y, -y sides (vacuum; x axis up), so two
-// robots can share a load from opposite sides.
+// Its grip frames (grip_*) are derived from its shape (grip_sites.hpp): each sits on the
+// surface with z pointing into the piece (a TCP's approach direction); parallel jaws close along
+// its y axis.
+//
+// Box (edge lengths sx, sy, sz): grip_top at the top face's centre, x along the box's x (vacuum,
+// or parallel jaws closing across the box's y extent, sy); grip_px, grip_nx, grip_py, grip_ny
+// at the centres of the +x, -x, +y, -y faces, x axis up (vacuum), so two robots can share a
+// load from opposite sides.
+//
+// Cylinder (radius r, height h along z): kCylinderSideGrips side frames for parallel jaws,
+// grip_side_<deg> for deg = 0, 30, ..., 330: on the side surface at half height where the
+// azimuth from the base's x axis is deg, z horizontal toward the axis, x up, y tangential, so
+// the jaws (reaching r beyond the TCP) close across the diameter 2r. The side grip is the same
+// all round; a robot takes the first of the twelve it reaches (selection tries sites in order,
+// so jaws take a cylinder from the side). Then grip_top at the top face's centre, x along the
+// base's x (vacuum, or parallel jaws closing across the diameter).
+//
+//     top view (base x to the right)      grip_side_90 at (0, r, 0): z = -y, y = -x
+//                          grip_side_90
+//     grip_side_180  --(   axis   )--  grip_side_0 at (r, 0, 0): z = -x, y = +y, x = up
+//                          grip_side_270
 #pragma once
 
 #include "centric/world/object_description.hpp"
@@ -22,6 +38,13 @@ namespace centric {
 struct Workpiece {
   /// A solid box of full edge lengths `size` [m] and `mass` [kg], base frame at its centre.
   static ObjectDescription box(const std::string& name, const Eigen::Vector3d& size, double mass);
+  /// A solid upright cylinder of `radius` and `height` [m] (axis along z) and `mass` [kg], base
+  /// frame at its centre.
+  static ObjectDescription cylinder(const std::string& name, double radius, double height, double mass);
+  /// A solid uniform workpiece of `shape` (a Box or a Cylinder, centred at the base, axis z):
+  /// mass properties, frames and grip sites follow from the shape. Throws InvalidArgument for
+  /// other shapes; bad dimensions and masses are refused where it is added (World::add_object).
+  static ObjectDescription solid(const std::string& name, const Shape& shape, double mass);
 };
 
 }  // namespace centric

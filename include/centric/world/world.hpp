@@ -67,7 +67,8 @@ class World {
   /// bottom, grip_*) follow; its other frames keep their relation to their parents. Its frame
   /// `keep` keeps its place in the world (the default, "bottom": it stands where it stood), so
   /// its base moves. Refused with InvalidArgument, changing nothing, for an object that is no
-  /// such box, a size that is not positive, an unknown `keep`, or while objects hang from it.
+  /// such box (a cylinder is refused naming its shape), a size that is not positive, an unknown
+  /// `keep`, or while objects hang from it.
   /// Not while commands run on it (selection reads its description unlocked).
   void resize_box(const PhysicalObject& object, const Eigen::Vector3d& size, std::string_view keep = "bottom");
 

@@ -1,0 +1,28 @@
+// Grip sites derived from a workpiece's shape: the frames where a tool can take a solid piece
+// of that shape, and which tools each accepts (the conventions are in workpiece.hpp). One
+// function per shape, dispatched on the Shape, so a new workpiece shape adds its own case.
+#pragma once
+
+#include "centric/world/object_description.hpp"
+
+#include <vector>
+
+namespace centric {
+
+/// Side grip frames of a cylinder, evenly spaced around its axis (every 30 degrees).
+inline constexpr int kCylinderSideGrips = 12;
+
+/// The grip frames (placed in the base frame, the shape centred there) and their sites.
+struct ShapeGrips {
+  std::vector<NamedFrame> frames;
+  std::vector<GripSite> sites;
+};
+
+/// Throws InvalidArgument for shapes without derived grips (spheres, capsules, meshes).
+ShapeGrips derive_grips(const Shape& shape);
+
+/// Half the extent of an upright workpiece shape along its z axis [m] (where top and bottom
+/// lie); throws InvalidArgument for shapes a workpiece cannot have.
+double half_height(const Shape& shape);
+
+}  // namespace centric
