@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <sstream>
 
 namespace centric::physics_detail {
@@ -75,6 +76,31 @@ std::string inertial(const MassProperties& m) {
   const Eigen::Matrix3d& I = m.I_Com;
   return cat("<inertial pos=\"", vec(m.p_BCom), "\" mass=\"", num(m.mass), "\" fullinertia=\"", num(I(0, 0)), " ",
              num(I(1, 1)), " ", num(I(2, 2)), " ", num(I(0, 1)), " ", num(I(0, 2)), " ", num(I(1, 2)), "\"/>\n");
+}
+
+/// A workpiece's cylinder: its own geom without contacts (drawn, and weighed when the piece has
+/// no inertia of its own), and a ring of small spheres inside each end's rim that touch, the
+/// lowest points of the bottom ring on the bottom face. Why: MuJoCo 2.2.2 collides a cylinder
+/// with a box through one general convex contact point, so a can standing on a table rocks on it
+/// and drifts (1.6 mm and 2.7 degrees in 3 s); and its box-box collider, tried for an inscribed
+/// hexagonal prism, reports spurious contacts 0.4 m deep. Sphere-box contacts are exact.
+std::string resting_cylinder(const Geometry& g, double density, const std::string& name, std::size_t& touching) {
+  const auto& c = std::get<Cylinder>(g.shape);
+  // chosen: 8 spheres per end, of a tenth of the radius (at most a quarter of the height).
+  constexpr int kPerRing = 8;
+  const double rs = std::min(0.1 * c.radius, 0.25 * c.length);
+  std::string out = geom(g, Contact::none, density);
+  int j = 0;
+  for (const double z : {-0.5 * c.length + rs, 0.5 * c.length - rs}) {
+    for (int i = 0; i < kPerRing; ++i, ++j) {
+      const double a = 2.0 * std::numbers::pi * i / kPerRing;
+      const Geometry ball{Sphere{rs}, g.X_BG * Pose::from_translation((c.radius - rs) * std::cos(a),
+                                                                      (c.radius - rs) * std::sin(a), z)};
+      out += geom(ball, Contact::full, density >= 0.0 ? 0.0 : -1.0, cat(name, "_", std::to_string(j)));
+      ++touching;
+    }
+  }
+  return out;
 }
 
 /// Lowest point of a geometry placed at X_WB (a bound for shapes other than boxes).
@@ -186,6 +212,7 @@ PhysicsModel write_physics_model(const World& world, const std::vector<const Rob
 
   // Workpieces: free bodies; fixtures and obstacles: static geometry in the world body.
   std::ostringstream statics;
+  std::size_t touching = 0;  // the pieces' geoms with contacts
   for (const PhysicalObject* o : world.objects()) {
     if (o->kind() == ObjectKind::Workpiece) {
       PieceNames p;
@@ -194,8 +221,16 @@ PhysicsModel write_physics_model(const World& world, const std::vector<const Rob
       body << "<body name=\"" << p.body << "\"" << placement(world.pose(*o)) << ">\n<freejoint/>\n";
       if (o->mass().mass > 0.0) body << inertial(o->mass());
       int k = 0;
-      for (const Geometry& geo : o->geometry())
-        body << geom(geo, Contact::full, o->mass().mass > 0.0 ? -1.0 : 500.0, cat(o->name(), "#", std::to_string(k++)));
+      const double density = o->mass().mass > 0.0 ? -1.0 : 500.0;
+      for (const Geometry& geo : o->geometry()) {
+        const std::string name = cat(o->name(), "#", std::to_string(k++));
+        if (std::holds_alternative<Cylinder>(geo.shape)) {
+          body << resting_cylinder(geo, density, name, touching);
+        } else {
+          body << geom(geo, Contact::full, density, name);
+          ++touching;
+        }
+      }
       body << "</body>\n";
       out.pieces.push_back(std::move(p));
     } else if (o->kind() == ObjectKind::Fixture) {
@@ -212,7 +247,7 @@ PhysicsModel write_physics_model(const World& world, const std::vector<const Rob
   }
 
   // Sizes: contacts of boxes on boxes come in fours; each takes four rows (pyramidal cones).
-  const std::size_t contacts = 40 + 8 * out.pieces.size();
+  const std::size_t contacts = 40 + 8 * touching;
   std::ostringstream xml;
   xml << "<mujoco model=\"centric\">\n"
       << "<compiler angle=\"radian\" inertiafromgeom=\"auto\" boundmass=\"0.001\" boundinertia=\"1e-06\"/>\n"
