@@ -141,7 +141,9 @@ void SceneCell::build() {
     const bool held = w.held_by.has_value();
     const std::string depends = held ? w.held_by->gripper : (is_world(w.pose->parent) ? "" : owner_of(w.pose->parent));
     add_node({w.name, depends, held ? w.held_by->where : w.pose->where, [&, w, held] {
-                ObjectDescription d = Workpiece::box(w.name, w.size, w.mass);
+                ObjectDescription d = w.shape == WorkpieceDescription::Shape::cylinder
+                                          ? Workpiece::cylinder(w.name, w.radius, w.length, w.mass)
+                                          : Workpiece::box(w.name, w.size, w.mass);
                 add_frames(d, w.frames);
                 if (!held) {
                   const auto parent = resolve(w.pose->parent, w.pose->where);

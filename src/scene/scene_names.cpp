@@ -1,10 +1,34 @@
 #include "scene/scene_names.hpp"
 
+#include "centric/world/workpiece.hpp"
 #include "internal/concat.hpp"
 
 namespace centric::scene::detail {
 
 using internal::cat;
+
+namespace {
+
+std::vector<std::string> frame_names_of(const ObjectDescription& d) {
+  std::vector<std::string> names{"base"};
+  for (const NamedFrame& f : d.frames) names.push_back(f.name);
+  return names;
+}
+
+std::vector<std::string_view> views_of(const std::vector<std::string>& names) {
+  return {names.begin(), names.end()};
+}
+
+}  // namespace
+
+const std::vector<std::string_view>& workpiece_builtin_frames(WorkpieceDescription::Shape shape) {
+  // The names do not depend on the dimensions; views into storage that lives as long as the program.
+  static const std::vector<std::string> box_names = frame_names_of(Workpiece::box("b", {1, 1, 1}, 1));
+  static const std::vector<std::string> cylinder_names = frame_names_of(Workpiece::cylinder("c", 1, 1, 1));
+  static const std::vector<std::string_view> box = views_of(box_names);
+  static const std::vector<std::string_view> cylinder = views_of(cylinder_names);
+  return shape == WorkpieceDescription::Shape::cylinder ? cylinder : box;
+}
 
 NameRegistry::NameRegistry(std::string noun, std::string scope, std::vector<std::string_view> reserved,
                            std::string reserved_note)

@@ -3,6 +3,7 @@
 // its built-in frames. Names become parts of frame-graph names "<object>/<frame>", hence no '/'.
 #pragma once
 
+#include "centric/scene/scene_description.hpp"
 #include "scene/yaml_reader.hpp"
 
 #include <map>
@@ -12,9 +13,8 @@
 
 namespace centric::scene::detail {
 
-/// Frames every workpiece has (Workpiece::box), plus "base".
-inline const std::vector<std::string_view> kWorkpieceBuiltinFrames = {
-    "base", "center", "top", "bottom", "grip_top", "grip_px", "grip_nx", "grip_py", "grip_ny"};
+/// "base" and the frames every workpiece of that shape has (Workpiece::solid), in its order.
+const std::vector<std::string_view>& workpiece_builtin_frames(WorkpieceDescription::Shape shape);
 
 class NameRegistry {
  public:

@@ -66,16 +66,36 @@ ShapeDescription read_shape(const MapReader& object, const YAML::Node& node, std
   return s;
 }
 
+// The workpiece's shape: `size: [sx, sy, sz]` (a box) or `cylinder: {radius, length}`.
+void read_workpiece_shape(const MapReader& m, WorkpieceDescription& w) {
+  Diagnostics& d = m.diagnostics();
+  if (!m.has("size") && !m.has("cylinder"))
+    d.error(m.where(), cat(m.what(), " has no shape (give 'size' for a box or 'cylinder' for a cylinder)"));
+  if (!m.exclusive("size", "cylinder")) return;
+  if (m.has("size")) {
+    w.shape = WorkpieceDescription::Shape::box;
+    w.size = m.vector3("size", Range::positive).value_or(w.size);
+    return;
+  }
+  if (!m.has("cylinder")) return;
+  w.shape = WorkpieceDescription::Shape::cylinder;
+  const MapReader c(d, *m.find("cylinder"), m.value_where("cylinder"), cat("'cylinder' of ", m.what()),
+                    {"radius", "length"});
+  if (!c.is_map()) return;
+  if (c.require("radius")) w.radius = c.number("radius", Range::positive).value_or(w.radius);
+  if (c.require("length")) w.length = c.number("length", Range::positive).value_or(w.length);
+}
+
 }  // namespace
 
 WorkpieceDescription read_workpiece(ElementContext& c, const YAML::Node& node, std::size_t index) {
   WorkpieceDescription w;
   w.where = c.diagnostics.at(node);
   const MapReader m(c.diagnostics, node, w.where, element_label(node, "workpiece", index),
-                    {"name", "size", "mass", "pose", "held_by", "frames"});
+                    {"name", "size", "cylinder", "mass", "pose", "held_by", "frames"});
   if (!m.is_map()) return w;
   read_and_register_name(m, c.names, w.name);
-  if (m.require("size")) w.size = m.vector3("size", Range::positive).value_or(w.size);
+  read_workpiece_shape(m, w);
   if (m.require("mass")) w.mass = m.number("mass", Range::positive).value_or(w.mass);
   if (!m.has("pose") && !m.has("held_by"))
     c.diagnostics.error(m.where(), cat(m.what(), " has neither 'pose' nor 'held_by' (give one)"));
@@ -93,8 +113,9 @@ WorkpieceDescription read_workpiece(ElementContext& c, const YAML::Node& node, s
       }
     }
   }
-  NameRegistry local("frame", cat(" in ", m.what()), kWorkpieceBuiltinFrames,
-                     cat("built-in frames of a workpiece: ", join(kWorkpieceBuiltinFrames)));
+  const auto& builtin = workpiece_builtin_frames(w.shape);
+  const char* shape = w.shape == WorkpieceDescription::Shape::cylinder ? "cylinder" : "workpiece";
+  NameRegistry local("frame", cat(" in ", m.what()), builtin, cat("built-in frames of a ", shape, ": ", join(builtin)));
   w.frames = read_object_frames(m, local);
   return w;
 }

@@ -1,2 +1,5 @@
 include(${CMAKE_CURRENT_SOURCE_DIR}/parser_tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cell_tests.cmake OPTIONAL)
+centric_test(cans_tests ${CMAKE_CURRENT_SOURCE_DIR}/cans_test.cpp)
+target_link_libraries(cans_tests PRIVATE GTest::gmock)
+target_compile_definitions(cans_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -88,8 +88,12 @@ struct HeldBy {
 };
 
 struct WorkpieceDescription {
+  /// `size:` makes a box, `cylinder:` an upright cylinder (Workpiece::box, Workpiece::cylinder).
+  enum class Shape { box, cylinder };
   std::string name;
+  Shape shape = Shape::box;
   Eigen::Vector3d size{0.2, 0.2, 0.2};  // box edge lengths [m]
+  double radius = 0.05, length = 0.1;   // cylinder radius and height along z [m]
   double mass = 1.0;                    // [kg]
   std::optional<Placement> pose;        // exactly one of pose and held_by
   std::optional<HeldBy> held_by;
