@@ -154,7 +154,10 @@ double gap(const Placed& a, const Placed& b, double pad) {
 
 double depth(const Placed& a, const Placed& b) {
   fcl::CollisionRequestd request(1, true);
-  request.gjk_solver_type = fcl::GST_INDEP;  // libccd's MPR depth is far off for thin boxes
+  // libccd's MPR depth is far off for thin boxes; FCL's own EPA reports a cylinder 1 cm into a
+  // box as 0.1 mm deep, libccd as 1 cm.
+  const bool cylinder = a.shape->kind == Kind::other || b.shape->kind == Kind::other;
+  request.gjk_solver_type = cylinder ? fcl::GST_LIBCCD : fcl::GST_INDEP;
   fcl::CollisionResultd contacts;
   fcl::collide(a.shape->geom.get(), a.T, b.shape->geom.get(), b.T, request, contacts);
   double d = 0.0;

@@ -98,6 +98,58 @@ TEST(CollisionWorld, AHeldBoxMovesWithTheArmAndAReleasedOneStays) {
   EXPECT_TRUE(!after || after->a != "box") << after->describe();
 }
 
+TEST(CollisionWorld, ACylinderStandingOnABlockTouchesItAndOnePushedIntoAnotherCollides) {
+  World world;
+  // A can (r 0.04, h 0.12) standing on a block's top face, its side 1 cm into a second block.
+  world.add_object(block("floor", {1.0, 1.0, 0.1}), Pose::from_translation(0, 0, -0.05));
+  world.add_object(Workpiece::cylinder("can", 0.04, 0.12, 0.4), Pose::from_translation(0, 0, 0.06));
+  world.add_object(block("post", {0.1, 0.1, 0.3}), Pose::from_translation(0.04 + 0.05 - 0.01, 0, 0.2));
+  CollisionWorld cw(world, {});
+  const auto hits = cw.collisions();
+  ASSERT_EQ(hits.size(), 1u) << hits.front().describe();
+  EXPECT_EQ(hits[0].a == "can" ? hits[0].b : hits[0].a, "post") << hits[0].describe();
+  EXPECT_NEAR(hits[0].distance, -0.01, 1e-4) << hits[0].describe();
+}
+
+TEST(CollisionWorld, AHeldCylinderMovesWithTheArmAndAReleasedOneStays) {
+  // The UR10e's tool pointing down, parallel jaws holding a can by its side: the can lies across
+  // below the TCP, its axis horizontal.
+  World world;
+  Robot robot{world, "ur10e", RobotModel::builtin("ur10e"), Pose::identity()};
+  JointVector q(6);
+  q << 0.0, -1.9, 1.9, -1.5707963267948966, -1.5707963267948966, 0.0;
+  robot.set_joint_positions(q);
+  GripperSpec s;
+  s.name = "jaws";
+  s.kind = GripperKind::ParallelJaw;
+  s.stroke = 0.1;
+  s.X_BT = Pose::from_translation(0, 0, 0.14);
+  s.max_payload = 3;
+  s.geometry = {Geometry{Box{{0.04, 0.04, 0.1}}, Pose::from_translation(0, 0, 0.05)}};  // narrower than the can
+  Gripper jaws(world, s, robot.flange());
+  const PhysicalObject& can = world.add_object(Workpiece::cylinder("can", 0.04, 0.12, 0.4), Pose::identity());
+  world.place(can, jaws.tcp(), world.frames().lookup(can.frame("grip_side_0"), can.base()));
+  jaws.grip(can, "grip_side_0");
+  world.add_object(block("wall", {0.05, 2.0, 2.0}), Pose::from_translation(0.6, 0, 1.0));
+  CollisionWorld cw(world, {&robot});
+  EXPECT_TRUE(cw.collisions().empty()) << cw.collisions().front().describe();
+  // Pan until the can, the lowest and farthest part, reaches the wall.
+  std::optional<CollisionPair> first;
+  for (double pan = 0.0; pan <= 3.2 && !first; pan += 0.01) {
+    q[0] = pan;
+    first = cw.first_collision(robot, q);
+  }
+  ASSERT_TRUE(first);
+  EXPECT_EQ(first->a, "can") << first->describe();
+  EXPECT_EQ(first->b, "wall") << first->describe();
+  EXPECT_LT(first->distance, 0.0);
+  // Released where it was: the arm alone at that pan is clear of the wall.
+  jaws.release();
+  cw.update();
+  const auto after = cw.first_collision(robot, q);
+  EXPECT_TRUE(!after || after->a != "can") << after->describe();
+}
+
 TEST(CollisionWorld, IsFreeAgreesWithTheWorldMovedThereAtRandomConfigurations) {
   ArmCell c;
   CollisionWorld cw(c.world, {&c.robot});
