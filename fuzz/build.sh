@@ -26,6 +26,11 @@ sources=(
   "$root/src/scene/task_reader.cpp"
   "$root/src/scene/yaml_document.cpp"
   "$root/src/scene/yaml_reader.cpp"
+  # A workpiece's reserved frame names come from the workpiece itself (scene_names.cpp).
+  "$root/src/world/geometry.cpp"
+  "$root/src/world/grip_sites.cpp"
+  "$root/src/world/mass_properties.cpp"
+  "$root/src/world/workpiece.cpp"
 )
 
 mkdir -p "$out/corpus"

@@ -8,6 +8,12 @@ workpieces:
     frames:
       - {name: handle, xyz: [0, 0, 0.1]}
       - {name: tip, parent: handle, rpy: [3.14, 0, 0]}
+  - name: can1
+    cylinder: {radius: 0.04, length: 0.12}
+    mass: 0.4
+    pose: {parent: table, xyz: [0, 0, 0.085]}
+    frames:
+      - {name: label, parent: grip_side_90}
 fixtures:
   - name: table
     pose: {parent: world, xyz: [1, 0, 0], rpy_deg: [0, 0, 45]}

@@ -42,6 +42,20 @@ add_test(NAME app.cli_run_palletizing
 set_tests_properties(app.cli_run_palletizing PROPERTIES
   PASS_REGULAR_EXPRESSION "succeeded: 29 step\\(s\\) by left, right" TIMEOUT 600)
 
+# Cylinders taken from the side by parallel jaws and set into a tray, checked for collisions at
+# every cycle (the run fails on one).
+add_test(NAME app.cli_run_cans
+         COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/cans.yaml --collisions --collision-every 1
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_cans)
+set_tests_properties(app.cli_run_cans PROPERTIES PASS_REGULAR_EXPRESSION "succeeded: 4 step\\(s\\) by ur10e"
+                     FIXTURES_SETUP cans_replay)
+# Its replay draws the cans as cylinders: 15 bodies (ur10e's chain of 8, the jaws, 4 cans, the
+# table and the tray).
+add_test(NAME app.replay_browser_cans
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_replay.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_cans/replay.html 15)
+set_tests_properties(app.replay_browser_cans PROPERTIES
+  FIXTURES_REQUIRED cans_replay SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # Issue 8's scene as a user runs it: the stacking task around a wall, checked at every cycle.
 add_test(NAME app.cli_run_obstacle
          COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/obstacle.yaml --collisions --collision-every 1
@@ -72,7 +86,7 @@ set_tests_properties(app.cli_run_stacking_physics PROPERTIES PASS_REGULAR_EXPRES
 # The paper's variations and the other shipped cells under physics: the same task files, and
 # physics finds every piece where the program put it (the command fails otherwise).
 foreach(cell variations/base variations/moved variations/resized variations/heavy variations/two-robots
-        load_sharing obstacle runtime_obstacle crossing)
+        load_sharing obstacle runtime_obstacle crossing cans)
   string(REPLACE "/" "_" test_name ${cell})
   add_test(NAME app.cli_run_physics_${test_name}
            COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/${cell}.yaml --physics --quiet

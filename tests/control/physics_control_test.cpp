@@ -164,6 +164,47 @@ TEST(PhysicsControl, ParallelJawsHoldByFrictionAndLetGoOfAPieceTooHeavyForIt) {
   }
 }
 
+TEST(PhysicsControl, CansTakenFromTheSideStandInTheTrayWhereTheProgramPutThem) {
+  PhysicsCell cell(scene::load_scene(kScenes + "cans.yaml"));
+  ASSERT_EQ(cell.run(), CommandStatus::succeeded) << cell.reason;
+  const FrameGraph& f = cell.scene->world().frames();
+  const auto judge = [&](const char* when) {
+    for (int i = 1; i <= 4; ++i) {
+      const std::string can = "can" + std::to_string(i);
+      const PhysicalObject& o = cell.scene->world().object(can);
+      // Physics has the can on its place: its bottom frame on tray/placeN (the tray is fixed).
+      const Pose claimed = f.world_pose(f.id("tray/place" + std::to_string(i))) * f.lookup(f.id(can + "/bottom"), o.base());
+      const Pose actual = cell.physics->physics_pose(o);
+      EXPECT_LE(translation_distance(actual, claimed), 5e-3) << can << " " << when;
+      EXPECT_LE(angular_distance(actual, claimed), kTwoDegrees) << can << " " << when;
+      EXPECT_LE(cell.object(can).position_error, 5e-3) << can << " " << when;
+      EXPECT_LE(cell.object(can).max_slip, 5e-3) << can << " " << when;
+      EXPECT_EQ(cell.object(can).placements, 1) << can;
+    }
+  };
+  judge("at the end of the task");
+  cell.settle(2.0);
+  judge("2 s later");
+  EXPECT_TRUE(cell.physics->report().failures.empty()) << cell.physics->report().failures.front();
+  // can3 (0.5 kg, r 0.05, h 0.12) is a free body with the solid cylinder's inertia:
+  // I_xx = I_yy = m (3 r^2 + h^2) / 12, I_zz = m r^2 / 2.
+  const std::string& xml = cell.physics->model_xml();
+  const std::size_t body = xml.find("name=\"can3#0_0\"");  // its first contact sphere
+  ASSERT_NE(body, std::string::npos);
+  const std::size_t at = xml.rfind("mass=\"", body);
+  ASSERT_NE(at, std::string::npos);
+  std::istringstream in(xml.substr(at));
+  double mass = 0, I[6] = {};
+  in.ignore(6) >> mass;
+  in.ignore(std::string(" fullinertia=\"").size() + 1);
+  for (double& v : I) in >> v;
+  EXPECT_EQ(mass, 0.5);
+  EXPECT_NEAR(I[0], 0.5 * (3 * 0.0025 + 0.0144) / 12, 1e-12);
+  EXPECT_NEAR(I[1], 0.5 * (3 * 0.0025 + 0.0144) / 12, 1e-12);
+  EXPECT_NEAR(I[2], 0.5 * 0.5 * 0.0025, 1e-12);
+  for (int k = 3; k < 6; ++k) EXPECT_EQ(I[k], 0.0);
+}
+
 TEST(PhysicsControl, PieceKnockedByACarriedBoxIsReportedAndTheWorldModelHasItWhereItLies) {
   // A light, tall box3 in the way of box1's line, the collision guard off: box1 sweeps through
   // its top half.
