@@ -28,9 +28,7 @@ fixtures:
     pose: {xyz: [0.75, 0, 0.38]}
     shapes: [{box: [0.5, 1.3, 0.04]}, {box: [0.08, 0.08, 0.36], xyz: [0, 0, -0.2]}]
   # A tray on the table: a plate with a 5 mm lip (the wrist passes 5 mm above it when the jaws
-  # hold a can at half height), its places 16 cm apart. Each place, like each
-  # can, has its x axis toward the robot: side grips are tried from grip_side_0 on, which then
-  # faces the robot at the pick and at the place.
+  # hold a can at half height), its places 16 cm apart.
   - name: tray
     pose: {xyz: [0.75, 0.35, 0.405]}
     shapes:
@@ -40,17 +38,17 @@ fixtures:
       - {box: [0.01, 0.34, 0.005], xyz: [0.175, 0, 0.0075]}
       - {box: [0.01, 0.34, 0.005], xyz: [-0.175, 0, 0.0075]}
     frames:
-      - {name: place1, xyz: [0.08, 0.08, 0.005], rpy_deg: [0, 0, -152.6]}
-      - {name: place2, xyz: [0.08, -0.08, 0.005], rpy_deg: [0, 0, -162.0]}
-      - {name: place3, xyz: [-0.08, 0.08, 0.005], rpy_deg: [0, 0, -147.3]}
-      - {name: place4, xyz: [-0.08, -0.08, 0.005], rpy_deg: [0, 0, -158.1]}
+      - {name: place1, xyz: [0.08, 0.08, 0.005]}
+      - {name: place2, xyz: [0.08, -0.08, 0.005]}
+      - {name: place3, xyz: [-0.08, 0.08, 0.005]}
+      - {name: place4, xyz: [-0.08, -0.08, 0.005]}
 
 # Standing on the table (its top at z = 0.4), 12 cm high.
 workpieces:
-  - {name: can1, cylinder: {radius: 0.033, length: 0.12}, mass: 0.35, pose: {xyz: [0.65, -0.25, 0.46], rpy_deg: [0, 0, 159.0]}}
-  - {name: can2, cylinder: {radius: 0.04, length: 0.12}, mass: 0.4, pose: {xyz: [0.85, -0.25, 0.46], rpy_deg: [0, 0, 163.6]}}
-  - {name: can3, cylinder: {radius: 0.05, length: 0.12}, mass: 0.5, pose: {xyz: [0.65, -0.45, 0.46], rpy_deg: [0, 0, 145.3]}}
-  - {name: can4, cylinder: {radius: 0.04, length: 0.12}, mass: 0.4, pose: {xyz: [0.85, -0.45, 0.46], rpy_deg: [0, 0, 152.1]}}
+  - {name: can1, cylinder: {radius: 0.033, length: 0.12}, mass: 0.35, pose: {xyz: [0.65, -0.25, 0.46]}}
+  - {name: can2, cylinder: {radius: 0.04, length: 0.12}, mass: 0.4, pose: {xyz: [0.85, -0.25, 0.46]}}
+  - {name: can3, cylinder: {radius: 0.05, length: 0.12}, mass: 0.5, pose: {xyz: [0.65, -0.45, 0.46]}}
+  - {name: can4, cylinder: {radius: 0.04, length: 0.12}, mass: 0.4, pose: {xyz: [0.85, -0.45, 0.46]}}
 
 task:
   - move: {frame: can1/bottom, onto: tray/place1}

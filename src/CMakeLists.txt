@@ -82,6 +82,7 @@ add_library(centric
   task/pick_strategy.cpp
   task/selection.cpp
   task/service_directory.cpp
+  task/grip_order.cpp
   planning/collision_shape.cpp
   planning/collision_world.cpp
   planning/motion_bounds.cpp

@@ -1,4 +1,5 @@
 #include "centric/task/service_directory.hpp"
+#include "grip_order.hpp"
 
 #include "centric/planning/motion_guard.hpp"
 #include "centric/robot/analytic_ik.hpp"
@@ -215,7 +216,8 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
     if (!reasons.empty()) reasons += "; ";
     reasons += r;
   };
-  for (const GripSite& site : piece.grip_sites()) {
+  for (const GripSite* candidate : task_detail::grip_order(piece, frames, request.X_W_place, X_WB.translation())) {
+    const GripSite& site = *candidate;
     if (site.frame == taken) continue;
     std::string unfit;
     if (!m.gripper->fits(piece, site, &unfit, share)) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <string_view>
 
 namespace centric {
 namespace {
@@ -17,6 +18,8 @@ Pose frame_from_axes(const Eigen::Vector3d& origin, const Eigen::Vector3d& z, co
   R.col(2) = z;
   return Pose::from_rotation_matrix(R, origin);
 }
+
+constexpr std::string_view kSidePrefix = "grip_side_";
 
 const Eigen::Vector3d kUp = Eigen::Vector3d::UnitZ();
 const Eigen::Vector3d kX = Eigen::Vector3d::UnitX();
@@ -52,7 +55,7 @@ ShapeGrips cylinder_grips(const Cylinder& cylinder) {
   for (int deg = 0; deg < 360; deg += step) {
     const double a = deg * std::numbers::pi / 180.0;
     const Eigen::Vector3d outward(std::cos(a), std::sin(a), 0.0);
-    const std::string name = "grip_side_" + std::to_string(deg);
+    const std::string name = std::string(kSidePrefix) + std::to_string(deg);
     g.frames.emplace_back(name, frame_from_axes(r * outward, -outward, kUp));
     g.sites.push_back({name, ToolKinds::ParallelJaw, diameter});
   }
@@ -80,6 +83,8 @@ ShapeGrips derive_grips(const Shape& shape) {
                     },
                     shape);
 }
+
+bool is_side_grip(const GripSite& site) { return site.frame.starts_with(kSidePrefix); }
 
 double half_height(const Shape& shape) {
   return std::visit(Overloaded{

@@ -87,6 +87,9 @@ TEST(CansScene, EveryCanIsTakenFromTheSideAndStandsOnItsPlaceWithoutACollision) 
   run(scene, task);
   ASSERT_EQ(task.root->status(), CommandStatus::succeeded) << task.root->reason();
   const FrameGraph& f = scene.world().frames();
+  // The side grips that meet the arm most nearly head-on at the pick and at the place (the
+  // cans stand with the world's yaw; grip_side_180 faces the robot's base from +x).
+  const char* sites[] = {"grip_side_180", "grip_side_180", "grip_side_210", "grip_side_180"};
   for (int i = 1; i <= 4; ++i) {
     const std::string can = "can" + std::to_string(i);
     const Pose e = f.lookup(f.id("tray/place" + std::to_string(i)), f.id(can + "/bottom"));
@@ -94,7 +97,7 @@ TEST(CansScene, EveryCanIsTakenFromTheSideAndStandsOnItsPlaceWithoutACollision) 
     EXPECT_LE(angular_distance(e, Pose::identity()), 1e-6) << can;
     // Taken from the side: the jaws closed across the diameter.
     EXPECT_THAT(task.steps[static_cast<std::size_t>(i - 1)].command->trace().to_text(),
-                HasSubstr("selected ur10e+jaws at grip_side_"))
+                HasSubstr(std::string("selected ur10e+jaws at ") + sites[i - 1]))
         << can;
   }
   // Independently, at every cycle: nothing collided, not even the can in the jaws (the cans

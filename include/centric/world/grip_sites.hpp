@@ -21,6 +21,10 @@ struct ShapeGrips {
 /// Throws InvalidArgument for shapes without derived grips (spheres, capsules, meshes).
 ShapeGrips derive_grips(const Shape& shape);
 
+/// Whether the site is one of a cylinder's side grips ("grip_side_<deg>"): one grip at several
+/// angles around the axis, of which any will do (selection orders them, task/grip_order.hpp).
+bool is_side_grip(const GripSite& site);
+
 /// Half the extent of an upright workpiece shape along its z axis [m] (where top and bottom
 /// lie); throws InvalidArgument for shapes a workpiece cannot have.
 double half_height(const Shape& shape);

@@ -21,9 +21,9 @@
 // grip_side_<deg> for deg = 0, 30, ..., 330: on the side surface at half height where the
 // azimuth from the base's x axis is deg, z horizontal toward the axis, x up, y tangential, so
 // the jaws (reaching r beyond the TCP) close across the diameter 2r. The side grip is the same
-// all round; a robot takes the first of the twelve it reaches (selection tries sites in order,
-// so jaws take a cylinder from the side). Then grip_top at the top face's centre, x along the
-// base's x (vacuum, or parallel jaws closing across the diameter).
+// all round: selection tries those first that meet the arm head-on (task/grip_order.hpp), and
+// the sides before the top, so jaws take a cylinder from the side. Then grip_top at the top
+// face's centre, x along the base's x (vacuum, or parallel jaws closing across the diameter).
 //
 //     top view (base x to the right)      grip_side_90 at (0, r, 0): z = -y, y = -x
 //                          grip_side_90
