@@ -13,6 +13,9 @@ template <class... Ts>
 struct Overloaded : Ts... {
   using Ts::operator()...;
 };
+// clang before 17 deduces no aggregate's template arguments (the fuzzer is built with clang 14).
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
 
 void require_positive(double v, const std::string& what, const char* dimension) {
   if (!(std::isfinite(v) && v > 0.0)) {

@@ -68,6 +68,9 @@ template <class... Ts>
 struct Overloaded : Ts... {
   using Ts::operator()...;
 };
+// clang before 17 deduces no aggregate's template arguments (the fuzzer is built with clang 14).
+template <class... Ts>
+Overloaded(Ts...) -> Overloaded<Ts...>;
 
 [[noreturn]] void no_workpiece_shape(const Shape& shape) {
   throw InvalidArgument("a workpiece is a box or a cylinder, not a " + describe(shape));
