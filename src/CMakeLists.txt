@@ -10,6 +10,7 @@ add_library(centric
   world/object_description.cpp
   world/physical_object.cpp
   world/workpiece.cpp
+  world/grip_sites.cpp
   world/world.cpp
   world/frame_graph.cpp
   world/frame_graph_dump.cpp
@@ -88,6 +89,7 @@ add_library(centric
   task/pick_strategy.cpp
   task/selection.cpp
   task/service_directory.cpp
+  task/grip_order.cpp
   planning/collision_shape.cpp
   planning/convex_hull.cpp
   planning/collision_world.cpp
