@@ -1,6 +1,9 @@
 #include "centric/recorder.hpp"
 
+#include "centric/world/mesh_cache.hpp"
+
 #include <cmath>
+#include <memory>
 
 namespace centric::app {
 namespace {
@@ -11,7 +14,28 @@ PoseSample sample_of(const Pose& X) {
   return {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()};
 }
 
-std::vector<ShapeSample> shapes_of(const std::vector<Geometry>& geometry) {
+// The index of `path`'s triangles in `meshes`, read once (the process's mesh cache) however many
+// shapes draw it; -1 when the file cannot be read (the run already checked what collides).
+int mesh_index(const std::string& path, std::vector<MeshSample>& meshes) {
+  for (std::size_t i = 0; i < meshes.size(); ++i)
+    if (meshes[i].path == path) return static_cast<int>(i);
+  std::shared_ptr<const TriangleMesh> mesh;
+  try {
+    mesh = MeshCache::shared().get(path);
+  } catch (const MeshFileError&) {
+    return -1;
+  }
+  MeshSample m;
+  m.path = path;
+  for (const Eigen::Vector3d& v : mesh->vertices)
+    for (int k = 0; k < 3; ++k) m.vertices.push_back(static_cast<float>(v[k]));
+  for (const auto& t : mesh->triangles)
+    for (int k = 0; k < 3; ++k) m.triangles.push_back(static_cast<std::uint32_t>(t[static_cast<std::size_t>(k)]));
+  meshes.push_back(std::move(m));
+  return static_cast<int>(meshes.size()) - 1;
+}
+
+std::vector<ShapeSample> shapes_of(const std::vector<Geometry>& geometry, std::vector<MeshSample>& meshes) {
   std::vector<ShapeSample> shapes;
   for (const Geometry& g : geometry) {
     ShapeSample s;
@@ -28,8 +52,13 @@ std::vector<ShapeSample> shapes_of(const std::vector<Geometry>& geometry) {
     } else if (const auto* cap = std::get_if<Capsule>(&g.shape)) {
       s.type = ShapeSample::Type::capsule;
       s.size = {cap->radius, cap->radius, cap->length};
+    } else if (const auto* mesh = std::get_if<Mesh>(&g.shape)) {
+      s.type = ShapeSample::Type::mesh;
+      s.size = {mesh->scale.x(), mesh->scale.y(), mesh->scale.z()};
+      s.mesh = mesh_index(mesh->path, meshes);
+      if (s.mesh < 0) continue;
     } else {
-      continue;  // meshes are not drawn yet
+      continue;
     }
     shapes.push_back(s);
   }
@@ -101,9 +130,9 @@ Recorder::Recorder(scene::SceneCell& scene, int every)
     }
     // Each link drawn as its collision shapes, in the link's frame.
     const auto& links = robot->model().links;
-    track.chain.push_back(add_body(robot->base(), "link", shapes_of(links.front().collision), false));
+    track.chain.push_back(add_body(robot->base(), "link", shapes_of(links.front().collision, recording_.meshes), false));
     for (int i = 1; i <= robot->dof(); ++i)
-      track.chain.push_back(add_body(robot->link(i), "link", shapes_of(links[static_cast<std::size_t>(i)].collision), false));
+      track.chain.push_back(add_body(robot->link(i), "link", shapes_of(links[static_cast<std::size_t>(i)].collision, recording_.meshes), false));
     track.chain.push_back(add_body(robot->flange(), "link", {}, false));
     recording_.robots.push_back(std::move(track));
   }
@@ -113,7 +142,7 @@ Recorder::Recorder(scene::SceneCell& scene, int every)
                           world.frames().parent(e.object->base()) == world.frames().world();
     const bool fixed = on_world && (e.role == scene::SceneObjectRole::fixture ||
                                     e.role == scene::SceneObjectRole::obstacle || e.role == scene::SceneObjectRole::frame);
-    add_body(e.object->base(), kind_of(e.role), shapes_of(e.object->description().geometry), fixed);
+    add_body(e.object->base(), kind_of(e.role), shapes_of(e.object->description().geometry, recording_.meshes), fixed);
     if (e.role == scene::SceneObjectRole::workpiece) workpieces_.back() = e.object;
   }
   // Obstacles the timeline puts down: drawn only while they are there, where they are then.

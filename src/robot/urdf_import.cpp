@@ -3,6 +3,7 @@
 #include "centric/robot/limit_defaults.hpp"
 #include "centric/robot/resource_path.hpp"
 #include "centric/robot/robot_errors.hpp"
+#include "centric/world/mesh_cache.hpp"
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
@@ -82,11 +83,16 @@ Shape to_shape(const urdf::Geometry& g, const ResourceLookup& lookup, const std:
       return Sphere{static_cast<const urdf::Sphere&>(g).radius};
     case urdf::Geometry::MESH: {
       const auto& m = static_cast<const urdf::Mesh&>(g);
+      std::string path;
       try {
-        return Mesh{resolve_resource(m.filename, lookup), {m.scale.x, m.scale.y, m.scale.z}};
+        path = resolve_resource(m.filename, lookup);
+        (void)MeshCache::shared().get(path);  // readable, with triangles: said here, at its line
       } catch (const ModelError& e) {
         throw ModelError(link_where + ": " + e.what());
+      } catch (const MeshFileError& e) {
+        throw ModelError(link_where + ": mesh '" + m.filename + "' (" + e.path() + "): " + e.reason());
       }
+      return Mesh{path, {m.scale.x, m.scale.y, m.scale.z}};
     }
   }
   throw ModelError(link_where + ": a collision geometry of unknown type");

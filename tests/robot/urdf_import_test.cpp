@@ -7,6 +7,7 @@
 #include "centric/robot/robot_errors.hpp"
 #include "centric/robot/urdf_import.hpp"
 
+#include "support/mesh_files.hpp"
 #include "support/test_support.hpp"
 #include "support/urdf_writer.hpp"
 
@@ -66,7 +67,7 @@ const std::filesystem::path& small_arm_file() {
   static const TempFolder folder("centric_small_arm");
   static const std::filesystem::path file = [] {
     std::filesystem::create_directories(folder.path / "meshes");
-    std::ofstream(folder.path / "meshes" / "l2.stl") << "solid empty\nendsolid empty\n";
+    test_support::write_stl_ascii((folder.path / "meshes" / "l2.stl").string(), test_support::box_mesh({0.1, 0.1, 0.4}));
     std::ofstream(folder.path / "small_arm.urdf") << kSmallArm;
     return folder.path / "small_arm.urdf";
   }();
@@ -231,7 +232,7 @@ TEST(UrdfImport, MeshesAreFoundWhereRosWouldFindThem) {
   std::filesystem::create_directories(package / "meshes");
   std::filesystem::create_directories(root.path / "elsewhere" / "meshes");
   for (const auto& f : {package / "meshes" / "a.stl", package / "urdf" / "b.stl", root.path / "elsewhere" / "meshes" / "a.stl"})
-    std::ofstream(f) << "solid x\nendsolid x\n";
+    test_support::write_stl_binary(f.string(), test_support::box_mesh({0.05, 0.05, 0.05}));
   const auto urdf = [&](const std::string& mesh) {
     return "<robot name='m'>\n<link name='base'/>\n<link name='l'><collision><geometry><mesh filename='" + mesh +
            "'/></geometry></collision></link>\n<joint name='j' type='revolute'><parent link='base'/><child link='l'/>"
@@ -302,6 +303,18 @@ TEST(UrdfImport, ARobotWithoutAccelerationLimitsIsRefusedNamingTheJoint) {
   EXPECT_EQ(world.find_object("arm"), nullptr);
   Robot robot(world, "arm", import_urdf_file(small_arm_file().string()), Pose::identity());
   EXPECT_EQ(robot.dof(), 3);
+}
+
+// A mesh that is there but unusable (no triangles) is refused at import, at its link's line.
+TEST(UrdfImport, AnUnreadableMeshNamesTheUrdfLine) {
+  const TempFolder root("centric_bad_mesh");
+  std::ofstream(root.path / "empty.stl") << "solid nothing\nendsolid nothing\n";
+  std::ofstream(root.path / "m.urdf") << "<robot name='m'>\n<link name='base'/>\n<link name='l'><collision><geometry>"
+                                          "<mesh filename='empty.stl'/></geometry></collision></link>\n"
+                                          "<joint name='j' type='revolute'><parent link='base'/><child link='l'/>"
+                                          "<axis xyz='0 0 1'/><limit lower='-1' upper='1' velocity='1' effort='1'/></joint>\n</robot>";
+  EXPECT_TRUE(throws<ModelError>([&] { (void)import_urdf_file((root.path / "m.urdf").string()); },
+                                 {"m.urdf:3: mesh 'empty.stl' (", (root.path / "empty.stl").string()}));
 }
 
 }  // namespace
