@@ -34,6 +34,12 @@ MotionGoal MotionGoal::with_arm_near(const JointVector& q) const {
   return g;
 }
 
+MotionGoal MotionGoal::with_detour() const {
+  MotionGoal g = *this;
+  g.may_detour = true;
+  return g;
+}
+
 MotionGoal MotionGoal::with_robot(std::string robot) const {
   MotionGoal g = *this;
   g.robot_hint = std::move(robot);

@@ -211,7 +211,7 @@ void run_motion(const CommandableObject& object, Command& command, MotionCommand
     trajectory = follow(cell, *robot, q0, X_FP, path, goal);
     const std::string what = internal::cat(how, " to ", goal.target.name());
     if (auto blocked = guard ? guard->find_collision(*robot, trajectory, what) : std::nullopt) {
-      const bool detour = goal.kind == MotionKind::lin && guard->options().line_detours &&
+      const bool detour = goal.kind == MotionKind::lin && (guard->options().line_detours || goal.may_detour) &&
                           guard->options().policy == CollisionPolicy::plan;
       if (!detour) {
         guard->count_refusal();

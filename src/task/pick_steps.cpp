@@ -47,12 +47,12 @@ std::shared_ptr<Sequence> make_pick_steps(Cell& cell, const MotionCommand& motio
   // of approach, a line.
   MotionGoal above_place = goal;
   if (above_place.kind == MotionKind::lin) above_place.kind = MotionKind::ptp;
-  MotionGoal place = lin(goal.target, goal.offset).with_speed(goal.speed);
+  MotionGoal place = lin(goal.target, goal.offset).with_speed(goal.speed).with_detour();
   FrameId onto{};
   if (frozen) {
     above_place.target = world;
     above_place.offset = up * motion.goal_pose();
-    place = lin(world, motion.goal_pose()).with_speed(goal.speed);
+    place = lin(world, motion.goal_pose()).with_speed(goal.speed).with_detour();
   } else {
     const Pose X_WT = goal.target.pose();
     above_place.offset = X_WT.inverse() * up * X_WT * goal.offset;
@@ -61,13 +61,14 @@ std::shared_ptr<Sequence> make_pick_steps(Cell& cell, const MotionCommand& motio
 
   std::vector<CommandPtr> steps;
   steps.push_back(MotionCommand::make(tcp, ptp(grip_frame, back_off)));       // approach
-  steps.push_back(MotionCommand::make(tcp, lin(grip_frame)));                 // onto the grip frame
+  // The pick's own lines are the framework's choice: blocked, they may detour.
+  steps.push_back(MotionCommand::make(tcp, lin(grip_frame).with_detour()));   // onto the grip frame
   steps.push_back(GripCommand::make(gripper, piece.name(), site_name));       // grip
-  steps.push_back(MotionCommand::make(tcp, lin(world, up * grip_frame.pose())));  // lift
+  steps.push_back(MotionCommand::make(tcp, lin(world, up * grip_frame.pose()).with_detour()));  // lift
   steps.push_back(MotionCommand::make(point, above_place));                   // move (held: delegated)
   steps.push_back(MotionCommand::make(point, place));                         // place
   steps.push_back(ReleaseCommand::make(gripper, onto));                       // release
-  steps.push_back(MotionCommand::make(tcp, lin(grip_frame, back_off)));       // retreat
+  steps.push_back(MotionCommand::make(tcp, lin(grip_frame, back_off).with_detour()));  // retreat
   return Sequence::make(std::move(steps));
 }
 

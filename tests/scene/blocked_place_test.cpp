@@ -4,7 +4,9 @@
 // its sides, is refused before anything moves, the refusal naming the pocket at the place.
 #include "centric/command/cell.hpp"
 #include "centric/scene/scene_cell.hpp"
+#include "centric/planning/motion_guard.hpp"
 #include "centric/scene/scene_parser.hpp"
+#include "support/stacked_run.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -59,6 +61,34 @@ TEST(BlockedPlace, ASiteWhosePlaceOnlyACollidingToolReachesIsNotOfferedAndNothin
   EXPECT_LE((scene.robots().front()->joint_positions() - q0).norm(), 1e-12);
   EXPECT_LE(translation_distance(scene.world().pose(scene.world().object("box1")), box0), 1e-12);
   EXPECT_EQ(scene.control().now(), 0.0);
+}
+
+// A pick's own lines are the framework's choice, not the issuer's: a bar over the edge of box1,
+// clear of the tool at the grip and of the lifted box, blocks the straight lift; the cell keeps
+// the issuer's lines straight (no line_detours), yet the pick detours round the bar and finishes.
+const std::string kBar = R"(
+scene: bar
+robots:
+  - {name: ur10e, model: ur10e, joints: [0.0, -1.9, 1.9, -1.5707963267948966, -1.5707963267948966, 0.0]}
+grippers:
+  - {name: gripper, kind: vacuum, mount: ur10e, tcp: {xyz: [0, 0, 0.12]}, mass: 0.8, size: [0.1, 0.1, 0.12], max_payload: 12}
+workpieces:
+  - {name: box1, size: [0.3, 0.3, 0.2], mass: 2.5, pose: {xyz: [0.7, -0.4, 0.1]}}
+  - {name: box2, size: [0.4, 0.3, 0.3], mass: 4.0, pose: {xyz: [0.8, 0.3, 0.15]}}
+obstacles:
+  - {name: bar, pose: {xyz: [0.8, -0.4, 0.225]}, shapes: [{box: [0.04, 0.5, 0.03]}]}
+task:
+  - move: {frame: box1/bottom, onto: box2/top}
+)";
+
+TEST(BlockedPickLine, ABlockedLiftDetoursAndThePickFinishes) {
+  SceneCell scene(parse_scene(kBar, "bar.yaml"));
+  ASSERT_FALSE(scene.description().collisions.line_detours);
+  test::run_and_expect_stacked(scene, {{"box2/top", "box1/bottom"}}, {"bar"});
+  // The straight lift was blocked by the bar and became a detour (the guard detours only a line
+  // it found blocked); nothing was refused.
+  EXPECT_EQ(scene.cell().motion_guard()->totals().detours, 1);
+  EXPECT_EQ(scene.cell().motion_guard()->totals().refused, 0);
 }
 
 }  // namespace

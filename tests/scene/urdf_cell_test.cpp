@@ -9,7 +9,7 @@
 #include "centric/scene/scene_error.hpp"
 #include "centric/scene/scene_parser.hpp"
 #include "support/demo_arm_package.hpp"
-#include "support/every_cycle.hpp"
+#include "support/stacked_run.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -29,26 +29,7 @@ namespace {
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-// Runs the cell's task, checked at every cycle by a CollisionWorld of its own; expects it done
-// with every `bottom` standing on its `top` and no collision or limit at any cycle.
-void run_and_expect_stacked(SceneCell& cell, const std::vector<std::pair<std::string, std::string>>& stacked) {
-  Task task = cell.make_task();
-  test::EveryCycle check(cell, {});
-  task.root->execute();
-  task.root->wait();
-  cell.control().wait_idle();
-  ASSERT_EQ(task.root->status(), CommandStatus::succeeded) << task.root->reason();
-  const FrameGraph& f = cell.world().frames();
-  for (const auto& [top, bottom] : stacked) {
-    const Pose e = f.lookup(f.id(top), f.id(bottom));
-    EXPECT_LE(e.translation().norm(), 1e-6) << bottom;
-    EXPECT_LE(angular_distance(e, Pose::identity()), 1e-6) << bottom;
-  }
-  EXPECT_GT(check.cycles(), 1000);
-  EXPECT_EQ(check.collisions(), 0u) << check.describe();
-  EXPECT_LE(check.velocity_ratio(), 1.0 + 1e-9);
-  EXPECT_LE(check.acceleration_ratio(), 1.0 + 1e-9);
-}
+using test::run_and_expect_stacked;
 
 class UrdfCell : public ::testing::Test {
  protected:

@@ -34,11 +34,16 @@ struct MotionGoal {
   /// of the joint solutions at the goal, the one nearest these joints rather than the robot's
   /// current ones (of those where nothing collides, with a motion guard). Empty: the current.
   std::optional<JointVector> arm_near;
+  /// A line the framework chose, not the issuer (a pick's way onto its grip, lift, place and
+  /// retreat): where it is blocked it becomes a planned detour under the `plan` policy even when
+  /// the cell keeps the issuer's lines straight (MotionGuardOptions::line_detours off).
+  bool may_detour = false;
 
   MotionGoal with_speed(double fraction) const;
   MotionGoal with_offset(const Pose& X_target_goal) const;
   MotionGoal with_robot(std::string robot) const;
   MotionGoal with_arm_near(const JointVector& q) const;
+  MotionGoal with_detour() const;
 };
 
 MotionGoal lin(const CommandableObject& target, const Pose& offset = Pose::identity());
