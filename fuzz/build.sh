@@ -31,6 +31,10 @@ sources=(
   "$root/src/world/grip_sites.cpp"
   "$root/src/world/mass_properties.cpp"
   "$root/src/world/workpiece.cpp"
+  # geometry.cpp's volume of a mesh shape reads the mesh file (assimp).
+  "$root/src/world/mesh_cache.cpp"
+  "$root/src/world/mesh_mass.cpp"
+  "$root/src/world/triangle_mesh.cpp"
 )
 
 mkdir -p "$out/corpus"
@@ -38,7 +42,7 @@ mkdir -p "$out/corpus"
 "$cxx" -std=c++20 -O1 -g -fno-omit-frame-pointer \
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
   -I"$root/include" -I"$root/src" $eigen_flags \
-  "${sources[@]}" -lyaml-cpp -o "$out/scene_parser_fuzz"
+  "${sources[@]}" -lyaml-cpp -lassimp -o "$out/scene_parser_fuzz"
 
 # -timeout: one input may take at most 10 s (the parser bounds its work; a hang is a bug).
 "$out/scene_parser_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=16384 \
