@@ -4,21 +4,14 @@
 #include "centric/robot/payload_estimate.hpp"
 #include "centric/robot/urdf_import.hpp"
 #include "internal/concat.hpp"
+#include "internal/quantity_text.hpp"
 
 #include <algorithm>
-#include <sstream>
 
 namespace centric::scene::detail {
 namespace {
 
 using internal::cat;
-
-std::string kilograms(double kg) {
-  std::ostringstream os;
-  os.precision(3);
-  os << kg << " kg";
-  return os.str();
-}
 
 RobotModel read_model(const RobotDescription& r) {
   if (!r.urdf) return RobotModel::builtin(r.model);
@@ -41,7 +34,7 @@ void settle_payload(const RobotDescription& r, LoadedRobotModel& loaded) {
   const std::string who = cat("robot '", r.name, "': ");
   if (const auto estimate = estimate_payload(m)) {
     m.payload = *estimate;
-    loaded.defaults.push_back(cat(who, "payload ", kilograms(*estimate),
+    loaded.defaults.push_back(cat(who, "payload ", internal::kg(*estimate),
                                   " (not given: estimated as half of what the joint efforts hold statically; give 'payload')"));
   } else {
     loaded.defaults.push_back(cat(who, "payload 0 kg (neither given nor estimable: the joints have no effort limits; "

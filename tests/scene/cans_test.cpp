@@ -8,6 +8,7 @@
 #include "centric/scene/scene_error.hpp"
 #include "centric/scene/scene_parser.hpp"
 #include "support/every_cycle.hpp"
+#include "support/scene_errors.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -22,15 +23,7 @@ using ::testing::HasSubstr;
 
 const std::string kCans = std::string(CENTRIC_SOURCE_DIR) + "/scenes/cans.yaml";
 
-std::string errors_of(std::string_view text) {
-  try {
-    parse_scene(text, "t.yaml");
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "parsed without error:\n" << text;
-  return {};
-}
+using test::errors_of;
 
 void run(SceneCell& scene, Task& task) {
   task.root->execute();

@@ -3,6 +3,7 @@
 #include "centric/scene/scene_parser.hpp"
 #include "centric/scene/scene_error.hpp"
 
+#include "support/scene_errors.hpp"
 #include "support/test_support.hpp"
 
 #include <gmock/gmock.h>
@@ -23,16 +24,7 @@ using ::testing::Not;
 constexpr double kTol = 1e-12;
 const double kPi = std::numbers::pi;
 
-// what() of the SceneError that parsing `text` as "t.yaml" throws; a failure when it parses.
-std::string errors_of(std::string_view text) {
-  try {
-    parse_scene(text, "t.yaml");
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "parsed without error:\n" << text;
-  return {};
-}
+using test::errors_of;
 
 std::vector<Diagnostic> diagnostics_of(std::string_view text) {
   try {
