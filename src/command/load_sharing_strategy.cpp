@@ -104,6 +104,7 @@ void move_together(const CommandableObject& object, MotionCommand& motion, const
     if (std::find(robots.begin(), robots.end(), robot) != robots.end()) continue;
     HeldObjectArm arm;
     arm.kinematics = &robot->kinematics();
+    arm.ik = &robot->ik();
     arm.X_WB = frames.world_pose(robot->base());
     arm.q0 = control.state(*robot).q;
     arm.X_FO = frames.lookup(robot->flange(), g->tcp()) * holder_grasp(frames, *g) * X_piece_point;

@@ -6,8 +6,6 @@
 #include "centric/motion/cartesian_motion.hpp"
 #include "centric/motion/waypoint_motion.hpp"
 #include "centric/planning/motion_guard.hpp"
-#include "centric/robot/analytic_ik.hpp"
-#include "centric/robot/inverse_kinematics.hpp"
 #include "command_reporter.hpp"
 #include "delegation.hpp"
 
@@ -57,31 +55,21 @@ std::vector<JointLimits> scaled_limits(const RobotModel& model, double f) {
 // reaching over a box with its elbow down hits it; elbow up it does not).
 JointVector goal_joints(const Cell& cell, const Robot& robot, const MotionCommand& m, const JointVector& q_seed,
                         const Pose& X_FP, const Pose& X_BG) {
-  IkResult r;
-  if (AnalyticIk::applies(robot.model())) {
-    const AnalyticIk ik(robot.kinematics());
-    if (MotionGuard* guard = cell.motion_guard()) {
-      AnalyticIk::Solutions all;
-      const int n = ik.all_near(X_BG, q_seed, all, X_FP);
-      const int free = guard->first_free(robot, std::span<const JointVector>(all.data(), static_cast<std::size_t>(n)));
-      if (free >= 0) return all[static_cast<std::size_t>(free)];
-    }
-    r = ik.nearest(X_BG, q_seed, X_FP);
-  } else {
-    IkOptions o;
-    o.X_FT = X_FP;
-    o.position_tolerance = 1e-9;
-    o.orientation_tolerance = 1e-9;
-    r = solve_ik(robot.kinematics(), X_BG, q_seed, o);
+  IkSolver::Candidates all;
+  const int n = robot.ik().candidates(X_BG, q_seed, all, X_FP, IkSolver::exact());
+  if (n == 0) unreachable(robot, m, robot.ik().nearest(X_BG, q_seed, X_FP, IkSolver::exact()));
+  if (MotionGuard* guard = cell.motion_guard()) {
+    const int free = guard->first_free(robot, std::span<const JointVector>(all.data(), static_cast<std::size_t>(n)));
+    if (free >= 0) return all[static_cast<std::size_t>(free)];
   }
-  if (!r.ok()) unreachable(robot, m, r);
-  return r.q;
+  return all[0];
 }
 
 Trajectory follow(const Cell& cell, const Robot& robot, const JointVector& q0, const Pose& X_FP, const CartesianPath& path,
                   const MotionGoal& goal) {
   CartesianTask task;
   task.kinematics = &robot.kinematics();
+  task.ik = &robot.ik();
   task.q0 = q0;
   task.X_FT = X_FP;
   task.path = path;

@@ -2,8 +2,7 @@
 
 #include "centric/error.hpp"
 #include "centric/motion/cartesian_error.hpp"
-#include "centric/robot/analytic_ik.hpp"
-#include "centric/robot/inverse_kinematics.hpp"
+#include "centric/robot/ik_solver.hpp"
 #include "centric/robot/model_limits.hpp"
 
 #include <Eigen/Cholesky>
@@ -296,18 +295,11 @@ std::string singularity_note(const CartesianTask& task, const JointVector& q) {
 // Whether `target` has any joint configuration within the limits (closed-form IK where the arm
 // has it, numeric IK with restarts otherwise).
 bool reachable(const CartesianTask& task, const Pose& target, const JointVector& seed) {
-  const Kinematics& kin = *task.kinematics;
-  if (AnalyticIk::applies(kin.model())) {
-    try {
-      const AnalyticIk ik(kin);
-      return ik.nearest(target, seed, task.X_FT).ok();
-    } catch (const Error&) {  // parameters that disagree with the chain: ask the numeric solver
-    }
-  }
+  std::optional<IkSolver> own;
+  const IkSolver& ik = task.ik != nullptr ? *task.ik : own.emplace(*task.kinematics);
   IkOptions opt;
-  opt.X_FT = task.X_FT;
   opt.time_budget = 20e-3;
-  return solve_ik(kin, target, seed, opt).ok();
+  return ik.nearest(target, seed, task.X_FT, opt).ok();
 }
 
 [[noreturn]] void refuse(const char* motion, std::span<const CartesianTask> tasks, int which, MotionFailure f,

@@ -77,6 +77,7 @@ SynchronizedCartesianMotion plan_object_lin(std::span<const HeldObjectArm> arms,
   for (std::size_t i = 0; i < arms.size(); ++i) {
     CartesianTask& t = tasks[i];
     t.kinematics = arms[i].kinematics;
+    t.ik = arms[i].ik;
     t.q0 = arms[i].q0;
     t.X_FT = arms[i].X_FO;
     t.name = arms[i].name;

@@ -1,8 +1,6 @@
 #include "centric/planning/motion_guard.hpp"
 
 #include "centric/motion/waypoint_motion.hpp"
-#include "centric/robot/analytic_ik.hpp"
-#include "centric/robot/inverse_kinematics.hpp"
 #include "centric/robot/robot.hpp"
 #include "wall_time.hpp"
 #include "watched_motion.hpp"
@@ -150,19 +148,9 @@ int MotionGuard::first_free(const Robot& robot, std::span<const JointVector> can
 
 std::optional<JointVector> MotionGuard::free_configuration(const Robot& robot, const Pose& X_BG, const JointVector& seed,
                                                           const Pose& X_FP, std::vector<CollisionPair>* blocking) {
-  std::vector<JointVector> candidates;
-  if (AnalyticIk::applies(robot.model())) {
-    AnalyticIk::Solutions all;
-    const int n = AnalyticIk(robot.kinematics()).all_near(X_BG, seed, all, X_FP);
-    candidates.assign(all.begin(), all.begin() + n);
-  } else {
-    IkOptions o;
-    o.X_FT = X_FP;
-    o.position_tolerance = 1e-9;
-    o.orientation_tolerance = 1e-9;
-    const IkResult r = solve_ik(robot.kinematics(), X_BG, seed, o);
-    if (r.ok()) candidates.push_back(r.q);
-  }
+  IkSolver::Candidates all;
+  const int n = robot.ik().candidates(X_BG, seed, all, X_FP, IkSolver::exact());
+  const std::span<const JointVector> candidates(all.data(), static_cast<std::size_t>(n));
   if (candidates.empty()) return std::nullopt;
   if (options_.policy == CollisionPolicy::off) return candidates.front();
   std::lock_guard lock(mutex_);

@@ -25,7 +25,7 @@ void require_motion_limits(const RobotModel& m, const std::string& robot) {
 }  // namespace
 
 Robot::Robot(World& world, std::string name, RobotModel model, FrameId parent, const Pose& X_PB)
-    : world_(&world), kinematics_(std::move(model)) {
+    : world_(&world), kinematics_(std::move(model)), ik_(kinematics_) {
   const RobotModel& m = kinematics_.model();
   require_motion_limits(m, name);
   ObjectDescription d;

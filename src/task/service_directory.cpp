@@ -2,7 +2,6 @@
 #include "grip_order.hpp"
 
 #include "centric/planning/motion_guard.hpp"
-#include "centric/robot/analytic_ik.hpp"
 #include "centric/robot/model_limits.hpp"
 #include "centric/robot/reach.hpp"
 
@@ -34,7 +33,7 @@ void ServiceDirectory::add(Robot& robot, Gripper& gripper) {
   Manipulator m;
   m.robot = &robot;
   m.gripper = &gripper;
-  m.reach = std::make_shared<Reach>(robot.kinematics());
+  m.reach = std::make_shared<Reach>(robot.ik());
   m.X_FT = world_->frames().lookup(robot.flange(), gripper.tcp());
   std::lock_guard lock(mutex_);
   manipulators_.push_back(std::move(m));
@@ -166,14 +165,8 @@ std::optional<JointVector> transfer_configuration(MotionGuard& guard, const Mani
                                                   const Pose& X_B_above_place, const Pose& X_B_place,
                                                   const JointVector& q_now, std::string* blocking) {
   const Robot& robot = *m.robot;
-  AnalyticIk::Solutions all;
-  int n = 0;
-  if (AnalyticIk::applies(robot.model())) {
-    n = AnalyticIk(robot.kinematics()).all_near(X_B_pick, q_now, all, m.X_FT);
-  } else if (const IkResult r = m.reach->solve(X_B_pick, q_now, m.X_FT); r.ok()) {
-    all[0] = r.q;
-    n = 1;
-  }
+  IkSolver::Candidates all;
+  const int n = m.reach->candidates(X_B_pick, q_now, all, m.X_FT);
   // The grip, then the approach; then the lift and the transfer in tenths, and the place.
   std::vector<Pose> poses{X_B_approach};
   for (int i = 0; i <= 10; ++i) poses.push_back(interpolate(X_B_lift, X_B_above_place, i / 10.0));

@@ -18,7 +18,8 @@ TEST(Reach, BoundHoldsForEveryConfigurationOfEveryModel) {
   const Pose X_FT = Pose::from_translation(0.03, 0, 0.2);
   for (const std::string& name : RobotModel::builtin_names()) {
     const Kinematics k(RobotModel::builtin(name));
-    const Reach reach(k);
+    const IkSolver ik(k);
+    const Reach reach(ik);
     for (int n = 0; n < 5000; ++n) {
       const JointVector q = random_within_limits(k, rng);
       ASSERT_LE((k.flange_pose(q) * X_FT).translation().norm(), reach.bound(X_FT.translation().norm()) + 1e-12) << name;
@@ -31,7 +32,8 @@ TEST(Reach, AnswersReachableAndUnreachablePoses) {
   const Pose X_FT = Pose::from_translation(0, 0, 0.15);
   for (const char* name : {"ur5e", "iiwa14", "kr210_r2700_2"}) {
     const Kinematics k(RobotModel::builtin(name));
-    const Reach reach(k);
+    const IkSolver ik(k);
+    const Reach reach(ik);
     IkOptions generous;
     generous.time_budget = 1.0;
     for (int n = 0; n < 100; ++n) {

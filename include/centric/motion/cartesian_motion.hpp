@@ -37,6 +37,8 @@
 
 namespace centric {
 
+class IkSolver;  // robot/ik_solver.hpp
+
 struct CartesianOptions {
   double cycle = 1e-3;             // [s] knot spacing and validate()'s control cycle
   int max_replans = 4;             // slow-downs tried after the first plan
@@ -48,6 +50,7 @@ struct CartesianOptions {
 /// One robot's part of a Cartesian motion.
 struct CartesianTask {
   const Kinematics* kinematics = nullptr;  // must outlive the call
+  const IkSolver* ik = nullptr;            // the robot's (Robot::ik()); null: one made when needed
   JointVector q0;                          // where the robot is; path.start() must be its pose
   Pose X_FT;                               // the moving frame on the flange
   CartesianPath path;                      // of that frame, in the robot's base frame

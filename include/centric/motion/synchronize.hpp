@@ -27,6 +27,7 @@ std::vector<JointTrajectory> synchronize_ptp(std::span<const PtpMove> moves);
 
 struct HeldObjectArm {
   const Kinematics* kinematics = nullptr;  // must outlive the call
+  const IkSolver* ik = nullptr;            // the robot's (Robot::ik()); null: one made when needed
   Pose X_WB;                               // the robot's base in the world
   JointVector q0;                          // where it is
   Pose X_FO;                               // the object's frame on its flange (the grasp)

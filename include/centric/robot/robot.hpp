@@ -10,7 +10,7 @@
 //               └── <robot>/flange
 #pragma once
 
-#include "centric/robot/kinematics.hpp"
+#include "centric/robot/ik_solver.hpp"
 #include "centric/world/world.hpp"
 
 #include <string>
@@ -22,13 +22,19 @@ class Robot {
  public:
   /// Adds the robot to `world` under `parent` at X_PB, in its home configuration (each joint
   /// at zero where its range allows, else at the middle of its range). Throws InvalidObject (name taken),
-  /// ModelError (model invalid, or a joint without a velocity, acceleration or jerk limit).
+  /// ModelError (model invalid, a joint without a velocity, acceleration or jerk limit, or
+  /// closed-form IK parameters that disagree with the chain).
   Robot(World& world, std::string name, RobotModel model, FrameId parent, const Pose& X_PB);
   Robot(World& world, std::string name, RobotModel model, const Pose& X_WB)
       : Robot(world, std::move(name), std::move(model), world.frames().world(), X_WB) {}
+  // Its IK solver refers to its kinematics: a robot stays where it was made.
+  Robot(const Robot&) = delete;
+  Robot& operator=(const Robot&) = delete;
 
   const std::string& name() const { return object_->name(); }
   const Kinematics& kinematics() const { return kinematics_; }
+  /// The robot's inverse kinematics, built once (closed form where the arm has one).
+  const IkSolver& ik() const { return ik_; }
   const RobotModel& model() const { return kinematics_.model(); }
   int dof() const { return kinematics_.dof(); }
   const PhysicalObject& object() const { return *object_; }
@@ -53,6 +59,7 @@ class Robot {
  private:
   World* world_;
   Kinematics kinematics_;
+  IkSolver ik_;
   const PhysicalObject* object_;
   std::vector<FrameId> links_;  // link1 .. linkN
   FrameId flange_;
