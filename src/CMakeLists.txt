@@ -24,6 +24,7 @@ add_library(centric
   robot/model_file.cpp
   robot/limit_defaults.cpp
   robot/payload_estimate.cpp
+  robot/carrying_capacity.cpp
   robot/ik_solver.cpp
   robot/reach.cpp
   robot/resource_path.cpp

@@ -4,6 +4,7 @@
 #include "centric/command/device_commands.hpp"
 #include "centric/command/motion_command.hpp"
 #include "centric/command/shared_hold.hpp"
+#include "centric/robot/carrying_capacity.hpp"
 #include "command_reporter.hpp"
 #include "delegation.hpp"
 #include "internal/concat.hpp"
@@ -88,10 +89,10 @@ void GripperStrategy::process(const CommandableObject& object, Command& command)
   // may carry.
   if (dynamic_cast<MotionCommand*>(&command) && g->holding() && !shared_hold(cell, *g->held()).shared()) {
     const double mass = g->held()->mass().mass;
-    if (const Robot* robot = robot_of(cell, *g); robot && mass > carrying_capacity(*robot, *g))
+    if (const Robot* robot = robot_of(cell, *g); robot && mass > carrying_capacity(robot->model(), g->spec()))
       refuse(object, *this, command,
              internal::cat(g->held()->name(), " weighs ", internal::kg(mass), "; ", g->name(), " on ", robot->name(),
-                           " can carry ", internal::kg(carrying_capacity(*robot, *g))));
+                           " can carry ", internal::kg(carrying_capacity(robot->model(), g->spec()))));
   }
   delegate_to_parent(object, command, *this);
 }

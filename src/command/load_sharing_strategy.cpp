@@ -8,6 +8,7 @@
 #include "centric/command/motion_command.hpp"
 #include "centric/command/robot_strategy.hpp"
 #include "centric/command/shared_hold.hpp"
+#include "centric/robot/carrying_capacity.hpp"
 #include "centric/motion/synchronize.hpp"
 #include "command_reporter.hpp"
 #include "delegation.hpp"
@@ -69,6 +70,44 @@ void release_by_all(const CommandableObject& object, ReleaseCommand& release, co
   if (!all->started()) all->execute();  // not if cancelled meanwhile
 }
 
+// The holders' robots as arms of one piece, each once (two holders on one robot: its chain is
+// rigid, one part of the motion is enough), and the tightest of their Cartesian limits.
+struct HolderArms {
+  std::vector<HeldObjectArm> arms;
+  std::vector<const Robot*> robots;
+  CartesianLimits limits;
+};
+
+HolderArms holder_arms(const CommandableObject& object, MotionCommand& motion, const SharedHold& hold,
+                       const ProcessingStrategy& by, const Pose& X_piece_point) {
+  Cell& cell = object.cell();
+  const PhysicalObject& piece = object.object();
+  const FrameGraph& frames = cell.world().frames();
+  const double share = piece.mass().mass / static_cast<double>(hold.holders.size());
+  HolderArms out;
+  for (const Gripper* g : hold.holders) {
+    const Robot* robot = robot_of(cell, *g);
+    if (!robot || !rigidly_below(frames, g->tcp(), robot->flange()))
+      refuse(object, by, motion, internal::cat(g->name(), " is not mounted on the flange of a robot of this cell"));
+    if (share > carrying_capacity(robot->model(), g->spec()))
+      refuse(object, by, motion,
+             internal::cat(g->name(), " on ", robot->name(), " would carry ", kg(share), " of ", piece.name(), "'s ",
+                           kg(piece.mass().mass), " but can carry ", kg(carrying_capacity(robot->model(), g->spec()))));
+    if (std::find(out.robots.begin(), out.robots.end(), robot) != out.robots.end()) continue;
+    HeldObjectArm arm;
+    arm.kinematics = &robot->kinematics();
+    arm.ik = &robot->ik();
+    arm.X_WB = frames.world_pose(robot->base());
+    arm.q0 = cell.control().state(*robot).q;
+    arm.X_FO = frames.lookup(robot->flange(), g->tcp()) * holder_grasp(frames, *g) * X_piece_point;
+    arm.name = robot->name();
+    out.limits = out.robots.empty() ? cell.cartesian_limits(*robot) : tightest(out.limits, cell.cartesian_limits(*robot));
+    out.arms.push_back(arm);
+    out.robots.push_back(robot);
+  }
+  return out;
+}
+
 void move_together(const CommandableObject& object, MotionCommand& motion, const SharedHold& hold,
                    const ProcessingStrategy& by) {
   Cell& cell = object.cell();
@@ -86,33 +125,10 @@ void move_together(const CommandableObject& object, MotionCommand& motion, const
     refuse(object, by, motion,
            internal::cat("it hangs from ", frames.name(frames.parent(piece.base())),
                          ", which is no gripper holding it"));
-  const double share = piece.mass().mass / static_cast<double>(hold.holders.size());
   RobotControl& control = cell.control();
   const Pose X_piece_point = frames.lookup(piece.base(), motion.moved_frame()) * motion.X_moved_point();
-  std::vector<HeldObjectArm> arms;
-  std::vector<const Robot*> robots;
-  CartesianLimits limits;
-  for (const Gripper* g : hold.holders) {
-    const Robot* robot = robot_of(cell, *g);
-    if (!robot || !rigidly_below(frames, g->tcp(), robot->flange()))
-      refuse(object, by, motion, internal::cat(g->name(), " is not mounted on the flange of a robot of this cell"));
-    if (share > carrying_capacity(*robot, *g))
-      refuse(object, by, motion,
-             internal::cat(g->name(), " on ", robot->name(), " would carry ", kg(share), " of ", piece.name(), "'s ",
-                           kg(piece.mass().mass), " but can carry ", kg(carrying_capacity(*robot, *g))));
-    // Two holders on one robot: its chain is rigid, one part of the motion is enough.
-    if (std::find(robots.begin(), robots.end(), robot) != robots.end()) continue;
-    HeldObjectArm arm;
-    arm.kinematics = &robot->kinematics();
-    arm.ik = &robot->ik();
-    arm.X_WB = frames.world_pose(robot->base());
-    arm.q0 = control.state(*robot).q;
-    arm.X_FO = frames.lookup(robot->flange(), g->tcp()) * holder_grasp(frames, *g) * X_piece_point;
-    arm.name = robot->name();
-    limits = robots.empty() ? cell.cartesian_limits(*robot) : tightest(limits, cell.cartesian_limits(*robot));
-    arms.push_back(arm);
-    robots.push_back(robot);
-  }
+  const HolderArms holders = holder_arms(object, motion, hold, by, X_piece_point);
+  const std::vector<const Robot*>& robots = holders.robots;
   const Pose X_W_point = frames.world_pose(motion.moved_frame()) * motion.X_moved_point();
   const Pose X_W_goal = motion.goal_pose();
   if (translation_distance(X_W_point, X_W_goal) <= 1e-12 && angular_distance(X_W_point, X_W_goal) <= 1e-12) {
@@ -124,7 +140,7 @@ void move_together(const CommandableObject& object, MotionCommand& motion, const
   CartesianOptions options;
   options.cycle = control.cycle();
   // Throws MotionError naming the robot that cannot follow: nothing has moved yet.
-  SynchronizedCartesianMotion planned = plan_object_lin(arms, X_W_goal, scaled(limits, goal.speed), options);
+  SynchronizedCartesianMotion planned = plan_object_lin(holders.arms, X_W_goal, scaled(holders.limits, goal.speed), options);
   std::string who;
   for (const Robot* r : robots) {
     if (!who.empty()) who += " and ";

@@ -16,12 +16,6 @@ SharedHold shared_hold(const Cell& cell, const PhysicalObject& piece) {
   return hold;
 }
 
-double carrying_capacity(const Robot& robot, const Gripper& gripper) {
-  const double tool = gripper.spec().max_payload;
-  const double rated = robot.model().payload;
-  return rated > 0.0 ? std::min(tool, rated - gripper.spec().mass.mass) : tool;
-}
-
 Robot* robot_of(const Cell& cell, const Gripper& gripper) {
   const World& world = cell.world();
   for (const PhysicalObject* o = world.parent_object(gripper.object()); o; o = world.parent_object(*o))

@@ -526,7 +526,7 @@ ToRestPlanner::ToRestPlanner(double p0, double v0, double a0, double p1, const J
   for (int i = 1; i < component_count_; ++i)
     for (int m = i; m > 0 && ranges[static_cast<std::size_t>(m)].lo < ranges[static_cast<std::size_t>(m - 1)].lo; --m)
       std::swap(ranges[static_cast<std::size_t>(m)], ranges[static_cast<std::size_t>(m - 1)]);
-  if (component_count_ == 0) throw InvalidArgument("ToRestPlanner: internal error, no feasible peak velocity");
+  if (component_count_ == 0) throw InternalError("ToRestPlanner: no feasible peak velocity");
   durations_ = FeasibleDurations{};
   durations_.minimum = brake_time_ + ranges[0].lo;
   double covered = ranges[0].hi;

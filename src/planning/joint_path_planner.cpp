@@ -152,16 +152,16 @@ bool segment_is_free(const CollisionWorld& world, const Robot& robot, const std:
   return free;
 }
 
-JointPath plan_joint_path(const CollisionWorld& world, const Robot& robot, const JointVector& start,
-                          const JointVector& goal, const PathPlanningOptions& options) {
+namespace {
+
+// Arguments and both ends: within the limits and free, else the error says which end and why.
+void refuse_bad_request(const CollisionWorld& world, const Robot& robot, const JointVector& start,
+                        const JointVector& goal, const PathPlanningOptions& options) {
   const int n = robot.dof();
   if (start.size() != n || goal.size() != n)
     throw InvalidArgument("plan_joint_path: start and goal need " + std::to_string(n) + " joints for '" + robot.name() + "'");
   if (!(options.time_limit > 0.0) || !(options.max_move > 0.0) || options.max_checks < 0)
     throw InvalidArgument("plan_joint_path: time_limit and max_move must be > 0, max_checks >= 0");
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-
   using Reason = PathPlanningError::Reason;
   for (const auto& [q, what] : {std::pair{&start, "start"}, std::pair{&goal, "goal"}}) {
     if (!robot.kinematics().within_limits(*q, 1e-9))
@@ -173,6 +173,45 @@ JointPath plan_joint_path(const CollisionWorld& world, const Robot& robot, const
                               reason, hit);
     }
   }
+}
+
+ob::RealVectorBounds search_bounds(const Robot& robot, const JointVector& start, const JointVector& goal) {
+  const int n = robot.dof();
+  ob::RealVectorBounds bounds(static_cast<unsigned>(n));
+  for (int i = 0; i < n; ++i) {
+    // A joint without limits (URDF "continuous") is searched over the turn either side of its
+    // start and goal: a path never needs more, and OMPL samples only within finite bounds.
+    const JointLimits& l = robot.model().joints[static_cast<std::size_t>(i)].limits;
+    const double turn = 2.0 * std::numbers::pi;
+    bounds.setLow(static_cast<unsigned>(i), std::isfinite(l.lower) ? l.lower : std::min(start[i], goal[i]) - turn);
+    bounds.setHigh(static_cast<unsigned>(i), std::isfinite(l.upper) ? l.upper : std::max(start[i], goal[i]) + turn);
+  }
+  return bounds;
+}
+
+// No path within the budget: the error names what blocks the straight way, if anything does.
+[[noreturn]] void refuse_no_path(const CollisionWorld& world, const Robot& robot, const std::vector<double>& radii,
+                                 const JointVector& start, const JointVector& goal, double max_move, long checks,
+                                 double seconds) {
+  std::optional<CollisionPair> blocking;
+  const int parts = pieces(radii, start, goal, max_move);
+  for (int k = 1; k <= parts && !blocking; ++k)
+    blocking = world.first_collision(robot, start + (goal - start) * (static_cast<double>(k) / parts));
+  char buf[96];
+  std::snprintf(buf, sizeof buf, " found in %ld checks (%.3g s)", checks, seconds);
+  throw PathPlanningError(robot.name() + ": no collision-free path from " + joints_text(start) + " to " +
+                              joints_text(goal) + buf + (blocking ? "; the straight way is blocked by " + blocking->describe() : ""),
+                          PathPlanningError::Reason::no_path, blocking);
+}
+
+}  // namespace
+
+JointPath plan_joint_path(const CollisionWorld& world, const Robot& robot, const JointVector& start,
+                          const JointVector& goal, const PathPlanningOptions& options) {
+  refuse_bad_request(world, robot, start, goal, options);
+  const int n = robot.dof();
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
 
   JointPath path;
   const std::vector<double> radii = world.motion_radii(robot);
@@ -194,16 +233,7 @@ JointPath plan_joint_path(const CollisionWorld& world, const Robot& robot, const
 
   quiet_and_seeded();
   auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(n));
-  ob::RealVectorBounds bounds(static_cast<unsigned>(n));
-  for (int i = 0; i < n; ++i) {
-    // A joint without limits (URDF "continuous") is searched over the turn either side of its
-    // start and goal: a path never needs more, and OMPL samples only within finite bounds.
-    const JointLimits& l = robot.model().joints[static_cast<std::size_t>(i)].limits;
-    const double turn = 2.0 * std::numbers::pi;
-    bounds.setLow(static_cast<unsigned>(i), std::isfinite(l.lower) ? l.lower : std::min(start[i], goal[i]) - turn);
-    bounds.setHigh(static_cast<unsigned>(i), std::isfinite(l.upper) ? l.upper : std::max(start[i], goal[i]) + turn);
-  }
-  space->setBounds(bounds);
+  space->setBounds(search_bounds(robot, start, goal));
   const unsigned seed = options.seed;
   space->setStateSamplerAllocator(
       [seed](const ob::StateSpace* s) -> ob::StateSamplerPtr { return std::make_shared<SeededSampler>(s, seed); });
@@ -236,17 +266,8 @@ JointPath plan_joint_path(const CollisionWorld& world, const Robot& robot, const
   const ob::PlannerStatus status = setup.solve(ob::plannerOrTerminationCondition(
       ob::timedPlannerTerminationCondition(options.time_limit),
       ob::PlannerTerminationCondition([&checks, budget] { return budget > 0 && checks >= budget; })));
-  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-    std::optional<CollisionPair> blocking;
-    const int parts = pieces(radii, start, goal, options.max_move);
-    for (int k = 1; k <= parts && !blocking; ++k)
-      blocking = world.first_collision(robot, start + (goal - start) * (static_cast<double>(k) / parts));
-    char buf[96];
-    std::snprintf(buf, sizeof buf, " found in %ld checks (%.3g s)", static_cast<long>(checks), elapsed());
-    throw PathPlanningError(robot.name() + ": no collision-free path from " + joints_text(start) + " to " +
-                                joints_text(goal) + buf + (blocking ? "; the straight way is blocked by " + blocking->describe() : ""),
-                            Reason::no_path, blocking);
-  }
+  if (status != ob::PlannerStatus::EXACT_SOLUTION)
+    refuse_no_path(world, robot, radii, start, goal, options.max_move, checks, elapsed());
   og::PathGeometric& solution = setup.getSolutionPath();
   og::PathSimplifier simplifier(si);
   simplifier.reduceVertices(solution);

@@ -76,7 +76,7 @@ bool Gripper::fits(const PhysicalObject& object, const GripSite& site, std::stri
 }
 
 void Gripper::grip(const PhysicalObject& object, const std::string& site) {
-  if (held_) throw InvalidArgument("gripper '" + name() + "' already holds '" + held_->name() + "'");
+  if (held_) throw InvalidState("gripper '" + name() + "' already holds '" + held_->name() + "'");
   const GripSite* found = nullptr;
   for (const GripSite& g : object.grip_sites())
     if (g.frame == site) found = &g;
@@ -104,7 +104,7 @@ void Gripper::grip(const PhysicalObject& object, const std::string& site) {
 }
 
 void Gripper::release(FrameId frame) {
-  if (!held_) throw InvalidArgument("gripper '" + name() + "' holds nothing to release");
+  if (!held_) throw InvalidState("gripper '" + name() + "' holds nothing to release");
   if (!constrained()) world_->attach(*held_, frame.valid() ? frame : world_->frames().world());
   held_ = nullptr;
   held_site_.clear();

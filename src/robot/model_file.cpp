@@ -117,8 +117,9 @@ std::optional<UrParameters> detect_ur(const std::vector<DhRow>& rows, const Pose
   return UrParameters{rows[0].d, rows[1].a, rows[2].a, rows[3].d, rows[4].d, rows[5].d};
 }
 
-RobotModel load_model_file(const std::string& path) {
-  Reader r{path};
+namespace {
+
+YAML::Node read_yaml(const std::string& path) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -128,52 +129,36 @@ RobotModel load_model_file(const std::string& path) {
     throw ModelError(path + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
   }
   if (!root.IsMap()) throw ModelError(path + ": a robot model file must be a YAML map");
+  return root;
+}
 
-  RobotModel m;
-  m.name = r.text(root, "name", "model");
-  m.manufacturer = root["manufacturer"] ? r.text(root, "manufacturer", "model") : "";
-  m.model = root["model"] ? r.text(root, "model", "model") : m.name;
-  m.source = path;
-  m.payload = r.number(root, "payload", "model");
-  m.reach = r.number_or(root, "reach", 0.0, "model");
+// One entry of `joints`: its DH row and its joint (name and limits).
+DhRow read_joint(const Reader& r, const YAML::Node& jn, JointModel& j) {
+  if (!jn.IsMap()) r.fail(jn, "each joint must be a map");
+  j.name = r.text(jn, "name", "joint");
+  const std::string ctx = "joint '" + j.name + "'";
+  const std::string type = jn["type"] ? r.text(jn, "type", ctx) : "revolute";
+  if (type != "revolute" && type != "prismatic") r.fail(jn["type"], ctx + ": type must be revolute or prismatic");
+  DhRow row{r.number(jn, "a", ctx), r.number(jn, "alpha", ctx), r.number(jn, "d", ctx),
+            r.number_or(jn, "theta", 0.0, ctx), type == "prismatic" ? JointType::Prismatic : JointType::Revolute,
+            r.number_or(jn, "direction", 1.0, ctx)};
+  if (row.direction != 1.0 && row.direction != -1.0) r.fail(jn["direction"], ctx + ": direction must be 1 or -1");
+  j.limits.lower = r.number(jn, "lower", ctx);
+  j.limits.upper = r.number(jn, "upper", ctx);
+  if (j.limits.lower > j.limits.upper)
+    r.fail(jn["lower"], ctx + ": lower limit " + std::to_string(j.limits.lower) + " is above upper limit " +
+                            std::to_string(j.limits.upper));
+  j.limits.velocity = r.number(jn, "velocity", ctx);
+  j.limits.acceleration = r.number_or(jn, "acceleration", 0.0, ctx);
+  j.limits.jerk = r.number_or(jn, "jerk", 0.0, ctx);
+  j.limits.effort = r.number_or(jn, "effort", 0.0, ctx);
+  for (const char* key : {"velocity", "acceleration", "jerk", "effort"})
+    if (jn[key] && r.number(jn[key], ctx) < 0.0) r.fail(jn[key], ctx + ": " + key + " must be >= 0");
+  return row;
+}
 
-  const std::string chain = r.text(root, "chain", "model");
-  if (chain != "dh" && chain != "modified_dh")
-    r.fail(root["chain"], "chain must be 'dh' or 'modified_dh', is '" + chain + "'");
-  const YAML::Node joints = r.required(root, "joints", "model");
-  if (!joints.IsSequence() || joints.size() == 0) r.fail(joints, "joints must be a non-empty list");
-
-  std::vector<DhRow> rows;
-  for (const YAML::Node& jn : joints) {
-    if (!jn.IsMap()) r.fail(jn, "each joint must be a map");
-    JointModel j;
-    j.name = r.text(jn, "name", "joint");
-    const std::string ctx = "joint '" + j.name + "'";
-    const std::string type = jn["type"] ? r.text(jn, "type", ctx) : "revolute";
-    if (type != "revolute" && type != "prismatic") r.fail(jn["type"], ctx + ": type must be revolute or prismatic");
-    DhRow row{r.number(jn, "a", ctx), r.number(jn, "alpha", ctx), r.number(jn, "d", ctx),
-              r.number_or(jn, "theta", 0.0, ctx), type == "prismatic" ? JointType::Prismatic : JointType::Revolute,
-              r.number_or(jn, "direction", 1.0, ctx)};
-    if (row.direction != 1.0 && row.direction != -1.0) r.fail(jn["direction"], ctx + ": direction must be 1 or -1");
-    j.limits.lower = r.number(jn, "lower", ctx);
-    j.limits.upper = r.number(jn, "upper", ctx);
-    if (j.limits.lower > j.limits.upper)
-      r.fail(jn["lower"], ctx + ": lower limit " + std::to_string(j.limits.lower) + " is above upper limit " +
-                              std::to_string(j.limits.upper));
-    j.limits.velocity = r.number(jn, "velocity", ctx);
-    j.limits.acceleration = r.number_or(jn, "acceleration", 0.0, ctx);
-    j.limits.jerk = r.number_or(jn, "jerk", 0.0, ctx);
-    j.limits.effort = r.number_or(jn, "effort", 0.0, ctx);
-    for (const char* key : {"velocity", "acceleration", "jerk", "effort"})
-      if (jn[key] && r.number(jn[key], ctx) < 0.0) r.fail(jn[key], ctx + ": " + key + " must be >= 0");
-    rows.push_back(row);
-    m.joints.push_back(j);
-  }
-  const Pose X_lastDH_flange = r.pose(root["flange"], "flange");
-  dh_to_joints(rows, chain == "modified_dh", X_lastDH_flange, m.joints, m.X_LF);
-
-  m.links.push_back({m.name + "_base", {}, std::nullopt});
-  for (std::size_t i = 0; i < m.joints.size(); ++i) m.links.push_back({m.name + "_link" + std::to_string(i + 1), {}, std::nullopt});
+// collision_radii (capsules between joint origins) or collision_capsules (each given).
+void read_collision(const Reader& r, const YAML::Node& root, RobotModel& m) {
   if (const YAML::Node radii = root["collision_radii"]) {
     if (!radii.IsSequence() || radii.size() != m.links.size())
       r.fail(radii, "collision_radii must list " + std::to_string(m.links.size()) + " radii (the base, then every link)");
@@ -201,25 +186,54 @@ RobotModel load_model_file(const std::string& path) {
                           r.vector3(r.required(c, "to", ctx), ctx + " 'to'"), radius));
     }
   }
+}
 
-  if (chain == "dh") m.ur = detect_ur(rows, X_lastDH_flange);
-  if (const YAML::Node o = root["opw"]) {
-    OpwParameters p;
-    p.a1 = r.number(o, "a1", "opw");
-    p.a2 = r.number(o, "a2", "opw");
-    p.b = r.number(o, "b", "opw");
-    p.c1 = r.number(o, "c1", "opw");
-    p.c2 = r.number(o, "c2", "opw");
-    p.c3 = r.number(o, "c3", "opw");
-    p.c4 = r.number(o, "c4", "opw");
-    if (o["offsets"]) p.offsets = r.array<6>(o["offsets"], "opw offsets");
-    if (o["sign_corrections"]) {
-      p.sign_corrections = r.array<6>(o["sign_corrections"], "opw sign_corrections");
-      for (double s : p.sign_corrections)
-        if (s != 1.0 && s != -1.0) r.fail(o["sign_corrections"], "opw sign_corrections must be 1 or -1");
-    }
-    m.opw = p;
+OpwParameters read_opw(const Reader& r, const YAML::Node& o) {
+  OpwParameters p;
+  p.a1 = r.number(o, "a1", "opw");
+  p.a2 = r.number(o, "a2", "opw");
+  p.b = r.number(o, "b", "opw");
+  p.c1 = r.number(o, "c1", "opw");
+  p.c2 = r.number(o, "c2", "opw");
+  p.c3 = r.number(o, "c3", "opw");
+  p.c4 = r.number(o, "c4", "opw");
+  if (o["offsets"]) p.offsets = r.array<6>(o["offsets"], "opw offsets");
+  if (o["sign_corrections"]) {
+    p.sign_corrections = r.array<6>(o["sign_corrections"], "opw sign_corrections");
+    for (double s : p.sign_corrections)
+      if (s != 1.0 && s != -1.0) r.fail(o["sign_corrections"], "opw sign_corrections must be 1 or -1");
   }
+  return p;
+}
+
+}  // namespace
+
+RobotModel load_model_file(const std::string& path) {
+  Reader r{path};
+  const YAML::Node root = read_yaml(path);
+  RobotModel m;
+  m.name = r.text(root, "name", "model");
+  m.manufacturer = root["manufacturer"] ? r.text(root, "manufacturer", "model") : "";
+  m.model = root["model"] ? r.text(root, "model", "model") : m.name;
+  m.source = path;
+  m.payload = r.number(root, "payload", "model");
+  m.reach = r.number_or(root, "reach", 0.0, "model");
+
+  const std::string chain = r.text(root, "chain", "model");
+  if (chain != "dh" && chain != "modified_dh")
+    r.fail(root["chain"], "chain must be 'dh' or 'modified_dh', is '" + chain + "'");
+  const YAML::Node joints = r.required(root, "joints", "model");
+  if (!joints.IsSequence() || joints.size() == 0) r.fail(joints, "joints must be a non-empty list");
+  std::vector<DhRow> rows;
+  for (const YAML::Node& jn : joints) rows.push_back(read_joint(r, jn, m.joints.emplace_back()));
+  const Pose X_lastDH_flange = r.pose(root["flange"], "flange");
+  dh_to_joints(rows, chain == "modified_dh", X_lastDH_flange, m.joints, m.X_LF);
+
+  m.links.push_back({m.name + "_base", {}, std::nullopt});
+  for (std::size_t i = 0; i < m.joints.size(); ++i) m.links.push_back({m.name + "_link" + std::to_string(i + 1), {}, std::nullopt});
+  read_collision(r, root, m);
+  if (chain == "dh") m.ur = detect_ur(rows, X_lastDH_flange);
+  if (const YAML::Node o = root["opw"]) m.opw = read_opw(r, o);
   try {
     m.validate();
   } catch (const ModelError& e) {

@@ -1,14 +1,9 @@
 #include "centric/task/manipulator.hpp"
 
-#include <algorithm>
+#include "centric/robot/carrying_capacity.hpp"
 
 namespace centric {
 
-double Manipulator::payload() const {
-  const double tool = gripper->spec().max_payload;
-  const double rated = robot->model().payload;
-  if (rated <= 0.0) return tool;
-  return std::max(0.0, std::min(rated - gripper->spec().mass.mass, tool));
-}
+double Manipulator::payload() const { return carrying_capacity(robot->model(), gripper->spec()); }
 
 }  // namespace centric

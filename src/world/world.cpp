@@ -106,7 +106,7 @@ void World::remove_object(std::string_view name) {
   check(victim.base());
   for (const std::string& f : victim.frame_names()) check(victim.frame(f));
   if (!hanging.empty())
-    throw InvalidObject("cannot remove object '" + victim.name() + "': " + hanging +
+    throw InvalidState("cannot remove object '" + victim.name() + "': " + hanging +
                         " hang from it; move or remove them first");
   owners_.erase(victim.base());
   for (const std::string& f : victim.frame_names()) owners_.erase(victim.frame(f));
@@ -129,7 +129,7 @@ void World::resize_box(const PhysicalObject& object, const Eigen::Vector3d& size
   const std::optional<FrameId> kept = object.find_frame(keep);
   if (!kept) throw InvalidArgument(who + " has no frame '" + std::string(keep) + "'");
   if (const auto hanging = child_objects(object); !hanging.empty())
-    throw InvalidArgument(who + ": '" + hanging.front()->name() + "' hangs from it; move it first");
+    throw InvalidState(who + ": '" + hanging.front()->name() + "' hangs from it; move it first");
 
   const ObjectDescription fresh = Workpiece::box(old.name, size, old.mass.mass);
   ObjectDescription next = old;

@@ -104,8 +104,9 @@ TEST(Blend, LinToLinByCartesianDistance) {
   expect_good_blend(m, l1.trajectory, l2.trajectory, model_limits(kin));
   // Away from the blend window the motion is the lines themselves.
   JointVector q, qd, qdd;
+  m.trajectory.sample(0.0, q, qd, qdd);
+  EXPECT_TRUE(kin.flange_pose(q).is_approx(X0, 1e-9, 1e-9));  // it starts where the first line does
   m.trajectory.sample(0.5 * m.leave_time, q, qd, qdd);
-  EXPECT_LT(CartesianPath::line(X0, X1).at(0).translation().x() - 1, 0.0);
   const Eigen::Vector3d p = kin.flange_pose(q).translation();
   const Eigen::Vector3d u = (X1.translation() - X0.translation()).normalized(), r = p - X0.translation();
   EXPECT_LT((r - r.dot(u) * u).norm(), 1e-6);

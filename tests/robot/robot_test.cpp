@@ -143,6 +143,9 @@ TEST(Gripper, GripMakesTheBoxFollowTheRobotAndReleaseLeavesItThere) {
   gripper.grip(box, "grip_top");
   EXPECT_TRUE(gripper.holding());
   EXPECT_EQ(world.parent_object(box), &gripper.object());
+  // Gripping again is a state error, not a bad argument, and changes nothing.
+  EXPECT_TRUE(test_support::throws<InvalidState>([&] { gripper.grip(box, "grip_top"); }, {"already holds", "box1"}));
+  EXPECT_EQ(world.parent_object(box), &gripper.object());
   const Pose X_TBox = world.frames().lookup(gripper.tcp(), box.base());
 
   q[0] += 0.5;
@@ -158,7 +161,7 @@ TEST(Gripper, GripMakesTheBoxFollowTheRobotAndReleaseLeavesItThere) {
   q[0] -= 0.5;
   robot.set_joint_positions(q);
   EXPECT_TRUE(world.pose(box).is_approx(released_at, kTol));
-  EXPECT_THROW(gripper.release(), InvalidArgument);
+  EXPECT_THROW(gripper.release(), InvalidState);
 }
 
 TEST(Gripper, RefusesWhatItCannotHold) {

@@ -189,7 +189,7 @@ TEST(World, RemoveObjectIsRefusedWhileOthersHangFromIt) {
   const PhysicalObject& box1 =
       world.add_object(Workpiece::box("box1", {0.2, 0.2, 0.2}, 1.0), box2.frame("top"), Pose::from_translation(0, 0, 0.1));
   const std::size_t frames_before = world.frames().size();
-  EXPECT_TRUE(throws<InvalidObject>([&] { world.remove_object("box2"); }, {"box2", "box1"}));
+  EXPECT_TRUE(throws<InvalidState>([&] { world.remove_object("box2"); }, {"box2", "box1"}));
   EXPECT_EQ(world.frames().size(), frames_before);
   const FrameId top1 = box1.frame("top");
   world.remove_object("box1");
@@ -240,7 +240,7 @@ TEST(World, ResizeBoxRefusesWhatItCannotMeasureAndChangesNothing) {
   table.geometry = {Geometry{Box{{1, 1, 0.04}}, Pose::identity()}};
   const PhysicalObject& fixture = world.add_object(std::move(table), Pose::identity());
   const Pose before = world.pose(box1);
-  EXPECT_TRUE(throws<InvalidArgument>([&] { world.resize_box(box2, {0.5, 0.3, 0.3}); }, {"box2", "'box1' hangs from it"}));
+  EXPECT_TRUE(throws<InvalidState>([&] { world.resize_box(box2, {0.5, 0.3, 0.3}); }, {"box2", "'box1' hangs from it"}));
   EXPECT_TRUE(throws<InvalidArgument>([&] { world.resize_box(box1, {0.3, -0.3, 0.2}); }, {"box1", "positive"}));
   EXPECT_TRUE(throws<InvalidArgument>([&] { world.resize_box(box1, {0.3, 0.3, 0.2}, "side"); }, {"no frame 'side'"}));
   EXPECT_TRUE(throws<InvalidArgument>([&] { world.resize_box(fixture, {1, 1, 1}); }, {"table", "no box workpiece"}));

@@ -9,9 +9,9 @@
 namespace centric {
 
 /// A command used against its lifecycle (executed twice, undo of a command that cannot be undone).
-class CommandStateError : public Error {
+class CommandStateError : public InvalidState {
  public:
-  using Error::Error;
+  using InvalidState::InvalidState;
 };
 
 /// No object along the chain of responsibility could handle a command; the message lists each

@@ -26,10 +26,6 @@ struct SharedHold {
 /// Every gripper of the cell that holds `piece`.
 SharedHold shared_hold(const Cell& cell, const PhysicalObject& piece);
 
-/// What `gripper` on `robot` may carry [kg]: the tool's rating, and the robot's rated payload
-/// less the tool (an unrated robot: the tool alone decides).
-double carrying_capacity(const Robot& robot, const Gripper& gripper);
-
 /// The robot carrying `gripper` (the nearest robot object above it), or null.
 Robot* robot_of(const Cell& cell, const Gripper& gripper);
 

@@ -66,13 +66,14 @@ class Gripper {
   /// frame within the spec's tolerances, the gripper must be empty and the tool must take the
   /// site (takes(): the weight is checked when the object is carried, since a piece gripped to be
   /// shared weighs on each gripper only in part: GripperStrategy, LoadSharingStrategy);
-  /// otherwise InvalidArgument names the object, the site and the distance found. If the object
+  /// otherwise InvalidArgument names the object, the site and the distance found (InvalidState:
+  /// the gripper holds something already). If the object
   /// hangs from another manipulator (a tool or a robot), the frame graph is left as it is and
   /// this gripper holds it as a constraint (see constrained()).
   void grip(const PhysicalObject& object, const std::string& site);
   /// Lets go of the held object, which stays where it is and hangs from `frame` (world if
   /// invalid). A constraint just ends (the object stays with its pose parent; `frame` is not
-  /// used). Throws InvalidArgument if nothing is held.
+  /// used). Throws InvalidState if nothing is held.
   void release(FrameId frame = {});
 
   bool holding() const { return held_ != nullptr; }

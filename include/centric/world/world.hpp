@@ -68,11 +68,11 @@ class World {
   /// `keep` keeps its place in the world (the default, "bottom": it stands where it stood), so
   /// its base moves. Refused with InvalidArgument, changing nothing, for an object that is no
   /// such box (a cylinder is refused naming its shape), a size that is not positive, an unknown
-  /// `keep`, or while objects hang from it.
+  /// `keep`; with InvalidState while objects hang from it.
   /// Not while commands run on it (selection reads its description unlocked).
   void resize_box(const PhysicalObject& object, const Eigen::Vector3d& size, std::string_view keep = "bottom");
 
-  /// Removes the object and its frames. Refused (InvalidObject) while other objects or frames
+  /// Removes the object and its frames. Refused (InvalidState) while other objects or frames
   /// hang from it: move or remove them first.
   void remove_object(std::string_view name);
 
