@@ -33,6 +33,9 @@ add_library(centric
   motion/axis_profile.cpp
   motion/joint_trajectory.cpp
   motion/moving_profile.cpp
+  motion/axis_brake.cpp
+  motion/to_rest_planner.cpp
+  motion/stop_profiles.cpp
   motion/sampled_trajectory.cpp
   motion/trajectory.cpp
   motion/cartesian_error.cpp
