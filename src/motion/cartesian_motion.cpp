@@ -15,6 +15,7 @@
 #include <limits>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace centric {
 
@@ -112,127 +113,190 @@ JointLimits scaled(const JointLimits& l, double f) {
   return s;
 }
 
+// Follows one task's path along the profile, one knot after the other (see the header, steps 2
+// and 3); knot() returns false once a failure slowing down cannot help is recorded.
+class PathFollower {
+ public:
+  PathFollower(const CartesianTask& task, const AxisProfile& profile, int n, const CartesianOptions& o)
+      : task_(task),
+        kin_(*task.kinematics),
+        profile_(profile),
+        o_(o),
+        n_(n),
+        dof_(kin_.dof()),
+        T_(profile.duration()),
+        h_(T_ / n),
+        r_{SampledTrajectory(dof_, h_), {}, {}},
+        J_(6, dof_),
+        Jp_(6, dof_),
+        Jm_(6, dof_),
+        q_(task.q0),
+        qd_(JointVector::Zero(dof_)),
+        qdd_(JointVector::Zero(dof_)),
+        q_prev_(q_),
+        qd_prev_(qd_),
+        qdd_prev_(qdd_),
+        tmp_(dof_),
+        gp_(dof_),
+        gm_(dof_) {}
+
+  bool knot(int k);
+  FollowResult take() { return std::move(r_); }
+
+ private:
+  void fail(Reason reason, double s) {
+    r_.fatal.failed = true;
+    r_.fatal.failure.reason = reason;
+    r_.fatal.failure.path_fraction = s;
+    r_.fatal.q = q_;
+  }
+  void newton(int k, const Pose& target, const JointVector& from);
+  bool solve_ik(int k, const Pose& target, double s);
+  bool joint_rates(double s, double sd, const Twist& xd, const Twist& xdd);
+  bool check_joints(int k, double s);
+
+  const CartesianTask& task_;
+  const Kinematics& kin_;
+  const AxisProfile& profile_;
+  const CartesianOptions& o_;
+  const int n_, dof_;
+  const double T_, h_;
+  FollowResult r_;
+  JacobianSolver solver_;
+  Jacobian J_, Jp_, Jm_;
+  JointVector q_, qd_, qdd_;
+  JointVector q_prev_, qd_prev_, qdd_prev_, tmp_, gp_, gm_;
+  Twist d1_, d2_;
+  // Newton's outcome at the current knot.
+  int steps_ = 0;
+  double err_ = 0.0;
+  bool singular_ = false;
+};
+
+bool PathFollower::knot(int k) {
+  const double t = k == n_ ? T_ : k * h_;
+  double s = 0.0, sd = 0.0, sdd = 0.0;
+  profile_.at(t, s, sd, sdd);
+  if (k == n_) s = 1.0;
+  const Pose target = task_.path.at(s);
+  task_.path.derivatives(s, d1_, d2_);
+  const Twist xd = d1_ * sd;
+  const Twist xdd = d2_ * (sd * sd) + d1_ * sdd;
+  if (!solve_ik(k, target, s) || !joint_rates(s, sd, xd, xdd) || !check_joints(k, s)) return false;
+  r_.knots.append(q_, qd_, qdd_);
+  q_prev_ = q_;
+  qd_prev_ = qd_;
+  qdd_prev_ = qdd_;
+  return true;
+}
+
+// Newton steps from `from` toward the target (none at the first knot); leaves J at the final q.
+void PathFollower::newton(int k, const Pose& target, const JointVector& from) {
+  q_ = from;
+  steps_ = 0;
+  singular_ = false;
+  for (;;) {
+    // X_BT (pose_and_jacobian returns the pose of the frame at X_FT, not the flange).
+    const Pose X = kin_.pose_and_jacobian(q_, task_.X_FT, J_);
+    const Twist e = pose_error(target, X);
+    err_ = error_norm(e);
+    if (k == 0 || err_ <= 1e-2 * o_.tolerance || steps_ == o_.max_newton_steps) return;
+    if (!solver_.factor(J_)) {
+      singular_ = true;
+      return;
+    }
+    solver_.solve(e, tmp_);
+    q_ += tmp_;
+    ++steps_;
+  }
+}
+
+// Newton from the Taylor prediction, else (near a singularity the prediction can overshoot)
+// from the previous knot; the start is q0 itself. Leaves J at the final q.
+bool PathFollower::solve_ik(int k, const Pose& target, double s) {
+  newton(k, target, k == 0 ? task_.q0 : JointVector(q_prev_ + h_ * qd_prev_ + (0.5 * h_ * h_) * qdd_prev_));
+  if (k > 0 && (singular_ || err_ > o_.tolerance)) newton(k, target, q_prev_);
+  if (singular_) {
+    fail(Reason::singular, s);
+    return false;
+  }
+  if (k > 0 && err_ > o_.tolerance) {
+    r_.fatal.residual = err_;
+    r_.fatal.steps = steps_;
+    fail(Reason::ik_failed, s);
+    return false;
+  }
+  return true;
+}
+
+// qd = J^+ xd and qdd = d/dt (J^+(q) xd) + J^+ xdd at q, with J at q on entry.
+bool PathFollower::joint_rates(double s, double sd, const Twist& xd, const Twist& xdd) {
+  if (!solver_.factor(J_)) {
+    fail(Reason::singular, s);
+    return false;
+  }
+  solver_.solve(xd, qd_);
+  constexpr double eps = 1e-6;  // central differences along qd: exact to ~1e-9 relative
+  if (sd != 0.0 && dof_ == 6) {
+    // qdd = J^-1 (xdd - Jdot qd), with Jdot qd from the Jacobians either side of q along qd:
+    // the factorization at q serves both solves.
+    kin_.jacobian(q_ + eps * qd_, Jp_, task_.X_FT);
+    kin_.jacobian(q_ - eps * qd_, Jm_, task_.X_FT);
+    const Twist bias = (Jp_ - Jm_) * qd_ / (2.0 * eps);
+    solver_.solve(xdd - bias, qdd_);
+  } else {
+    solver_.solve(xdd, qdd_);
+  }
+  if (sd != 0.0 && dof_ != 6) {
+    // d/dt (J^+(q) xd) along qd (the pseudo-inverse's own change included).
+    kin_.jacobian(q_ + eps * qd_, J_, task_.X_FT);
+    if (!solver_.factor(J_)) {
+      fail(Reason::singular, s);
+      return false;
+    }
+    solver_.solve(xd, gp_);
+    kin_.jacobian(q_ - eps * qd_, J_, task_.X_FT);
+    if (!solver_.factor(J_)) {
+      fail(Reason::singular, s);
+      return false;
+    }
+    solver_.solve(xd, gm_);
+    qdd_ += (gp_ - gm_) / (2.0 * eps);
+  }
+  return true;
+}
+
+// The joint range (fatal) and the velocity, acceleration, jump and jerk demands at the knot.
+bool PathFollower::check_joints(int k, double s) {
+  const auto& joints = kin_.model().joints;
+  for (int i = 0; i < dof_; ++i) {
+    const JointLimits& l = joints[static_cast<std::size_t>(i)].limits;
+    if (q_[i] < l.lower || q_[i] > l.upper) {
+      fail(Reason::position, s);
+      r_.fatal.failure.joint = i;
+      r_.fatal.failure.value = q_[i];
+      r_.fatal.failure.limit = q_[i] < l.lower ? l.lower : l.upper;
+      return false;
+    }
+    const double v = std::abs(qd_[i]), a = std::abs(qdd_[i]);
+    if (v > 0.0) r_.demand.offer(l.velocity / v, Reason::velocity, i, v, l.velocity, s, q_);
+    if (a > 0.0) r_.demand.offer(std::sqrt(l.acceleration / a), Reason::acceleration, i, a, l.acceleration, s, q_);
+    if (k == 0) continue;
+    const double step = std::abs(q_[i] - q_prev_[i]) / h_;
+    if (step > kJumpFactor * l.velocity)
+      r_.demand.offer(l.velocity / step, Reason::velocity, i, step, l.velocity, s, q_);
+    const double j = std::abs(qdd_[i] - qdd_prev_[i]) / h_;
+    if (j > 0.0) r_.demand.offer(std::cbrt(l.jerk / j), Reason::jerk, i, j, l.jerk, s, q_);
+  }
+  return true;
+}
+
 // The knots of one task at n + 1 times along the profile (see the header, steps 2 and 3).
 FollowResult follow(const CartesianTask& task, const AxisProfile& profile, int n, const CartesianOptions& o) {
-  const Kinematics& kin = *task.kinematics;
-  const int dof = kin.dof();
-  const auto& joints = kin.model().joints;
-  const double T = profile.duration();
-  const double h = T / n;
-  FollowResult r{SampledTrajectory(dof, h), {}, {}};
-  JacobianSolver solver;
-  Jacobian J(6, dof), Jp(6, dof), Jm(6, dof);
-  JointVector q = task.q0, qd = JointVector::Zero(dof), qdd = JointVector::Zero(dof);
-  JointVector q_prev = q, qd_prev = qd, qdd_prev = qdd, tmp(dof), gp(dof), gm(dof);
-  Twist d1, d2;
-  const auto fail = [&](Reason reason, double s) {
-    r.fatal.failed = true;
-    r.fatal.failure.reason = reason;
-    r.fatal.failure.path_fraction = s;
-    r.fatal.q = q;
-  };
-  for (int k = 0; k <= n; ++k) {
-    const double t = k == n ? T : k * h;
-    double s = 0.0, sd = 0.0, sdd = 0.0;
-    profile.at(t, s, sd, sdd);
-    if (k == n) s = 1.0;
-    const Pose target = task.path.at(s);
-    task.path.derivatives(s, d1, d2);
-    const Twist xd = d1 * sd;
-    const Twist xdd = d2 * (sd * sd) + d1 * sdd;
-    // Newton from the Taylor prediction, else (near a singularity the prediction can overshoot)
-    // from the previous knot; the start is q0 itself. Leaves J at the final q.
-    int steps = 0;
-    double err = 0.0;
-    bool singular = false;
-    const auto newton = [&](const JointVector& from) {
-      q = from;
-      steps = 0;
-      singular = false;
-      for (;;) {
-        // X_BT (pose_and_jacobian returns the pose of the frame at X_FT, not the flange).
-        const Pose X = kin.pose_and_jacobian(q, task.X_FT, J);
-        const Twist e = pose_error(target, X);
-        err = error_norm(e);
-        if (k == 0 || err <= 1e-2 * o.tolerance || steps == o.max_newton_steps) return;
-        if (!solver.factor(J)) {
-          singular = true;
-          return;
-        }
-        solver.solve(e, tmp);
-        q += tmp;
-        ++steps;
-      }
-    };
-    newton(k == 0 ? task.q0 : JointVector(q_prev + h * qd_prev + (0.5 * h * h) * qdd_prev));
-    if (k > 0 && (singular || err > o.tolerance)) newton(q_prev);
-    if (singular) {
-      fail(Reason::singular, s);
-      return r;
-    }
-    if (k > 0 && err > o.tolerance) {
-      r.fatal.residual = err;
-      r.fatal.steps = steps;
-      fail(Reason::ik_failed, s);
-      return r;
-    }
-    if (!solver.factor(J)) {
-      fail(Reason::singular, s);
-      return r;
-    }
-    solver.solve(xd, qd);
-    constexpr double eps = 1e-6;  // central differences along qd: exact to ~1e-9 relative
-    if (sd != 0.0 && dof == 6) {
-      // qdd = J^-1 (xdd - Jdot qd), with Jdot qd from the Jacobians either side of q along qd:
-      // the factorization at q serves both solves.
-      kin.jacobian(q + eps * qd, Jp, task.X_FT);
-      kin.jacobian(q - eps * qd, Jm, task.X_FT);
-      const Twist bias = (Jp - Jm) * qd / (2.0 * eps);
-      solver.solve(xdd - bias, qdd);
-    } else {
-      solver.solve(xdd, qdd);
-    }
-    if (sd != 0.0 && dof != 6) {
-      // d/dt (J^+(q) xd) along qd (the pseudo-inverse's own change included).
-      kin.jacobian(q + eps * qd, J, task.X_FT);
-      if (!solver.factor(J)) {
-        fail(Reason::singular, s);
-        return r;
-      }
-      solver.solve(xd, gp);
-      kin.jacobian(q - eps * qd, J, task.X_FT);
-      if (!solver.factor(J)) {
-        fail(Reason::singular, s);
-        return r;
-      }
-      solver.solve(xd, gm);
-      qdd += (gp - gm) / (2.0 * eps);
-    }
-    for (int i = 0; i < dof; ++i) {
-      const JointLimits& l = joints[static_cast<std::size_t>(i)].limits;
-      if (q[i] < l.lower || q[i] > l.upper) {
-        fail(Reason::position, s);
-        r.fatal.failure.joint = i;
-        r.fatal.failure.value = q[i];
-        r.fatal.failure.limit = q[i] < l.lower ? l.lower : l.upper;
-        return r;
-      }
-      const double v = std::abs(qd[i]), a = std::abs(qdd[i]);
-      if (v > 0.0) r.demand.offer(l.velocity / v, Reason::velocity, i, v, l.velocity, s, q);
-      if (a > 0.0) r.demand.offer(std::sqrt(l.acceleration / a), Reason::acceleration, i, a, l.acceleration, s, q);
-      if (k == 0) continue;
-      const double step = std::abs(q[i] - q_prev[i]) / h;
-      if (step > kJumpFactor * l.velocity)
-        r.demand.offer(l.velocity / step, Reason::velocity, i, step, l.velocity, s, q);
-      const double j = std::abs(qdd[i] - qdd_prev[i]) / h;
-      if (j > 0.0) r.demand.offer(std::cbrt(l.jerk / j), Reason::jerk, i, j, l.jerk, s, q);
-    }
-    r.knots.append(q, qd, qdd);
-    q_prev = q;
-    qd_prev = qd;
-    qdd_prev = qdd;
-  }
-  return r;
+  PathFollower f(task, profile, n, o);
+  for (int k = 0; k <= n; ++k)
+    if (!f.knot(k)) break;
+  return f.take();
 }
 
 // Concatenation without operator+ chains (GCC 12 reports a false -Wrestrict on those).
