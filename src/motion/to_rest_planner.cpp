@@ -70,7 +70,7 @@ struct Roots {
 // A piece [lo, hi] of [-V, V] between -V, vs, 0 and V: the directions of the two changes are
 // fixed on it.
 struct Piece {
-  const Start& st;
+  Start st;  // a copy: the roots written meanwhile cannot alias it
   double lo, hi, sA, sB;
   Eval at(double vp) const { return evaluate(st.vb, st.ab, vp, sA, sB, st.k); }
 };
