@@ -11,6 +11,7 @@ add_library(centric
   world/physical_object.cpp
   world/workpiece.cpp
   world/grip_sites.cpp
+  world/mesh_grips.cpp
   world/world.cpp
   world/frame_graph.cpp
   world/frame_graph_dump.cpp

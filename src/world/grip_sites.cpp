@@ -1,6 +1,8 @@
 #include "centric/world/grip_sites.hpp"
 
 #include "centric/error.hpp"
+#include "centric/world/mesh_grips.hpp"
+#include "centric/world/mesh_mass.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -73,7 +75,7 @@ template <class... Ts>
 Overloaded(Ts...) -> Overloaded<Ts...>;
 
 [[noreturn]] void no_workpiece_shape(const Shape& shape) {
-  throw InvalidArgument("a workpiece is a box or a cylinder, not a " + describe(shape));
+  throw InvalidArgument("a workpiece is a box, a cylinder or a mesh, not a " + describe(shape));
 }
 
 }  // namespace
@@ -82,6 +84,10 @@ ShapeGrips derive_grips(const Shape& shape) {
   return std::visit(Overloaded{
                         [](const Box& b) { return box_grips(b); },
                         [](const Cylinder& c) { return cylinder_grips(c); },
+                        [](const Mesh& m) {
+                          const TriangleMesh mesh = load_mesh(m);
+                          return mesh_grips(mesh, solid_mesh(mesh, 1.0, "mesh '" + m.path + "'").p_BCom);
+                        },
                         [&](const auto&) -> ShapeGrips { no_workpiece_shape(shape); },
                     },
                     shape);
@@ -93,7 +99,9 @@ double half_height(const Shape& shape) {
   return std::visit(Overloaded{
                         [](const Box& b) { return 0.5 * b.size.z(); },
                         [](const Cylinder& c) { return 0.5 * c.length; },
-                        [&](const auto&) -> double { no_workpiece_shape(shape); },
+                        [&](const auto&) -> double {
+                          throw InvalidArgument("half_height: a box or a cylinder, not a " + describe(shape));
+                        },
                     },
                     shape);
 }

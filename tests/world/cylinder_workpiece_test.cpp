@@ -105,7 +105,7 @@ TEST(CylinderWorkpiece, BadDimensionsAndOtherShapesAreRefused) {
   EXPECT_TRUE(throws<InvalidArgument>([&] { world.add_object(Workpiece::cylinder("air", kR, kH, -1.0), Pose::identity()); },
                                       {"air", "mass", "-1"}));
   EXPECT_TRUE(throws<InvalidArgument>([&] { Workpiece::solid("ball", Sphere{0.1}, 1.0); },
-                                      {"a workpiece is a box or a cylinder, not a sphere r 0.1"}));
+                                      {"a workpiece is a box, a cylinder or a mesh, not a sphere r 0.1"}));
   EXPECT_EQ(world.objects().size(), 0u);
 }
 

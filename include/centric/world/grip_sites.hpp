@@ -18,15 +18,16 @@ struct ShapeGrips {
   std::vector<GripSite> sites;
 };
 
-/// Throws InvalidArgument for shapes without derived grips (spheres, capsules, meshes).
+/// Throws InvalidArgument for shapes without derived grips (spheres, capsules); a mesh's are
+/// mesh_grips of its file's solid (MeshFileError when the file cannot be used).
 ShapeGrips derive_grips(const Shape& shape);
 
 /// Whether the site is one of a cylinder's side grips ("grip_side_<deg>"): one grip at several
 /// angles around the axis, of which any will do (selection orders them, task/grip_order.hpp).
 bool is_side_grip(const GripSite& site);
 
-/// Half the extent of an upright workpiece shape along its z axis [m] (where top and bottom
-/// lie); throws InvalidArgument for shapes a workpiece cannot have.
+/// Half the extent of an upright box or cylinder along its z axis [m] (where top and bottom
+/// lie); throws InvalidArgument for other shapes (a mesh's top and bottom follow its bounds).
 double half_height(const Shape& shape);
 
 }  // namespace centric

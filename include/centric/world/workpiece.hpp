@@ -29,6 +29,19 @@
 //                          grip_side_90
 //     grip_side_180  --(   axis   )--  grip_side_0 at (r, 0, 0): z = -x, y = +y, x = up
 //                          grip_side_270
+//
+// Mesh (a closed surface in a file, Mesh's scale applied): the base frame is the file's origin,
+// its axes the file's (z up), and the mesh stays where the file puts it. It is a uniform solid of
+// the given mass: its centre of mass and inertia are the enclosed solid's (mesh_mass.hpp), the
+// inertia scaled to the mass. center, top and bottom are those of the mesh's axis-aligned
+// bounding box [lo, hi]: center at its middle c, top at (c.x, c.y, hi.z), bottom at
+// (c.x, c.y, lo.z), so bottom onto a place stands the mesh's lowest points on it. Grips
+// (mesh_grips.hpp), in line with the centre of mass (com), as a box's where the mesh is a box:
+// grip_top at (com.x, com.y, hi.z), x along the base's x, always for parallel jaws closing across
+// the bounding box's y extent, and for vacuum too when the mesh's outermost surface on that line
+// lies on the box's top face and is flat there (its normal within kMeshFlatAngle of z);
+// grip_px, grip_nx, grip_py, grip_ny at (hi.x, com.y, com.z) and the like, x axis up, vacuum
+// only, each only where the mesh is flat on that face of its box.
 #pragma once
 
 #include "centric/world/object_description.hpp"
@@ -41,9 +54,14 @@ struct Workpiece {
   /// A solid upright cylinder of `radius` and `height` [m] (axis along z) and `mass` [kg], base
   /// frame at its centre.
   static ObjectDescription cylinder(const std::string& name, double radius, double height, double mass);
-  /// A solid uniform workpiece of `shape` (a Box or a Cylinder, centred at the base, axis z):
-  /// mass properties, frames and grip sites follow from the shape. Throws InvalidArgument for
-  /// other shapes; bad dimensions and masses are refused where it is added (World::add_object).
+  /// A solid uniform piece of the closed mesh in `mesh`'s file, scaled, of `mass` [kg]; base
+  /// frame at the file's origin. Reads the file (load_mesh): MeshFileError when it cannot be
+  /// used, InvalidArgument naming the workpiece for an open surface or a bad scale.
+  static ObjectDescription mesh(const std::string& name, const Mesh& mesh, double mass);
+  /// A solid uniform workpiece of `shape` (a Box or a Cylinder, centred at the base, axis z; or
+  /// a Mesh as Workpiece::mesh): mass properties, frames and grip sites follow from the shape.
+  /// Throws InvalidArgument for other shapes; bad dimensions and masses are refused where it is
+  /// added (World::add_object).
   static ObjectDescription solid(const std::string& name, const Shape& shape, double mass);
 };
 
