@@ -29,6 +29,7 @@ sources=(
   # A workpiece's reserved frame names come from the workpiece itself (scene_names.cpp).
   "$root/src/world/geometry.cpp"
   "$root/src/world/grip_sites.cpp"
+  "$root/src/world/mesh_grips.cpp"
   "$root/src/world/mass_properties.cpp"
   "$root/src/world/workpiece.cpp"
   # geometry.cpp's volume of a mesh shape reads the mesh file (assimp).

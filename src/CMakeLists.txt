@@ -122,6 +122,7 @@ set_target_properties(centric PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # not simulate physics does not link MuJoCo.
 add_library(centric_physics
   control/physics/physics_model.cpp
+  control/physics/resting_mesh.cpp
   control/physics/physics_plant.cpp
   control/physics/physics_control.cpp
   scene/physics_factory.cpp

@@ -7,6 +7,7 @@
 #include "centric/scene/scene_error.hpp"
 #include "centric/task/pick_strategy.hpp"
 #include "centric/world/frame_errors.hpp"
+#include "centric/world/triangle_mesh.hpp"
 #include "centric/world/workpiece.hpp"
 #include "internal/concat.hpp"
 #include "scene/robot_model_loader.hpp"
@@ -17,6 +18,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 
 namespace centric::scene {
 
@@ -51,6 +53,25 @@ struct Node {
 
 void add_frames(ObjectDescription& d, const std::vector<ObjectFrameDescription>& frames) {
   for (const auto& f : frames) d.frames.emplace_back(f.name, f.pose, f.parent == "base" ? std::string() : f.parent);
+}
+
+/// The workpiece's description, or nullopt with a problem at its mesh's `file` when the mesh
+/// cannot be used (the path tried named).
+std::optional<ObjectDescription> workpiece_of(const WorkpieceDescription& w, Problems& problems) {
+  switch (w.shape) {
+    case WorkpieceDescription::Shape::box: return Workpiece::box(w.name, w.size, w.mass);
+    case WorkpieceDescription::Shape::cylinder: return Workpiece::cylinder(w.name, w.radius, w.length, w.mass);
+    case WorkpieceDescription::Shape::mesh: break;
+  }
+  try {
+    return Workpiece::mesh(w.name, Mesh{w.mesh_file_resolved, w.mesh_scale}, w.mass);
+  } catch (const MeshFileError& e) {
+    problems.add(w.mesh_where, internal::cat("workpiece '", w.name, "': mesh '", w.mesh_file, "' (tried '", e.path(),
+                                             "'): ", e.reason()));
+  } catch (const Error& e) {
+    problems.add(w.mesh_where, e.what());
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -140,9 +161,9 @@ void SceneCell::build() {
     const bool held = w.held_by.has_value();
     const std::string depends = held ? w.held_by->gripper : (is_world(w.pose->parent) ? "" : owner_of(w.pose->parent));
     add_node({w.name, depends, held ? w.held_by->where : w.pose->where, [&, w, held] {
-                ObjectDescription d = w.shape == WorkpieceDescription::Shape::cylinder
-                                          ? Workpiece::cylinder(w.name, w.radius, w.length, w.mass)
-                                          : Workpiece::box(w.name, w.size, w.mass);
+                std::optional<ObjectDescription> described = workpiece_of(w, problems);
+                if (!described) return;
+                ObjectDescription d = std::move(*described);
                 add_frames(d, w.frames);
                 if (!held) {
                   const auto parent = resolve(w.pose->parent, w.pose->where);

@@ -17,6 +17,9 @@ struct ElementContext {
   std::string scene_directory;  // relative URDF paths are relative to it; empty: the working directory
 };
 
+/// `path` as written in the scene file: absolute, or relative to `directory` (empty: as it is).
+std::string resolve_relative_to(const std::string& directory, const std::string& path);
+
 RobotDescription read_robot(ElementContext& c, const YAML::Node& node, std::size_t index);
 GripperDescription read_gripper(ElementContext& c, const YAML::Node& node, std::size_t index);
 FrameDescription read_frame(ElementContext& c, const YAML::Node& node, std::size_t index);

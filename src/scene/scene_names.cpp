@@ -27,6 +27,7 @@ const std::vector<std::string_view>& workpiece_builtin_frames(WorkpieceDescripti
   static const std::vector<std::string> cylinder_names = frame_names_of(Workpiece::cylinder("c", 1, 1, 1));
   static const std::vector<std::string_view> box = views_of(box_names);
   static const std::vector<std::string_view> cylinder = views_of(cylinder_names);
+  // A mesh's are a box's: which grip frames it has depends on the file, its reserved names do not.
   return shape == WorkpieceDescription::Shape::cylinder ? cylinder : box;
 }
 

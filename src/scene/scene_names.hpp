@@ -13,7 +13,8 @@
 
 namespace centric::scene::detail {
 
-/// "base" and the frames every workpiece of that shape has (Workpiece::solid), in its order.
+/// "base" and the frames every workpiece of that shape has (Workpiece::solid), in its order; a
+/// mesh's are a box's (its grip frames where the mesh has them).
 const std::vector<std::string_view>& workpiece_builtin_frames(WorkpieceDescription::Shape shape);
 
 class NameRegistry {

@@ -66,12 +66,38 @@ ShapeDescription read_shape(const MapReader& object, const YAML::Node& node, std
   return s;
 }
 
-// The workpiece's shape: `size: [sx, sy, sz]` (a box) or `cylinder: {radius, length}`.
-void read_workpiece_shape(const MapReader& m, WorkpieceDescription& w) {
+// `mesh: {file, scale}`: the file relative to the scene's; scale one factor or one per axis.
+void read_workpiece_mesh(ElementContext& c, const MapReader& m, WorkpieceDescription& w) {
   Diagnostics& d = m.diagnostics();
-  if (!m.has("size") && !m.has("cylinder"))
-    d.error(m.where(), cat(m.what(), " has no shape (give 'size' for a box or 'cylinder' for a cylinder)"));
-  if (!m.exclusive("size", "cylinder")) return;
+  w.shape = WorkpieceDescription::Shape::mesh;
+  const MapReader k(d, *m.find("mesh"), m.value_where("mesh"), cat("'mesh' of ", m.what()), {"file", "scale"});
+  if (!k.is_map()) return;
+  w.mesh_where = k.value_where("file");
+  if (k.require("file")) w.mesh_file = k.string("file").value_or("");
+  if (w.mesh_file.empty() && k.has("file")) d.error(w.mesh_where, cat("'file' of ", k.what(), " must not be empty"));
+  w.mesh_file_resolved = resolve_relative_to(c.scene_directory, w.mesh_file);
+  if (const YAML::Node* scale = k.find("scale")) {
+    if (scale->IsScalar()) {
+      if (auto s = k.number("scale", Range::positive)) w.mesh_scale = Eigen::Vector3d::Constant(*s);
+    } else {
+      w.mesh_scale = k.vector3("scale", Range::positive).value_or(w.mesh_scale);
+    }
+  }
+}
+
+// The workpiece's shape: `size: [sx, sy, sz]` (a box), `cylinder: {radius, length}` or
+// `mesh: {file, scale}`.
+void read_workpiece_shape(ElementContext& context, const MapReader& m, WorkpieceDescription& w) {
+  Diagnostics& d = m.diagnostics();
+  const int kinds = int{m.has("size")} + int{m.has("cylinder")} + int{m.has("mesh")};
+  if (kinds == 0)
+    d.error(m.where(), cat(m.what(), " has no shape (give 'size' for a box, 'cylinder' for a cylinder or 'mesh' for a "
+                                     "mesh file)"));
+  if (!m.exclusive("size", "cylinder") || !m.exclusive("size", "mesh") || !m.exclusive("cylinder", "mesh")) return;
+  if (m.has("mesh")) {
+    read_workpiece_mesh(context, m, w);
+    return;
+  }
   if (m.has("size")) {
     w.shape = WorkpieceDescription::Shape::box;
     w.size = m.vector3("size", Range::positive).value_or(w.size);
@@ -92,10 +118,10 @@ WorkpieceDescription read_workpiece(ElementContext& c, const YAML::Node& node, s
   WorkpieceDescription w;
   w.where = c.diagnostics.at(node);
   const MapReader m(c.diagnostics, node, w.where, element_label(node, "workpiece", index),
-                    {"name", "size", "cylinder", "mass", "pose", "held_by", "frames"});
+                    {"name", "size", "cylinder", "mesh", "mass", "pose", "held_by", "frames"});
   if (!m.is_map()) return w;
   read_and_register_name(m, c.names, w.name);
-  read_workpiece_shape(m, w);
+  read_workpiece_shape(c, m, w);
   if (m.require("mass")) w.mass = m.number("mass", Range::positive).value_or(w.mass);
   if (!m.has("pose") && !m.has("held_by"))
     c.diagnostics.error(m.where(), cat(m.what(), " has neither 'pose' nor 'held_by' (give one)"));
@@ -114,8 +140,12 @@ WorkpieceDescription read_workpiece(ElementContext& c, const YAML::Node& node, s
     }
   }
   const auto& builtin = workpiece_builtin_frames(w.shape);
-  const char* shape = w.shape == WorkpieceDescription::Shape::cylinder ? "cylinder" : "workpiece";
-  NameRegistry local("frame", cat(" in ", m.what()), builtin, cat("built-in frames of a ", shape, ": ", join(builtin)));
+  const char* shape = w.shape == WorkpieceDescription::Shape::cylinder ? "cylinder"
+                      : w.shape == WorkpieceDescription::Shape::mesh   ? "mesh workpiece"
+                                                                       : "workpiece";
+  const char* where = w.shape == WorkpieceDescription::Shape::mesh ? " (its grip frames where the mesh has them)" : "";
+  NameRegistry local("frame", cat(" in ", m.what()), builtin,
+                     cat("built-in frames of a ", shape, ": ", join(builtin), where));
   w.frames = read_object_frames(m, local);
   return w;
 }

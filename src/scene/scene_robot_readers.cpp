@@ -10,14 +10,13 @@ namespace centric::scene::detail {
 
 using internal::cat;
 
-namespace {
-
 std::string resolve_relative_to(const std::string& directory, const std::string& path) {
   const std::filesystem::path p(path);
   if (p.is_absolute() || directory.empty()) return path;
   return (std::filesystem::path(directory) / p).string();
 }
 
+namespace {
 
 // `urdf: FILE` or `urdf: {file, base_link, tip_link, package_paths: {package: folder}}`.
 std::optional<UrdfDescription> read_urdf(ElementContext& c, const MapReader& robot) {

@@ -4,6 +4,7 @@
 #include "centric/command/device_commands.hpp"
 #include "centric/command/motion_command.hpp"
 #include "centric/error.hpp"
+#include "centric/world/triangle_mesh.hpp"
 #include "centric/world/world.hpp"
 #include "command/command_reporter.hpp"
 #include "pick_steps.hpp"
@@ -46,6 +47,15 @@ double height_of(const World& world, const PhysicalObject& object) {
       half = s->radius;
     } else if (const auto* k = std::get_if<Capsule>(&g.shape)) {
       half = 0.5 * std::abs(R(2, 2)) * k->length + k->radius;
+    } else if (const auto* m = std::get_if<Mesh>(&g.shape)) {
+      // Its vertices' heights (the file read once per process): a mesh is not centred at its frame.
+      for (const Eigen::Vector3d& v : load_mesh(*m).vertices) {
+        const double z = (X_WG * v).z();
+        lo = any ? std::min(lo, z) : z;
+        hi = any ? std::max(hi, z) : z;
+        any = true;
+      }
+      continue;
     } else {
       continue;
     }

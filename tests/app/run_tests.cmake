@@ -64,6 +64,20 @@ add_test(NAME app.replay_browser_cans
 set_tests_properties(app.replay_browser_cans PROPERTIES
   FIXTURES_REQUIRED cans_replay SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# Mesh parts (models/parts/flanged_hex.obj) taken by a cup and set onto a plate, checked for
+# collisions at every cycle, each held part as its mesh's hull (the run fails on one).
+add_test(NAME app.cli_run_mesh_part
+         COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/mesh_part.yaml --collisions --collision-every 1
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_mesh_part)
+set_tests_properties(app.cli_run_mesh_part PROPERTIES PASS_REGULAR_EXPRESSION "succeeded: 4 step\\(s\\) by ur10e"
+                     FIXTURES_SETUP mesh_part_replay)
+# Its replay draws the parts as their mesh: 15 bodies (ur10e's chain of 8, the cup, 4 parts, the
+# table and the plate).
+add_test(NAME app.replay_browser_mesh_part
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_replay.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_mesh_part/replay.html 15)
+set_tests_properties(app.replay_browser_mesh_part PROPERTIES
+  FIXTURES_REQUIRED mesh_part_replay SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # Issue 8's scene as a user runs it: the stacking task around a wall, checked at every cycle.
 add_test(NAME app.cli_run_obstacle
          COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/obstacle.yaml --collisions --collision-every 1
@@ -94,7 +108,7 @@ set_tests_properties(app.cli_run_stacking_physics PROPERTIES PASS_REGULAR_EXPRES
 # The paper's variations and the other shipped cells under physics: the same task files, and
 # physics finds every piece where the program put it (the command fails otherwise).
 foreach(cell variations/base variations/moved variations/resized variations/heavy variations/two-robots
-        load_sharing obstacle runtime_obstacle crossing cans)
+        load_sharing obstacle runtime_obstacle crossing cans mesh_part)
   string(REPLACE "/" "_" test_name ${cell})
   add_test(NAME app.cli_run_physics_${test_name}
            COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/${cell}.yaml --physics --quiet

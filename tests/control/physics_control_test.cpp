@@ -205,6 +205,52 @@ TEST(PhysicsControl, CansTakenFromTheSideStandInTheTrayWhereTheProgramPutThem) {
   for (int k = 3; k < 6; ++k) EXPECT_EQ(I[k], 0.0);
 }
 
+TEST(PhysicsControl, MeshPartsStandOnThePlateWhereTheProgramPutThem) {
+  PhysicsCell cell(scene::load_scene(kScenes + "mesh_part.yaml"));
+  ASSERT_EQ(cell.run(), CommandStatus::succeeded) << cell.reason;
+  const FrameGraph& f = cell.scene->world().frames();
+  const auto judge = [&](const char* when) {
+    for (int i = 1; i <= 4; ++i) {
+      const std::string part = "part" + std::to_string(i);
+      const PhysicalObject& o = cell.scene->world().object(part);
+      const Pose claimed = f.world_pose(f.id("plate/place" + std::to_string(i))) * f.lookup(f.id(part + "/bottom"), o.base());
+      const Pose actual = cell.physics->physics_pose(o);
+      EXPECT_LE(translation_distance(actual, claimed), 5e-3) << part << " " << when;
+      EXPECT_LE(angular_distance(actual, claimed), kTwoDegrees) << part << " " << when;
+      EXPECT_LE(cell.object(part).position_error, 5e-3) << part << " " << when;
+      EXPECT_EQ(cell.object(part).placements, 1) << part;
+    }
+  };
+  judge("at the end of the task");
+  cell.settle(2.0);
+  judge("2 s later");
+  EXPECT_TRUE(cell.physics->report().failures.empty()) << cell.physics->report().failures.front();
+  // One mesh asset for the four parts: the hull's 14 corners (the flange's 8, the boss top's 6),
+  // and a free body with the mesh solid's mass properties.
+  const std::string& xml = cell.physics->model_xml();
+  EXPECT_NE(xml.find("<mesh name=\"mesh0\" vertex=\""), std::string::npos);
+  EXPECT_EQ(xml.find("<mesh name=\"mesh1\""), std::string::npos);
+  EXPECT_NE(xml.find("name=\"part4#0_13\""), std::string::npos);
+  EXPECT_EQ(xml.find("name=\"part4#0_14\""), std::string::npos);
+  const MassProperties& m = cell.scene->world().object("part1").mass();
+  const std::size_t sphere = xml.find("name=\"part1#0_0\"");
+  ASSERT_NE(sphere, std::string::npos);
+  const std::size_t at = xml.rfind("<inertial pos=\"", sphere);
+  ASSERT_NE(at, std::string::npos);
+  std::istringstream in(xml.substr(at + std::string("<inertial pos=\"").size()));
+  double p[3] = {}, mass = 0, I[6] = {};
+  for (double& v : p) in >> v;
+  in.ignore(std::string("\" mass=\"").size());
+  in >> mass;
+  in.ignore(std::string("\" fullinertia=\"").size());
+  for (double& v : I) in >> v;
+  EXPECT_EQ(mass, 0.2);
+  EXPECT_NEAR(p[2], 0.0152339, 1e-6);
+  EXPECT_EQ(p[2], m.p_BCom.z());
+  EXPECT_EQ(I[0], m.I_Com(0, 0));
+  EXPECT_EQ(I[2], m.I_Com(2, 2));
+}
+
 TEST(PhysicsControl, PieceKnockedByACarriedBoxIsReportedAndTheWorldModelHasItWhereItLies) {
   // A light, tall box3 in the way of box1's line, the collision guard off: box1 sweeps through
   // its top half.

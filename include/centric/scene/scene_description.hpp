@@ -100,12 +100,17 @@ struct HeldBy {
 };
 
 struct WorkpieceDescription {
-  /// `size:` makes a box, `cylinder:` an upright cylinder (Workpiece::box, Workpiece::cylinder).
-  enum class Shape { box, cylinder };
+  /// `size:` makes a box, `cylinder:` an upright cylinder, `mesh:` the solid a mesh file encloses
+  /// (Workpiece::box, Workpiece::cylinder, Workpiece::mesh).
+  enum class Shape { box, cylinder, mesh };
   std::string name;
   Shape shape = Shape::box;
   Eigen::Vector3d size{0.2, 0.2, 0.2};  // box edge lengths [m]
   double radius = 0.05, length = 0.1;   // cylinder radius and height along z [m]
+  std::string mesh_file;                // `mesh: {file}` as written (relative to the scene file)
+  std::string mesh_file_resolved;       // absolute or relative to the working directory
+  Eigen::Vector3d mesh_scale{1, 1, 1};  // per axis, applied about the file's origin
+  SourceLocation mesh_where;            // of `file`
   double mass = 1.0;                    // [kg]
   std::optional<Placement> pose;        // exactly one of pose and held_by
   std::optional<HeldBy> held_by;

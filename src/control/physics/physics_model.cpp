@@ -1,5 +1,8 @@
 #include "control/physics/physics_model.hpp"
 
+#include "control/physics/mjcf_text.hpp"
+#include "control/physics/resting_mesh.hpp"
+
 #include "internal/concat.hpp"
 
 #include <algorithm>
@@ -13,39 +16,13 @@ namespace {
 
 using internal::cat;
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-std::string vec(const Eigen::Vector3d& v) { return cat(num(v.x()), " ", num(v.y()), " ", num(v.z())); }
-
-std::string placement(const Pose& X) {
-  const Eigen::Quaterniond& q = X.rotation();
-  return cat(" pos=\"", vec(X.translation()), "\" quat=\"", num(q.w()), " ", num(q.x()), " ", num(q.y()), " ", num(q.z()),
-             "\"");
-}
-
 /// Geoms of robots and grippers carry mass only (no contacts); workpieces and static geometry
 /// touch each other.
 enum class Contact { none, full };
 
-/// One MJCF geom, or nothing for a mesh (MuJoCo would need the file; centric's meshes are for
-/// drawing and collision checks, the physics model goes without them) or a shape without volume.
-std::string xml_escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
-
-/// Geoms that touch are named "<object>#<index>", so that a contact names its objects.
+/// One MJCF geom of a primitive shape, or nothing for a mesh (a workpiece's is resting_mesh's;
+/// the physics model goes without the meshes of robots, tools and fixtures) or a shape without
+/// volume. Geoms that touch are named "<object>#<index>", so that a contact names its objects.
 std::string geom(const Geometry& g, Contact contact, double density, const std::string& name = {}) {
   std::string type, size;
   // Meshes first: their volume would read the file, for a geom that is not written.
@@ -214,6 +191,7 @@ PhysicsModel write_physics_model(const World& world, const std::vector<const Rob
   // Workpieces: free bodies; fixtures and obstacles: static geometry in the world body.
   std::ostringstream statics;
   std::size_t touching = 0;  // the pieces' geoms with contacts
+  MeshAssets meshes;
   for (const PhysicalObject* o : world.objects()) {
     if (o->kind() == ObjectKind::Workpiece) {
       PieceNames p;
@@ -227,6 +205,8 @@ PhysicsModel write_physics_model(const World& world, const std::vector<const Rob
         const std::string name = cat(o->name(), "#", std::to_string(k++));
         if (std::holds_alternative<Cylinder>(geo.shape)) {
           body << resting_cylinder(geo, density, name, touching);
+        } else if (std::holds_alternative<Mesh>(geo.shape)) {
+          body << resting_mesh(geo, density, meshes, name, touching);
         } else {
           body << geom(geo, Contact::full, density, name);
           ++touching;
@@ -256,6 +236,7 @@ PhysicsModel write_physics_model(const World& world, const std::vector<const Rob
       << "<size nconmax=\"" << contacts << "\" njmax=\"" << 4 * contacts + 12 * grippers.size() << "\"/>\n"
       << "<default><geom friction=\"" << num(kFriction) << " 0.005 0.0001\" solref=\"0.004 1\"/>"
       << "<equality solref=\"0.02 1\"/></default>\n"
+      << meshes.xml()
       << "<worldbody>\n<geom name=\"the floor#0\" type=\"plane\" size=\"0 0 1\" pos=\"0 0 " << num(floor) << "\"/>\n"
       << statics.str() << body.str() << "</worldbody>\n";
   if (!grippers.empty() && !out.pieces.empty()) {
