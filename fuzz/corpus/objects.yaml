@@ -14,6 +14,12 @@ workpieces:
     pose: {parent: table, xyz: [0, 0, 0.085]}
     frames:
       - {name: label, parent: grip_side_90}
+  - name: part1
+    mesh: {file: ../models/parts/flanged_hex.obj, scale: [1, 1, 0.5]}
+    mass: 0.2
+    pose: {parent: table, xyz: [0.2, 0, 0.025]}
+    frames:
+      - {name: mark, parent: top}
 fixtures:
   - name: table
     pose: {parent: world, xyz: [1, 0, 0], rpy_deg: [0, 0, 45]}

@@ -8,3 +8,5 @@ centric_test(mesh_collision_tests ${CMAKE_CURRENT_SOURCE_DIR}/mesh_collision_tes
 # FCL's own results are the reference; the hull is internal to src/planning.
 target_link_libraries(mesh_collision_tests PRIVATE fcl)
 target_include_directories(mesh_collision_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/planning)
+centric_test(mesh_piece_collision_tests ${CMAKE_CURRENT_SOURCE_DIR}/mesh_piece_collision_test.cpp)
+target_compile_definitions(mesh_piece_collision_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -56,8 +56,8 @@ TEST(CansScene, CylinderKeysAreCheckedWithTheirPositions) {
   EXPECT_THAT(errors_of("workpieces:\n  - {name: c, size: [1, 1, 1], cylinder: {radius: 1, length: 1}, mass: 1, pose: {}}\n"),
               HasSubstr("error: workpiece 'c' has both 'size' and 'cylinder' (give one)"));
   EXPECT_THAT(errors_of("workpieces:\n  - {name: c, mass: 1, pose: {}}\n"),
-              HasSubstr("t.yaml:2:5: error: workpiece 'c' has no shape (give 'size' for a box or 'cylinder' for a "
-                        "cylinder)"));
+              HasSubstr("t.yaml:2:5: error: workpiece 'c' has no shape (give 'size' for a box, 'cylinder' for a "
+                        "cylinder or 'mesh' for a mesh file)"));
   EXPECT_THAT(errors_of("workpieces:\n  - {name: c, cylinder: 0.04, mass: 1, pose: {}}\n"),
               HasSubstr("t.yaml:2:25: error: 'cylinder' of workpiece 'c' must be a mapping, got '0.04'"));
 }

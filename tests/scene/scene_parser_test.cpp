@@ -413,7 +413,7 @@ TEST(SceneParserErrors, EmptyFileAndSeveralDocuments) {
 TEST(SceneParserErrors, UnknownKeyNamesTheKeyTheElementAndTheAllowedKeys) {
   EXPECT_THAT(errors_of(workpiece("    sise: [1, 2, 3]\n    size: [1, 1, 1]\n    mass: 1\n    pose: {}\n")),
               HasSubstr("t.yaml:3:5: error: unknown key 'sise' in workpiece 'box1' "
-                        "(expected one of: name, size, cylinder, mass, pose, held_by, frames)"));
+                        "(expected one of: name, size, cylinder, mesh, mass, pose, held_by, frames)"));
 }
 
 TEST(SceneParserErrors, UnknownKeysAtTheTopAndInNestedMappings) {
@@ -485,8 +485,8 @@ TEST(SceneParserErrors, MissingRequiredKeyIsReportedAtTheMappingThatLacksIt) {
 )";
   const std::string e = errors_of(text);
   EXPECT_THAT(e, HasSubstr("t.yaml:4:5: error: workpiece at index 2 has no 'name'"));
-  EXPECT_THAT(e, HasSubstr("t.yaml:7:5: error: workpiece 'c' has no shape (give 'size' for a box or 'cylinder' "
-                           "for a cylinder)"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:7:5: error: workpiece 'c' has no shape (give 'size' for a box, 'cylinder' "
+                           "for a cylinder or 'mesh' for a mesh file)"));
   EXPECT_THAT(e, HasSubstr("t.yaml:7:5: error: workpiece 'c' has no 'mass'"));
   EXPECT_THAT(errors_of("grippers:\n  - name: g\n"), HasSubstr("t.yaml:2:5: error: gripper 'g' has no 'mount'"));
   EXPECT_THAT(errors_of("task:\n  - move: {onto: b}\n"),
