@@ -12,15 +12,6 @@
 namespace centric {
 namespace {
 
-// The frame whose z and x axes are the given (orthogonal, unit) vectors of the base frame.
-Pose frame_from_axes(const Eigen::Vector3d& origin, const Eigen::Vector3d& z, const Eigen::Vector3d& x) {
-  Eigen::Matrix3d R;
-  R.col(0) = x;
-  R.col(1) = z.cross(x);
-  R.col(2) = z;
-  return Pose::from_rotation_matrix(R, origin);
-}
-
 constexpr std::string_view kSidePrefix = "grip_side_";
 
 const Eigen::Vector3d kUp = Eigen::Vector3d::UnitZ();
@@ -32,11 +23,11 @@ ShapeGrips box_grips(const Box& box) {
   ShapeGrips g;
   // From the top, x stays along the box's x, so y (the jaws' direction) is -y of the box.
   g.frames = {
-      {"grip_top", frame_from_axes({0, 0, h.z()}, -kUp, kX)},
-      {"grip_px", frame_from_axes({h.x(), 0, 0}, -kX, kUp)},
-      {"grip_nx", frame_from_axes({-h.x(), 0, 0}, kX, kUp)},
-      {"grip_py", frame_from_axes({0, h.y(), 0}, -kY, kUp)},
-      {"grip_ny", frame_from_axes({0, -h.y(), 0}, kY, kUp)},
+      {"grip_top", grip_frame_from_axes({0, 0, h.z()}, -kUp, kX)},
+      {"grip_px", grip_frame_from_axes({h.x(), 0, 0}, -kX, kUp)},
+      {"grip_nx", grip_frame_from_axes({-h.x(), 0, 0}, kX, kUp)},
+      {"grip_py", grip_frame_from_axes({0, h.y(), 0}, -kY, kUp)},
+      {"grip_ny", grip_frame_from_axes({0, -h.y(), 0}, kY, kUp)},
   };
   g.sites = {
       {"grip_top", ToolKinds::Vacuum | ToolKinds::ParallelJaw, box.size.y()},
@@ -58,10 +49,10 @@ ShapeGrips cylinder_grips(const Cylinder& cylinder) {
     const double a = deg * std::numbers::pi / 180.0;
     const Eigen::Vector3d outward(std::cos(a), std::sin(a), 0.0);
     const std::string name = std::string(kSidePrefix) + std::to_string(deg);
-    g.frames.emplace_back(name, frame_from_axes(r * outward, -outward, kUp));
+    g.frames.emplace_back(name, grip_frame_from_axes(r * outward, -outward, kUp));
     g.sites.push_back({name, ToolKinds::ParallelJaw, diameter});
   }
-  g.frames.emplace_back("grip_top", frame_from_axes({0, 0, 0.5 * cylinder.length}, -kUp, kX));
+  g.frames.emplace_back("grip_top", grip_frame_from_axes({0, 0, 0.5 * cylinder.length}, -kUp, kX));
   g.sites.push_back({"grip_top", ToolKinds::Vacuum | ToolKinds::ParallelJaw, diameter});
   return g;
 }
@@ -79,6 +70,14 @@ Overloaded(Ts...) -> Overloaded<Ts...>;
 }
 
 }  // namespace
+
+Pose grip_frame_from_axes(const Eigen::Vector3d& origin, const Eigen::Vector3d& z, const Eigen::Vector3d& x) {
+  Eigen::Matrix3d R;
+  R.col(0) = x;
+  R.col(1) = z.cross(x);
+  R.col(2) = z;
+  return Pose::from_rotation_matrix(R, origin);
+}
 
 ShapeGrips derive_grips(const Shape& shape) {
   return std::visit(Overloaded{

@@ -7,15 +7,6 @@
 namespace centric {
 namespace {
 
-// The frame whose z and x axes are the given (orthogonal, unit) vectors of the base frame.
-Pose frame_from_axes(const Eigen::Vector3d& origin, const Eigen::Vector3d& z, const Eigen::Vector3d& x) {
-  Eigen::Matrix3d R;
-  R.col(0) = x;
-  R.col(1) = z.cross(x);
-  R.col(2) = z;
-  return Pose::from_rotation_matrix(R, origin);
-}
-
 // A vacuum cup's site on the bounding box's face toward `sign` along `axis`, in line with the
 // centre of mass: where the mesh's surface lies on that face and is flat there.
 bool flat_on_face(const TriangleMesh& mesh, const Eigen::Vector3d& p_com, int axis, int sign,
@@ -40,7 +31,7 @@ std::optional<SurfaceHit> outermost_hit(const TriangleMesh& mesh, const Eigen::V
     // Barycentric coordinates of the line's foot in the triangle projected along the axis.
     const double d = (b[u] - a[u]) * (c[v] - a[v]) - (c[u] - a[u]) * (b[v] - a[v]);
     const Eigen::Vector3d n = (b - a).cross(c - a);
-    if (!(std::abs(d) > 1e-12 * n.squaredNorm())) continue;  // along the axis: the line grazes it
+    if (!(std::abs(d) > 1e-12 * n.norm())) continue;  // along the axis: the line grazes it
     const double wb = ((through[u] - a[u]) * (c[v] - a[v]) - (c[u] - a[u]) * (through[v] - a[v])) / d;
     const double wc = ((b[u] - a[u]) * (through[v] - a[v]) - (through[u] - a[u]) * (b[v] - a[v])) / d;
     const double wa = 1.0 - wb - wc;
@@ -66,7 +57,7 @@ ShapeGrips mesh_grips(const TriangleMesh& mesh, const Eigen::Vector3d& p_com) {
   // From the top as a box's grip_top: x along the base's x, the jaws closing across the box's y.
   const ToolKinds top = flat_on_face(mesh, p_com, 2, +1, box) ? ToolKinds::Vacuum | ToolKinds::ParallelJaw
                                                               : ToolKinds::ParallelJaw;
-  g.frames.emplace_back("grip_top", frame_from_axes({p_com.x(), p_com.y(), box[1].z()}, -up, x));
+  g.frames.emplace_back("grip_top", grip_frame_from_axes({p_com.x(), p_com.y(), box[1].z()}, -up, x));
   g.sites.push_back({"grip_top", top, size.y()});
   struct Side {
     const char* name;
@@ -77,7 +68,7 @@ ShapeGrips mesh_grips(const TriangleMesh& mesh, const Eigen::Vector3d& p_com) {
     Eigen::Vector3d at = p_com;
     at[s.axis] = (s.sign > 0 ? box[1] : box[0])[s.axis];
     const Eigen::Vector3d inward = -s.sign * Eigen::Vector3d::Unit(s.axis);
-    g.frames.emplace_back(s.name, frame_from_axes(at, inward, up));
+    g.frames.emplace_back(s.name, grip_frame_from_axes(at, inward, up));
     g.sites.push_back({s.name, ToolKinds::Vacuum, 0.0});
   }
   return g;

@@ -18,6 +18,10 @@ struct ShapeGrips {
   std::vector<GripSite> sites;
 };
 
+/// The grip frame at `origin` whose z (the approach, into the piece) and x axes are the given
+/// orthogonal unit vectors of the base frame; y = z x x is where parallel jaws close.
+Pose grip_frame_from_axes(const Eigen::Vector3d& origin, const Eigen::Vector3d& z, const Eigen::Vector3d& x);
+
 /// Throws InvalidArgument for shapes without derived grips (spheres, capsules); a mesh's are
 /// mesh_grips of its file's solid (MeshFileError when the file cannot be used).
 ShapeGrips derive_grips(const Shape& shape);
