@@ -11,6 +11,7 @@ add_library(centric
   world/physical_object.cpp
   world/workpiece.cpp
   world/grip_sites.cpp
+  world/mesh_grips.cpp
   world/world.cpp
   world/frame_graph.cpp
   world/frame_graph_dump.cpp
@@ -126,6 +127,7 @@ set_target_properties(centric PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # not simulate physics does not link MuJoCo.
 add_library(centric_physics
   control/physics/physics_model.cpp
+  control/physics/resting_mesh.cpp
   control/physics/physics_plant.cpp
   control/physics/physics_control.cpp
   scene/physics_factory.cpp

@@ -1,6 +1,8 @@
 #include "centric/world/grip_sites.hpp"
 
 #include "centric/error.hpp"
+#include "centric/world/mesh_grips.hpp"
+#include "centric/world/mesh_mass.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -9,15 +11,6 @@
 
 namespace centric {
 namespace {
-
-// The frame whose z and x axes are the given (orthogonal, unit) vectors of the base frame.
-Pose frame_from_axes(const Eigen::Vector3d& origin, const Eigen::Vector3d& z, const Eigen::Vector3d& x) {
-  Eigen::Matrix3d R;
-  R.col(0) = x;
-  R.col(1) = z.cross(x);
-  R.col(2) = z;
-  return Pose::from_rotation_matrix(R, origin);
-}
 
 constexpr std::string_view kSidePrefix = "grip_side_";
 
@@ -30,11 +23,11 @@ ShapeGrips box_grips(const Box& box) {
   ShapeGrips g;
   // From the top, x stays along the box's x, so y (the jaws' direction) is -y of the box.
   g.frames = {
-      {"grip_top", frame_from_axes({0, 0, h.z()}, -kUp, kX)},
-      {"grip_px", frame_from_axes({h.x(), 0, 0}, -kX, kUp)},
-      {"grip_nx", frame_from_axes({-h.x(), 0, 0}, kX, kUp)},
-      {"grip_py", frame_from_axes({0, h.y(), 0}, -kY, kUp)},
-      {"grip_ny", frame_from_axes({0, -h.y(), 0}, kY, kUp)},
+      {"grip_top", grip_frame_from_axes({0, 0, h.z()}, -kUp, kX)},
+      {"grip_px", grip_frame_from_axes({h.x(), 0, 0}, -kX, kUp)},
+      {"grip_nx", grip_frame_from_axes({-h.x(), 0, 0}, kX, kUp)},
+      {"grip_py", grip_frame_from_axes({0, h.y(), 0}, -kY, kUp)},
+      {"grip_ny", grip_frame_from_axes({0, -h.y(), 0}, kY, kUp)},
   };
   g.sites = {
       {"grip_top", ToolKinds::Vacuum | ToolKinds::ParallelJaw, box.size.y()},
@@ -56,10 +49,10 @@ ShapeGrips cylinder_grips(const Cylinder& cylinder) {
     const double a = deg * std::numbers::pi / 180.0;
     const Eigen::Vector3d outward(std::cos(a), std::sin(a), 0.0);
     const std::string name = std::string(kSidePrefix) + std::to_string(deg);
-    g.frames.emplace_back(name, frame_from_axes(r * outward, -outward, kUp));
+    g.frames.emplace_back(name, grip_frame_from_axes(r * outward, -outward, kUp));
     g.sites.push_back({name, ToolKinds::ParallelJaw, diameter});
   }
-  g.frames.emplace_back("grip_top", frame_from_axes({0, 0, 0.5 * cylinder.length}, -kUp, kX));
+  g.frames.emplace_back("grip_top", grip_frame_from_axes({0, 0, 0.5 * cylinder.length}, -kUp, kX));
   g.sites.push_back({"grip_top", ToolKinds::Vacuum | ToolKinds::ParallelJaw, diameter});
   return g;
 }
@@ -73,15 +66,27 @@ template <class... Ts>
 Overloaded(Ts...) -> Overloaded<Ts...>;
 
 [[noreturn]] void no_workpiece_shape(const Shape& shape) {
-  throw InvalidArgument("a workpiece is a box or a cylinder, not a " + describe(shape));
+  throw InvalidArgument("a workpiece is a box, a cylinder or a mesh, not a " + describe(shape));
 }
 
 }  // namespace
+
+Pose grip_frame_from_axes(const Eigen::Vector3d& origin, const Eigen::Vector3d& z, const Eigen::Vector3d& x) {
+  Eigen::Matrix3d R;
+  R.col(0) = x;
+  R.col(1) = z.cross(x);
+  R.col(2) = z;
+  return Pose::from_rotation_matrix(R, origin);
+}
 
 ShapeGrips derive_grips(const Shape& shape) {
   return std::visit(Overloaded{
                         [](const Box& b) { return box_grips(b); },
                         [](const Cylinder& c) { return cylinder_grips(c); },
+                        [](const Mesh& m) {
+                          const TriangleMesh mesh = load_mesh(m);
+                          return mesh_grips(mesh, solid_mesh(mesh, 1.0, "mesh '" + m.path + "'").p_BCom);
+                        },
                         [&](const auto&) -> ShapeGrips { no_workpiece_shape(shape); },
                     },
                     shape);
@@ -93,7 +98,9 @@ double half_height(const Shape& shape) {
   return std::visit(Overloaded{
                         [](const Box& b) { return 0.5 * b.size.z(); },
                         [](const Cylinder& c) { return 0.5 * c.length; },
-                        [&](const auto&) -> double { no_workpiece_shape(shape); },
+                        [&](const auto&) -> double {
+                          throw InvalidArgument("half_height: a box or a cylinder, not a " + describe(shape));
+                        },
                     },
                     shape);
 }
