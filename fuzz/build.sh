@@ -18,6 +18,7 @@ sources=(
   "$root/fuzz/scene_parser_fuzz.cpp"
   "$root/src/math/pose.cpp"
   "$root/src/scene/scene_error.cpp"
+  "$root/src/scene/scene_grip_reader.cpp"
   "$root/src/scene/scene_names.cpp"
   "$root/src/scene/scene_object_readers.cpp"
   "$root/src/scene/scene_parser.cpp"
@@ -26,8 +27,10 @@ sources=(
   "$root/src/scene/task_reader.cpp"
   "$root/src/scene/yaml_document.cpp"
   "$root/src/scene/yaml_reader.cpp"
-  # A workpiece's reserved frame names come from the workpiece itself (scene_names.cpp).
+  # A workpiece's reserved frame names come from the workpiece itself (scene_names.cpp), and a
+  # declared grip frame is checked against its shape (grip_frame_check.cpp).
   "$root/src/world/geometry.cpp"
+  "$root/src/world/grip_frame_check.cpp"
   "$root/src/world/grip_sites.cpp"
   "$root/src/world/mass_properties.cpp"
   "$root/src/world/workpiece.cpp"

@@ -11,6 +11,7 @@ add_library(centric
   world/physical_object.cpp
   world/workpiece.cpp
   world/grip_sites.cpp
+  world/grip_frame_check.cpp
   world/world.cpp
   world/frame_graph.cpp
   world/frame_graph_dump.cpp
@@ -75,6 +76,7 @@ add_library(centric
   scene/scene_error.cpp
   scene/scene_names.cpp
   scene/scene_object_readers.cpp
+  scene/scene_grip_reader.cpp
   scene/scene_parser.cpp
   scene/scene_pose_reader.cpp
   scene/scene_robot_readers.cpp

@@ -53,6 +53,21 @@ void add_frames(ObjectDescription& d, const std::vector<ObjectFrameDescription>&
   for (const auto& f : frames) d.frames.emplace_back(f.name, f.pose, f.parent == "base" ? std::string() : f.parent);
 }
 
+// Declared grips: frames of the piece, and its grip sites tried first (the only ones without
+// the derived).
+void add_grips(ObjectDescription& d, const WorkpieceDescription& w) {
+  if (!w.derived_grips) d.grip_sites.clear();
+  std::vector<GripSite> declared;
+  for (const GripDescription& g : w.grips) {
+    d.frames.emplace_back(g.name, g.pose, g.parent);
+    ToolKinds tools = ToolKinds::None;
+    for (GripperKindName k : g.tools)
+      tools = tools | (k == GripperKindName::vacuum ? ToolKinds::Vacuum : ToolKinds::ParallelJaw);
+    declared.push_back({g.name, tools, g.jaw_width});
+  }
+  d.grip_sites.insert(d.grip_sites.begin(), declared.begin(), declared.end());
+}
+
 }  // namespace
 
 SceneCell::SceneCell(SceneDescription description, Pacing pacing, ControlFactory control_factory)
@@ -144,6 +159,7 @@ void SceneCell::build() {
                                           ? Workpiece::cylinder(w.name, w.radius, w.length, w.mass)
                                           : Workpiece::box(w.name, w.size, w.mass);
                 add_frames(d, w.frames);
+                add_grips(d, w);
                 if (!held) {
                   const auto parent = resolve(w.pose->parent, w.pose->where);
                   if (!parent) return;

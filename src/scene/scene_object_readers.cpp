@@ -1,5 +1,6 @@
 // Workpieces, fixtures and obstacles, with their shapes and extra frames.
 #include "scene/scene_element_readers.hpp"
+#include "scene/scene_grip_reader.hpp"
 #include "scene/scene_pose_reader.hpp"
 
 #include "internal/concat.hpp"
@@ -66,24 +67,30 @@ ShapeDescription read_shape(const MapReader& object, const YAML::Node& node, std
   return s;
 }
 
-// The workpiece's shape: `size: [sx, sy, sz]` (a box) or `cylinder: {radius, length}`.
-void read_workpiece_shape(const MapReader& m, WorkpieceDescription& w) {
+// The workpiece's shape: `size: [sx, sy, sz]` (a box) or `cylinder: {radius, length}`. True
+// when its values were read without error.
+bool read_workpiece_shape(const MapReader& m, WorkpieceDescription& w) {
   Diagnostics& d = m.diagnostics();
   if (!m.has("size") && !m.has("cylinder"))
     d.error(m.where(), cat(m.what(), " has no shape (give 'size' for a box or 'cylinder' for a cylinder)"));
-  if (!m.exclusive("size", "cylinder")) return;
+  if (!m.exclusive("size", "cylinder")) return false;
   if (m.has("size")) {
     w.shape = WorkpieceDescription::Shape::box;
-    w.size = m.vector3("size", Range::positive).value_or(w.size);
-    return;
+    const auto size = m.vector3("size", Range::positive);
+    w.size = size.value_or(w.size);
+    return size.has_value();
   }
-  if (!m.has("cylinder")) return;
+  if (!m.has("cylinder")) return false;
   w.shape = WorkpieceDescription::Shape::cylinder;
   const MapReader c(d, *m.find("cylinder"), m.value_where("cylinder"), cat("'cylinder' of ", m.what()),
                     {"radius", "length"});
-  if (!c.is_map()) return;
-  if (c.require("radius")) w.radius = c.number("radius", Range::positive).value_or(w.radius);
-  if (c.require("length")) w.length = c.number("length", Range::positive).value_or(w.length);
+  if (!c.is_map()) return false;
+  std::optional<double> radius, length;
+  if (c.require("radius")) radius = c.number("radius", Range::positive);
+  if (c.require("length")) length = c.number("length", Range::positive);
+  w.radius = radius.value_or(w.radius);
+  w.length = length.value_or(w.length);
+  return radius && length;
 }
 
 }  // namespace
@@ -92,10 +99,10 @@ WorkpieceDescription read_workpiece(ElementContext& c, const YAML::Node& node, s
   WorkpieceDescription w;
   w.where = c.diagnostics.at(node);
   const MapReader m(c.diagnostics, node, w.where, element_label(node, "workpiece", index),
-                    {"name", "size", "cylinder", "mass", "pose", "held_by", "frames"});
+                    {"name", "size", "cylinder", "mass", "pose", "held_by", "frames", "grips", "derived_grips"});
   if (!m.is_map()) return w;
   read_and_register_name(m, c.names, w.name);
-  read_workpiece_shape(m, w);
+  const bool shape_known = read_workpiece_shape(m, w);
   if (m.require("mass")) w.mass = m.number("mass", Range::positive).value_or(w.mass);
   if (!m.has("pose") && !m.has("held_by"))
     c.diagnostics.error(m.where(), cat(m.what(), " has neither 'pose' nor 'held_by' (give one)"));
@@ -117,6 +124,7 @@ WorkpieceDescription read_workpiece(ElementContext& c, const YAML::Node& node, s
   const char* shape = w.shape == WorkpieceDescription::Shape::cylinder ? "cylinder" : "workpiece";
   NameRegistry local("frame", cat(" in ", m.what()), builtin, cat("built-in frames of a ", shape, ": ", join(builtin)));
   w.frames = read_object_frames(m, local);
+  read_workpiece_grips(m, local, w, shape_known);
   return w;
 }
 

@@ -24,3 +24,5 @@ target_compile_definitions(crossing_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_
 centric_test(pedestal_tests ${CMAKE_CURRENT_SOURCE_DIR}/pedestal_test.cpp)
 centric_test(blocked_place_tests ${CMAKE_CURRENT_SOURCE_DIR}/blocked_place_test.cpp)
 target_link_libraries(blocked_place_tests PRIVATE GTest::gmock)
+centric_test(declared_grips_tests ${CMAKE_CURRENT_SOURCE_DIR}/declared_grips_test.cpp)
+target_link_libraries(declared_grips_tests PRIVATE GTest::gmock)

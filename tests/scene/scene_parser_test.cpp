@@ -413,7 +413,7 @@ TEST(SceneParserErrors, EmptyFileAndSeveralDocuments) {
 TEST(SceneParserErrors, UnknownKeyNamesTheKeyTheElementAndTheAllowedKeys) {
   EXPECT_THAT(errors_of(workpiece("    sise: [1, 2, 3]\n    size: [1, 1, 1]\n    mass: 1\n    pose: {}\n")),
               HasSubstr("t.yaml:3:5: error: unknown key 'sise' in workpiece 'box1' "
-                        "(expected one of: name, size, cylinder, mass, pose, held_by, frames)"));
+                        "(expected one of: name, size, cylinder, mass, pose, held_by, frames, grips, derived_grips)"));
 }
 
 TEST(SceneParserErrors, UnknownKeysAtTheTopAndInNestedMappings) {
@@ -647,6 +647,127 @@ workpieces:
                            "frame in frame names)"));
   EXPECT_THAT(e, HasSubstr("t.yaml:4:11: error: name 'world' is reserved (the world frame)"));
   EXPECT_THAT(e, HasSubstr("t.yaml:6:70: error: 'name' of frame 'x/y' of workpiece 'box1' must not contain '/'"));
+}
+
+// --- declared grip sites ------------------------------------------------------------------------
+
+TEST(SceneParser, DeclaredGripsReadIntoTheirFramesToolsAndWidths) {
+  const SceneDescription s = parse_scene(R"(workpieces:
+  - name: crate
+    size: [1.2, 0.4, 0.3]
+    mass: 30
+    pose: {}
+    derived_grips: false
+    frames:
+      - {name: lid, parent: top, xyz: [0.1, 0, 0]}
+    grips:
+      - {name: grip_left, parent: top, xyz: [-0.3, 0, 0], rpy_deg: [180, 0, 0], tools: vacuum}
+      - {name: grip_lid, parent: lid, rpy: [3.141592653589793, 0, 0], tools: [parallel_jaw, vacuum], jaw_width: 0.4}
+      - {name: grip_end, xyz: [0.6, 0, 0], rpy_deg: [0, -90, 0], tools: parallel_jaw, jaw_width: 0.4}
+  - {name: can, cylinder: {radius: 0.04, length: 0.12}, mass: 0.4, pose: {},
+     grips: [{name: grip_rim, xyz: [0.04, 0, 0.03], rpy_deg: [0, -90, 0], tools: vacuum}]}
+)",
+                                         "t.yaml");
+  const WorkpieceDescription& crate = s.workpieces[0];
+  EXPECT_FALSE(crate.derived_grips);
+  ASSERT_EQ(crate.grips.size(), 3u);
+  const GripDescription& left = crate.grips[0];
+  EXPECT_EQ(left.name, "grip_left");
+  EXPECT_EQ(left.parent, "top");
+  EXPECT_TRUE(left.pose.is_approx(Pose::from_xyz_rpy(-0.3, 0, 0, kPi, 0, 0), kTol, kTol));
+  EXPECT_EQ(left.tools, std::vector<GripperKindName>{GripperKindName::vacuum});
+  EXPECT_DOUBLE_EQ(left.jaw_width, 0.0);
+  EXPECT_EQ(left.where.to_string(), "t.yaml:10:9");
+  EXPECT_EQ(crate.grips[1].parent, "lid");
+  EXPECT_EQ(crate.grips[1].tools, (std::vector<GripperKindName>{GripperKindName::parallel_jaw, GripperKindName::vacuum}));
+  EXPECT_DOUBLE_EQ(crate.grips[1].jaw_width, 0.4);
+  EXPECT_EQ(crate.grips[2].parent, "");  // the base
+  EXPECT_TRUE(s.workpieces[1].derived_grips);  // the default: grips add to the derived ones
+  ASSERT_EQ(s.workpieces[1].grips.size(), 1u);
+  EXPECT_EQ(s.workpieces[1].grips[0].name, "grip_rim");
+}
+
+TEST(SceneParserErrors, DeclaredGripsOffTheSurfaceOrFacingOutAreRefused) {
+  const std::string e = errors_of(R"(workpieces:
+  - name: crate
+    size: [1.2, 0.4, 0.3]
+    mass: 30
+    pose: {}
+    grips:
+      - {name: up, parent: top, xyz: [0.3, 0, 0], tools: vacuum}
+      - {name: above, parent: top, xyz: [0.3, 0, 0.01], rpy_deg: [180, 0, 0], tools: vacuum}
+      - {name: inside, xyz: [0.3, 0, 0.1], rpy_deg: [180, 0, 0], tools: vacuum}
+      - {name: along, xyz: [0.6, 0, 0], rpy_deg: [0, 90, 0], tools: vacuum}
+      - {name: edge, parent: top, xyz: [0.6, 0, 0], rpy_deg: [0, 90, 0], tools: vacuum}
+      - {name: near, parent: top, xyz: [0, 0, 0.0009], rpy_deg: [180, 0, 0], tools: vacuum}
+  - name: can
+    cylinder: {radius: 0.05, length: 0.2}
+    mass: 1
+    pose: {}
+    grips:
+      - {name: out, xyz: [0.05, 0, 0], rpy_deg: [0, 90, 0], tools: parallel_jaw, jaw_width: 0.1}
+)");
+  EXPECT_THAT(e, HasSubstr("t.yaml:7:9: error: grip 'up' of workpiece 'crate' is no grip frame: its z axis (0, 0, 1) "
+                           "does not point into the piece at its +z (top) face (a grip frame's z points into the piece)"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:8:9: error: grip 'above' of workpiece 'crate' is no grip frame: its origin (0.3, 0, "
+                           "0.16) lies 10.0 mm from the piece's surface (at most 1.0 mm)"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:9:9: error: grip 'inside' of workpiece 'crate' is no grip frame: its origin (0.3, 0, "
+                           "0.1) lies 50.0 mm from the piece's surface"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:10:9: error: grip 'along' of workpiece 'crate' is no grip frame: its z axis (1, 0, "
+                           "0) does not point into the piece at its +x face"));
+  // On the edge of the top and the +x end: z must point into the piece across both faces.
+  EXPECT_THAT(e, HasSubstr("t.yaml:11:9: error: grip 'edge' of workpiece 'crate' is no grip frame: its z axis (1, 0, "
+                           "0) does not point into the piece at its +x face"));
+  EXPECT_THAT(e, Not(HasSubstr("'near'")));  // within the 1 mm tolerance
+  EXPECT_THAT(e, HasSubstr("t.yaml:18:9: error: grip 'out' of workpiece 'can' is no grip frame: its z axis (1, 0, 0) "
+                           "does not point into the piece at its side face"));
+}
+
+TEST(SceneParserErrors, DeclaredGripNamesToolsWidthsAndParents) {
+  const std::string e = errors_of(R"(workpieces:
+  - name: crate
+    size: [1.2, 0.4, 0.3]
+    mass: 30
+    pose: {}
+    frames:
+      - {name: lid, parent: top}
+    grips:
+      - {name: grip_top, parent: top, rpy_deg: [180, 0, 0], tools: vacuum}
+      - {name: lid, parent: top, rpy_deg: [180, 0, 0], tools: vacuum}
+      - {name: g1, parent: nowhere, tools: vacuum}
+      - {name: g2, parent: top, rpy_deg: [180, 0, 0], tools: [vacuum, suction]}
+      - {name: g3, parent: top, rpy_deg: [180, 0, 0], tools: parallel_jaw}
+      - {name: g4, parent: top, rpy_deg: [180, 0, 0], tools: vacuum, jaw_width: 0.1}
+      - {name: g5, parent: lid, rpy_deg: [180, 0, 0]}
+      - {name: g6, parent: lid, rpy_deg: [180, 0, 0], tools: vacuum, color: red}
+      - {name: g7, parent: top, rpy_deg: [180, 0, 0], tools: [vacuum, vacuum]}
+      - {name: g8, parent: top, rpy_deg: [180, 0, 0], tools: parallel_jaw, jaw_width: -0.1}
+      - {name: g8, parent: top, rpy_deg: [180, 0, 0], tools: vacuum}
+  - {name: b, size: [1, 1, 1], mass: 1, pose: {}, derived_grips: false}
+  - {name: c, size: [1, 1, 1], mass: 1, pose: {}, derived_grips: maybe}
+)");
+  EXPECT_THAT(e, HasSubstr("t.yaml:9:16: error: frame 'grip_top' in workpiece 'crate' is reserved (built-in frames of a "
+                           "workpiece: base, center, top, bottom, grip_top, grip_px, grip_nx, grip_py, grip_ny)"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:10:16: error: duplicate frame 'lid' in workpiece 'crate' (first defined at "
+                           "t.yaml:7:16)"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:11:28: error: 'parent' of grip 'g1' of workpiece 'crate' is 'nowhere', which is not "
+                           "a frame of workpiece 'crate'"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:12:71: error: 'tools' of grip 'g2' of workpiece 'crate' must be vacuum, "
+                           "parallel_jaw or a list of them, got 'suction'"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:13:9: error: grip 'g3' of workpiece 'crate' takes parallel jaws but has no "
+                           "'jaw_width' (the width they close over along the grip frame's y [m])"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:14:81: error: 'jaw_width' of grip 'g4' of workpiece 'crate' is for parallel jaws, "
+                           "and its tools are vacuum only"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:15:9: error: grip 'g5' of workpiece 'crate' has no 'tools'"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:16:70: error: unknown key 'color' in grip 'g6' of workpiece 'crate' (expected one "
+                           "of: name, parent, xyz, rpy, rpy_deg, tools, jaw_width)"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:17:71: error: 'tools' of grip 'g7' of workpiece 'crate' names vacuum twice"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:18:87: error: 'jaw_width' of grip 'g8' of workpiece 'crate' must be"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:19:16: error: duplicate frame 'g8' in workpiece 'crate' (first defined at "
+                           "t.yaml:18:16)"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:20:66: error: workpiece 'b' has 'derived_grips: false' and no 'grips': nothing "
+                           "could take it"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:21:66: error: 'derived_grips' of workpiece 'c' must be true or false, got 'maybe'"));
 }
 
 // --- exclusive keys ----------------------------------------------------------------------------

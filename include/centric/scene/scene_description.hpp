@@ -99,6 +99,17 @@ struct HeldBy {
   SourceLocation where;
 };
 
+/// A grip site declared in the scene (`grips:` of a workpiece): a frame "<workpiece>/<name>"
+/// placed like an extra frame (on the surface, z into the piece), where `tools` may take it.
+struct GripDescription {
+  std::string name;
+  std::string parent;  // a frame of the same workpiece; empty: its base
+  Pose pose;           // X_parent,grip
+  std::vector<GripperKindName> tools;
+  double jaw_width = 0.0;  // [m] parallel jaws close over it along the frame's y
+  SourceLocation where;
+};
+
 struct WorkpieceDescription {
   /// `size:` makes a box, `cylinder:` an upright cylinder (Workpiece::box, Workpiece::cylinder).
   enum class Shape { box, cylinder };
@@ -110,6 +121,8 @@ struct WorkpieceDescription {
   std::optional<Placement> pose;        // exactly one of pose and held_by
   std::optional<HeldBy> held_by;
   std::vector<ObjectFrameDescription> frames;
+  std::vector<GripDescription> grips;  // tried before the derived ones
+  bool derived_grips = true;           // false: only `grips` are grip sites
   SourceLocation where;
 };
 
