@@ -98,6 +98,7 @@ TeamSelection ServiceDirectory::select_team(const PickRequest& request) const {
         }
         first = *other;
       }
+      uncross(request, i, j, first, *second);
       Team team;
       team.members = {first, *second};
       team.estimated_s = std::max(first.estimated_s, second->estimated_s);
@@ -107,6 +108,27 @@ TeamSelection ServiceDirectory::select_team(const PickRequest& request) const {
   std::stable_sort(selection.ranked.begin(), selection.ranked.end(),
                    [](const Team& a, const Team& b) { return a.estimated_s < b.estimated_s; });
   return selection;
+}
+
+void ServiceDirectory::uncross(const PickRequest& request, std::size_t i, std::size_t j, Candidate& first,
+                               Candidate& second) const {
+  const FrameGraph& frames = world_->frames();
+  const PhysicalObject& piece = *request.object;
+  // Horizontal distance from a member's robot base to a grip site, where the piece is now.
+  const auto reach = [&](std::size_t k, const std::string& site) {
+    Eigen::Vector3d d = frames.world_pose(piece.frame(site)).translation() -
+                        frames.world_pose(manipulators_[k].robot->base()).translation();
+    d.z() = 0.0;
+    return d.norm();
+  };
+  constexpr double kMargin = 0.01;  // [m] a swap must shorten the reaches by more than this
+  if (reach(i, first.site) + reach(j, second.site) <= reach(i, second.site) + reach(j, first.site) + kMargin) return;
+  Rejection ignored{"", {}, false};
+  auto swapped_first = judge(manipulators_[i], request, &ignored, 2, {}, second.site);
+  auto swapped_second = judge(manipulators_[j], request, &ignored, 2, {}, first.site);
+  if (!swapped_first || !swapped_second) return;
+  first = std::move(*swapped_first);
+  second = std::move(*swapped_second);
 }
 
 namespace {
@@ -207,7 +229,7 @@ std::optional<JointVector> transfer_configuration(MotionGuard& guard, const Mani
 }  // namespace
 
 std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const PickRequest& request, Rejection* why,
-                                                 int share, const std::string& taken) const {
+                                                 int share, const std::string& taken, const std::string& only) const {
   const PhysicalObject& piece = *request.object;
   // What rules it out for good comes first: a busy manipulator that could never do it is not
   // worth waiting for.
@@ -250,7 +272,7 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
   };
   for (const GripSite* candidate : task_detail::grip_order(piece, frames, request.X_W_place, X_WB.translation())) {
     const GripSite& site = *candidate;
-    if (site.frame == taken) continue;
+    if (site.frame == taken || (!only.empty() && site.frame != only)) continue;
     std::string unfit;
     if (!m.gripper->fits(piece, site, &unfit, share)) {
       note(unfit);

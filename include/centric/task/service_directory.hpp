@@ -38,7 +38,8 @@ class ServiceDirectory {
   Selection select(const PickRequest& request) const;
 
   /// Pairs of free manipulators on different robots that can carry `request`'s piece together:
-  /// each judged as select() does, for half its mass, at a grip site of its own.
+  /// each judged as select() does, for half its mass, at a grip site of its own; of two sites
+  /// each takes the one nearer its robot, so that their arms do not cross.
   TeamSelection select_team(const PickRequest& request) const;
 
   /// Reserves the manipulator for `object`: false if it is reserved already or the object is
@@ -62,9 +63,14 @@ class ServiceDirectory {
   void forget(int id);
 
  private:
-  /// `share`: how many carry the piece; `taken`: a grip site another member uses.
+  /// `share`: how many carry the piece; `taken`: a grip site another member uses; `only`: the
+  /// one site to judge (empty: every site but `taken`).
   std::optional<Candidate> judge(const Manipulator& m, const PickRequest& request, Rejection* why, int share = 1,
-                                 const std::string& taken = {}) const;
+                                 const std::string& taken = {}, const std::string& only = {}) const;
+  /// Members `i` and `j` (first and second) whose sites are each nearer the other's robot would
+  /// reach across each other: they swap sites if both can (the summed horizontal reach from
+  /// their bases to their sites is shorter so).
+  void uncross(const PickRequest& request, std::size_t i, std::size_t j, Candidate& first, Candidate& second) const;
 
   World* world_;
   RobotControl* control_;
