@@ -7,14 +7,16 @@
 #
 # The cell is checked (the default policy, plan: every motion is collision-free before it
 # runs, `centric run --collisions` finds nothing). Why it is laid out as it is:
-# - The crates are shared end-on: the left robot holds a crate by its end face (grip_nx), the
-#   right one by its top. Two crates side by side leave no room for a tool at their long faces
-#   (a 0.3 m cup and the wrist behind it need half a metre), and the top has one grip site.
-#   The left robot stands at x = -0.6: at x = 0 its wrist, behind the cup on the crate's end,
-#   would be 0.28 m from its own A1 axis at the place, inside its column.
-# - Under `centric run --physics` this cell still fails (3.2 s): held by its end face, half a
-#   crate 0.6 m beyond the cup needs 3,400 Nm of the left robot's A5, which gives 1,398 Nm.
-#   Two grip sites on a crate's top would let both cups hold it from above (ROADMAP.md).
+# - The crates are shared from above: each declares two grip sites on its top, 0.3 m either side
+#   of its centre (`grips:`), and only those (`derived_grips: false`). Each robot holds the one
+#   nearer to it, so each cup carries half the crate right under it (1,470 N of its 4,000 N), and
+#   under `centric run --physics` no axis needs more than 82 % of its drive's torque. Two crates
+#   side by side leave no room for a tool at their long faces (a 0.3 m cup and the wrist behind
+#   it need half a metre). Held by its end face instead (the derived grip_nx), half a crate
+#   0.6 m beyond the cup needed 3,400 Nm of the left robot's A5, which gives 1,398 Nm.
+# - The left robot stands at x = -0.6, where the end-face grip put it (at x = 0 its wrist,
+#   behind the cup on the crate's end, stood inside its own column at the place); the phases
+#   below are worked out for it there.
 # - The right robot is listed first: alone it reaches every box (bench/palletizing's one-robot
 #   run); the left one, further back, does not reach the far corners of the tables.
 # - Each robot works its own end of the pallet (`with:`), and the layers go in three phases
@@ -63,6 +65,10 @@ workpieces:
   - name: crate_a
     size: [1.2, 0.4, 0.3]
     mass: 300.0
+    derived_grips: false
+    grips:
+      - {name: grip_top_px, parent: top, xyz: [0.3, 0, 0], rpy: [3.141592653589793, 0, 0], tools: vacuum}
+      - {name: grip_top_nx, parent: top, xyz: [-0.3, 0, 0], rpy: [3.141592653589793, 0, 0], tools: vacuum}
     pose: {xyz: [1.3, -0.7, 0.55]}
     frames:
       - {name: slot1, parent: top, xyz: [-0.405, -0.1025, 0]}
@@ -74,6 +80,10 @@ workpieces:
   - name: crate_b
     size: [1.2, 0.4, 0.3]
     mass: 300.0
+    derived_grips: false
+    grips:
+      - {name: grip_top_px, parent: top, xyz: [0.3, 0, 0], rpy: [3.141592653589793, 0, 0], tools: vacuum}
+      - {name: grip_top_nx, parent: top, xyz: [-0.3, 0, 0], rpy: [3.141592653589793, 0, 0], tools: vacuum}
     pose: {xyz: [1.3, 0.7, 0.55]}
     frames:
       - {name: slot1, parent: top, xyz: [-0.405, -0.1025, 0]}

@@ -90,7 +90,7 @@ set_tests_properties(app.replay_browser_runtime_obstacle PROPERTIES
 add_test(NAME app.cli_run_stacking_physics
          COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --physics --out ${CMAKE_CURRENT_BINARY_DIR}/cli_physics)
 set_tests_properties(app.cli_run_stacking_physics PROPERTIES PASS_REGULAR_EXPRESSION
-                     "succeeded: 3 step\\(s\\) by ur10e.*physics.xml}")
+                     "succeeded: 3 step\\(s\\) by ur10e.*physics.xml}" LABELS physics)
 # The paper's variations and the other shipped cells under physics: the same task files, and
 # physics finds every piece where the program put it (the command fails otherwise).
 foreach(cell variations/base variations/moved variations/resized variations/heavy variations/two-robots
@@ -99,4 +99,14 @@ foreach(cell variations/base variations/moved variations/resized variations/heav
   add_test(NAME app.cli_run_physics_${test_name}
            COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/${cell}.yaml --physics --quiet
                    --out ${CMAKE_CURRENT_BINARY_DIR}/cli_physics_${test_name})
+  set_tests_properties(app.cli_run_physics_${test_name} PROPERTIES LABELS physics)
 endforeach()
+# The palletizing cell under physics: each crate shared from above at the two grip sites its top
+# declares, and physics finds every piece within 5 mm of where the program put it (the run fails
+# otherwise). About 40 s of wall time on 2 cores (123 s of control time; physics at about 4x real
+# time); `ctest -L physics` selects the physics runs.
+add_test(NAME app.cli_run_physics_palletizing
+         COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/palletizing.yaml --physics --trace-every 20
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_physics_palletizing)
+set_tests_properties(app.cli_run_physics_palletizing PROPERTIES
+  PASS_REGULAR_EXPRESSION "succeeded: 44 step\\(s\\) by right, left" TIMEOUT 900 LABELS "physics;palletizing")

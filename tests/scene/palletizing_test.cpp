@@ -1,6 +1,6 @@
 // scenes/palletizing.yaml: two KR 210 build a pallet of 26 boxes from two tables, every motion
 // checked (the default policy, plan). The crates neither robot carries alone are shared by
-// both; every box ends where the task put it, within 1e-6 m; both robots work, never on the
+// both, each robot at the grip site the scene declares on the crate's top nearer to it; every box ends where the task put it, within 1e-6 m; both robots work, never on the
 // same box; an independent CollisionWorld sees no collision at any control cycle; and the
 // whole pallet takes well under what one robot alone would need.
 #include "centric/command/cell.hpp"
@@ -65,10 +65,10 @@ test::EveryCycle* Palletizing::check_ = nullptr;
 
 void Palletizing::IsCheckedAndNothingCollidesAtAnyControlCycle() {
   EXPECT_EQ(scene_->description().collisions.policy, CollisionPolicy::plan);
-  // The whole run, one sample a cycle: about 135 s at 1 kHz.
-  EXPECT_GT(check_->cycles(), 130000);
+  // The whole run, one sample a cycle: about 118 s at 1 kHz.
+  EXPECT_GT(check_->cycles(), 115000);
   EXPECT_EQ(check_->collisions(), 0u) << check_->describe();
-  EXPECT_GT(check_->clearance(), 0.005) << check_->describe();  // 6.4 mm: the wrists while the crates are shared
+  EXPECT_GT(check_->clearance(), 0.005) << check_->describe();  // 6.6 mm: the wrists, over crate_a
   EXPECT_LE(check_->velocity_ratio(), 1.0 + 1e-9);
   EXPECT_LE(check_->acceleration_ratio(), 1.0 + 1e-9);
 }
@@ -96,7 +96,11 @@ void Palletizing::BothRobotsShareEachCrate() {
   for (int i = 0; i < 2; ++i) {
     const Command& crate = *task_->steps[static_cast<std::size_t>(i)].command;
     EXPECT_THAT(chosen(crate), ::testing::UnorderedElementsAre("left", "right")) << crate.trace().to_text();
-    EXPECT_THAT(crate.trace().to_text(), ::testing::HasSubstr("no single manipulator can carry it; shared by"));
+    // From above, at the two sites declared on its top (the derived ones are off), each robot
+    // at the one nearer to it: half the crate at each cup, none of it beyond.
+    EXPECT_THAT(crate.trace().to_text(),
+                ::testing::HasSubstr("no single manipulator can carry it; shared by left+left_cup at grip_top_nx and "
+                                     "right+right_cup at grip_top_px"));
   }
 }
 
@@ -116,10 +120,10 @@ void Palletizing::EveryLightBoxIsTakenByOneRobotAndBothWork() {
 }
 
 void Palletizing::TheTwoTablesAreWorkedAtOnce() {
-  // The parallel blocks' sequences overlap in time: the whole run (about 135 s) takes far less
-  // than the crates (about 33 s) and the 24 boxes one after the other (about 7.5 s each).
+  // The parallel blocks' sequences overlap in time: the whole run (about 118 s) takes far less
+  // than the crates (about 21 s) and the 24 boxes one after the other (about 7.5 s each).
   const double total = scene_->control().now();
-  EXPECT_LT(total, 150.0);
+  EXPECT_LT(total, 130.0);
   EXPECT_GT(total, 60.0);
   EXPECT_GT(scene_->cell().planning().commands, 26u * 8u);  // every pick's steps were planned
 }
