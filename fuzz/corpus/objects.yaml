@@ -14,6 +14,16 @@ workpieces:
     pose: {parent: table, xyz: [0, 0, 0.085]}
     frames:
       - {name: label, parent: grip_side_90}
+    grips:
+      - {name: grip_rim, parent: top, xyz: [0.03, 0, 0], rpy_deg: [180, 0, 0], tools: vacuum}
+      - {name: grip_jaws, parent: label, tools: [parallel_jaw, vacuum], jaw_width: 0.08}
+  - name: crate
+    size: [1.2, 0.4, 0.3]
+    mass: 30
+    pose: {xyz: [0, 2, 0.15]}
+    derived_grips: false
+    grips:
+      - {name: grip_top_px, parent: top, xyz: [0.3, 0, 0], rpy: [3.141592653589793, 0, 0], tools: vacuum}
 fixtures:
   - name: table
     pose: {parent: world, xyz: [1, 0, 0], rpy_deg: [0, 0, 45]}
