@@ -11,6 +11,24 @@
 #include <variant>
 
 namespace centric {
+namespace {
+
+// A resized box's grip sites: those not derived from its shape (declared for the piece) stay, in
+// their order; the derived ones follow the new size, if it had them.
+std::vector<GripSite> resized_grip_sites(const ObjectDescription& old, const ObjectDescription& fresh) {
+  std::vector<GripSite> sites;
+  bool had_derived = false;
+  for (const GripSite& s : old.grip_sites) {
+    const bool derived = std::any_of(fresh.grip_sites.begin(), fresh.grip_sites.end(),
+                                     [&](const GripSite& d) { return d.frame == s.frame; });
+    had_derived = had_derived || derived;
+    if (!derived) sites.push_back(s);
+  }
+  if (had_derived) sites.insert(sites.end(), fresh.grip_sites.begin(), fresh.grip_sites.end());
+  return sites;
+}
+
+}  // namespace
 
 World::World() : World(std::make_shared<SimulatedClock>()) {}
 
@@ -135,7 +153,7 @@ void World::resize_box(const PhysicalObject& object, const Eigen::Vector3d& size
   ObjectDescription next = old;
   next.geometry = fresh.geometry;
   next.mass = fresh.mass;
-  next.grip_sites = fresh.grip_sites;
+  next.grip_sites = resized_grip_sites(old, fresh);
   for (const NamedFrame& f : fresh.frames)
     for (NamedFrame& n : next.frames)
       if (n.name == f.name && n.parent.empty()) n.relation = f.relation;

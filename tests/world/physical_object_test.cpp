@@ -230,6 +230,27 @@ TEST(World, ResizeBoxMovesItsFramesAndKeepsItsBottomInTheWorld) {
   EXPECT_NEAR(f.world_pose(box.frame("bottom")).translation().z(), top_before.translation().z() - 0.2, 1e-12);
 }
 
+TEST(World, ResizeBoxKeepsDeclaredGripSitesOnTheirFrames) {
+  World world;
+  ObjectDescription d = Workpiece::box("crate", {1.2, 0.4, 0.3}, 30.0);
+  d.frames.push_back({"grip_end", Pose::from_xyz_rpy(0.3, 0, 0, std::numbers::pi, 0, 0), "top"});
+  d.grip_sites.insert(d.grip_sites.begin(), GripSite{"grip_end", ToolKinds::Vacuum, 0.0});
+  const PhysicalObject& with_derived = world.add_object(d, Pose::identity());
+  d.name = "only_declared";
+  d.grip_sites.resize(1);
+  const PhysicalObject& only_declared = world.add_object(d, Pose::from_translation(2, 0, 0));
+
+  world.resize_box(with_derived, {1.2, 0.4, 0.5});
+  world.resize_box(only_declared, {1.2, 0.4, 0.5});
+  ASSERT_EQ(with_derived.grip_sites().size(), 6u);
+  EXPECT_EQ(with_derived.grip_sites().front().frame, "grip_end");  // first, as declared
+  EXPECT_EQ(with_derived.grip_sites()[1].frame, "grip_top");
+  ASSERT_EQ(only_declared.grip_sites().size(), 1u);
+  EXPECT_EQ(only_declared.grip_sites().front().frame, "grip_end");
+  // On the top, which moved up with the new height.
+  EXPECT_NEAR(world.frames().lookup(with_derived.base(), with_derived.frame("grip_end")).translation().z(), 0.25, 1e-12);
+}
+
 TEST(World, ResizeBoxRefusesWhatItCannotMeasureAndChangesNothing) {
   World world;
   const PhysicalObject& box2 = world.add_object(Workpiece::box("box2", {0.4, 0.3, 0.3}, 4.0), Pose::identity());

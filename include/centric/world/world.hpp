@@ -63,8 +63,9 @@ class World {
   Pose pose(const PhysicalObject& object) const { return frames_.world_pose(object.base()); }
 
   /// A measurement of a box workpiece (one made by Workpiece::box), as a sensor would give it:
-  /// its edge lengths become `size` and its shape, inertia, grip sites and box frames (top,
-  /// bottom, grip_*) follow; its other frames keep their relation to their parents. Its frame
+  /// its edge lengths become `size` and its shape, inertia, derived grip sites and box frames
+  /// (top, bottom, grip_*) follow; its other frames, declared grip frames among them, keep their
+  /// relation to their parents (one on `top` stays on the top), its declared sites stay. Its frame
   /// `keep` keeps its place in the world (the default, "bottom": it stands where it stood), so
   /// its base moves. Refused with InvalidArgument, changing nothing, for an object that is no
   /// such box (a cylinder is refused naming its shape), a size that is not positive, an unknown
