@@ -1,5 +1,6 @@
 // Workpieces, fixtures and obstacles, with their shapes and extra frames.
 #include "scene/scene_element_readers.hpp"
+#include "scene/scene_grip_reader.hpp"
 #include "scene/scene_pose_reader.hpp"
 
 #include "internal/concat.hpp"
@@ -86,30 +87,37 @@ void read_workpiece_mesh(ElementContext& c, const MapReader& m, WorkpieceDescrip
 }
 
 // The workpiece's shape: `size: [sx, sy, sz]` (a box), `cylinder: {radius, length}` or
-// `mesh: {file, scale}`.
-void read_workpiece_shape(ElementContext& context, const MapReader& m, WorkpieceDescription& w) {
+// `mesh: {file, scale}`. True when a box's or cylinder's values were read without error (what
+// declared grips are checked against; a mesh's surface is known only once its file is read).
+bool read_workpiece_shape(ElementContext& context, const MapReader& m, WorkpieceDescription& w) {
   Diagnostics& d = m.diagnostics();
   const int kinds = int{m.has("size")} + int{m.has("cylinder")} + int{m.has("mesh")};
   if (kinds == 0)
     d.error(m.where(), cat(m.what(), " has no shape (give 'size' for a box, 'cylinder' for a cylinder or 'mesh' for a "
                                      "mesh file)"));
-  if (!m.exclusive("size", "cylinder") || !m.exclusive("size", "mesh") || !m.exclusive("cylinder", "mesh")) return;
+  if (!m.exclusive("size", "cylinder") || !m.exclusive("size", "mesh") || !m.exclusive("cylinder", "mesh"))
+    return false;
   if (m.has("mesh")) {
     read_workpiece_mesh(context, m, w);
-    return;
+    return false;
   }
   if (m.has("size")) {
     w.shape = WorkpieceDescription::Shape::box;
-    w.size = m.vector3("size", Range::positive).value_or(w.size);
-    return;
+    const auto size = m.vector3("size", Range::positive);
+    w.size = size.value_or(w.size);
+    return size.has_value();
   }
-  if (!m.has("cylinder")) return;
+  if (!m.has("cylinder")) return false;
   w.shape = WorkpieceDescription::Shape::cylinder;
   const MapReader c(d, *m.find("cylinder"), m.value_where("cylinder"), cat("'cylinder' of ", m.what()),
                     {"radius", "length"});
-  if (!c.is_map()) return;
-  if (c.require("radius")) w.radius = c.number("radius", Range::positive).value_or(w.radius);
-  if (c.require("length")) w.length = c.number("length", Range::positive).value_or(w.length);
+  if (!c.is_map()) return false;
+  std::optional<double> radius, length;
+  if (c.require("radius")) radius = c.number("radius", Range::positive);
+  if (c.require("length")) length = c.number("length", Range::positive);
+  w.radius = radius.value_or(w.radius);
+  w.length = length.value_or(w.length);
+  return radius && length;
 }
 
 }  // namespace
@@ -118,10 +126,10 @@ WorkpieceDescription read_workpiece(ElementContext& c, const YAML::Node& node, s
   WorkpieceDescription w;
   w.where = c.diagnostics.at(node);
   const MapReader m(c.diagnostics, node, w.where, element_label(node, "workpiece", index),
-                    {"name", "size", "cylinder", "mesh", "mass", "pose", "held_by", "frames"});
+                    {"name", "size", "cylinder", "mesh", "mass", "pose", "held_by", "frames", "grips", "derived_grips"});
   if (!m.is_map()) return w;
   read_and_register_name(m, c.names, w.name);
-  read_workpiece_shape(c, m, w);
+  const bool shape_known = read_workpiece_shape(c, m, w);
   if (m.require("mass")) w.mass = m.number("mass", Range::positive).value_or(w.mass);
   if (!m.has("pose") && !m.has("held_by"))
     c.diagnostics.error(m.where(), cat(m.what(), " has neither 'pose' nor 'held_by' (give one)"));
@@ -147,6 +155,7 @@ WorkpieceDescription read_workpiece(ElementContext& c, const YAML::Node& node, s
   NameRegistry local("frame", cat(" in ", m.what()), builtin,
                      cat("built-in frames of a ", shape, ": ", join(builtin), where));
   w.frames = read_object_frames(m, local);
+  read_workpiece_grips(m, local, w, shape_known);
   return w;
 }
 
