@@ -78,6 +78,7 @@ add_library(centric
   command/robot_strategy.cpp
   command/transformation.cpp
   scene/robot_model_loader.cpp
+  scene/build_order.cpp
   scene/scene_cell.cpp
   scene/scene_error.cpp
   scene/scene_names.cpp

@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 namespace centric::app {
 namespace {
@@ -39,13 +40,9 @@ std::string describe(const LimitViolation& v) {
   return buf;
 }
 
-}  // namespace
-
-int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, RunReport* report_out) {
-  const auto wall_start = Clock::now();
-  std::unique_ptr<scene::SceneCell> scene;
-  PhysicsControl* physics = nullptr;  // owned by the scene, with --physics
-  scene::Task task;
+// The scene and its task from the file, or the exit code with the error told.
+std::optional<int> load(const RunOptions& options, std::ostream& err, std::unique_ptr<scene::SceneCell>& scene,
+                        PhysicsControl*& physics, scene::Task& task) {
   try {
     scene::SceneDescription description = scene::load_scene(options.scene);
     if (options.rate != 0) {
@@ -66,6 +63,139 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
     err << options.scene << ": error: " << e.what() << '\n';
     return exit_bad_scene;
   }
+  return std::nullopt;
+}
+
+// Runs the task to its end, telling progress and what the timeline changed in the cell as it
+// happens; physics runs on with the robots at rest, so that what slides or topples late is seen.
+void run_task(scene::SceneCell& scene, scene::Task& task, const RunOptions& options, PhysicsControl* physics,
+              Progress& progress, const StepTracker& tracker, Clock::time_point wall_start) {
+  const double t0 = scene.control().now();
+  std::size_t events_told = 0;
+  const auto tell_events = [&] {
+    const std::vector<scene::TimelineRecord> log = scene.timeline_log();
+    for (; events_told < log.size(); ++events_told) {
+      const scene::TimelineRecord& e = log[events_told];
+      std::string text = format("      timeline at %.3f s: ", e.t) + e.what;
+      if (!e.error.empty()) text += " refused: " + e.error;
+      if (e.stopped > 0) text += "; " + std::to_string(e.stopped) + " running motion(s) stopped, planning again";
+      progress.line(text);
+    }
+  };
+  task.root->execute();
+  while (!task.root->wait_for(0.05)) {
+    const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
+    tell_events();
+    progress.poll(tracker.fraction(), tracker.current(), scene.control().now() - t0, wall);
+  }
+  scene.control().wait_idle();
+  if (physics && task.root->status() == CommandStatus::succeeded && options.physics_settle > 0)
+    physics->wait(options.physics_settle).wait();
+  tell_events();
+}
+
+// What makes a run that ended fail after all: a limit broken, a collision seen at a cycle.
+void judge_run(RunReport& report, const Recorder& recorder, const CollisionMonitor* monitor) {
+  report.limit_violations = recorder.violation_count();
+  if (!recorder.violations().empty()) {
+    report.first_violation = describe(recorder.violations().front());
+    if (report.succeeded) report.error = "limit violation: " + report.first_violation;
+    report.succeeded = false;
+  }
+  if (!monitor) return;
+  report.collision_check = monitor->report();
+  if (report.collision_check->collisions.empty()) return;
+  const CollisionRecord& c = report.collision_check->collisions.front();
+  const std::string what = c.a + " and " + c.b + format(" collide from %.3f s", c.first_s) +
+                           format(" to %.3f s, %.1f mm deep", c.last_s, 1e3 * c.deepest_m);
+  if (report.succeeded) report.error = "collision: " + what;
+  report.succeeded = false;
+}
+
+// Under physics, a piece that ended away from where the program put it fails the run.
+void judge_physics(RunReport& report, const PhysicsControl& physics) {
+  report.physics = physics.report();
+  const PhysicsOptions& tolerances = physics.options();
+  for (const PhysicsObjectReport& o : report.physics->objects)
+    if (report.succeeded &&
+        (o.position_error > tolerances.position_tolerance || o.orientation_error > tolerances.orientation_tolerance)) {
+      report.succeeded = false;
+      report.error = "physics: " + o.name + format(" lies %.4f m and %.2f deg from where the program put it", o.position_error,
+                                                   o.orientation_error * 180.0 / 3.14159265358979323846);
+    }
+  if (report.succeeded && !report.physics->failures.empty()) {
+    report.succeeded = false;
+    report.error = "physics: " + report.physics->failures.front();
+  }
+}
+
+RunReport make_report(scene::SceneCell& scene, const scene::Task& task, const StepTracker& tracker,
+                      const Recorder& recorder, const CollisionMonitor* monitor, const PhysicsControl* physics,
+                      double t0) {
+  const scene::SceneDescription& d = scene.description();
+  RunReport report;
+  report.scene = d.name;
+  report.file = d.file;
+  report.steps = tracker.reports();
+  report.succeeded = task.root->status() == CommandStatus::succeeded;
+  if (!report.succeeded) {
+    // The deepest failed step says what went wrong and where it is written.
+    report.error = task.root->reason();
+    for (const StepReport& s : report.steps)
+      if (!s.is_block && s.status == CommandStatus::failed)
+        report.error = s.where.to_string() + ": step '" + s.text + "' failed: " + s.reason;
+  }
+  judge_run(report, recorder, monitor);
+  for (const auto& r : scene.robots())
+    for (const StepReport& s : report.steps)
+      if (!s.is_block && std::find(s.robots.begin(), s.robots.end(), r->name()) != s.robots.end()) {
+        report.robots_used.push_back(r->name());
+        break;
+      }
+  report.sim_duration_s = scene.control().now() - t0;
+  report.planning_wall_s = scene.cell().planning().wall_s;
+  report.collision_policy = to_string(d.collisions.policy);
+  if (const MotionGuard* guard = scene.cell().motion_guard()) report.guard = guard->totals();
+  report.timeline = scene.timeline_log();
+  if (physics) judge_physics(report, *physics);
+  for (const auto& e : scene.objects())
+    if (e.role != scene::SceneObjectRole::robot) report.final_poses[e.object->name()] = scene.world().pose(*e.object);
+  return report;
+}
+
+// summary.json, trace.csv, joints.svg, replay.html (and physics.xml); exit_io if one cannot be
+// written.
+int write_outputs(const RunReport& report, const Recorder& recorder, const PhysicsControl* physics,
+                  const std::string& out_dir, const RunOptions& options, std::ostream& err) {
+  try {
+    const Recording& recording = recorder.recording();
+    write_summary_json(report, out_dir + "/summary.json");
+    write_trace_csv(recording, out_dir + "/trace.csv");
+    write_joints_svg(recording, out_dir + "/joints.svg");
+    const double sample_period = recording.cycle * recording.decimation;
+    const int factor = std::max(1, static_cast<int>(std::lround(1.0 / (options.replay_hz * sample_period))));
+    write_replay_html(decimate(recording, factor), out_dir + "/replay.html");
+    if (physics) {
+      // The MJCF the physics ran on, for MuJoCo's own viewer (`simulate physics.xml`).
+      std::ofstream mjcf(out_dir + "/physics.xml");
+      mjcf << physics->model_xml();
+      if (!mjcf) throw Error("cannot write " + out_dir + "/physics.xml");
+    }
+  } catch (const Error& e) {
+    err << "centric: " << e.what() << '\n';
+    return exit_io;
+  }
+  return report.succeeded ? exit_ok : exit_task_failed;
+}
+
+}  // namespace
+
+int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, RunReport* report_out) {
+  const auto wall_start = Clock::now();
+  std::unique_ptr<scene::SceneCell> scene;
+  PhysicsControl* physics = nullptr;  // owned by the scene, with --physics
+  scene::Task task;
+  if (const auto failed = load(options, err, scene, physics, task)) return *failed;
 
   const scene::SceneDescription& d = scene->description();
   const std::string out_dir = options.out.empty() ? "out/" + d.name : options.out;
@@ -95,119 +225,21 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
       }
     });
   StepTracker tracker(*scene, task, recorder, progress);
-
   std::unique_ptr<CollisionMonitor> monitor;
   if (options.collisions_every > 0) monitor = std::make_unique<CollisionMonitor>(*scene, options.collisions_every);
 
   const double t0 = scene->control().now();
   recorder.start();
   if (monitor) monitor->start();
-  // What the timeline changed in the cell, as it happens.
-  std::size_t events_told = 0;
-  const auto tell_events = [&] {
-    const std::vector<scene::TimelineRecord> log = scene->timeline_log();
-    for (; events_told < log.size(); ++events_told) {
-      const scene::TimelineRecord& e = log[events_told];
-      std::string text = format("      timeline at %.3f s: ", e.t) + e.what;
-      if (!e.error.empty()) text += " refused: " + e.error;
-      if (e.stopped > 0) text += "; " + std::to_string(e.stopped) + " running motion(s) stopped, planning again";
-      progress.line(text);
-    }
-  };
-  task.root->execute();
-  while (!task.root->wait_for(0.05)) {
-    const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
-    tell_events();
-    progress.poll(tracker.fraction(), tracker.current(), scene->control().now() - t0, wall);
-  }
-  scene->control().wait_idle();
-  // Physics runs on with the robots at rest, so that what slides or topples late is seen.
-  if (physics && task.root->status() == CommandStatus::succeeded && options.physics_settle > 0)
-    physics->wait(options.physics_settle).wait();
-  tell_events();
+  run_task(*scene, task, options, physics, progress, tracker, wall_start);
   recorder.stop();
   if (monitor) monitor->stop();
   recorder.set_step(-1);
 
-  RunReport report;
-  report.scene = d.name;
-  report.file = d.file;
-  report.steps = tracker.reports();
-  report.succeeded = task.root->status() == CommandStatus::succeeded;
-  if (!report.succeeded) {
-    // The deepest failed step says what went wrong and where it is written.
-    report.error = task.root->reason();
-    for (const StepReport& s : report.steps)
-      if (!s.is_block && s.status == CommandStatus::failed)
-        report.error = s.where.to_string() + ": step '" + s.text + "' failed: " + s.reason;
-  }
-  report.limit_violations = recorder.violation_count();
-  if (!recorder.violations().empty()) {
-    report.first_violation = describe(recorder.violations().front());
-    if (report.succeeded) report.error = "limit violation: " + report.first_violation;
-    report.succeeded = false;
-  }
-  if (monitor) {
-    report.collision_check = monitor->report();
-    if (!report.collision_check->collisions.empty()) {
-      const CollisionRecord& c = report.collision_check->collisions.front();
-      const std::string what = c.a + " and " + c.b + format(" collide from %.3f s", c.first_s) +
-                               format(" to %.3f s, %.1f mm deep", c.last_s, 1e3 * c.deepest_m);
-      if (report.succeeded) report.error = "collision: " + what;
-      report.succeeded = false;
-    }
-  }
-  for (const auto& r : scene->robots())
-    for (const StepReport& s : report.steps)
-      if (!s.is_block && std::find(s.robots.begin(), s.robots.end(), r->name()) != s.robots.end()) {
-        report.robots_used.push_back(r->name());
-        break;
-      }
-  report.sim_duration_s = scene->control().now() - t0;
-  report.planning_wall_s = scene->cell().planning().wall_s;
-  report.collision_policy = to_string(scene->description().collisions.policy);
-  if (const MotionGuard* guard = scene->cell().motion_guard()) report.guard = guard->totals();
-  report.timeline = scene->timeline_log();
-  if (physics) {
-    report.physics = physics->report();
-    const PhysicsOptions& tolerances = physics->options();
-    for (const PhysicsObjectReport& o : report.physics->objects)
-      if (report.succeeded &&
-          (o.position_error > tolerances.position_tolerance || o.orientation_error > tolerances.orientation_tolerance)) {
-        report.succeeded = false;
-        report.error = "physics: " + o.name + format(" lies %.4f m and %.2f deg from where the program put it", o.position_error,
-                                                     o.orientation_error * 180.0 / 3.14159265358979323846);
-      }
-    if (report.succeeded && !report.physics->failures.empty()) {
-      report.succeeded = false;
-      report.error = "physics: " + report.physics->failures.front();
-    }
-  }
-  for (const auto& e : scene->objects())
-    if (e.role != scene::SceneObjectRole::robot) report.final_poses[e.object->name()] = scene->world().pose(*e.object);
+  RunReport report = make_report(*scene, task, tracker, recorder, monitor.get(), physics, t0);
   report.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   progress.finish();
-
-  int code = report.succeeded ? exit_ok : exit_task_failed;
-  try {
-    const Recording& recording = recorder.recording();
-    write_summary_json(report, out_dir + "/summary.json");
-    write_trace_csv(recording, out_dir + "/trace.csv");
-    write_joints_svg(recording, out_dir + "/joints.svg");
-    const double sample_period = recording.cycle * recording.decimation;
-    const int factor = std::max(1, static_cast<int>(std::lround(1.0 / (options.replay_hz * sample_period))));
-    write_replay_html(decimate(recording, factor), out_dir + "/replay.html");
-    if (physics) {
-      // The MJCF the physics ran on, for MuJoCo's own viewer (`simulate physics.xml`).
-      std::ofstream mjcf(out_dir + "/physics.xml");
-      mjcf << physics->model_xml();
-      if (!mjcf) throw Error("cannot write " + out_dir + "/physics.xml");
-    }
-  } catch (const Error& e) {
-    err << "centric: " << e.what() << '\n';
-    code = exit_io;
-  }
-
+  const int code = write_outputs(report, recorder, physics, out_dir, options, err);
   if (!options.quiet) {
     if (report.succeeded)
       out << "succeeded: " << report.steps.size() << " step(s) by " << join(report.robots_used, ", ")

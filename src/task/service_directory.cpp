@@ -219,6 +219,124 @@ std::optional<JointVector> transfer_configuration(MotionGuard& guard, const Mani
   return std::nullopt;
 }
 
+// One piece's selection for one manipulator: the poses a grip site puts the TCP at (in the
+// robot's base frame), and where the reasons against each site are collected.
+struct SiteQuery {
+  const Manipulator& m;
+  const PickRequest& request;
+  const FrameGraph& frames;
+  const std::vector<Manipulator>& all;
+  int share;
+  Pose X_BW;
+  JointVector q_now;
+  Pose back;  // along the grip frame's -z: the approach and the retreat
+  Pose up;    // in the world: the lift and above the place
+  std::string reasons;
+
+  void note(const std::string& r) {
+    if (reasons.find(r) != std::string::npos) return;  // the same for several sites
+    if (!reasons.empty()) reasons += "; ";
+    reasons += r;
+  }
+};
+
+// The pick at the site: its configuration (for a shared piece, one that carries it clear of the
+// cell), the approach to it and the lift from it; or nullopt with a note.
+std::optional<std::pair<IkResult, IkResult>> judge_pick(SiteQuery& s, const GripSite& site, const Pose& X_W_pick,
+                                                        const Pose& X_W_place) {
+  const Manipulator& m = s.m;
+  const std::string& piece = s.request.object->name();
+  const auto note = [&s](const std::string& r) { s.note(r); };
+  IkResult pick = m.reach->solve(s.X_BW * X_W_pick, s.q_now, m.X_FT);
+  if (pick.ok() && s.share > 1 && s.request.guard) {
+    // Carried together, the piece's line keeps each holder's arm configuration from the grip.
+    std::string blocking;
+    const auto q = transfer_configuration(*s.request.guard, m, s.X_BW * X_W_pick, s.X_BW * X_W_pick * s.back,
+                                          s.X_BW * s.up * X_W_pick, s.X_BW * s.up * X_W_place, s.X_BW * X_W_place,
+                                          s.q_now, &blocking);
+    if (!q) {
+      s.note(internal::cat("no arm configuration carries ", piece, " at ", site.frame, " clear of the cell",
+                           blocking.empty() ? "" : ": ", blocking));
+      return std::nullopt;
+    }
+    pick.q = *q;
+  }
+  if (!pick.ok()) {
+    s.note(internal::cat("cannot reach ", piece, " at ", site.frame, " where it is"));
+    return std::nullopt;
+  }
+  const IkResult approach = m.reach->solve(s.X_BW * X_W_pick * s.back, pick.q, m.X_FT);
+  if (!approach.ok()) {
+    s.note(internal::cat("cannot reach the approach to ", piece, " at ", site.frame));
+    return std::nullopt;
+  }
+  if (!m.reach->solve(s.X_BW * s.up * X_W_pick, pick.q, m.X_FT).ok()) {
+    s.note(internal::cat("cannot lift ", piece, " at ", site.frame));
+    return std::nullopt;
+  }
+  if (s.request.guard && !free_to_take(*s.request.guard, m, s.X_BW * X_W_pick, s.X_BW * X_W_pick * s.back, pick.q,
+                                       site.frame, piece, note))
+    return std::nullopt;
+  return std::pair{pick, approach};
+}
+
+// The place with the piece taken at the site: its configuration, above it and the retreat from
+// it; or nullopt with a note.
+std::optional<IkResult> judge_place(SiteQuery& s, const GripSite& site, const Pose& X_W_place, const JointVector& q_pick) {
+  const Manipulator& m = s.m;
+  const std::string& piece = s.request.object->name();
+  const auto note = [&s](const std::string& r) { s.note(r); };
+  const IkResult place = m.reach->solve(s.X_BW * X_W_place, q_pick, m.X_FT);
+  if (!place.ok()) {
+    s.note(internal::cat("cannot reach ", piece, " at ", site.frame, " at the place pose"));
+    return std::nullopt;
+  }
+  if (!m.reach->solve(s.X_BW * s.up * X_W_place, place.q, m.X_FT).ok()) {
+    s.note(internal::cat("cannot reach above the place pose of ", piece, " at ", site.frame));
+    return std::nullopt;
+  }
+  if (!m.reach->solve(s.X_BW * X_W_place * s.back, place.q, m.X_FT).ok()) {
+    s.note(internal::cat("cannot reach the retreat from ", piece, " at ", site.frame, " at the place pose"));
+    return std::nullopt;
+  }
+  if (s.request.guard && s.share == 1 &&
+      !free_to_place(*s.request.guard, m, s.all, s.X_BW * X_W_place, s.X_BW * X_W_place * s.back, place.q, site.frame,
+                     piece, note))
+    return std::nullopt;
+  return place;
+}
+
+// A grip site the tool fits, whose pick and place poses (and the approaches to them along the
+// grip frame's -z) the robot reaches within its joint limits, ranked by the PTP time to it.
+std::optional<Candidate> judge_site(SiteQuery& s, const GripSite& site) {
+  const PhysicalObject& piece = *s.request.object;
+  std::string unfit;
+  if (!s.m.gripper->fits(piece, site, &unfit, s.share)) {
+    s.note(unfit);
+    return std::nullopt;
+  }
+  const Pose X_W_pick = s.frames.world_pose(piece.frame(site.frame));
+  const Pose X_W_place = s.request.X_W_place * s.frames.lookup(piece.base(), piece.frame(site.frame));
+  const auto pick = judge_pick(s, site, X_W_pick, X_W_place);
+  if (!pick) return std::nullopt;
+  const auto place = judge_place(s, site, X_W_place, pick->first.q);
+  if (!place) return std::nullopt;
+  const auto limits = joint_limits(s.m.robot->model());
+  Candidate c;
+  c.manipulator = s.m;
+  c.site = site.frame;
+  c.q_pick = pick->first.q;
+  c.q_approach = pick->second.q;
+  c.q_place = place->q;
+  try {
+    c.estimated_s = plan_ptp(s.q_now, c.q_pick, limits).duration() + plan_ptp(c.q_pick, c.q_place, limits).duration();
+  } catch (const Error& e) {
+    s.note(internal::cat("no joint motion to ", site.frame, ": ", e.what()));
+    return std::nullopt;
+  }
+  return c;
+}
+
 }  // namespace
 
 std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const PickRequest& request, Rejection* why,
@@ -248,94 +366,15 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
     why->reason = internal::cat(m.gripper->name(), " holds ", m.gripper->held()->name());
     return std::nullopt;
   }
-
-  // A grip site the tool fits, whose pick and place poses (and the approaches to them along the
-  // grip frame's -z) the robot reaches within its joint limits.
   const FrameGraph& frames = world_->frames();
   const Pose X_WB = frames.world_pose(m.robot->base());
-  const Pose X_BW = X_WB.inverse();
-  const JointVector q_now = control_->state(*m.robot).q;
-  const Pose back = Pose::from_translation(0, 0, -request.approach);
-  const Pose up = Pose::from_translation(0, 0, request.lift);  // in the world
-  std::string reasons;
-  const auto note = [&](const std::string& r) {
-    if (reasons.find(r) != std::string::npos) return;  // the same for several sites
-    if (!reasons.empty()) reasons += "; ";
-    reasons += r;
-  };
-  for (const GripSite* candidate : task_detail::grip_order(piece, frames, request.X_W_place, X_WB.translation())) {
-    const GripSite& site = *candidate;
-    if (site.frame == taken || (!only.empty() && site.frame != only)) continue;
-    std::string unfit;
-    if (!m.gripper->fits(piece, site, &unfit, share)) {
-      note(unfit);
-      continue;
-    }
-    const Pose X_W_pick = frames.world_pose(piece.frame(site.frame));
-    const Pose X_W_place = request.X_W_place * frames.lookup(piece.base(), piece.frame(site.frame));
-    IkResult pick = m.reach->solve(X_BW * X_W_pick, q_now, m.X_FT);
-    if (pick.ok() && share > 1 && request.guard) {
-      // Carried together, the piece's line keeps each holder's arm configuration from the grip.
-      std::string blocking;
-      const auto q = transfer_configuration(*request.guard, m, X_BW * X_W_pick, X_BW * X_W_pick * back,
-                                            X_BW * up * X_W_pick, X_BW * up * X_W_place, X_BW * X_W_place, q_now,
-                                            &blocking);
-      if (!q) {
-        note(internal::cat("no arm configuration carries ", piece.name(), " at ", site.frame, " clear of the cell",
-                           blocking.empty() ? "" : ": ", blocking));
-        continue;
-      }
-      pick.q = *q;
-    }
-    if (!pick.ok()) {
-      note(internal::cat("cannot reach ", piece.name(), " at ", site.frame, " where it is"));
-      continue;
-    }
-    const IkResult approach = m.reach->solve(X_BW * X_W_pick * back, pick.q, m.X_FT);
-    if (!approach.ok()) {
-      note(internal::cat("cannot reach the approach to ", piece.name(), " at ", site.frame));
-      continue;
-    }
-    if (!m.reach->solve(X_BW * up * X_W_pick, pick.q, m.X_FT).ok()) {
-      note(internal::cat("cannot lift ", piece.name(), " at ", site.frame));
-      continue;
-    }
-    if (request.guard && !free_to_take(*request.guard, m, X_BW * X_W_pick, X_BW * X_W_pick * back, pick.q, site.frame,
-                                       piece.name(), note))
-      continue;
-    const IkResult place = m.reach->solve(X_BW * X_W_place, pick.q, m.X_FT);
-    if (!place.ok()) {
-      note(internal::cat("cannot reach ", piece.name(), " at ", site.frame, " at the place pose"));
-      continue;
-    }
-    if (!m.reach->solve(X_BW * up * X_W_place, place.q, m.X_FT).ok()) {
-      note(internal::cat("cannot reach above the place pose of ", piece.name(), " at ", site.frame));
-      continue;
-    }
-    if (!m.reach->solve(X_BW * X_W_place * back, place.q, m.X_FT).ok()) {
-      note(internal::cat("cannot reach the retreat from ", piece.name(), " at ", site.frame, " at the place pose"));
-      continue;
-    }
-    if (request.guard && share == 1 &&
-        !free_to_place(*request.guard, m, manipulators_, X_BW * X_W_place, X_BW * X_W_place * back, place.q,
-                       site.frame, piece.name(), note))
-      continue;
-    const auto limits = joint_limits(m.robot->model());
-    Candidate c;
-    c.manipulator = m;
-    c.site = site.frame;
-    c.q_pick = pick.q;
-    c.q_approach = approach.q;
-    c.q_place = place.q;
-    try {
-      c.estimated_s = plan_ptp(q_now, pick.q, limits).duration() + plan_ptp(pick.q, place.q, limits).duration();
-    } catch (const Error& e) {
-      note(internal::cat("no joint motion to ", site.frame, ": ", e.what()));
-      continue;
-    }
-    return c;
+  SiteQuery query{m, request, frames, manipulators_, share, X_WB.inverse(), control_->state(*m.robot).q,
+                  Pose::from_translation(0, 0, -request.approach), Pose::from_translation(0, 0, request.lift), {}};
+  for (const GripSite* site : task_detail::grip_order(piece, frames, request.X_W_place, X_WB.translation())) {
+    if (site->frame == taken || (!only.empty() && site->frame != only)) continue;
+    if (auto c = judge_site(query, *site)) return c;
   }
-  why->reason = reasons.empty() ? internal::cat(piece.name(), " has no grip sites") : reasons;
+  why->reason = query.reasons.empty() ? internal::cat(piece.name(), " has no grip sites") : query.reasons;
   return std::nullopt;
 }
 

@@ -117,6 +117,7 @@ class SceneCell {
   Task make_task();
 
  private:
+  struct Builder;  // the steps of build(), in the source
   void build();
   void report_start_overlaps(Problems& problems) const;
   SourceLocation where_written(const std::string& object) const;

@@ -120,39 +120,50 @@ Geometry support_slab(const Geometry& placed) {
   return out;
 }
 
-}  // namespace
+// The model's text as it is written: the bodies (robots' chains, grippers, pieces), the static
+// geometry in the world body, the mesh assets, and what sizes the contact buffers.
+struct ModelWriter {
+  ModelWriter(const World& w, const std::vector<const Robot*>& r, const std::vector<Gripper*>& g, const PhysicsOptions& o)
+      : world(w), robots(r), grippers(g), options(o) {}
 
-PhysicsModel write_physics_model(const World& world, const std::vector<const Robot*>& robots,
-                                 const std::vector<Gripper*>& grippers, const PhysicsOptions& options) {
+  const World& world;
+  const std::vector<const Robot*>& robots;
+  const std::vector<Gripper*>& grippers;
+  const PhysicsOptions& options;
   PhysicsModel out;
-  const FrameGraph& frames = world.frames();
   std::ostringstream body;
+  std::ostringstream statics;
   double floor = 0.0;
+  std::size_t touching = 0;  // the pieces' geoms with contacts
+  MeshAssets meshes;
 
   // Grippers by the robot they hang from (their base's parent object is the robot).
-  out.grippers.resize(grippers.size());
-  for (std::size_t g = 0; g < grippers.size(); ++g) {
-    GripperNames& n = out.grippers[g];
-    n.gripper = grippers[g];
-    n.body = cat("gripper", std::to_string(g));
-    n.weld = cat("hold", std::to_string(g));
-    const PhysicalObject* parent = world.parent_object(grippers[g]->object());
-    for (std::size_t r = 0; r < robots.size(); ++r)
-      if (parent == &robots[r]->object()) n.robot = static_cast<int>(r);
+  void name_grippers() {
+    out.grippers.resize(grippers.size());
+    for (std::size_t g = 0; g < grippers.size(); ++g) {
+      GripperNames& n = out.grippers[g];
+      n.gripper = grippers[g];
+      n.body = cat("gripper", std::to_string(g));
+      n.weld = cat("hold", std::to_string(g));
+      const PhysicalObject* parent = world.parent_object(grippers[g]->object());
+      for (std::size_t r = 0; r < robots.size(); ++r)
+        if (parent == &robots[r]->object()) n.robot = static_cast<int>(r);
+    }
   }
-  auto gripper_body = [&](std::size_t g, const Pose& X_PB) {
+
+  void gripper_body(std::size_t g, const Pose& X_PB) {
     const Gripper& gr = *grippers[g];
     const bool massive = gr.object().mass().mass > 0.0;
     body << "<body name=\"" << out.grippers[g].body << "\"" << placement(X_PB) << ">\n";
     if (massive) body << inertial(gr.object().mass());
     for (const Geometry& geo : gr.object().geometry()) body << geom(geo, Contact::none, massive ? -1.0 : options.link_density);
     body << "</body>\n";
-  };
+  }
 
-  // Robots: a chain of bodies at q = 0, each joint's frame placed in its parent link. chosen:
+  // A robot: a chain of bodies at q = 0, each joint's frame placed in its parent link. chosen:
   // armature 0.1 kg m^2 on every joint, the order of a geared drive's rotor inertia seen at the
   // joint (rotor 1e-5 kg m^2 through a 100:1 gear); it also keeps the light wrists stiff.
-  for (std::size_t r = 0; r < robots.size(); ++r) {
+  void robot_chain(std::size_t r) {
     const Robot& robot = *robots[r];
     const RobotModel& model = robot.model();
     RobotNames names;
@@ -181,78 +192,94 @@ PhysicsModel write_physics_model(const World& world, const std::vector<const Rob
     names.last_link = link_body(model.dof());
     for (std::size_t g = 0; g < grippers.size(); ++g)
       if (out.grippers[g].robot == static_cast<int>(r))
-        gripper_body(g, frames.lookup(robot.link(model.dof()), grippers[g]->object().base()));
+        gripper_body(g, world.frames().lookup(robot.link(model.dof()), grippers[g]->object().base()));
     for (int i = 0; i <= model.dof(); ++i) body << "</body>\n";
     out.robots.push_back(std::move(names));
   }
-  for (std::size_t g = 0; g < grippers.size(); ++g)
-    if (out.grippers[g].robot < 0) gripper_body(g, world.pose(grippers[g]->object()));
 
-  // Workpieces: free bodies; fixtures and obstacles: static geometry in the world body.
-  std::ostringstream statics;
-  std::size_t touching = 0;  // the pieces' geoms with contacts
-  MeshAssets meshes;
-  for (const PhysicalObject* o : world.objects()) {
-    if (o->kind() == ObjectKind::Workpiece) {
-      PieceNames p;
-      p.object = o;
-      p.body = cat("piece", std::to_string(out.pieces.size()));
-      body << "<body name=\"" << p.body << "\"" << placement(world.pose(*o)) << ">\n<freejoint/>\n";
-      if (o->mass().mass > 0.0) body << inertial(o->mass());
-      int k = 0;
-      const double density = o->mass().mass > 0.0 ? -1.0 : 500.0;
-      for (const Geometry& geo : o->geometry()) {
-        const std::string name = cat(o->name(), "#", std::to_string(k++));
-        if (std::holds_alternative<Cylinder>(geo.shape)) {
-          body << resting_cylinder(geo, density, name, touching);
-        } else if (std::holds_alternative<Mesh>(geo.shape)) {
-          body << resting_mesh(geo, density, meshes, name, touching);
-        } else {
-          body << geom(geo, Contact::full, density, name);
-          ++touching;
-        }
+  // A workpiece: a free body.
+  void piece(const PhysicalObject& o) {
+    PieceNames p;
+    p.object = &o;
+    p.body = cat("piece", std::to_string(out.pieces.size()));
+    body << "<body name=\"" << p.body << "\"" << placement(world.pose(o)) << ">\n<freejoint/>\n";
+    if (o.mass().mass > 0.0) body << inertial(o.mass());
+    int k = 0;
+    const double density = o.mass().mass > 0.0 ? -1.0 : 500.0;
+    for (const Geometry& geo : o.geometry()) {
+      const std::string name = cat(o.name(), "#", std::to_string(k++));
+      if (std::holds_alternative<Cylinder>(geo.shape)) {
+        body << resting_cylinder(geo, density, name, touching);
+      } else if (std::holds_alternative<Mesh>(geo.shape)) {
+        body << resting_mesh(geo, density, meshes, name, touching);
+      } else {
+        body << geom(geo, Contact::full, density, name);
+        ++touching;
       }
-      body << "</body>\n";
-      out.pieces.push_back(std::move(p));
-    } else if (o->kind() == ObjectKind::Fixture) {
-      const Pose X_WB = world.pose(*o);
-      int k = 0;
-      for (const Geometry& geo : o->geometry()) {
-        Geometry placed = geo;
-        placed.X_BG = X_WB * geo.X_BG;
-        placed = support_slab(placed);
-        statics << geom(placed, Contact::full, -1.0, cat(o->name(), "#", std::to_string(k++)));
-        floor = std::min(floor, lowest_point(Pose::identity(), placed));
-      }
+    }
+    body << "</body>\n";
+    out.pieces.push_back(std::move(p));
+  }
+
+  // A fixture or obstacle: static geometry in the world body.
+  void fixture(const PhysicalObject& o) {
+    const Pose X_WB = world.pose(o);
+    int k = 0;
+    for (const Geometry& geo : o.geometry()) {
+      Geometry placed = geo;
+      placed.X_BG = X_WB * geo.X_BG;
+      placed = support_slab(placed);
+      statics << geom(placed, Contact::full, -1.0, cat(o.name(), "#", std::to_string(k++)));
+      floor = std::min(floor, lowest_point(Pose::identity(), placed));
     }
   }
 
   // Sizes: contacts of boxes on boxes come in fours; each takes four rows (pyramidal cones).
-  const std::size_t contacts = 40 + 8 * touching;
-  std::ostringstream xml;
-  xml << "<mujoco model=\"centric\">\n"
-      << "<compiler angle=\"radian\" inertiafromgeom=\"auto\" boundmass=\"0.001\" boundinertia=\"1e-06\"/>\n"
-      << "<option timestep=\"" << num(options.timestep) << "\" gravity=\"0 0 -9.81\" integrator=\"Euler\"/>\n"
-      << "<size nconmax=\"" << contacts << "\" njmax=\"" << 4 * contacts + 12 * grippers.size() << "\"/>\n"
-      << "<default><geom friction=\"" << num(kFriction) << " 0.005 0.0001\" solref=\"0.004 1\"/>"
-      << "<equality solref=\"0.02 1\"/></default>\n"
-      << meshes.xml()
-      << "<worldbody>\n<geom name=\"the floor#0\" type=\"plane\" size=\"0 0 1\" pos=\"0 0 " << num(floor) << "\"/>\n"
-      << statics.str() << body.str() << "</worldbody>\n";
-  if (!grippers.empty() && !out.pieces.empty()) {
-    xml << "<equality>\n";
-    for (const GripperNames& g : out.grippers)
-      xml << "<weld name=\"" << g.weld << "\" body1=\"" << g.body << "\" body2=\"" << out.pieces.front().body
-          << "\" active=\"false\"/>\n";
-    xml << "</equality>\n";
+  std::string document() const {
+    const std::size_t contacts = 40 + 8 * touching;
+    std::ostringstream xml;
+    xml << "<mujoco model=\"centric\">\n"
+        << "<compiler angle=\"radian\" inertiafromgeom=\"auto\" boundmass=\"0.001\" boundinertia=\"1e-06\"/>\n"
+        << "<option timestep=\"" << num(options.timestep) << "\" gravity=\"0 0 -9.81\" integrator=\"Euler\"/>\n"
+        << "<size nconmax=\"" << contacts << "\" njmax=\"" << 4 * contacts + 12 * grippers.size() << "\"/>\n"
+        << "<default><geom friction=\"" << num(kFriction) << " 0.005 0.0001\" solref=\"0.004 1\"/>"
+        << "<equality solref=\"0.02 1\"/></default>\n"
+        << meshes.xml()
+        << "<worldbody>\n<geom name=\"the floor#0\" type=\"plane\" size=\"0 0 1\" pos=\"0 0 " << num(floor) << "\"/>\n"
+        << statics.str() << body.str() << "</worldbody>\n";
+    if (!grippers.empty() && !out.pieces.empty()) {
+      xml << "<equality>\n";
+      for (const GripperNames& g : out.grippers)
+        xml << "<weld name=\"" << g.weld << "\" body1=\"" << g.body << "\" body2=\"" << out.pieces.front().body
+            << "\" active=\"false\"/>\n";
+      xml << "</equality>\n";
+    }
+    xml << "<actuator>\n";
+    for (const RobotNames& r : out.robots)
+      for (std::size_t i = 0; i < r.joints.size(); ++i)
+        xml << "<motor name=\"" << r.actuators[i] << "\" joint=\"" << r.joints[i] << "\" gear=\"1\"/>\n";
+    xml << "</actuator>\n</mujoco>\n";
+    return xml.str();
   }
-  xml << "<actuator>\n";
-  for (const RobotNames& r : out.robots)
-    for (std::size_t i = 0; i < r.joints.size(); ++i)
-      xml << "<motor name=\"" << r.actuators[i] << "\" joint=\"" << r.joints[i] << "\" gear=\"1\"/>\n";
-  xml << "</actuator>\n</mujoco>\n";
-  out.xml = xml.str();
-  return out;
+};
+
+}  // namespace
+
+PhysicsModel write_physics_model(const World& world, const std::vector<const Robot*>& robots,
+                                 const std::vector<Gripper*>& grippers, const PhysicsOptions& options) {
+  ModelWriter w(world, robots, grippers, options);
+  w.name_grippers();
+  for (std::size_t r = 0; r < robots.size(); ++r) w.robot_chain(r);
+  for (std::size_t g = 0; g < grippers.size(); ++g)
+    if (w.out.grippers[g].robot < 0) w.gripper_body(g, world.pose(grippers[g]->object()));
+  for (const PhysicalObject* o : world.objects()) {
+    if (o->kind() == ObjectKind::Workpiece)
+      w.piece(*o);
+    else if (o->kind() == ObjectKind::Fixture)
+      w.fixture(*o);
+  }
+  w.out.xml = w.document();
+  return std::move(w.out);
 }
 
 }  // namespace centric::physics_detail
