@@ -70,9 +70,7 @@ JointVector goal_joints(const Cell& cell, const Robot& robot, const MotionComman
   } else {
     IkOptions o;
     o.X_FT = X_FP;
-    o.position_tolerance = 1e-9;
-    o.orientation_tolerance = 1e-9;
-    r = solve_ik(robot.kinematics(), X_BG, q_seed, o);
+    r = solve_ik_near(robot.kinematics(), X_BG, q_seed, o);
   }
   if (!r.ok()) unreachable(robot, m, r);
   return r.q;

@@ -158,9 +158,7 @@ std::optional<JointVector> MotionGuard::free_configuration(const Robot& robot, c
   } else {
     IkOptions o;
     o.X_FT = X_FP;
-    o.position_tolerance = 1e-9;
-    o.orientation_tolerance = 1e-9;
-    const IkResult r = solve_ik(robot.kinematics(), X_BG, seed, o);
+    const IkResult r = solve_ik_near(robot.kinematics(), X_BG, seed, o);
     if (r.ok()) candidates.push_back(r.q);
   }
   if (candidates.empty()) return std::nullopt;

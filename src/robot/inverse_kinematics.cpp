@@ -144,4 +144,16 @@ IkResult solve_ik(const Kinematics& kin, const Pose& X_BT, const JointVector& se
   return result;
 }
 
+IkResult solve_ik_near(const Kinematics& kin, const Pose& X_BT, const JointVector& seed, IkOptions options) {
+  IkOptions precise = options;
+  precise.position_tolerance = 1e-9;
+  precise.orientation_tolerance = 1e-9;
+  IkResult tight = solve_ik(kin, X_BT, seed, precise);
+  if (tight.status == IkStatus::InvalidInput) return tight;
+  const IkResult loose = solve_ik(kin, X_BT, seed, options);
+  if (!loose.ok()) return tight;
+  const auto away = [&](const IkResult& r) { return (r.q - seed).cwiseAbs().maxCoeff(); };
+  return tight.ok() && away(tight) <= away(loose) + 1e-3 ? tight : loose;
+}
+
 }  // namespace centric

@@ -26,7 +26,9 @@ CommandableObject moved_point(Cell& cell, const MotionCommand& motion, const Phy
 }  // namespace
 
 std::shared_ptr<Sequence> make_pick_steps(Cell& cell, const MotionCommand& motion, const PhysicalObject& piece,
-                                          const Manipulator& m, const std::string& site, const PickOptions& options) {
+                                          const Candidate& chosen, const PickOptions& options) {
+  const Manipulator& m = chosen.manipulator;
+  const std::string& site = chosen.site;
   const FrameGraph& frames = cell.world().frames();
   const CommandableObject tcp(cell, m.gripper->tcp(), false);
   const CommandableObject gripper = cell.object(m.gripper->object());
@@ -60,7 +62,9 @@ std::shared_ptr<Sequence> make_pick_steps(Cell& cell, const MotionCommand& motio
   }
 
   std::vector<CommandPtr> steps;
-  steps.push_back(MotionCommand::make(tcp, ptp(grip_frame, back_off)));       // approach
+  MotionGoal to_approach = ptp(grip_frame, back_off);
+  if (chosen.q_approach.size() > 0) to_approach = to_approach.with_arm_near(chosen.q_approach);
+  steps.push_back(MotionCommand::make(tcp, to_approach));                     // approach
   // The pick's own lines are the framework's choice: blocked, they may detour.
   steps.push_back(MotionCommand::make(tcp, lin(grip_frame).with_detour()));   // onto the grip frame
   steps.push_back(GripCommand::make(gripper, piece.name(), site_name));       // grip

@@ -6,6 +6,7 @@
 #include "centric/command/motion_command.hpp"
 #include "centric/task/manipulator.hpp"
 #include "centric/task/pick_strategy.hpp"
+#include "centric/task/selection.hpp"
 
 #include <memory>
 #include <string>
@@ -13,10 +14,10 @@
 namespace centric {
 
 /// `motion` is the command as it reached `piece` (moving the piece's base or one of its
-/// frames); `site` the grip frame the manipulator takes it at.
+/// frames); `chosen` the manipulator, the grip frame it takes it at and the arm configuration
+/// the selection checked at the approach (the approach goes there, not to another solution).
 std::shared_ptr<Sequence> make_pick_steps(Cell& cell, const MotionCommand& motion, const PhysicalObject& piece,
-                                          const Manipulator& manipulator, const std::string& site,
-                                          const PickOptions& options);
+                                          const Candidate& chosen, const PickOptions& options);
 
 /// The same for a team sharing the load: approaches and grips by every member, then the piece's
 /// own lines (lift, transfer, place) that its load-sharing strategy plans for all robots at

@@ -125,7 +125,7 @@ void PickStrategy::pick(const CommandableObject& object, MotionCommand& command)
 
   std::shared_ptr<Sequence> steps;
   try {
-    steps = make_pick_steps(cell, *motion, piece, m, chosen->site, options);
+    steps = make_pick_steps(cell, *motion, piece, *chosen, options);
   } catch (...) {
     directory_->release(m);
     throw;

@@ -93,5 +93,32 @@ TEST_P(NumericIk, UnreachableTargetsFailTypedAndFinite) {
 
 INSTANTIATE_TEST_SUITE_P(Builtin, NumericIk, ::testing::Values("ur5e", "ur10e", "iiwa14", "panda"));
 
+// A seed that solves the pose to the default tolerances, with the elbow on its limit: reaching
+// 1e-9 would take the elbow 1e-7 rad past it, so the precise solve restarts and may find the
+// other turn of the elbow (2 pi away). solve_ik_near keeps the seed's branch.
+TEST(SolveIkNear, StaysOnTheSeedsBranchWhereThePreciseSolveCannot) {
+  const Kinematics k(RobotModel::builtin("ur5e"));
+  JointVector seed(6);
+  seed << 0.3, -1.2, std::numbers::pi, -1.4, -1.5, 0.2;  // the elbow at its upper limit
+  JointVector past = seed;
+  past[2] += 1e-7;
+  const Pose target = k.flange_pose(past);
+  IkOptions o = generous();
+  const IkResult near = solve_ik_near(k, target, seed, o);
+  ASSERT_TRUE(near.ok());
+  EXPECT_LT((near.q - seed).cwiseAbs().maxCoeff(), 1e-6) << near.q.transpose();
+  EXPECT_LE(near.position_error, o.position_tolerance);
+  // Away from the limit the precise solution is taken.
+  JointVector inside = seed;
+  inside[2] = 2.0;
+  const Pose reachable = k.flange_pose(inside);
+  JointVector off = inside;
+  off[0] += 1e-4;
+  const IkResult precise = solve_ik_near(k, reachable, off, o);
+  ASSERT_TRUE(precise.ok());
+  EXPECT_LE(precise.position_error, 1e-9);
+  EXPECT_LT((precise.q - inside).cwiseAbs().maxCoeff(), 1e-6) << precise.q.transpose();
+}
+
 }  // namespace
 }  // namespace centric

@@ -45,4 +45,11 @@ struct IkResult {
 /// `seed`.
 IkResult solve_ik(const Kinematics& kinematics, const Pose& X_BT, const JointVector& seed, const IkOptions& options = {});
 
+/// A precise solution (1e-9 m and rad) on the seed's branch: solve_ik to those tolerances, unless
+/// that lands farther from the seed (largest joint difference, by more than 1e-3) than a solve to
+/// `options`' own tolerances does; then that one. A joint pinned at its limit can keep the precise
+/// solve from converging, and its restarts find a solution anywhere (a motion to an arm
+/// configuration nobody checked).
+IkResult solve_ik_near(const Kinematics& kinematics, const Pose& X_BT, const JointVector& seed, IkOptions options = {});
+
 }  // namespace centric
