@@ -8,6 +8,7 @@
 #include "centric/planning/motion_guard.hpp"
 #include "centric/robot/analytic_ik.hpp"
 #include "centric/robot/inverse_kinematics.hpp"
+#include "centric/robot/model_limits.hpp"
 #include "command_reporter.hpp"
 #include "delegation.hpp"
 
@@ -184,7 +185,8 @@ void run_motion(const CommandableObject& object, Command& command, MotionCommand
   if (goal.kind == MotionKind::ptp) {
     how = "ptp";
     const JointVector& near = goal.arm_near && goal.arm_near->size() == q0.size() ? *goal.arm_near : q0;
-    Trajectory direct(plan_ptp(q0, goal_joints(cell, *robot, *motion, near, X_FP, X_BG), limits));
+    const std::vector<std::string> names = joint_names(robot->model());
+    Trajectory direct(plan_ptp(q0, goal_joints(cell, *robot, *motion, near, X_FP, X_BG), limits, names));
     bool planned = false;
     trajectory = guard ? guard->ptp(*robot, std::move(direct), limits, internal::cat("ptp to ", goal.target.name()), &planned)
                        : std::move(direct);

@@ -46,8 +46,7 @@ void check(const Trajectory& first, const Trajectory& second, double radius, std
   first.sample(first.duration(), q1, qd1, qdd1);
   second.sample(0.0, q2, qd2, qdd2);
   for (int i = 0; i < first.dof(); ++i) {
-    std::string msg = "axis ";
-    msg += std::to_string(i);
+    std::string msg = axis_label(i, o.names);
     if (std::abs(q1[i] - q2[i]) > 1e-9) {
       msg += ": the second motion starts at ";
       msg += std::to_string(q2[i]);
@@ -230,8 +229,8 @@ BlendedMotion blend_by(const Trajectory& first, const Trajectory& second, std::s
     f.limit = v.limit;
     std::string msg = "blend: even stop-and-go exceeds the ";
     msg += to_string(v.kind);
-    msg += " limit of joint ";
-    msg += std::to_string(v.axis + 1);
+    msg += " limit of ";
+    msg += axis_label(v.axis, o.names);
     msg += " at t = ";
     msg += std::to_string(v.time);
     msg += " s (";
@@ -261,9 +260,12 @@ BlendedMotion blend(const Trajectory& first, const Trajectory& second, double ra
 BlendedMotion blend(const Trajectory& first, const Trajectory& second, const Kinematics& kinematics, const Pose& X_FT,
                     double radius, const BlendOptions& options) {
   const std::vector<JointLimits> limits = joint_limits(kinematics.model());
-  check(first, second, radius, limits, options);
+  const std::vector<std::string> names = joint_names(kinematics.model());
+  BlendOptions named = options;
+  if (named.names.empty()) named.names = names;
+  check(first, second, radius, limits, named);
   const Eigen::Vector3d p_via = (kinematics.flange_pose(first.goal()) * X_FT).translation();
-  return blend_by(first, second, limits, radius, options, [&](const JointVector& q) {
+  return blend_by(first, second, limits, radius, named, [&](const JointVector& q) {
     return ((kinematics.flange_pose(q) * X_FT).translation() - p_via).norm();
   });
 }

@@ -12,9 +12,9 @@ namespace centric {
 
 namespace {
 
-[[noreturn]] void fail_axis(int axis, const char* what, double value) {
-  std::string msg = "plan_ptp: axis ";
-  msg += std::to_string(axis);
+[[noreturn]] void fail_axis(int axis, const char* what, double value, AxisNames names) {
+  std::string msg = "plan_ptp: ";
+  msg += axis_label(axis, names);
   msg += ": ";
   msg += what;
   msg += ", got ";
@@ -22,18 +22,18 @@ namespace {
   throw InvalidArgument(msg);
 }
 
-void check_axis(int i, double q0, double q1, const JointLimits& l) {
-  if (!std::isfinite(q0)) fail_axis(i, "start position is not finite", q0);
-  if (!std::isfinite(q1)) fail_axis(i, "goal position is not finite", q1);
+void check_axis(int i, double q0, double q1, const JointLimits& l, AxisNames names = {}) {
+  if (!std::isfinite(q0)) fail_axis(i, "start position is not finite", q0, names);
+  if (!std::isfinite(q1)) fail_axis(i, "goal position is not finite", q1, names);
   const auto good = [](double x) { return x > 0.0 && std::isfinite(x); };
-  if (!good(l.velocity)) fail_axis(i, "velocity limit must be finite and > 0", l.velocity);
-  if (!good(l.acceleration)) fail_axis(i, "acceleration limit must be finite and > 0", l.acceleration);
-  if (!good(l.jerk)) fail_axis(i, "jerk limit must be finite and > 0", l.jerk);
+  if (!good(l.velocity)) fail_axis(i, "velocity limit must be finite and > 0", l.velocity, names);
+  if (!good(l.acceleration)) fail_axis(i, "acceleration limit must be finite and > 0", l.acceleration, names);
+  if (!good(l.jerk)) fail_axis(i, "jerk limit must be finite and > 0", l.jerk, names);
 }
 
-void check_motion(int i, double qd, double qdd) {
-  if (!std::isfinite(qd)) fail_axis(i, "start velocity is not finite", qd);
-  if (!std::isfinite(qdd)) fail_axis(i, "start acceleration is not finite", qdd);
+void check_motion(int i, double qd, double qdd, AxisNames names = {}) {
+  if (!std::isfinite(qd)) fail_axis(i, "start velocity is not finite", qd, names);
+  if (!std::isfinite(qdd)) fail_axis(i, "start acceleration is not finite", qdd, names);
 }
 
 void check_sizes(const char* who, std::size_t n, std::size_t a, std::size_t b, std::size_t c, std::size_t limits) {
@@ -89,7 +89,8 @@ void JointTrajectory::sample(double t, JointVector& q, JointVector& qd, JointVec
   for (int i = 0; i < dof_; ++i) axis(i).at(t, q[i], qd[i], qdd[i]);
 }
 
-JointTrajectory plan_ptp(const JointVector& start, const JointVector& goal, std::span<const JointLimits> limits) {
+JointTrajectory plan_ptp(const JointVector& start, const JointVector& goal, std::span<const JointLimits> limits,
+                         AxisNames names) {
   const auto n = static_cast<std::size_t>(start.size());
   if (static_cast<std::size_t>(goal.size()) != n || limits.size() != n) {
     std::string msg = "plan_ptp: start, goal and limits must have the same size, got ";
@@ -104,7 +105,7 @@ JointTrajectory plan_ptp(const JointVector& start, const JointVector& goal, std:
   double T = 0.0;
   for (int i = 0; i < dof; ++i) {
     const JointLimits& l = limits[static_cast<std::size_t>(i)];
-    check_axis(i, start[i], goal[i], l);
+    check_axis(i, start[i], goal[i], l, names);
     T = std::max(T, time_optimal_duration(start[i], goal[i], l));
   }
   std::array<AxisProfile, kMaxDof> axes;
@@ -116,7 +117,7 @@ JointTrajectory plan_ptp(const JointVector& start, const JointVector& goal, std:
 }
 
 JointTrajectory plan_ptp(const JointVector& q0, const JointVector& qd0, const JointVector& qdd0, const JointVector& goal,
-                         std::span<const JointLimits> limits) {
+                         std::span<const JointLimits> limits, AxisNames names) {
   const auto n = static_cast<std::size_t>(q0.size());
   check_sizes("plan_ptp", n, static_cast<std::size_t>(qd0.size()), static_cast<std::size_t>(qdd0.size()),
               static_cast<std::size_t>(goal.size()), limits.size());
@@ -125,8 +126,8 @@ JointTrajectory plan_ptp(const JointVector& q0, const JointVector& qd0, const Jo
   double T = 0.0;
   for (int i = 0; i < dof; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    check_axis(i, q0[i], goal[i], limits[k]);
-    check_motion(i, qd0[i], qdd0[i]);
+    check_axis(i, q0[i], goal[i], limits[k], names);
+    check_motion(i, qd0[i], qdd0[i], names);
     plans[k].emplace(q0[i], qd0[i], qdd0[i], goal[i], limits[k]);
     T = std::max(T, plans[k]->minimum_duration());
   }

@@ -18,7 +18,7 @@ std::vector<JointTrajectory> synchronize_ptp(std::span<const PtpMove> moves) {
   double T = 0.0;
   for (std::size_t m = 0; m < moves.size(); ++m) {
     try {
-      out.push_back(plan_ptp(moves[m].start, moves[m].goal, moves[m].limits));
+      out.push_back(plan_ptp(moves[m].start, moves[m].goal, moves[m].limits, moves[m].names));
     } catch (const InvalidArgument& e) {
       std::string msg = "synchronize_ptp: move ";
       msg += std::to_string(m);

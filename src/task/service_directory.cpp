@@ -313,7 +313,9 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
     c.q_approach = approach.q;
     c.q_place = place.q;
     try {
-      c.estimated_s = plan_ptp(q_now, pick.q, limits).duration() + plan_ptp(pick.q, place.q, limits).duration();
+      const std::vector<std::string> names = joint_names(m.robot->model());
+      c.estimated_s =
+          plan_ptp(q_now, pick.q, limits, names).duration() + plan_ptp(pick.q, place.q, limits, names).duration();
     } catch (const Error& e) {
       note(internal::cat("no joint motion to ", site.frame, ": ", e.what()));
       continue;

@@ -6,6 +6,7 @@
 #include "centric/error.hpp"
 #include "centric/motion/joint_trajectory.hpp"
 #include "centric/motion/lin.hpp"
+#include "centric/robot/model_limits.hpp"
 
 #include "cartesian_checks.hpp"
 #include "support/test_support.hpp"
@@ -152,6 +153,14 @@ TEST(Blend, BadInputs) {
   const Trajectory first = plan_ptp(a, b, limits), elsewhere = plan_ptp(a, b, limits);
   EXPECT_TRUE(throws<InvalidArgument>([&] { (void)blend(first, elsewhere, 0.1, limits); }, {"axis 0", "starts"}));
   EXPECT_TRUE(throws<InvalidArgument>([&] { (void)blend(first, first, -1.0, limits); }, {"radius"}));
+  // With the joints' names (given, or the model's in the Cartesian blend) the axis is named.
+  const std::vector<std::string> names = joint_names(kin.model());
+  BlendOptions named;
+  named.names = names;
+  EXPECT_TRUE(throws<InvalidArgument>([&] { (void)blend(first, elsewhere, 0.1, limits, named); },
+                                      {"blend: joint 'shoulder_pan' (axis 0): the second motion starts at 0.000000"}));
+  EXPECT_TRUE(throws<InvalidArgument>([&] { (void)blend(first, elsewhere, kin, Pose::identity(), 0.1); },
+                                      {"blend: joint 'shoulder_pan' (axis 0): the second motion starts"}));
 }
 
 }  // namespace

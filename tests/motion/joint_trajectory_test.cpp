@@ -6,6 +6,7 @@
 #include "centric/error.hpp"
 
 #include "support/allocation_counter.hpp"
+#include "support/test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -22,6 +23,7 @@ namespace centric {
 namespace {
 
 using test_support::g_allocations;
+using test_support::throws;
 
 JointLimits limits(double v, double a, double j, double lower = -3.0, double upper = 3.0) {
   JointLimits l;
@@ -155,6 +157,14 @@ TEST(JointTrajectory, ErrorsNameTheAxis) {
   lim = standard(6);
   lim[0].velocity = -2.0;
   EXPECT_NE(message_of(q0, q1, lim).find("axis 0: velocity"), std::string::npos);
+  // Given the joints' names (a robot's planning passes its model's), the axis is named.
+  const std::vector<std::string> names{"a1", "a2", "a3", "a4", "a5", "a6"};
+  EXPECT_TRUE(throws<InvalidArgument>([&] { (void)plan_ptp(q0, q1, lim, names); },
+                                      {"plan_ptp: joint 'a1' (axis 0): velocity limit must be finite and > 0, got -2.000000"}));
+  lim = standard(6);
+  EXPECT_TRUE(throws<InvalidArgument>(
+      [&] { (void)plan_ptp(q0, JointVector::Constant(6, 0.1), JointVector::Zero(6), bad, lim, names); },
+      {"plan_ptp: joint 'a5' (axis 4): goal position is not finite, got inf"}));
 
   const JointTrajectory traj = plan_ptp(q0, q1, standard(6));
   EXPECT_THROW((void)validate(traj, standard(5)), InvalidArgument);

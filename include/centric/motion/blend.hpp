@@ -17,6 +17,7 @@
 // distance of a frame on the flange from its position at the via point [m]).
 #pragma once
 
+#include "centric/motion/axis_names.hpp"
 #include "centric/motion/trajectory.hpp"
 #include "centric/robot/kinematics.hpp"
 
@@ -26,6 +27,8 @@ namespace centric {
 
 struct BlendOptions {
   double cycle = 1e-3;  // [s] knot spacing and validate()'s control cycle
+  AxisNames names;      // the joints' names for messages (must outlive the call); empty: axis
+                        // indices (the Cartesian overload takes the model's)
 };
 
 struct BlendedMotion {

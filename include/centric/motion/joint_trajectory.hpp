@@ -11,6 +11,7 @@
 // Units: [rad] or [m], [s], derivatives per second.
 #pragma once
 
+#include "centric/motion/axis_names.hpp"
 #include "centric/motion/axis_profile.hpp"
 #include "centric/motion/moving_profile.hpp"
 #include "centric/robot/joint_limits.hpp"
@@ -46,10 +47,12 @@ class JointTrajectory {
 
 /// The synchronized time-optimal rest-to-rest PTP move from start to goal: duration = the
 /// largest single-axis time-optimal duration; each axis reaches its goal exactly then.
-/// InvalidArgument (naming the axis index) for size mismatches, more than kMaxDof axes,
-/// non-finite positions and velocity/acceleration/jerk limits that are not finite and > 0.
+/// InvalidArgument (naming the axis index, and the joint where `names` has it) for size
+/// mismatches, more than kMaxDof axes, non-finite positions and velocity/acceleration/jerk
+/// limits that are not finite and > 0.
 /// Position limits are not checked (validate() does). Allocation-free.
-JointTrajectory plan_ptp(const JointVector& start, const JointVector& goal, std::span<const JointLimits> limits);
+JointTrajectory plan_ptp(const JointVector& start, const JointVector& goal, std::span<const JointLimits> limits,
+                         AxisNames names = {});
 
 /// The synchronized PTP move from the moving state (q0, qd0, qdd0) to goal at rest: the smallest
 /// duration T that every axis can take (>= each axis' minimum and outside each axis' blocked
@@ -57,7 +60,7 @@ JointTrajectory plan_ptp(const JointVector& start, const JointVector& goal, std:
 /// outside the limits are braked into them first (per axis). InvalidArgument (naming the axis and
 /// the value) for size mismatches, non-finite values and bad limits. Allocation-free.
 JointTrajectory plan_ptp(const JointVector& q0, const JointVector& qd0, const JointVector& qdd0, const JointVector& goal,
-                         std::span<const JointLimits> limits);
+                         std::span<const JointLimits> limits, AxisNames names = {});
 
 /// How the axes of plan_stop come to rest.
 enum class StopTiming {

@@ -20,6 +20,7 @@ namespace centric {
 struct PtpMove {
   JointVector start, goal;
   std::span<const JointLimits> limits;  // one per axis; must outlive the call
+  AxisNames names;                      // the joints' names for messages (may be empty); must outlive the call
 };
 
 /// InvalidArgument as plan_ptp (naming the move's index), or for no moves.
