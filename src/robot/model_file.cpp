@@ -172,8 +172,8 @@ RobotModel load_model_file(const std::string& path) {
   const Pose X_lastDH_flange = r.pose(root["flange"], "flange");
   dh_to_joints(rows, chain == "modified_dh", X_lastDH_flange, m.joints, m.X_LF);
 
-  m.links.push_back({m.name + "_base", {}, std::nullopt});
-  for (std::size_t i = 0; i < m.joints.size(); ++i) m.links.push_back({m.name + "_link" + std::to_string(i + 1), {}, std::nullopt});
+  m.links.push_back({m.name + "_base", {}, std::nullopt, {}});
+  for (std::size_t i = 0; i < m.joints.size(); ++i) m.links.push_back({m.name + "_link" + std::to_string(i + 1), {}, std::nullopt, {}});
   if (const YAML::Node radii = root["collision_radii"]) {
     if (!radii.IsSequence() || radii.size() != m.links.size())
       r.fail(radii, "collision_radii must list " + std::to_string(m.links.size()) + " radii (the base, then every link)");

@@ -99,38 +99,94 @@ Shape to_shape(const urdf::Geometry& g, const ResourceLookup& lookup, const std:
 }
 
 // One link's motion at the position a branch off the chain is frozen in: 0, or the limit
-// nearest to it.
-Pose frozen_motion(const urdf::Joint& j) {
+// nearest to it. A moving joint's zero axis is refused at `at` (it would turn by NaN).
+Pose frozen_motion(const urdf::Joint& j, const std::string& at) {
   if (j.type == urdf::Joint::FIXED) return Pose::identity();
   double q = 0.0;
   if (j.limits && j.type != urdf::Joint::CONTINUOUS) q = std::clamp(0.0, j.limits->lower, std::max(j.limits->lower, j.limits->upper));
-  const Eigen::Vector3d axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z).normalized();
+  const Eigen::Vector3d raw(j.axis.x, j.axis.y, j.axis.z);
+  const bool moves = j.type == urdf::Joint::PRISMATIC || j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS;
+  if (moves && !(raw.norm() > 1e-12))
+    throw ModelError(at + ": joint '" + j.name + "' (off the chain) has a zero axis");
+  const Eigen::Vector3d axis = moves ? raw.normalized() : Eigen::Vector3d::UnitX();
   if (j.type == urdf::Joint::PRISMATIC) return Pose::from_translation(q * axis);
   if (j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS)
     return Pose::from_rotation(Eigen::Quaterniond(Eigen::AngleAxisd(q, axis)));
   return Pose::identity();
 }
 
+std::optional<MassProperties> mass_of(const urdf::Link& link) {
+  if (!link.inertial) return std::nullopt;
+  const auto& in = *link.inertial;
+  MassProperties mp;
+  mp.mass = in.mass;
+  const Pose X_LI = to_pose(in.origin);
+  mp.p_BCom = X_LI.translation();
+  Eigen::Matrix3d I;
+  I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  const Eigen::Matrix3d R = X_LI.rotation_matrix();
+  mp.I_Com = R * I * R.transpose();
+  return mp;
+}
+
+// `part` (in its own frame, at X_LP in the link's) added to what the link already carries: a link
+// fixed to it (a hand, a flange) or a branch frozen onto it moves with it and weighs on its joints.
+void add_mass(std::optional<MassProperties>& to, const MassProperties& part, const Pose& X_LP) {
+  if (!(part.mass > 0.0)) return;
+  MassProperties b;
+  b.mass = part.mass;
+  b.p_BCom = X_LP * part.p_BCom;
+  const Eigen::Matrix3d R = X_LP.rotation_matrix();
+  b.I_Com = R * part.I_Com * R.transpose();
+  if (!to || !(to->mass > 0.0)) {
+    to = b;
+    return;
+  }
+  const MassProperties& a = *to;
+  MassProperties sum;
+  sum.mass = a.mass + b.mass;
+  sum.p_BCom = (a.mass * a.p_BCom + b.mass * b.p_BCom) / sum.mass;
+  const auto shifted = [&](const MassProperties& m) {  // about the common centre (parallel axes)
+    const Eigen::Vector3d d = m.p_BCom - sum.p_BCom;
+    return Eigen::Matrix3d(m.I_Com + m.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
+  };
+  sum.I_Com = shifted(a) + shifted(b);
+  to = sum;
+}
+
 // Builds the chain's RobotModel link by link: every URDF link on the chain, and every branch off
-// it (a hand's fingers, a `base` frame), adds its collision geometry to the model link it moves
-// with.
+// it (a hand's fingers, a `base` frame), adds its collision and visual geometry (and a branch its
+// mass) to the model link it moves with.
 class ChainBuilder {
  public:
   ChainBuilder(const urdf::ModelInterface& urdf, const std::string& xml, const std::string& source,
                ResourceLookup lookup, std::set<std::string> chain_links)
       : urdf_(urdf), xml_(xml), source_(source), lookup_(std::move(lookup)), chain_(std::move(chain_links)) {}
 
-  // `link` moves with the model's last link, at X_LinkFrom in its frame.
-  void add(LinkModel& to, const urdf::Link& link, const Pose& X_LinkFrom) {
+  // `link` moves with the model's last link, at X_LinkFrom in its frame; the masses of the
+  // branches below it are added to that link's (not to the base's: `weigh` false).
+  void add(LinkModel& to, const urdf::Link& link, const Pose& X_LinkFrom, bool weigh = true) {
     std::vector<urdf::CollisionSharedPtr> all = link.collision_array;
     if (all.empty() && link.collision) all.push_back(link.collision);
     const std::string at = where(xml_, source_, "link", link.name);
+    const std::size_t first = to.collision.size();
     for (const auto& c : all)
       if (c && c->geometry) to.collision.push_back({to_shape(*c->geometry, lookup_, at), X_LinkFrom * to_pose(c->origin)});
+    // Drawn: the link's visual shapes, or its collision shapes where it has none.
+    std::vector<urdf::VisualSharedPtr> seen = link.visual_array;
+    if (seen.empty() && link.visual) seen.push_back(link.visual);
+    const std::size_t drawn = to.visual.size();
+    for (const auto& v : seen)
+      if (v && v->geometry) to.visual.push_back({to_shape(*v->geometry, lookup_, at), X_LinkFrom * to_pose(v->origin)});
+    if (to.visual.size() == drawn) to.visual.insert(to.visual.end(), to.collision.begin() + static_cast<std::ptrdiff_t>(first), to.collision.end());
     for (const auto& child : link.child_joints) {
       if (chain_.count(child->child_link_name)) continue;
       const auto below = urdf_.getLink(child->child_link_name);
-      if (below) add(to, *below, X_LinkFrom * to_pose(child->parent_to_joint_origin_transform) * frozen_motion(*child));
+      if (!below) continue;
+      const Pose X_LinkBelow = X_LinkFrom * to_pose(child->parent_to_joint_origin_transform) *
+                               frozen_motion(*child, where(xml_, source_, "joint", child->name));
+      if (const auto mass = mass_of(*below); mass && weigh) add_mass(to.mass, *mass, X_LinkBelow);
+      add(to, *below, X_LinkBelow, weigh);
     }
   }
 
@@ -202,20 +258,6 @@ JointModel moving_joint(const urdf::Joint& j, const Pose& X_PJ, const std::strin
   return jm;
 }
 
-std::optional<MassProperties> mass_of(const urdf::Link& link) {
-  if (!link.inertial) return std::nullopt;
-  const auto& in = *link.inertial;
-  MassProperties mp;
-  mp.mass = in.mass;
-  const Pose X_LI = to_pose(in.origin);
-  mp.p_BCom = X_LI.translation();
-  Eigen::Matrix3d I;
-  I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-  const Eigen::Matrix3d R = X_LI.rotation_matrix();
-  mp.I_Com = R * I * R.transpose();
-  return mp;
-}
-
 void apply_derivative_limits(RobotModel& m, const UrdfImportOptions& options, const std::string& source) {
   for (const auto& [joint, limits] : options.derivative_limits) {
     auto it = std::find_if(m.joints.begin(), m.joints.end(), [&](const JointModel& jm) { return jm.name == joint; });
@@ -249,8 +291,8 @@ RobotModel import_urdf(const std::string& xml, const UrdfImportOptions& options,
   m.model = urdf_model->getName();
   m.source = source;
   m.payload = options.payload;
-  m.links.push_back({base->name, {}, std::nullopt});
-  links.add(m.links.back(), *base, Pose::identity());
+  m.links.push_back({base->name, {}, std::nullopt, {}});
+  links.add(m.links.back(), *base, Pose::identity(), false);
 
   Pose pending = Pose::identity();  // fixed joints since the last moving one
   for (const auto& j : chain) {
@@ -258,11 +300,13 @@ RobotModel import_urdf(const std::string& xml, const UrdfImportOptions& options,
     const auto child = urdf_model->getLink(j->child_link_name);
     if (j->type == urdf::Joint::FIXED) {
       pending = pending * X_origin;
-      links.add(m.links.back(), *child, pending);
+      const bool moves = !m.joints.empty();  // below the first moving joint: not the base
+      if (const auto mass = mass_of(*child); mass && moves) add_mass(m.links.back().mass, *mass, pending);
+      links.add(m.links.back(), *child, pending, moves);
       continue;
     }
     m.joints.push_back(moving_joint(*j, pending * X_origin, where(xml, source, "joint", j->name)));
-    m.links.push_back({child->name, {}, mass_of(*child)});
+    m.links.push_back({child->name, {}, mass_of(*child), {}});
     links.add(m.links.back(), *child, Pose::identity());
     pending = Pose::identity();
   }

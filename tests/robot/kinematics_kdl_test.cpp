@@ -310,7 +310,7 @@ TEST(KinematicsKdl, PrismaticAndSkewAxesFromCode) {
   std::normal_distribution<double> g;
   RobotModel m;
   m.name = "skew";
-  m.links.push_back({"skew_base", {}, std::nullopt});
+  m.links.push_back({"skew_base", {}, std::nullopt, {}});
   const bool prismatic[7] = {false, true, false, false, true, false, false};
   for (int i = 0; i < 7; ++i) {
     JointModel j;
@@ -327,7 +327,7 @@ TEST(KinematicsKdl, PrismaticAndSkewAxesFromCode) {
     }  // j4: unbounded
     j.limits.velocity = 1.0;
     m.joints.push_back(j);
-    m.links.push_back({numbered("skew_link", i + 1), {}, std::nullopt});
+    m.links.push_back({numbered("skew_link", i + 1), {}, std::nullopt, {}});
   }
   m.X_LF = random_pose(rng, 0.2);
   m.payload = 1.0;

@@ -19,6 +19,7 @@
 #include <numbers>
 #include <random>
 #include <sstream>
+#include <variant>
 
 #include <unistd.h>
 
@@ -222,6 +223,98 @@ TEST(UrdfImport, BranchesOffTheChainMoveWithTheLinkTheyHangFrom) {
   // Finger a at its lower limit (0 is outside its range), finger b at 0; the palm is turned 90°.
   EXPECT_TRUE(shapes[1].X_BG.is_approx(X_palm * Pose::from_translation(0, 0.025, 0.03), 1e-12)) << shapes[1].X_BG;
   EXPECT_TRUE(shapes[2].X_BG.is_approx(X_palm * Pose::from_translation(0, -0.02, 0.03), 1e-12)) << shapes[2].X_BG;
+}
+
+// A branch joint off the chain with a zero axis would be frozen turned by NaN: refused, as a chain
+// joint is, naming the joint and its line.
+TEST(UrdfImport, ABranchJointWithAZeroAxisIsRefusedNamingIt) {
+  const std::string hand = R"(<robot name="z">
+<link name="base"/><link name="arm"/>
+<link name="finger"><collision><geometry><box size="0.01 0.01 0.04"/></geometry></collision></link>
+<joint name="j" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>
+  <limit lower="-2" upper="2" velocity="1" effort="10"/></joint>
+<joint name="finger_joint" type="revolute"><parent link="arm"/><child link="finger"/><axis xyz="0 0 0"/>
+  <limit lower="-1" upper="1" velocity="1" effort="10"/></joint>
+</robot>)";
+  UrdfImportOptions options;
+  options.tip_link = "arm";
+  EXPECT_TRUE(throws<ModelError>([&] { (void)import_urdf(hand, options, "z.urdf"); },
+                                 {"z.urdf:6", "joint 'finger_joint'", "off the chain", "zero axis"}));
+  // The same joint, fixed: its axis is no matter.
+  std::string fixed = hand;
+  fixed.replace(fixed.find("type=\"revolute\"><parent link=\"arm\""), 15, "type=\"fixed\"");
+  const RobotModel m = import_urdf(fixed, options, "z.urdf");
+  ASSERT_EQ(m.links.back().collision.size(), 1u);
+  EXPECT_TRUE(m.links.back().collision[0].X_BG.is_approx(Pose::identity(), 1e-15));
+}
+
+// A hand fixed below the last moving link, and a finger frozen onto it, weigh on its joints: their
+// masses join the link's (centre of mass and inertia about it by parallel axes).
+TEST(UrdfImport, LinksFixedOrFrozenOntoALinkAddTheirMass) {
+  const std::string arm = R"(<robot name="m">
+<link name="base"><inertial><mass value="9"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+<link name="arm"><inertial><origin xyz="0.2 0 0"/><mass value="2"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+<link name="flange"><inertial><mass value="1"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+<link name="finger"><inertial><mass value="1"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+<joint name="j" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>
+  <limit lower="-2" upper="2" velocity="1" effort="10"/></joint>
+<joint name="to_flange" type="fixed"><parent link="arm"/><child link="flange"/><origin xyz="0.4 0 0"/></joint>
+<joint name="slide" type="prismatic"><parent link="flange"/><child link="finger"/><origin xyz="0 0 0.1"/><axis xyz="0 1 0"/>
+  <limit lower="0" upper="0.04" velocity="0.1" effort="20"/></joint>
+</robot>)";
+  UrdfImportOptions options;
+  options.tip_link = "flange";
+  const RobotModel m = import_urdf(arm, options, "m.urdf");
+  ASSERT_EQ(m.links.size(), 2u);
+  EXPECT_FALSE(m.links[0].mass.has_value());  // the base carries nothing that moves
+  ASSERT_TRUE(m.links[1].mass.has_value());
+  const MassProperties& mp = *m.links[1].mass;
+  EXPECT_NEAR(mp.mass, 4.0, 1e-15);
+  EXPECT_TRUE(mp.p_BCom.isApprox(Eigen::Vector3d(0.3, 0, 0.025), 1e-14)) << mp.p_BCom.transpose();
+  EXPECT_NEAR(mp.I_Com(0, 0), 0.0175, 1e-15);
+  EXPECT_NEAR(mp.I_Com(1, 1), 0.0575, 1e-15);
+  EXPECT_NEAR(mp.I_Com(0, 2), -0.01, 1e-15);
+  EXPECT_NEAR(mp.I_Com(2, 0), -0.01, 1e-15);
+  EXPECT_NEAR(mp.I_Com(0, 1), 0.0, 1e-15);
+}
+
+// What a viewer draws: each URDF link's visual shapes (several per link, with their origins), or
+// its collision shapes where it has none; a frozen branch's with the link it hangs from.
+TEST(UrdfImport, VisualShapesAreDrawnWhereALinkHasThem) {
+  const std::string arm = R"(<robot name="v">
+<material name="grey"><color rgba="0.5 0.5 0.5 1"/></material>
+<link name="base"><collision><geometry><box size="0.2 0.2 0.1"/></geometry></collision></link>
+<link name="arm">
+  <visual><origin xyz="0.1 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.04" length="0.2"/></geometry><material name="grey"/></visual>
+  <visual><origin xyz="0.2 0 0"/><geometry><sphere radius="0.05"/></geometry></visual>
+  <collision><origin xyz="0.1 0 0"/><geometry><box size="0.3 0.1 0.1"/></geometry></collision>
+</link>
+<link name="finger"><visual><origin xyz="0 0 0.02"/><geometry><box size="0.01 0.01 0.04"/></geometry></visual></link>
+<joint name="j" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>
+  <limit lower="-2" upper="2" velocity="1" effort="10"/></joint>
+<joint name="slide" type="prismatic"><parent link="arm"/><child link="finger"/><origin xyz="0.3 0 0"/><axis xyz="0 1 0"/>
+  <limit lower="0.01" upper="0.04" velocity="0.1" effort="20"/></joint>
+</robot>)";
+  UrdfImportOptions options;
+  options.tip_link = "arm";
+  const RobotModel m = import_urdf(arm, options, "v.urdf");
+  ASSERT_EQ(m.links.size(), 2u);
+  // The base has no visual: drawn as its collision box.
+  ASSERT_EQ(m.links[0].visual.size(), 1u);
+  EXPECT_TRUE(std::holds_alternative<Box>(m.links[0].visual[0].shape));
+  const auto& drawn = m.links[1].visual;
+  ASSERT_EQ(drawn.size(), 3u);
+  ASSERT_TRUE(std::holds_alternative<Cylinder>(drawn[0].shape));
+  EXPECT_DOUBLE_EQ(std::get<Cylinder>(drawn[0].shape).radius, 0.04);
+  EXPECT_TRUE(drawn[0].X_BG.is_approx(Pose::from_xyz_rpy(0.1, 0, 0, 0, kPi / 2, 0), 1e-15));
+  ASSERT_TRUE(std::holds_alternative<Sphere>(drawn[1].shape));
+  EXPECT_TRUE(drawn[1].X_BG.is_approx(Pose::from_translation(0.2, 0, 0), 1e-15));
+  // The finger, frozen at its lower limit (0.01 along y), with the arm.
+  ASSERT_TRUE(std::holds_alternative<Box>(drawn[2].shape));
+  EXPECT_TRUE(drawn[2].X_BG.is_approx(Pose::from_translation(0.3, 0.01, 0.02), 1e-15)) << drawn[2].X_BG;
+  // Collision is the collision elements only.
+  ASSERT_EQ(m.links[1].collision.size(), 1u);
+  EXPECT_TRUE(std::holds_alternative<Box>(m.links[1].collision[0].shape));
 }
 
 // package://, file:// and relative mesh names; a missing one names the link's line and each path tried.

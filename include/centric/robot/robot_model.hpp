@@ -30,6 +30,9 @@ struct LinkModel {
   std::string name;
   std::vector<Geometry> collision;  // in the link frame
   std::optional<MassProperties> mass;
+  std::vector<Geometry> visual;     // what a viewer draws, in the link frame: each URDF link's
+                                    // <visual> shapes, or its collision shapes where it has none;
+                                    // empty (models not from a URDF): the collision shapes
 };
 
 /// Geometry of arms with an ortho-parallel base and a spherical wrist, in the parametrisation of
