@@ -128,11 +128,13 @@ Recorder::Recorder(scene::SceneCell& scene, int every)
       jt.max_acceleration = j.limits.acceleration;
       track.joints.push_back(std::move(jt));
     }
-    // Each link drawn as its collision shapes, in the link's frame.
+    // Each link drawn as its visual shapes where the model has them, else as its collision
+    // shapes, in the link's frame.
     const auto& links = robot->model().links;
-    track.chain.push_back(add_body(robot->base(), "link", shapes_of(links.front().collision, recording_.meshes), false));
+    const auto drawn = [&](const LinkModel& l) { return shapes_of(l.visual.empty() ? l.collision : l.visual, recording_.meshes); };
+    track.chain.push_back(add_body(robot->base(), "link", drawn(links.front()), false));
     for (int i = 1; i <= robot->dof(); ++i)
-      track.chain.push_back(add_body(robot->link(i), "link", shapes_of(links[static_cast<std::size_t>(i)].collision, recording_.meshes), false));
+      track.chain.push_back(add_body(robot->link(i), "link", drawn(links[static_cast<std::size_t>(i)]), false));
     track.chain.push_back(add_body(robot->flange(), "link", {}, false));
     recording_.robots.push_back(std::move(track));
   }

@@ -17,6 +17,14 @@ set_tests_properties(app.cli_check_own_arm PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME app.cli_run_own_arm
          COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/own_arm.yaml --quiet --collisions
                  --out ${CMAKE_CURRENT_BINARY_DIR}/cli_own_arm)
+set_tests_properties(app.cli_run_own_arm PROPERTIES FIXTURES_SETUP own_arm_replay)
+# Its replay draws the URDF's meshes: 13 bodies (the arm's chain of 8, the cup, 4 boxes); the
+# base (a visual mesh over its collision cylinder), the wrists, the flange, the hand and its two
+# fingers are the package's STL meshes (7 shapes; drawn as collision shapes it would be 6).
+add_test(NAME app.replay_browser_own_arm
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_replay.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_own_arm/replay.html 13 5000 7)
+set_tests_properties(app.replay_browser_own_arm PROPERTIES
+  FIXTURES_REQUIRED own_arm_replay SKIP_RETURN_CODE 77 TIMEOUT 300)
 set_tests_properties(app.cli_run_stacking PROPERTIES FIXTURES_SETUP stacking_replay)
 
 # The real run's replay draws in a browser: ur10e's chain (base, 6 links, flange), the gripper

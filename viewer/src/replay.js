@@ -3,7 +3,8 @@
 // loaded from a Blob URL, so the page works from file:// with no network.
 //
 // Test hooks (read by tests/app/browser/check_replay.sh through --dump-dom): after the first
-// frame document.body gets data-rendered="1", data-objects (bodies drawn),
+// frame document.body gets data-rendered="1", data-objects (bodies drawn), data-meshes (shapes
+// drawn from stored triangles),
 // data-nonbg-pixels (canvas pixels not of the background colour), data-body-pixels (the same
 // with only the bodies drawn); data-error on any exception.
 
@@ -140,6 +141,7 @@ function main(THREE, rec) {
   const labelled = [];  // [object, text, height of the label above its origin]
   const drawn = [];     // { body, group }
   let workpieces = 0;
+  let meshShapes = 0;   // shapes drawn from stored triangles (the test hook data-meshes)
   for (const b of bodies) {
     const group = new THREE.Group();
     group.name = b.name;
@@ -149,6 +151,7 @@ function main(THREE, rec) {
       shapes = [{ type: 'box', size: style.fallback, pose: [0, 0, 0, 1, 0, 0, 0] }];
     }
     for (const shape of shapes) {
+      if (shape.type === 'mesh' && meshGeometries[shape.mesh]) ++meshShapes;
       const mesh = new THREE.Mesh(geometryOf(shape), material(style.color, style.opacity));
       const p = shape.pose;
       mesh.position.set(p[0], p[1], p[2]);
@@ -502,6 +505,7 @@ function main(THREE, rec) {
   render();
   Object.assign(document.body.dataset, {
     objects: String(drawn.length),
+    meshes: String(meshShapes),
     bodyPixels: String(bodyPixels),
     nonbgPixels: String(countNonBackground()),
     rendered: '1',

@@ -3,6 +3,7 @@
   <link name="world"/>
   <joint name="world_joint" type="fixed"><parent link="world"/><child link="base_link"/></joint>
   <link name="base_link">
+    <visual><geometry><mesh filename="package://demo_arm_description/meshes/base.stl"/></geometry></visual>
     <collision><origin xyz="0 0 0.04"/><geometry><cylinder radius="0.075" length="0.08"/></geometry></collision>
     <inertial><mass value="4.0"/><inertia ixx="0.0044" ixy="0" ixz="0" iyy="0.0044" iyz="0" izz="0.0072"/></inertial>
   </link>
@@ -31,6 +32,7 @@
     <origin xyz="0 -0.1197 0.425"/><axis xyz="0 1 0"/>
     <limit lower="-3.141592653589793" upper="3.141592653589793" effort="150.0" velocity="3.15"/></joint>
   <link name="wrist_1_link">
+    <visual><geometry><mesh filename="package://demo_arm_description/meshes/wrist.stl"/></geometry></visual>
     <collision><geometry><mesh filename="package://demo_arm_description/meshes/wrist.stl"/></geometry></collision>
     <inertial><mass value="1.219"/><inertia ixx="0.0026" ixy="0" ixz="0" iyy="0.0026" iyz="0" izz="0.0022"/></inertial>
   </link>
@@ -38,6 +40,7 @@
     <origin xyz="0 0 0.39225" rpy="0 1.5707963267948966 0"/><axis xyz="0 1 0"/>
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="28.0" velocity="3.2"/></joint>
   <link name="wrist_2_link">
+    <visual><geometry><mesh filename="package://demo_arm_description/meshes/wrist.stl"/></geometry></visual>
     <collision><geometry><mesh filename="package://demo_arm_description/meshes/wrist.stl"/></geometry></collision>
     <inertial><mass value="1.219"/><inertia ixx="0.0026" ixy="0" ixz="0" iyy="0.0026" iyz="0" izz="0.0022"/></inertial>
   </link>
@@ -45,6 +48,7 @@
     <origin xyz="0 0.093 0"/><axis xyz="0 0 1"/>
     <limit lower="-6.283185307179586" upper="6.283185307179586" effort="28.0" velocity="3.2"/></joint>
   <link name="wrist_3_link">
+    <visual><geometry><mesh filename="package://demo_arm_description/meshes/flange.stl"/></geometry></visual>
     <collision><geometry><mesh filename="package://demo_arm_description/meshes/flange.stl"/></geometry></collision>
     <inertial><mass value="0.1879"/><inertia ixx="0.0001" ixy="0" ixz="0" iyy="0.0001" iyz="0" izz="0.0001"/></inertial>
   </link>
@@ -58,13 +62,16 @@
   <joint name="wrist_3_link-tool0_fixed_joint" type="fixed"><parent link="wrist_3_link"/><child link="tool0"/>
     <origin xyz="0 0.0823 0" rpy="-1.5707963267948966 0 0"/></joint>
   <link name="hand">
+    <visual><origin xyz="0 0 0.015"/><geometry><mesh filename="package://demo_arm_description/meshes/hand.stl"/></geometry></visual>
     <collision><origin xyz="0 0 0.015"/><geometry><mesh filename="package://demo_arm_description/meshes/hand.stl"/></geometry></collision>
   </link>
   <joint name="hand_joint" type="fixed"><parent link="tool0"/><child link="hand"/></joint>
   <link name="left_finger">
+    <visual><origin xyz="0 0 0.045"/><geometry><mesh filename="package://demo_arm_description/meshes/finger.stl"/></geometry></visual>
     <collision><origin xyz="0 0 0.045"/><geometry><mesh filename="package://demo_arm_description/meshes/finger.stl"/></geometry></collision>
   </link>
   <link name="right_finger">
+    <visual><origin xyz="0 0 0.045"/><geometry><mesh filename="package://demo_arm_description/meshes/finger.stl"/></geometry></visual>
     <collision><origin xyz="0 0 0.045"/><geometry><mesh filename="package://demo_arm_description/meshes/finger.stl"/></geometry></collision>
   </link>
   <joint name="left_finger_joint" type="prismatic"><parent link="hand"/><child link="left_finger"/>

@@ -1,16 +1,17 @@
 #!/usr/bin/env bash
 # Opens a replay.html in headless Chromium from its file URL and checks that the scene was
 # drawn: the page's test hooks on <body> say it rendered, how many bodies it drew, and how many
-# canvas pixels differ from the background. Saves a screenshot as replay.png beside the page.
-#   check_replay.sh <replay.html> <expected number of bodies> [min non-background pixels]
+# canvas pixels differ from the background, and how many shapes it drew from stored triangle
+# meshes. Saves a screenshot as replay.png beside the page.
+#   check_replay.sh <replay.html> <expected number of bodies> [min non-background pixels] [min mesh shapes]
 # Exit 0: passed; 1: failed; 77: skipped (no Chromium on this machine).
 set -euo pipefail
 
-if [ $# -lt 2 ] || [ $# -gt 3 ]; then
-  echo "usage: check_replay.sh <replay.html> <expected bodies> [min non-background pixels]" >&2
+if [ $# -lt 2 ] || [ $# -gt 4 ]; then
+  echo "usage: check_replay.sh <replay.html> <expected bodies> [min non-background pixels] [min mesh shapes]" >&2
   exit 2
 fi
-page=$1 expected=$2 min_pixels=${3:-5000}
+page=$1 expected=$2 min_pixels=${3:-5000} min_meshes=${4:-0}
 [ -f "$page" ] || { echo "check_replay: no such file: $page" >&2; exit 1; }
 
 chrome=${CHROMIUM:-}
@@ -52,14 +53,15 @@ run_chrome --window-size=1280,720 --virtual-time-budget=5000 --dump-dom "$url" >
   fail "chromium exited with $? on --dump-dom"
 body=$(grep -o '<body[^>]*>' "$work/dom.html" | head -n 1 || true)
 attr() { sed -n "s/.* data-$1=\"\([^\"]*\)\".*/\1/p" <<<"$body"; }
-rendered=$(attr rendered) objects=$(attr objects) nonbg=$(attr nonbg-pixels)
+rendered=$(attr rendered) objects=$(attr objects) nonbg=$(attr nonbg-pixels) meshes=$(attr meshes)
 body_pixels=$(attr body-pixels) error=$(attr error)
 
 echo "check_replay: rendered=${rendered:-?} objects=${objects:-?} (expected $expected)" \
-  "nonbg-pixels=${nonbg:-?} body-pixels=${body_pixels:-?}"
+  "nonbg-pixels=${nonbg:-?} body-pixels=${body_pixels:-?} meshes=${meshes:-?}"
 [ -z "$error" ] || fail "the page reported an error: $error"
 [ "$rendered" = 1 ] || fail "the page did not report a rendered frame (no data-rendered=\"1\")"
 [ "$objects" = "$expected" ] || fail "the page drew $objects bodies, expected $expected"
+[ "${meshes:-0}" -ge "$min_meshes" ] || fail "the page drew ${meshes:-0} mesh shapes, expected >= $min_meshes"
 [ "${nonbg:-0}" -ge "$min_pixels" ] || fail "only ${nonbg:-0} non-background pixels (want >= $min_pixels)"
 [ "${body_pixels:-0}" -ge $((min_pixels / 5)) ] ||
   fail "only ${body_pixels:-0} pixels of bodies (want >= $((min_pixels / 5)))"
