@@ -2,6 +2,7 @@
 
 #include "centric/command/cell.hpp"
 #include "centric/command/device_commands.hpp"
+#include "centric/robot/analytic_ik.hpp"
 
 #include <vector>
 
@@ -62,8 +63,12 @@ std::shared_ptr<Sequence> make_pick_steps(Cell& cell, const MotionCommand& motio
   }
 
   std::vector<CommandPtr> steps;
+  // A numeric IK solved from the current joints may land on an arm configuration the selection
+  // never checked (restarts find any): the approach goes to the one it checked. A closed-form
+  // arm's goal is the free solution nearest the current joints, one of those checked.
   MotionGoal to_approach = ptp(grip_frame, back_off);
-  if (chosen.q_approach.size() > 0) to_approach = to_approach.with_arm_near(chosen.q_approach);
+  if (chosen.q_approach.size() > 0 && !AnalyticIk::applies(m.robot->model()))
+    to_approach = to_approach.with_arm_near(chosen.q_approach);
   steps.push_back(MotionCommand::make(tcp, to_approach));                     // approach
   // The pick's own lines are the framework's choice: blocked, they may detour.
   steps.push_back(MotionCommand::make(tcp, lin(grip_frame).with_detour()));   // onto the grip frame
