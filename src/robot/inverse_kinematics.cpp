@@ -42,6 +42,53 @@ struct Clamp {
   void operator()(JointVector& q) const { q = q.cwiseMax(lower).cwiseMin(upper); }
 };
 
+// The smallest distance of a joint to one of its finite limits [rad or m].
+double limit_margin(const Clamp& clamp, const JointVector& q) {
+  double m = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < q.size(); ++i) {
+    if (std::isfinite(clamp.lower[i])) m = std::min(m, q[i] - clamp.lower[i]);
+    if (std::isfinite(clamp.upper[i])) m = std::min(m, clamp.upper[i] - q[i]);
+  }
+  return m;
+}
+
+// A redundant arm's solution pinned on a joint limit (the projection stops a joint there) leaves
+// that joint nothing to move: a line from it soon leaves the range. Its null space moves the
+// joints towards the middles of their ranges, the pose kept (Newton-corrected to `ok`), until
+// every joint is 0.1 (rad or m) inside, no step helps, or after 60 steps.
+template <class ErrorsOk>
+void off_the_limits(const Kinematics& kin, const Pose& X_BT, const Pose& X_FT, const Clamp& clamp, const ErrorsOk& ok,
+                    JointVector& q) {
+  const int n = kin.dof();
+  constexpr double kPinned = 1e-6, kInside = 0.1, kStep = 0.05;
+  if (n <= 6 || !(limit_margin(clamp, q) < kPinned)) return;
+  Jacobian J(6, n);
+  JointVector g(n);
+  const auto pinv_times = [&](const Vector6& b) { return JointVector(J.transpose() * (J * J.transpose()).ldlt().solve(b)); };
+  for (int step = 0; step < 60 && limit_margin(clamp, q) < kInside; ++step) {
+    kin.pose_and_jacobian(q, X_FT, J);
+    for (int i = 0; i < n; ++i) {
+      const bool finite = std::isfinite(clamp.lower[i]) && std::isfinite(clamp.upper[i]);
+      const double half = 0.5 * (clamp.upper[i] - clamp.lower[i]);
+      g[i] = finite && half > 0.0 ? (q[i] - (clamp.lower[i] + half)) / (half * half) : 0.0;
+    }
+    JointVector dq = -(g - pinv_times(Vector6(J * g)));
+    const double largest = dq.cwiseAbs().maxCoeff();
+    if (!(largest > 1e-12)) return;
+    dq *= kStep / largest;
+    JointVector next = q + dq;
+    clamp(next);
+    Vector6 e = pose_error(X_BT, kin.pose_and_jacobian(next, X_FT, J));
+    for (int it = 0; it < 5 && !ok(e); ++it) {
+      next += pinv_times(e);
+      clamp(next);
+      e = pose_error(X_BT, kin.pose_and_jacobian(next, X_FT, J));
+    }
+    if (!ok(e) || !(limit_margin(clamp, next) > limit_margin(clamp, q))) return;
+    q = next;
+  }
+}
+
 }  // namespace
 
 const char* to_string(IkStatus status) {
@@ -84,7 +131,9 @@ IkResult solve_ik(const Kinematics& kin, const Pose& X_BT, const JointVector& se
     result.position_error = e.head<3>().norm();
     result.orientation_error = e.tail<3>().norm();
   };
-  const auto solved = [&](const JointVector& q, const Vector6& e) {
+  const auto solved = [&](JointVector q, Vector6 e) {
+    off_the_limits(kin, X_BT, options.X_FT, clamp, errors_ok, q);
+    e = pose_error(X_BT, kin.flange_pose(q) * options.X_FT);
     keep(q, e);
     result.status = IkStatus::Solved;
     nearest_turn(kin, seed, result.q);

@@ -120,5 +120,28 @@ TEST(SolveIkNear, StaysOnTheSeedsBranchWhereThePreciseSolveCannot) {
   EXPECT_LT((precise.q - inside).cwiseAbs().maxCoeff(), 1e-6) << precise.q.transpose();
 }
 
+// A 7-axis arm's solution on a joint limit leaves that joint nothing to move (a line from it leaves
+// the range at once): its null space moves the joints towards the middles of their ranges, the
+// pose kept (here 0.065 rad inside in 60 steps).
+TEST(NumericIkRedundant, ASolutionPinnedOnALimitIsMovedInside) {
+  const Kinematics k(RobotModel::builtin("iiwa14"));
+  JointVector pinned(7);
+  pinned << 0.3, 0.6, -0.2, -1.4, 0.0, 0.9, 0.1;
+  pinned[4] = k.upper_limits()[4];  // A5 on its upper limit
+  const Pose target = k.flange_pose(pinned);
+  const IkResult r = solve_ik(k, target, pinned, generous());
+  ASSERT_TRUE(r.ok());
+  EXPECT_LE(r.position_error, 1e-5);
+  EXPECT_LE(r.orientation_error, 1e-5);
+  const JointVector margin = (k.upper_limits() - r.q).cwiseMin(r.q - k.lower_limits());
+  EXPECT_GE(margin.minCoeff(), 0.05) << r.q.transpose();
+  // Off the limits, a seed at the solution is still returned unchanged.
+  JointVector inside = pinned;
+  inside[4] = 1.0;
+  const IkResult same = solve_ik(k, k.flange_pose(inside), inside, generous());
+  ASSERT_TRUE(same.ok());
+  EXPECT_EQ(same.q, inside);
+}
+
 }  // namespace
 }  // namespace centric
