@@ -229,8 +229,8 @@ RobotModel load_model_file(const std::string& path) {
   const Pose X_lastDH_flange = r.pose(root["flange"], "flange");
   dh_to_joints(rows, chain == "modified_dh", X_lastDH_flange, m.joints, m.X_LF);
 
-  m.links.push_back({m.name + "_base", {}, std::nullopt});
-  for (std::size_t i = 0; i < m.joints.size(); ++i) m.links.push_back({m.name + "_link" + std::to_string(i + 1), {}, std::nullopt});
+  m.links.push_back({m.name + "_base", {}, std::nullopt, {}});
+  for (std::size_t i = 0; i < m.joints.size(); ++i) m.links.push_back({m.name + "_link" + std::to_string(i + 1), {}, std::nullopt, {}});
   read_collision(r, root, m);
   if (chain == "dh") m.ur = detect_ur(rows, X_lastDH_flange);
   if (const YAML::Node o = root["opw"]) m.opw = read_opw(r, o);

@@ -329,7 +329,9 @@ std::optional<Candidate> judge_site(SiteQuery& s, const GripSite& site) {
   c.q_approach = pick->second.q;
   c.q_place = place->q;
   try {
-    c.estimated_s = plan_ptp(s.q_now, c.q_pick, limits).duration() + plan_ptp(c.q_pick, c.q_place, limits).duration();
+    const std::vector<std::string> names = joint_names(s.m.robot->model());
+    c.estimated_s =
+        plan_ptp(s.q_now, c.q_pick, limits, names).duration() + plan_ptp(c.q_pick, c.q_place, limits, names).duration();
   } catch (const Error& e) {
     s.note(internal::cat("no joint motion to ", site.frame, ": ", e.what()));
     return std::nullopt;

@@ -93,5 +93,55 @@ TEST_P(NumericIk, UnreachableTargetsFailTypedAndFinite) {
 
 INSTANTIATE_TEST_SUITE_P(Builtin, NumericIk, ::testing::Values("ur5e", "ur10e", "iiwa14", "panda"));
 
+// A seed that solves the pose to the default tolerances, with the elbow on its limit: reaching
+// 1e-9 would take the elbow 1e-7 rad past it, so the precise solve restarts and may find the
+// other turn of the elbow (2 pi away). solve_ik_near keeps the seed's branch.
+TEST(SolveIkNear, StaysOnTheSeedsBranchWhereThePreciseSolveCannot) {
+  const Kinematics k(RobotModel::builtin("ur5e"));
+  JointVector seed(6);
+  seed << 0.3, -1.2, std::numbers::pi, -1.4, -1.5, 0.2;  // the elbow at its upper limit
+  JointVector past = seed;
+  past[2] += 1e-7;
+  const Pose target = k.flange_pose(past);
+  IkOptions o = generous();
+  const IkResult near = solve_ik_near(k, target, seed, o);
+  ASSERT_TRUE(near.ok());
+  EXPECT_LT((near.q - seed).cwiseAbs().maxCoeff(), 1e-6) << near.q.transpose();
+  EXPECT_LE(near.position_error, o.position_tolerance);
+  // Away from the limit the precise solution is taken.
+  JointVector inside = seed;
+  inside[2] = 2.0;
+  const Pose reachable = k.flange_pose(inside);
+  JointVector off = inside;
+  off[0] += 1e-4;
+  const IkResult precise = solve_ik_near(k, reachable, off, o);
+  ASSERT_TRUE(precise.ok());
+  EXPECT_LE(precise.position_error, 1e-9);
+  EXPECT_LT((precise.q - inside).cwiseAbs().maxCoeff(), 1e-6) << precise.q.transpose();
+}
+
+// A 7-axis arm's solution on a joint limit leaves that joint nothing to move (a line from it leaves
+// the range at once): its null space moves the joints towards the middles of their ranges, the
+// pose kept (here 0.065 rad inside in 60 steps).
+TEST(NumericIkRedundant, ASolutionPinnedOnALimitIsMovedInside) {
+  const Kinematics k(RobotModel::builtin("iiwa14"));
+  JointVector pinned(7);
+  pinned << 0.3, 0.6, -0.2, -1.4, 0.0, 0.9, 0.1;
+  pinned[4] = k.upper_limits()[4];  // A5 on its upper limit
+  const Pose target = k.flange_pose(pinned);
+  const IkResult r = solve_ik(k, target, pinned, generous());
+  ASSERT_TRUE(r.ok());
+  EXPECT_LE(r.position_error, 1e-5);
+  EXPECT_LE(r.orientation_error, 1e-5);
+  const JointVector margin = (k.upper_limits() - r.q).cwiseMin(r.q - k.lower_limits());
+  EXPECT_GE(margin.minCoeff(), 0.05) << r.q.transpose();
+  // Off the limits, a seed at the solution is still returned unchanged.
+  JointVector inside = pinned;
+  inside[4] = 1.0;
+  const IkResult same = solve_ik(k, k.flange_pose(inside), inside, generous());
+  ASSERT_TRUE(same.ok());
+  EXPECT_EQ(same.q, inside);
+}
+
 }  // namespace
 }  // namespace centric

@@ -35,8 +35,11 @@ class IkSolver {
                  const IkOptions& options = {}) const;
 
   /// Numeric options at the precision of a motion goal (1e-9 m and rad): where a robot must
-  /// end exactly where it was told, not within the default 1e-5.
+  /// end exactly where it was told, not within the default 1e-5. Asked so, the numeric solver
+  /// keeps to the seed's arm configuration (solve_ik_near).
   static IkOptions exact();
+  static constexpr double kExact = 1e-9;
+  static bool is_exact(const IkOptions& options);
 
  private:
   const Kinematics* kinematics_;
