@@ -65,7 +65,8 @@ std::vector<ShapeSample> shapes_of(const std::vector<Geometry>& geometry, std::v
   return shapes;
 }
 
-std::vector<ShapeSample> shapes_of(const std::vector<scene::ShapeDescription>& described) {
+std::vector<ShapeSample> shapes_of(const std::vector<scene::ShapeDescription>& described,
+                                   std::vector<MeshSample>& meshes) {
   std::vector<ShapeSample> shapes;
   for (const scene::ShapeDescription& d : described) {
     ShapeSample s;
@@ -74,7 +75,13 @@ std::vector<ShapeSample> shapes_of(const std::vector<scene::ShapeDescription>& d
       case scene::ShapeDescription::Type::box: s.type = ShapeSample::Type::box; s.size = {d.size.x(), d.size.y(), d.size.z()}; break;
       case scene::ShapeDescription::Type::cylinder: s.type = ShapeSample::Type::cylinder; s.size = {d.radius, d.radius, d.length}; break;
       case scene::ShapeDescription::Type::sphere: s.type = ShapeSample::Type::sphere; s.size = {d.radius, d.radius, d.radius}; break;
+      case scene::ShapeDescription::Type::mesh:
+        s.type = ShapeSample::Type::mesh;
+        s.size = {d.mesh_scale.x(), d.mesh_scale.y(), d.mesh_scale.z()};
+        s.mesh = mesh_index(d.mesh_file_resolved, meshes);
+        break;
     }
+    if (d.type == scene::ShapeDescription::Type::mesh && s.mesh < 0) continue;
     shapes.push_back(s);
   }
   return shapes;
@@ -153,7 +160,7 @@ Recorder::Recorder(scene::SceneCell& scene, int every)
     BodyTrack b;
     b.name = e.name;
     b.kind = "obstacle";
-    b.shapes = shapes_of(e.obstacle.shapes);
+    b.shapes = shapes_of(e.obstacle.shapes, recording_.meshes);
     const scene::Placement& at = e.obstacle.pose;
     const bool on_world = at.parent.empty() || at.parent == "world";
     b.poses.push_back(sample_of(on_world ? at.pose : world.frames().world_pose(world.frames().id(at.parent)) * at.pose));

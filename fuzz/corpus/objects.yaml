@@ -37,9 +37,10 @@ fixtures:
       - {box: [1, 1, 0.05]}
       - cylinder: {radius: 0.05, length: 0.7}
         xyz: [0.4, 0.4, -0.35]
+      - {mesh: {file: ../models/fixtures/stand.stl, scale: 0.5}, xyz: [0, 0, 0.025]}
 obstacles:
   - name: ball
-    shapes: [{sphere: {radius: 0.3}}]
+    shapes: [{sphere: {radius: 0.3}}, {mesh: {file: rock.dae, scale: [1, 2, 3]}, rpy: [0, 0, 1]}]
 frames:
   - {name: drop, parent: table, xyz: [0, 0, 0.5]}
 control: {cycle: 0.004, following_error_limit: 0.05}

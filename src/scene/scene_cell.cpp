@@ -62,6 +62,33 @@ std::optional<ObjectDescription> workpiece_of(const WorkpieceDescription& w, Pro
   return std::nullopt;
 }
 
+// The tool's body: its box from the mount face, or its mesh in its base frame, weighed as a
+// uniform box of the mesh's bounds (the mesh need not be closed). False with a problem at the
+// mesh's `file` when it cannot be used.
+bool tool_body(const GripperDescription& g, GripperSpec& spec, Problems& problems) {
+  if (g.mesh_file.empty()) {
+    spec.mass = MassProperties::solid_box(g.mass, g.size);
+    spec.mass.p_BCom = Eigen::Vector3d(0, 0, g.size.z() / 2);
+    spec.geometry = {Geometry{Box{g.size}, Pose::from_translation(0, 0, g.size.z() / 2)}};
+    return true;
+  }
+  const Mesh mesh{g.mesh_file_resolved, g.mesh_scale};
+  try {
+    const auto [lo, hi] = load_mesh(mesh).bounds();
+    spec.mass = MassProperties::solid_box(g.mass, hi - lo);
+    spec.mass.p_BCom = 0.5 * (lo + hi);
+  } catch (const MeshFileError& e) {
+    problems.add(g.mesh_where, internal::cat("gripper '", g.name, "': mesh '", g.mesh_file, "' (tried '", e.path(),
+                                             "'): ", e.reason()));
+    return false;
+  } catch (const Error& e) {
+    problems.add(g.mesh_where, internal::cat("gripper '", g.name, "': ", e.what()));
+    return false;
+  }
+  spec.geometry = {Geometry{mesh, Pose::identity()}};
+  return true;
+}
+
 // Declared grips: frames of the piece, and its grip sites tried first (the only ones without
 // the derived).
 void add_grips(ObjectDescription& d, const WorkpieceDescription& w) {
@@ -154,9 +181,7 @@ void SceneCell::Builder::add_gripper(const GripperDescription& g) {
     spec.name = g.name;
     spec.kind = g.kind == GripperKindName::vacuum ? GripperKind::Vacuum : GripperKind::ParallelJaw;
     spec.X_BT = g.tcp;
-    spec.mass = MassProperties::solid_box(g.mass, g.size);
-    spec.mass.p_BCom = Eigen::Vector3d(0, 0, g.size.z() / 2);
-    spec.geometry = {Geometry{Box{g.size}, Pose::from_translation(0, 0, g.size.z() / 2)}};
+    if (!tool_body(g, spec, problems)) return;
     spec.grip_force = g.grip_force;
     spec.max_payload = g.max_payload;
     spec.stroke = g.stroke;
@@ -227,7 +252,7 @@ void SceneCell::Builder::hold(PhysicalObject& object, const WorkpieceDescription
 void SceneCell::Builder::add_static(const FixtureDescription& f, SceneObjectRole role) {
   order.add(f.name, is_world(f.pose.parent) ? "" : owner_of(f.pose.parent), f.pose.where, [this, f, role] {
     const auto parent = resolve(f.pose.parent, f.pose.where);
-    if (!parent) return;
+    if (!parent || !detail::check_meshes(f, problems)) return;
     ObjectDescription d = detail::static_object(f);
     cell.objects_.push_back({&cell.world_.add_object(std::move(d), *parent, f.pose.pose), role});
   });

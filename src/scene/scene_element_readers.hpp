@@ -7,6 +7,7 @@
 #include "scene/yaml_reader.hpp"
 
 #include <cstddef>
+#include <optional>
 #include <string>
 
 namespace centric::scene::detail {
@@ -19,6 +20,15 @@ struct ElementContext {
 
 /// `path` as written in the scene file: absolute, or relative to `directory` (empty: as it is).
 std::string resolve_relative_to(const std::string& directory, const std::string& path);
+
+/// `mesh: {file, scale}` of `m` as read: the file as written and resolved relative to the
+/// scene's folder, the scale per axis, where `file` is. Nullopt when `mesh` is no map (reported).
+struct MeshKeys {
+  std::string file, resolved;
+  Eigen::Vector3d scale{1, 1, 1};
+  SourceLocation where;
+};
+std::optional<MeshKeys> read_mesh_keys(ElementContext& c, const MapReader& m);
 
 RobotDescription read_robot(ElementContext& c, const YAML::Node& node, std::size_t index);
 GripperDescription read_gripper(ElementContext& c, const YAML::Node& node, std::size_t index);

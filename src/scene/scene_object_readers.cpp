@@ -5,9 +5,31 @@
 
 #include "internal/concat.hpp"
 
+#include <optional>
+
 namespace centric::scene::detail {
 
 using internal::cat;
+
+// The file relative to the scene's; scale one factor or one per axis.
+std::optional<MeshKeys> read_mesh_keys(ElementContext& c, const MapReader& m) {
+  Diagnostics& d = m.diagnostics();
+  const MapReader k(d, *m.find("mesh"), m.value_where("mesh"), cat("'mesh' of ", m.what()), {"file", "scale"});
+  if (!k.is_map()) return std::nullopt;
+  MeshKeys out;
+  out.where = k.value_where("file");
+  if (k.require("file")) out.file = k.string("file").value_or("");
+  if (out.file.empty() && k.has("file")) d.error(out.where, cat("'file' of ", k.what(), " must not be empty"));
+  out.resolved = resolve_relative_to(c.scene_directory, out.file);
+  if (const YAML::Node* scale = k.find("scale")) {
+    if (scale->IsScalar()) {
+      if (auto f = k.number("scale", Range::positive)) out.scale = Eigen::Vector3d::Constant(*f);
+    } else {
+      out.scale = k.vector3("scale", Range::positive).value_or(out.scale);
+    }
+  }
+  return out;
+}
 
 namespace {
 
@@ -36,18 +58,19 @@ std::vector<ObjectFrameDescription> read_object_frames(const MapReader& object, 
   return frames;
 }
 
-// box: [sx, sy, sz] | cylinder: {radius, length} | sphere: {radius}, plus the shape's pose.
-ShapeDescription read_shape(const MapReader& object, const YAML::Node& node, std::size_t index) {
+// box: [sx, sy, sz] | cylinder: {radius, length} | sphere: {radius} | mesh: {file, scale}, plus
+// the shape's pose.
+ShapeDescription read_shape(ElementContext& context, const MapReader& object, const YAML::Node& node, std::size_t index) {
   Diagnostics& d = object.diagnostics();
   ShapeDescription s;
   s.where = d.at(node);
   const MapReader m(d, node, s.where, cat("shape at index ", std::to_string(index), " of ", object.what()),
-                    {"box", "cylinder", "sphere", kPoseKeys[0], kPoseKeys[1], kPoseKeys[2]});
+                    {"box", "cylinder", "sphere", "mesh", kPoseKeys[0], kPoseKeys[1], kPoseKeys[2]});
   if (!m.is_map()) return s;
-  const int kinds = int{m.has("box")} + int{m.has("cylinder")} + int{m.has("sphere")};
+  const int kinds = int{m.has("box")} + int{m.has("cylinder")} + int{m.has("sphere")} + int{m.has("mesh")};
   if (kinds != 1) {
     d.error(m.where(), cat(m.what(), kinds == 0 ? " has no shape" : " has more than one shape",
-                           " (give exactly one of: box, cylinder, sphere)"));
+                           " (give exactly one of: box, cylinder, sphere, mesh)"));
   }
   if (m.has("box")) {
     s.type = ShapeDescription::Type::box;
@@ -62,27 +85,26 @@ ShapeDescription read_shape(const MapReader& object, const YAML::Node& node, std
     s.type = ShapeDescription::Type::sphere;
     const MapReader c(d, *m.find("sphere"), m.value_where("sphere"), cat("'sphere' of ", m.what()), {"radius"});
     if (c.require("radius")) s.radius = c.number("radius", Range::positive).value_or(s.radius);
+  } else if (m.has("mesh")) {
+    s.type = ShapeDescription::Type::mesh;
+    if (auto k = read_mesh_keys(context, m)) {
+      s.mesh_file = k->file;
+      s.mesh_file_resolved = k->resolved;
+      s.mesh_scale = k->scale;
+      s.mesh_where = k->where;
+    }
   }
   s.pose = read_pose_keys(m);
   return s;
 }
 
-// `mesh: {file, scale}`: the file relative to the scene's; scale one factor or one per axis.
 void read_workpiece_mesh(ElementContext& c, const MapReader& m, WorkpieceDescription& w) {
-  Diagnostics& d = m.diagnostics();
   w.shape = WorkpieceDescription::Shape::mesh;
-  const MapReader k(d, *m.find("mesh"), m.value_where("mesh"), cat("'mesh' of ", m.what()), {"file", "scale"});
-  if (!k.is_map()) return;
-  w.mesh_where = k.value_where("file");
-  if (k.require("file")) w.mesh_file = k.string("file").value_or("");
-  if (w.mesh_file.empty() && k.has("file")) d.error(w.mesh_where, cat("'file' of ", k.what(), " must not be empty"));
-  w.mesh_file_resolved = resolve_relative_to(c.scene_directory, w.mesh_file);
-  if (const YAML::Node* scale = k.find("scale")) {
-    if (scale->IsScalar()) {
-      if (auto s = k.number("scale", Range::positive)) w.mesh_scale = Eigen::Vector3d::Constant(*s);
-    } else {
-      w.mesh_scale = k.vector3("scale", Range::positive).value_or(w.mesh_scale);
-    }
+  if (auto k = read_mesh_keys(c, m)) {
+    w.mesh_file = k->file;
+    w.mesh_file_resolved = k->resolved;
+    w.mesh_scale = k->scale;
+    w.mesh_where = k->where;
   }
 }
 
@@ -172,7 +194,7 @@ FixtureDescription read_fixture(ElementContext& c, const YAML::Node& node, std::
   else
     f.pose.where = f.where;
   if (const auto shapes = m.list("shapes")) {
-    for (std::size_t i = 0; i < shapes->size(); ++i) f.shapes.push_back(read_shape(m, (*shapes)[i], i));
+    for (std::size_t i = 0; i < shapes->size(); ++i) f.shapes.push_back(read_shape(c, m, (*shapes)[i], i));
   }
   NameRegistry local("frame", cat(" in ", m.what()), {"base"}, "the object's base frame");
   f.frames = read_object_frames(m, local);

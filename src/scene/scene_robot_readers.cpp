@@ -107,7 +107,7 @@ GripperDescription read_gripper(ElementContext& c, const YAML::Node& node, std::
   GripperDescription g;
   g.where = c.diagnostics.at(node);
   const MapReader m(c.diagnostics, node, g.where, element_label(node, "gripper", index),
-                    {"name", "kind", "mount", "mount_pose", "tcp", "mass", "size", "max_payload", "grip_force",
+                    {"name", "kind", "mount", "mount_pose", "tcp", "mass", "size", "mesh", "max_payload", "grip_force",
                      "stroke", "actuation_time"});
   if (!m.is_map()) return g;
   read_and_register_name(m, c.names, g.name);
@@ -126,7 +126,18 @@ GripperDescription read_gripper(ElementContext& c, const YAML::Node& node, std::
   g.mount_pose = read_pose(m, "mount_pose").value_or(g.mount_pose);
   g.tcp = read_pose(m, "tcp").value_or(g.tcp);
   g.mass = m.number("mass", Range::positive).value_or(g.mass);
-  g.size = m.vector3("size", Range::positive).value_or(g.size);
+  // The body: a box of `size`, or a mesh file in the gripper's base frame (one, not both).
+  if (m.exclusive("size", "mesh")) {
+    g.size = m.vector3("size", Range::positive).value_or(g.size);
+    if (m.has("mesh")) {
+      if (auto k = read_mesh_keys(c, m)) {
+        g.mesh_file = k->file;
+        g.mesh_file_resolved = k->resolved;
+        g.mesh_scale = k->scale;
+        g.mesh_where = k->where;
+      }
+    }
+  }
   g.max_payload = m.number("max_payload", Range::non_negative).value_or(g.max_payload);
   g.grip_force = m.number("grip_force", Range::non_negative).value_or(g.grip_force);
   g.stroke = m.number("stroke", Range::non_negative).value_or(g.stroke);

@@ -66,6 +66,7 @@ std::vector<Timeline::Event> Timeline::check(const SceneDescription& scene, cons
     std::optional<FrameId> parent = world.frames().world();
     if (e->kind == TimelineEvent::Kind::add_obstacle) {
       parent = parent_of(e->obstacle.pose);
+      if (!check_meshes(e->obstacle, problems)) parent.reset();
       present.insert(e->name);
     } else {
       if (!present.count(e->name)) {

@@ -1,5 +1,8 @@
 #include "scene/static_object.hpp"
 
+#include "centric/world/triangle_mesh.hpp"
+#include "internal/concat.hpp"
+
 namespace centric::scene::detail {
 
 namespace {
@@ -9,6 +12,7 @@ Shape shape_of(const ShapeDescription& s) {
     case ShapeDescription::Type::box: return Box{s.size};
     case ShapeDescription::Type::cylinder: return Cylinder{s.radius, s.length};
     case ShapeDescription::Type::sphere: return Sphere{s.radius};
+    case ShapeDescription::Type::mesh: return Mesh{s.mesh_file_resolved, s.mesh_scale};
   }
   return Box{s.size};
 }
@@ -22,6 +26,24 @@ ObjectDescription static_object(const FixtureDescription& f) {
   for (const auto& s : f.shapes) d.geometry.push_back({shape_of(s), s.pose});
   for (const auto& fr : f.frames) d.frames.emplace_back(fr.name, fr.pose, fr.parent == "base" ? std::string() : fr.parent);
   return d;
+}
+
+bool check_meshes(const FixtureDescription& f, Problems& problems) {
+  bool ok = true;
+  for (const ShapeDescription& s : f.shapes) {
+    if (s.type != ShapeDescription::Type::mesh) continue;
+    try {
+      load_mesh(Mesh{s.mesh_file_resolved, s.mesh_scale});
+    } catch (const MeshFileError& e) {
+      problems.add(s.mesh_where, internal::cat(f.obstacle ? "obstacle '" : "fixture '", f.name, "': mesh '",
+                                               s.mesh_file, "' (tried '", e.path(), "'): ", e.reason()));
+      ok = false;
+    } catch (const Error& e) {
+      problems.add(s.mesh_where, internal::cat(f.obstacle ? "obstacle '" : "fixture '", f.name, "': ", e.what()));
+      ok = false;
+    }
+  }
+  return ok;
 }
 
 }  // namespace centric::scene::detail

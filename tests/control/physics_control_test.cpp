@@ -251,6 +251,34 @@ TEST(PhysicsControl, MeshPartsStandOnThePlateWhereTheProgramPutThem) {
   EXPECT_EQ(I[2], m.I_Com(2, 2));
 }
 
+// The stand is a mesh: a static mesh geom that touches (MuJoCo collides it as its hull, the
+// frustum itself), and the boxes set on it rest where the program put them.
+TEST(PhysicsControl, BoxesRestOnAMeshStandWhereTheProgramPutThem) {
+  PhysicsCell cell(scene::load_scene(kScenes + "mesh_fixture.yaml"));
+  ASSERT_EQ(cell.run(), CommandStatus::succeeded) << cell.reason;
+  const FrameGraph& f = cell.scene->world().frames();
+  const auto judge = [&](const char* when) {
+    for (int i = 1; i <= 2; ++i) {
+      const std::string box = "box" + std::to_string(i);
+      const PhysicalObject& o = cell.scene->world().object(box);
+      const Pose claimed = f.world_pose(f.id("stand/place" + std::to_string(i))) * f.lookup(f.id(box + "/bottom"), o.base());
+      const Pose actual = cell.physics->physics_pose(o);
+      EXPECT_LE(translation_distance(actual, claimed), 5e-3) << box << " " << when;
+      EXPECT_LE(angular_distance(actual, claimed), kTwoDegrees) << box << " " << when;
+      EXPECT_LE(cell.object(box).position_error, 5e-3) << box << " " << when;
+      EXPECT_EQ(cell.object(box).placements, 1) << box;
+    }
+  };
+  judge("at the end of the task");
+  cell.settle(2.0);
+  judge("2 s later");
+  EXPECT_TRUE(cell.physics->report().failures.empty()) << cell.physics->report().failures.front();
+  const std::string& xml = cell.physics->model_xml();
+  EXPECT_THAT(xml, HasSubstr("<mesh name=\"mesh0\" vertex=\""));
+  EXPECT_THAT(xml, HasSubstr("<geom name=\"stand#0\" type=\"mesh\" mesh=\"mesh0\" pos=\"0.75 0.3"));
+  EXPECT_THAT(xml, HasSubstr("<flag multiccd=\"enable\"/>"));  // a box on a mesh rests on a face
+}
+
 TEST(PhysicsControl, PieceKnockedByACarriedBoxIsReportedAndTheWorldModelHasItWhereItLies) {
   // A light, tall box3 in the way of box1's line, the collision guard off: box1 sweeps through
   // its top half.

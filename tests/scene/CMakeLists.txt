@@ -6,3 +6,6 @@ target_compile_definitions(cans_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOUR
 centric_test(mesh_part_tests ${CMAKE_CURRENT_SOURCE_DIR}/mesh_part_test.cpp)
 target_link_libraries(mesh_part_tests PRIVATE GTest::gmock)
 target_compile_definitions(mesh_part_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+centric_test(mesh_fixture_tests ${CMAKE_CURRENT_SOURCE_DIR}/mesh_fixture_test.cpp)
+target_link_libraries(mesh_fixture_tests PRIVATE GTest::gmock)
+target_compile_definitions(mesh_fixture_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

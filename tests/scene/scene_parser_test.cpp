@@ -431,7 +431,7 @@ TEST(SceneParserErrors, UnknownKeysAtTheTopAndInNestedMappings) {
                         "motion, via, offset, speed, with)"));
   EXPECT_THAT(errors_of("fixtures:\n  - name: t\n    shapes:\n      - {box: [1, 1, 1], xyz: [0, 0, 0], colour: red}\n"),
               HasSubstr("t.yaml:4:42: error: unknown key 'colour' in shape at index 0 of fixture 't' "
-                        "(expected one of: box, cylinder, sphere, xyz, rpy, rpy_deg)"));
+                        "(expected one of: box, cylinder, sphere, mesh, xyz, rpy, rpy_deg)"));
 }
 
 TEST(SceneParserErrors, RepeatedKeyIsAnError) {
@@ -805,8 +805,61 @@ TEST(SceneParserErrors, ShapeNeedsExactlyOneKind) {
       "fixtures:\n  - name: t\n    shapes:\n      - {xyz: [0, 0, 1]}\n"
       "      - {box: [1, 1, 1], sphere: {radius: 1}}\n");
   EXPECT_THAT(e, HasSubstr("t.yaml:4:9: error: shape at index 0 of fixture 't' has no shape (give exactly one of: box, "
-                           "cylinder, sphere)"));
+                           "cylinder, sphere, mesh)"));
   EXPECT_THAT(e, HasSubstr("t.yaml:5:9: error: shape at index 1 of fixture 't' has more than one shape"));
+}
+
+TEST(SceneParser, AFixtureOrObstacleShapeMayBeAMeshFileRelativeToTheScene) {
+  const SceneDescription d = parse_scene(
+      "fixtures:\n  - name: stand\n    shapes:\n      - {mesh: {file: parts/stand.stl}, xyz: [0, 0, 0.1]}\n"
+      "obstacles:\n  - name: rock\n    shapes:\n      - mesh: {file: /abs/rock.obj, scale: [0.001, 0.002, 0.003]}\n"
+      "      - {mesh: {file: rock.dae, scale: 0.5}}\n",
+      "cells/t.yaml");
+  ASSERT_EQ(d.fixtures.size(), 2u);
+  const ShapeDescription& stand = d.fixtures[0].shapes.at(0);
+  EXPECT_EQ(stand.type, ShapeDescription::Type::mesh);
+  EXPECT_EQ(stand.mesh_file, "parts/stand.stl");
+  EXPECT_EQ(stand.mesh_file_resolved, "cells/parts/stand.stl");
+  EXPECT_EQ(stand.mesh_scale, Eigen::Vector3d::Ones());
+  EXPECT_EQ(stand.mesh_where.line, 4);
+  EXPECT_EQ(stand.mesh_where.column, 23);
+  EXPECT_EQ(stand.pose.translation().z(), 0.1);
+  const ShapeDescription& rock = d.fixtures[1].shapes.at(0);
+  EXPECT_EQ(rock.mesh_file_resolved, "/abs/rock.obj");
+  EXPECT_EQ(rock.mesh_scale, Eigen::Vector3d(0.001, 0.002, 0.003));
+  EXPECT_EQ(d.fixtures[1].shapes.at(1).mesh_scale, Eigen::Vector3d::Constant(0.5));
+}
+
+TEST(SceneParserErrors, AGripperHasASizeOrAMeshNotBoth) {
+  EXPECT_THAT(errors_of("grippers:\n  - {name: g, mount: world, size: [1, 1, 1], mesh: {file: g.stl}}\n"),
+              HasSubstr("error: gripper 'g' has both 'size' and 'mesh' (give one)"));
+  EXPECT_THAT(errors_of("grippers:\n  - {name: g, mount: world, mesh: {file: g.stl, scale: -2}}\n"),
+              HasSubstr("t.yaml:2:56: error: 'scale' of 'mesh' of gripper 'g' must be > 0, got -2"));
+  const SceneDescription d =
+      parse_scene("grippers:\n  - {name: g, mount: world, mesh: {file: tools/g.stl, scale: 0.001}}\n", "c/t.yaml");
+  EXPECT_EQ(d.grippers.at(0).mesh_file_resolved, "c/tools/g.stl");
+  EXPECT_EQ(d.grippers.at(0).mesh_scale, Eigen::Vector3d::Constant(0.001));
+  EXPECT_EQ(d.grippers.at(0).mesh_where.column, 42);
+}
+
+TEST(SceneParserErrors, AMeshShapesKeysAreCheckedWithTheirPositions) {
+  const std::string head = "fixtures:\n  - name: t\n    shapes:\n";
+  EXPECT_THAT(errors_of(head + "      - {mesh: {scale: 2}}\n"),
+              HasSubstr("t.yaml:4:16: error: 'mesh' of shape at index 0 of fixture 't' has no 'file'"));
+  EXPECT_THAT(errors_of(head + "      - {mesh: {file: ''}}\n"),
+              HasSubstr("t.yaml:4:23: error: 'file' of 'mesh' of shape at index 0 of fixture 't' must not be empty"));
+  EXPECT_THAT(errors_of(head + "      - {mesh: {file: s.stl, scale: 0}}\n"),
+              HasSubstr("t.yaml:4:37: error: 'scale' of 'mesh' of shape at index 0 of fixture 't' must be > 0, got 0"));
+  EXPECT_THAT(errors_of(head + "      - {mesh: {file: s.stl, scale: [1, 2]}}\n"),
+              HasSubstr("t.yaml:4:37: error: 'scale' of 'mesh' of shape at index 0 of fixture 't' must be a list of 3 "
+                        "numbers, got a list of 2"));
+  EXPECT_THAT(errors_of(head + "      - {mesh: {file: s.stl, units: mm}}\n"),
+              HasSubstr("t.yaml:4:30: error: unknown key 'units' in 'mesh' of shape at index 0 of fixture 't' "
+                        "(expected one of: file, scale)"));
+  EXPECT_THAT(errors_of(head + "      - {mesh: s.stl}\n"),
+              HasSubstr("t.yaml:4:16: error: 'mesh' of shape at index 0 of fixture 't' must be a mapping, got 's.stl'"));
+  EXPECT_THAT(errors_of(head + "      - {box: [1, 1, 1], mesh: {file: s.stl}}\n"),
+              HasSubstr("t.yaml:4:9: error: shape at index 0 of fixture 't' has more than one shape"));
 }
 
 TEST(SceneParserErrors, GripAndReleaseNeedAnObjectOrAGripper) {

@@ -67,6 +67,10 @@ struct GripperDescription {
   Pose tcp = Pose::from_translation(0, 0, 0.1);  // X_base,tcp
   double mass = 0.5;                                // [kg]
   Eigen::Vector3d size{0.08, 0.08, 0.1};            // tool body, a box from the mount face [m]
+  std::string mesh_file;                // `mesh: {file}`, the body instead of the box; empty: none
+  std::string mesh_file_resolved;       // absolute or relative to the working directory
+  Eigen::Vector3d mesh_scale{1, 1, 1};  // per axis, applied about the file's origin
+  SourceLocation mesh_where;            // of `file`
   double max_payload = 10.0;                        // [kg]
   double grip_force = 200.0;                        // [N]
   double stroke = 0.0;                              // parallel jaw opening [m]
@@ -76,9 +80,13 @@ struct GripperDescription {
 
 /// A shape of a fixture or obstacle, placed in its base frame.
 struct ShapeDescription {
-  enum class Type { box, cylinder, sphere } type = Type::box;
+  enum class Type { box, cylinder, sphere, mesh } type = Type::box;
   Eigen::Vector3d size{1, 1, 1};  // box: full edge lengths
   double radius = 0.5, length = 1.0;
+  std::string mesh_file;                // `mesh: {file}` as written (relative to the scene file)
+  std::string mesh_file_resolved;       // absolute or relative to the working directory
+  Eigen::Vector3d mesh_scale{1, 1, 1};  // per axis, applied about the file's origin
+  SourceLocation mesh_where;            // of `file`
   Pose pose;  // X_base,shape
   SourceLocation where;
 };

@@ -20,9 +20,10 @@ using internal::cat;
 /// touch each other.
 enum class Contact { none, full };
 
-/// One MJCF geom of a primitive shape, or nothing for a mesh (a workpiece's is resting_mesh's;
-/// the physics model goes without the meshes of robots, tools and fixtures) or a shape without
-/// volume. Geoms that touch are named "<object>#<index>", so that a contact names its objects.
+/// One MJCF geom of a primitive shape, or nothing for a mesh (a workpiece's is resting_mesh's,
+/// a fixture's static_mesh's; the physics model goes without the meshes of robots and tools) or
+/// a shape without volume. Geoms that touch are named "<object>#<index>", so that a contact
+/// names its objects.
 std::string geom(const Geometry& g, Contact contact, double density, const std::string& name = {}) {
   std::string type, size;
   // Meshes first: their volume would read the file, for a geom that is not written.
@@ -136,6 +137,9 @@ struct ModelWriter {
   double floor = 0.0;
   std::size_t touching = 0;  // the pieces' geoms with contacts
   MeshAssets meshes;
+  // A fixture has a mesh: MuJoCo 2.2.2 collides a box with it at one general convex contact
+  // point, on which the box rocks; multi-point convex collision gives it a face's worth.
+  bool multiccd = false;
 
   // Grippers by the robot they hang from (their base's parent object is the robot).
   void name_grippers() {
@@ -228,8 +232,14 @@ struct ModelWriter {
     for (const Geometry& geo : o.geometry()) {
       Geometry placed = geo;
       placed.X_BG = X_WB * geo.X_BG;
+      const std::string name = cat(o.name(), "#", std::to_string(k++));
+      if (std::holds_alternative<Mesh>(placed.shape)) {
+        statics << static_mesh(placed, meshes, name, floor);
+        multiccd = true;
+        continue;
+      }
       placed = support_slab(placed);
-      statics << geom(placed, Contact::full, -1.0, cat(o.name(), "#", std::to_string(k++)));
+      statics << geom(placed, Contact::full, -1.0, name);
       floor = std::min(floor, lowest_point(Pose::identity(), placed));
     }
   }
@@ -240,7 +250,8 @@ struct ModelWriter {
     std::ostringstream xml;
     xml << "<mujoco model=\"centric\">\n"
         << "<compiler angle=\"radian\" inertiafromgeom=\"auto\" boundmass=\"0.001\" boundinertia=\"1e-06\"/>\n"
-        << "<option timestep=\"" << num(options.timestep) << "\" gravity=\"0 0 -9.81\" integrator=\"Euler\"/>\n"
+        << "<option timestep=\"" << num(options.timestep) << "\" gravity=\"0 0 -9.81\" integrator=\"Euler\">"
+        << (multiccd ? "<flag multiccd=\"enable\"/>" : "") << "</option>\n"
         << "<size nconmax=\"" << contacts << "\" njmax=\"" << 4 * contacts + 12 * grippers.size() << "\"/>\n"
         << "<default><geom friction=\"" << num(kFriction) << " 0.005 0.0001\" solref=\"0.004 1\"/>"
         << "<equality solref=\"0.02 1\"/></default>\n"

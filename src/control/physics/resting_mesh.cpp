@@ -61,4 +61,10 @@ std::string resting_mesh(const Geometry& g, double density, MeshAssets& assets, 
   return out;
 }
 
+std::string static_mesh(const Geometry& g, MeshAssets& assets, const std::string& name, double& lowest) {
+  const MeshAssets::Asset& a = assets.of(std::get<Mesh>(g.shape));
+  for (const Eigen::Vector3d& c : a.corners) lowest = std::min(lowest, (g.X_BG * c).z());
+  return cat("<geom name=\"", xml_escaped(name), "\" type=\"mesh\" mesh=\"", a.name, "\"", placement(g.X_BG), "/>\n");
+}
+
 }  // namespace centric::physics_detail

@@ -47,4 +47,9 @@ double corner_sphere_radius(const Eigen::Vector3d& size);
 std::string resting_mesh(const Geometry& g, double density, MeshAssets& assets, const std::string& name,
                          std::size_t& touching);
 
+/// A fixture's mesh geometry `g` (placed in the world) as one mesh geom that touches, named
+/// `name`: MuJoCo collides it through its convex hull, the shape the collision world checks.
+/// `lowest` becomes the least of itself and the hull's lowest point [m].
+std::string static_mesh(const Geometry& g, MeshAssets& assets, const std::string& name, double& lowest);
+
 }  // namespace centric::physics_detail
