@@ -1,4 +1,5 @@
 grippers:
+  - {name: tool, mount: r, mass: 0.4, mesh: {file: ../models/fixtures/stand.stl, scale: [0.2, 0.2, 1]}}
   - {name: g, kind: parallel_jaw, mount: r, mount_pose: {rpy: [0, 0, 1]}, tcp: {xyz: [0, 0, 0.2]}, mass: 1, size: [0.1, 0.1, 0.1], max_payload: 5, grip_force: 100, stroke: 0.05, actuation_time: 0.2}
 workpieces:
   - name: box1

@@ -86,6 +86,21 @@ add_test(NAME app.replay_browser_mesh_part
 set_tests_properties(app.replay_browser_mesh_part PROPERTIES
   FIXTURES_REQUIRED mesh_part_replay SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# Boxes set onto a stand whose shape is a mesh (models/fixtures/stand.stl) by a cup whose body is
+# one, checked for collisions at every cycle (the stand and the cup as their meshes' hulls);
+# under physics in the loop below.
+add_test(NAME app.cli_run_mesh_fixture
+         COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/mesh_fixture.yaml --collisions --collision-every 1
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_mesh_fixture)
+set_tests_properties(app.cli_run_mesh_fixture PROPERTIES PASS_REGULAR_EXPRESSION "succeeded: 2 step\\(s\\) by ur10e"
+                     FIXTURES_SETUP mesh_fixture_replay)
+# Its replay draws the stand and the cup as their meshes: 13 bodies (ur10e's chain of 8, the cup,
+# 2 boxes, the table and the stand).
+add_test(NAME app.replay_browser_mesh_fixture
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_replay.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_mesh_fixture/replay.html 13)
+set_tests_properties(app.replay_browser_mesh_fixture PROPERTIES
+  FIXTURES_REQUIRED mesh_fixture_replay SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # Issue 8's scene as a user runs it: the stacking task around a wall, checked at every cycle.
 add_test(NAME app.cli_run_obstacle
          COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/obstacle.yaml --collisions --collision-every 1
@@ -116,7 +131,7 @@ set_tests_properties(app.cli_run_stacking_physics PROPERTIES PASS_REGULAR_EXPRES
 # The paper's variations and the other shipped cells under physics: the same task files, and
 # physics finds every piece where the program put it (the command fails otherwise).
 foreach(cell variations/base variations/moved variations/resized variations/heavy variations/two-robots
-        load_sharing obstacle runtime_obstacle crossing cans mesh_part)
+        load_sharing obstacle runtime_obstacle crossing cans mesh_part mesh_fixture)
   string(REPLACE "/" "_" test_name ${cell})
   add_test(NAME app.cli_run_physics_${test_name}
            COMMAND centric_cli run ${PROJECT_SOURCE_DIR}/scenes/${cell}.yaml --physics --quiet
