@@ -15,6 +15,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -93,6 +94,28 @@ TEST(MeshFixtureScene, ABoxPushedIntoTheStandCollidesAtTheDepthItIsIn) {
     ASSERT_TRUE(closest.has_value());
     EXPECT_NEAR(closest->distance, depth, 1e-6) << closest->describe();
     EXPECT_EQ(cw.collisions().size(), depth < 0.0 ? 1u : 0u) << dz;
+  }
+}
+
+// The stand's +x side slopes from x = 0.16 at its foot to 0.12 at its top: a 40 mm cube turned
+// flush with it and pushed 3 mm in along its normal is 3 mm deep.
+TEST(MeshFixtureScene, ACubeFlushWithTheSlopingSidePushedInIsAsDeepAsItWasPushed) {
+  ObjectDescription stand;
+  stand.name = "stand";
+  stand.kind = ObjectKind::Fixture;
+  stand.geometry = {Geometry{Mesh{kStand}, Pose::identity()}};
+  const Eigen::Vector3d n = Eigen::Vector3d(0.1, 0, 0.04).normalized();  // outward
+  const double pitch = -std::atan2(n.z(), n.x());                         // the cube's x along n
+  for (const double pushed : {0.0, 0.003}) {
+    World world;
+    world.add_object(stand, Pose::identity());
+    const Eigen::Vector3d at = Eigen::Vector3d(0.14, 0, 0.05) + (0.02 - pushed) * n;
+    world.add_object(Workpiece::box("cube", {0.04, 0.04, 0.04}, 1.0),
+                     Pose::from_xyz_rpy(at.x(), at.y(), at.z(), 0, pitch, 0));
+    CollisionWorld cw(world, {});
+    const auto closest = cw.min_distance();
+    ASSERT_TRUE(closest.has_value());
+    EXPECT_NEAR(closest->distance, -pushed, 1e-5) << closest->describe();
   }
 }
 
