@@ -1,4 +1,5 @@
 grippers:
+  - {name: tool, mount: r, mass: 0.4, mesh: {file: ../models/fixtures/stand.stl, scale: [0.2, 0.2, 1]}}
   - {name: g, kind: parallel_jaw, mount: r, mount_pose: {rpy: [0, 0, 1]}, tcp: {xyz: [0, 0, 0.2]}, mass: 1, size: [0.1, 0.1, 0.1], max_payload: 5, grip_force: 100, stroke: 0.05, actuation_time: 0.2}
 workpieces:
   - name: box1
@@ -37,9 +38,10 @@ fixtures:
       - {box: [1, 1, 0.05]}
       - cylinder: {radius: 0.05, length: 0.7}
         xyz: [0.4, 0.4, -0.35]
+      - {mesh: {file: ../models/fixtures/stand.stl, scale: 0.5}, xyz: [0, 0, 0.025]}
 obstacles:
   - name: ball
-    shapes: [{sphere: {radius: 0.3}}]
+    shapes: [{sphere: {radius: 0.3}}, {mesh: {file: rock.dae, scale: [1, 2, 3]}, rpy: [0, 0, 1]}]
 frames:
   - {name: drop, parent: table, xyz: [0, 0, 0.5]}
 control: {cycle: 0.004, following_error_limit: 0.05}
