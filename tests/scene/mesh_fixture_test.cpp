@@ -11,6 +11,7 @@
 #include "centric/world/workpiece.hpp"
 #include "centric/world/world.hpp"
 #include "support/every_cycle.hpp"
+#include "support/scene_build_errors.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -27,16 +28,7 @@ using ::testing::HasSubstr;
 const std::string kScene = std::string(CENTRIC_SOURCE_DIR) + "/scenes/mesh_fixture.yaml";
 const std::string kStand = std::string(CENTRIC_SOURCE_DIR) + "/models/fixtures/stand.stl";
 
-/// What building the cell of `text` (parsed as "t.yaml") reports.
-std::string build_errors_of(const std::string& text) {
-  try {
-    SceneCell cell(parse_scene(text, "t.yaml"));
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "built without error:\n" << text;
-  return {};
-}
+using test::build_errors_of;
 
 TEST(MeshFixtureScene, ReadsTheStandsMeshRelativeToTheSceneFile) {
   const SceneDescription d = load_scene(kScene);

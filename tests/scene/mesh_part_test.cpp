@@ -9,6 +9,7 @@
 #include "centric/scene/scene_parser.hpp"
 #include "centric/world/workpiece.hpp"
 #include "support/every_cycle.hpp"
+#include "support/scene_build_errors.hpp"
 #include "support/scene_errors.hpp"
 
 #include <gmock/gmock.h>
@@ -34,16 +35,7 @@ void run(SceneCell& scene, Task& task) {
   scene.control().wait_idle();
 }
 
-/// What building the cell of `text` (parsed as "t.yaml") reports.
-std::string build_errors_of(const std::string& text) {
-  try {
-    SceneCell cell(parse_scene(text, "t.yaml"));
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "built without error:\n" << text;
-  return {};
-}
+using test::build_errors_of;
 
 TEST(MeshPartScene, ReadsItsMeshesRelativeToTheSceneFile) {
   const SceneDescription d = load_scene(kScene);
