@@ -77,8 +77,8 @@ std::vector<ShapeSample> shapes_of(const std::vector<scene::ShapeDescription>& d
       case scene::ShapeDescription::Type::sphere: s.type = ShapeSample::Type::sphere; s.size = {d.radius, d.radius, d.radius}; break;
       case scene::ShapeDescription::Type::mesh:
         s.type = ShapeSample::Type::mesh;
-        s.size = {d.mesh_scale.x(), d.mesh_scale.y(), d.mesh_scale.z()};
-        s.mesh = mesh_index(d.mesh_file_resolved, meshes);
+        s.size = {d.mesh.scale.x(), d.mesh.scale.y(), d.mesh.scale.z()};
+        s.mesh = mesh_index(d.mesh.resolved, meshes);
         break;
     }
     if (d.type == scene::ShapeDescription::Type::mesh && s.mesh < 0) continue;

@@ -52,12 +52,12 @@ std::optional<ObjectDescription> workpiece_of(const WorkpieceDescription& w, Pro
     case WorkpieceDescription::Shape::mesh: break;
   }
   try {
-    return Workpiece::mesh(w.name, Mesh{w.mesh_file_resolved, w.mesh_scale}, w.mass);
+    return Workpiece::mesh(w.name, Mesh{w.mesh.resolved, w.mesh.scale}, w.mass);
   } catch (const MeshFileError& e) {
-    problems.add(w.mesh_where, internal::cat("workpiece '", w.name, "': mesh '", w.mesh_file, "' (tried '", e.path(),
+    problems.add(w.mesh.where, internal::cat("workpiece '", w.name, "': mesh '", w.mesh.file, "' (tried '", e.path(),
                                              "'): ", e.reason()));
   } catch (const Error& e) {
-    problems.add(w.mesh_where, e.what());
+    problems.add(w.mesh.where, e.what());
   }
   return std::nullopt;
 }
@@ -66,23 +66,23 @@ std::optional<ObjectDescription> workpiece_of(const WorkpieceDescription& w, Pro
 // uniform box of the mesh's bounds (the mesh need not be closed). False with a problem at the
 // mesh's `file` when it cannot be used.
 bool tool_body(const GripperDescription& g, GripperSpec& spec, Problems& problems) {
-  if (g.mesh_file.empty()) {
+  if (g.mesh.file.empty()) {
     spec.mass = MassProperties::solid_box(g.mass, g.size);
     spec.mass.p_BCom = Eigen::Vector3d(0, 0, g.size.z() / 2);
     spec.geometry = {Geometry{Box{g.size}, Pose::from_translation(0, 0, g.size.z() / 2)}};
     return true;
   }
-  const Mesh mesh{g.mesh_file_resolved, g.mesh_scale};
+  const Mesh mesh{g.mesh.resolved, g.mesh.scale};
   try {
     const auto [lo, hi] = load_mesh(mesh).bounds();
     spec.mass = MassProperties::solid_box(g.mass, hi - lo);
     spec.mass.p_BCom = 0.5 * (lo + hi);
   } catch (const MeshFileError& e) {
-    problems.add(g.mesh_where, internal::cat("gripper '", g.name, "': mesh '", g.mesh_file, "' (tried '", e.path(),
+    problems.add(g.mesh.where, internal::cat("gripper '", g.name, "': mesh '", g.mesh.file, "' (tried '", e.path(),
                                              "'): ", e.reason()));
     return false;
   } catch (const Error& e) {
-    problems.add(g.mesh_where, internal::cat("gripper '", g.name, "': ", e.what()));
+    problems.add(g.mesh.where, internal::cat("gripper '", g.name, "': ", e.what()));
     return false;
   }
   spec.geometry = {Geometry{mesh, Pose::identity()}};

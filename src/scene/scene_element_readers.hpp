@@ -23,12 +23,7 @@ std::string resolve_relative_to(const std::string& directory, const std::string&
 
 /// `mesh: {file, scale}` of `m` as read: the file as written and resolved relative to the
 /// scene's folder, the scale per axis, where `file` is. Nullopt when `mesh` is no map (reported).
-struct MeshKeys {
-  std::string file, resolved;
-  Eigen::Vector3d scale{1, 1, 1};
-  SourceLocation where;
-};
-std::optional<MeshKeys> read_mesh_keys(ElementContext& c, const MapReader& m);
+std::optional<MeshFileDescription> read_mesh_keys(ElementContext& c, const MapReader& m);
 
 RobotDescription read_robot(ElementContext& c, const YAML::Node& node, std::size_t index);
 GripperDescription read_gripper(ElementContext& c, const YAML::Node& node, std::size_t index);

@@ -12,11 +12,11 @@ namespace centric::scene::detail {
 using internal::cat;
 
 // The file relative to the scene's; scale one factor or one per axis.
-std::optional<MeshKeys> read_mesh_keys(ElementContext& c, const MapReader& m) {
+std::optional<MeshFileDescription> read_mesh_keys(ElementContext& c, const MapReader& m) {
   Diagnostics& d = m.diagnostics();
   const MapReader k(d, *m.find("mesh"), m.value_where("mesh"), cat("'mesh' of ", m.what()), {"file", "scale"});
   if (!k.is_map()) return std::nullopt;
-  MeshKeys out;
+  MeshFileDescription out;
   out.where = k.value_where("file");
   if (k.require("file")) out.file = k.string("file").value_or("");
   if (out.file.empty() && k.has("file")) d.error(out.where, cat("'file' of ", k.what(), " must not be empty"));
@@ -87,12 +87,7 @@ ShapeDescription read_shape(ElementContext& context, const MapReader& object, co
     if (c.require("radius")) s.radius = c.number("radius", Range::positive).value_or(s.radius);
   } else if (m.has("mesh")) {
     s.type = ShapeDescription::Type::mesh;
-    if (auto k = read_mesh_keys(context, m)) {
-      s.mesh_file = k->file;
-      s.mesh_file_resolved = k->resolved;
-      s.mesh_scale = k->scale;
-      s.mesh_where = k->where;
-    }
+    if (auto k = read_mesh_keys(context, m)) s.mesh = *k;
   }
   s.pose = read_pose_keys(m);
   return s;
@@ -100,12 +95,7 @@ ShapeDescription read_shape(ElementContext& context, const MapReader& object, co
 
 void read_workpiece_mesh(ElementContext& c, const MapReader& m, WorkpieceDescription& w) {
   w.shape = WorkpieceDescription::Shape::mesh;
-  if (auto k = read_mesh_keys(c, m)) {
-    w.mesh_file = k->file;
-    w.mesh_file_resolved = k->resolved;
-    w.mesh_scale = k->scale;
-    w.mesh_where = k->where;
-  }
+  if (auto k = read_mesh_keys(c, m)) w.mesh = *k;
 }
 
 // The workpiece's shape: `size: [sx, sy, sz]` (a box), `cylinder: {radius, length}` or

@@ -130,12 +130,7 @@ GripperDescription read_gripper(ElementContext& c, const YAML::Node& node, std::
   if (m.exclusive("size", "mesh")) {
     g.size = m.vector3("size", Range::positive).value_or(g.size);
     if (m.has("mesh")) {
-      if (auto k = read_mesh_keys(c, m)) {
-        g.mesh_file = k->file;
-        g.mesh_file_resolved = k->resolved;
-        g.mesh_scale = k->scale;
-        g.mesh_where = k->where;
-      }
+      if (auto k = read_mesh_keys(c, m)) g.mesh = *k;
     }
   }
   g.max_payload = m.number("max_payload", Range::non_negative).value_or(g.max_payload);

@@ -12,7 +12,7 @@ Shape shape_of(const ShapeDescription& s) {
     case ShapeDescription::Type::box: return Box{s.size};
     case ShapeDescription::Type::cylinder: return Cylinder{s.radius, s.length};
     case ShapeDescription::Type::sphere: return Sphere{s.radius};
-    case ShapeDescription::Type::mesh: return Mesh{s.mesh_file_resolved, s.mesh_scale};
+    case ShapeDescription::Type::mesh: return Mesh{s.mesh.resolved, s.mesh.scale};
   }
   return Box{s.size};
 }
@@ -33,13 +33,13 @@ bool check_meshes(const FixtureDescription& f, Problems& problems) {
   for (const ShapeDescription& s : f.shapes) {
     if (s.type != ShapeDescription::Type::mesh) continue;
     try {
-      load_mesh(Mesh{s.mesh_file_resolved, s.mesh_scale});
+      load_mesh(Mesh{s.mesh.resolved, s.mesh.scale});
     } catch (const MeshFileError& e) {
-      problems.add(s.mesh_where, internal::cat(f.obstacle ? "obstacle '" : "fixture '", f.name, "': mesh '",
-                                               s.mesh_file, "' (tried '", e.path(), "'): ", e.reason()));
+      problems.add(s.mesh.where, internal::cat(f.obstacle ? "obstacle '" : "fixture '", f.name, "': mesh '",
+                                               s.mesh.file, "' (tried '", e.path(), "'): ", e.reason()));
       ok = false;
     } catch (const Error& e) {
-      problems.add(s.mesh_where, internal::cat(f.obstacle ? "obstacle '" : "fixture '", f.name, "': ", e.what()));
+      problems.add(s.mesh.where, internal::cat(f.obstacle ? "obstacle '" : "fixture '", f.name, "': ", e.what()));
       ok = false;
     }
   }

@@ -35,7 +35,7 @@ TEST(MeshFixtureScene, ReadsTheStandsMeshRelativeToTheSceneFile) {
   ASSERT_EQ(d.fixtures.size(), 2u);
   const ShapeDescription& s = d.fixtures[1].shapes.at(0);
   EXPECT_EQ(s.type, ShapeDescription::Type::mesh);
-  EXPECT_TRUE(std::filesystem::equivalent(s.mesh_file_resolved, kStand)) << s.mesh_file_resolved;
+  EXPECT_TRUE(std::filesystem::equivalent(s.mesh.resolved, kStand)) << s.mesh.resolved;
 }
 
 TEST(MeshFixtureScene, AMeshThatCannotBeUsedIsNamedAtItsLineWithThePathTried) {
@@ -55,14 +55,14 @@ TEST(MeshFixtureScene, AMeshThatCannotBeUsedIsNamedAtItsLineWithThePathTried) {
 TEST(MeshFixtureScene, AGrippersBodyMayBeAMeshWeighedAsABoxOfItsBounds) {
   const SceneDescription d = load_scene(kScene);
   const GripperDescription& g = d.grippers.at(0);
-  EXPECT_EQ(g.mesh_file, "../models/fixtures/stand.stl");
-  EXPECT_EQ(g.mesh_scale, Eigen::Vector3d(0.1875, 0.1875, 1.2));
+  EXPECT_EQ(g.mesh.file, "../models/fixtures/stand.stl");
+  EXPECT_EQ(g.mesh.scale, Eigen::Vector3d(0.1875, 0.1875, 1.2));
   SceneCell cell(d);
   const PhysicalObject& cup = cell.world().object("cup");
   ASSERT_EQ(cup.geometry().size(), 1u);
   const auto* mesh = std::get_if<Mesh>(&cup.geometry()[0].shape);
   ASSERT_NE(mesh, nullptr);
-  EXPECT_EQ(mesh->scale, g.mesh_scale);
+  EXPECT_EQ(mesh->scale, g.mesh.scale);
   // 0.32 m * 0.1875 = 0.06 m square, 0.1 m * 1.2 = 0.12 m long: a 0.6 kg box of that, its middle
   // 60 mm from the flange.
   EXPECT_DOUBLE_EQ(cup.mass().mass, 0.6);

@@ -42,17 +42,17 @@ TEST(MeshPartScene, ReadsItsMeshesRelativeToTheSceneFile) {
   ASSERT_EQ(d.workpieces.size(), 4u);
   for (const WorkpieceDescription& w : d.workpieces) {
     EXPECT_EQ(w.shape, WorkpieceDescription::Shape::mesh) << w.name;
-    EXPECT_EQ(w.mesh_file, "../models/parts/flanged_hex.obj") << w.name;
-    EXPECT_TRUE(std::filesystem::equivalent(w.mesh_file_resolved, kPart)) << w.mesh_file_resolved;
-    EXPECT_EQ(w.mesh_scale, Eigen::Vector3d::Ones()) << w.name;
+    EXPECT_EQ(w.mesh.file, "../models/parts/flanged_hex.obj") << w.name;
+    EXPECT_TRUE(std::filesystem::equivalent(w.mesh.resolved, kPart)) << w.mesh.resolved;
+    EXPECT_EQ(w.mesh.scale, Eigen::Vector3d::Ones()) << w.name;
     EXPECT_EQ(w.mass, 0.2) << w.name;
   }
   EXPECT_EQ(d.collisions.policy, CollisionPolicy::plan);  // the default
   // A scale: one factor for every axis, or one per axis.
   const SceneDescription one = parse_scene("workpieces:\n  - {name: p, mesh: {file: p.obj, scale: 0.001}, mass: 1, pose: {}}\n", "t.yaml");
-  EXPECT_EQ(one.workpieces.at(0).mesh_scale, Eigen::Vector3d::Constant(0.001));
+  EXPECT_EQ(one.workpieces.at(0).mesh.scale, Eigen::Vector3d::Constant(0.001));
   const SceneDescription three = parse_scene("workpieces:\n  - {name: p, mesh: {file: p.obj, scale: [1, 2, 3]}, mass: 1, pose: {}}\n", "t.yaml");
-  EXPECT_EQ(three.workpieces.at(0).mesh_scale, Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(three.workpieces.at(0).mesh.scale, Eigen::Vector3d(1, 2, 3));
 }
 
 TEST(MeshPartScene, MeshKeysAreCheckedWithTheirPositions) {

@@ -818,16 +818,16 @@ TEST(SceneParser, AFixtureOrObstacleShapeMayBeAMeshFileRelativeToTheScene) {
   ASSERT_EQ(d.fixtures.size(), 2u);
   const ShapeDescription& stand = d.fixtures[0].shapes.at(0);
   EXPECT_EQ(stand.type, ShapeDescription::Type::mesh);
-  EXPECT_EQ(stand.mesh_file, "parts/stand.stl");
-  EXPECT_EQ(stand.mesh_file_resolved, "cells/parts/stand.stl");
-  EXPECT_EQ(stand.mesh_scale, Eigen::Vector3d::Ones());
-  EXPECT_EQ(stand.mesh_where.line, 4);
-  EXPECT_EQ(stand.mesh_where.column, 23);
+  EXPECT_EQ(stand.mesh.file, "parts/stand.stl");
+  EXPECT_EQ(stand.mesh.resolved, "cells/parts/stand.stl");
+  EXPECT_EQ(stand.mesh.scale, Eigen::Vector3d::Ones());
+  EXPECT_EQ(stand.mesh.where.line, 4);
+  EXPECT_EQ(stand.mesh.where.column, 23);
   EXPECT_EQ(stand.pose.translation().z(), 0.1);
   const ShapeDescription& rock = d.fixtures[1].shapes.at(0);
-  EXPECT_EQ(rock.mesh_file_resolved, "/abs/rock.obj");
-  EXPECT_EQ(rock.mesh_scale, Eigen::Vector3d(0.001, 0.002, 0.003));
-  EXPECT_EQ(d.fixtures[1].shapes.at(1).mesh_scale, Eigen::Vector3d::Constant(0.5));
+  EXPECT_EQ(rock.mesh.resolved, "/abs/rock.obj");
+  EXPECT_EQ(rock.mesh.scale, Eigen::Vector3d(0.001, 0.002, 0.003));
+  EXPECT_EQ(d.fixtures[1].shapes.at(1).mesh.scale, Eigen::Vector3d::Constant(0.5));
 }
 
 TEST(SceneParserErrors, AGripperHasASizeOrAMeshNotBoth) {
@@ -837,9 +837,9 @@ TEST(SceneParserErrors, AGripperHasASizeOrAMeshNotBoth) {
               HasSubstr("t.yaml:2:56: error: 'scale' of 'mesh' of gripper 'g' must be > 0, got -2"));
   const SceneDescription d =
       parse_scene("grippers:\n  - {name: g, mount: world, mesh: {file: tools/g.stl, scale: 0.001}}\n", "c/t.yaml");
-  EXPECT_EQ(d.grippers.at(0).mesh_file_resolved, "c/tools/g.stl");
-  EXPECT_EQ(d.grippers.at(0).mesh_scale, Eigen::Vector3d::Constant(0.001));
-  EXPECT_EQ(d.grippers.at(0).mesh_where.column, 42);
+  EXPECT_EQ(d.grippers.at(0).mesh.resolved, "c/tools/g.stl");
+  EXPECT_EQ(d.grippers.at(0).mesh.scale, Eigen::Vector3d::Constant(0.001));
+  EXPECT_EQ(d.grippers.at(0).mesh.where.column, 42);
 }
 
 TEST(SceneParserErrors, AMeshShapesKeysAreCheckedWithTheirPositions) {

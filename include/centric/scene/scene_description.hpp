@@ -57,6 +57,14 @@ struct RobotDescription {
   SourceLocation where, model_where, joints_where, limits_where, payload_where;
 };
 
+/// `mesh: {file, scale}` of a workpiece, a fixture's or obstacle's shape, or a gripper.
+struct MeshFileDescription {
+  std::string file;                // as written (relative to the scene file)
+  std::string resolved;            // absolute or relative to the working directory
+  Eigen::Vector3d scale{1, 1, 1};  // per axis, applied about the file's origin
+  SourceLocation where;            // of `file`
+};
+
 enum class GripperKindName { vacuum, parallel_jaw };
 
 struct GripperDescription {
@@ -67,10 +75,7 @@ struct GripperDescription {
   Pose tcp = Pose::from_translation(0, 0, 0.1);  // X_base,tcp
   double mass = 0.5;                                // [kg]
   Eigen::Vector3d size{0.08, 0.08, 0.1};            // tool body, a box from the mount face [m]
-  std::string mesh_file;                // `mesh: {file}`, the body instead of the box; empty: none
-  std::string mesh_file_resolved;       // absolute or relative to the working directory
-  Eigen::Vector3d mesh_scale{1, 1, 1};  // per axis, applied about the file's origin
-  SourceLocation mesh_where;            // of `file`
+  MeshFileDescription mesh;                         // the body instead of the box; file empty: none
   double max_payload = 10.0;                        // [kg]
   double grip_force = 200.0;                        // [N]
   double stroke = 0.0;                              // parallel jaw opening [m]
@@ -83,10 +88,7 @@ struct ShapeDescription {
   enum class Type { box, cylinder, sphere, mesh } type = Type::box;
   Eigen::Vector3d size{1, 1, 1};  // box: full edge lengths
   double radius = 0.5, length = 1.0;
-  std::string mesh_file;                // `mesh: {file}` as written (relative to the scene file)
-  std::string mesh_file_resolved;       // absolute or relative to the working directory
-  Eigen::Vector3d mesh_scale{1, 1, 1};  // per axis, applied about the file's origin
-  SourceLocation mesh_where;            // of `file`
+  MeshFileDescription mesh;  // type mesh: the file
   Pose pose;  // X_base,shape
   SourceLocation where;
 };
@@ -126,10 +128,7 @@ struct WorkpieceDescription {
   Shape shape = Shape::box;
   Eigen::Vector3d size{0.2, 0.2, 0.2};  // box edge lengths [m]
   double radius = 0.05, length = 0.1;   // cylinder radius and height along z [m]
-  std::string mesh_file;                // `mesh: {file}` as written (relative to the scene file)
-  std::string mesh_file_resolved;       // absolute or relative to the working directory
-  Eigen::Vector3d mesh_scale{1, 1, 1};  // per axis, applied about the file's origin
-  SourceLocation mesh_where;            // of `file`
+  MeshFileDescription mesh;             // shape mesh: the file
   double mass = 1.0;                    // [kg]
   std::optional<Placement> pose;        // exactly one of pose and held_by
   std::optional<HeldBy> held_by;
