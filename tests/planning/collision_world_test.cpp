@@ -106,7 +106,7 @@ TEST(CollisionWorld, ACylinderStandingOnABlockTouchesItAndOnePushedIntoAnotherCo
   world.add_object(block("post", {0.1, 0.1, 0.3}), Pose::from_translation(0.04 + 0.05 - 0.01, 0, 0.2));
   CollisionWorld cw(world, {});
   const auto hits = cw.collisions();
-  ASSERT_EQ(hits.size(), 1u) << hits.front().describe();
+  ASSERT_EQ(hits.size(), 1u) << (hits.empty() ? std::string("no collision") : hits.front().describe());
   EXPECT_EQ(hits[0].a == "can" ? hits[0].b : hits[0].a, "post") << hits[0].describe();
   EXPECT_NEAR(hits[0].distance, -0.01, 1e-4) << hits[0].describe();
 }

@@ -28,7 +28,7 @@ TEST(MeshPieceCollision, APartStandingOnABlockTouchesItAndOnePushedIntoAPostColl
   world.add_object(block("post", {0.1, 0.1, 0.3}), Pose::from_translation(0.03 + 0.05 - 0.005, 0, 0.15));
   CollisionWorld cw(world, {});
   const auto hits = cw.collisions();
-  ASSERT_EQ(hits.size(), 1u) << hits.front().describe();
+  ASSERT_EQ(hits.size(), 1u) << (hits.empty() ? std::string("no collision") : hits.front().describe());
   EXPECT_EQ(hits[0].a == "part" ? hits[0].b : hits[0].a, "post") << hits[0].describe();
   EXPECT_NEAR(hits[0].distance, -0.005, 1e-4) << hits[0].describe();
 }
