@@ -21,6 +21,7 @@
 //
 // Usage: planning [--summary] [--problems N] [--keep-infeasible]
 #include "centric/planning/joint_path_planner.hpp"
+#include "centric/planning/path_planning_process.hpp"
 #include "support/ur_holding_box.hpp"
 
 #include <algorithm>
@@ -121,6 +122,7 @@ int main(int argc, char** argv) {
     }
   }
   if (total < 3) total = 3;
+  set_path_planning_process({.quiet = true, .seed = 1});  // before the first search
 
   const std::vector<Kind> kinds{Kind::shelf, Kind::wall, Kind::pallet};
   std::vector<double> wall_ms;

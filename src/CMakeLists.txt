@@ -69,6 +69,9 @@ add_library(centric
   command/device_commands.cpp
   command/gripper_strategy.cpp
   command/load_sharing_strategy.cpp
+  command/guarded_submit.cpp
+  command/motion_guard.cpp
+  command/motion_monitor.cpp
   command/macro_commands.cpp
   command/motion_command.cpp
   command/object_command.cpp
@@ -106,8 +109,10 @@ add_library(centric
   planning/edge_check.cpp
   planning/joint_path_planner.cpp
   planning/primitive_distance.cpp
-  planning/motion_guard.cpp
-  planning/motion_guard_running.cpp
+  planning/collision_policy.cpp
+  planning/trajectory_check.cpp
+  planning/plan_around.cpp
+  planning/free_configuration.cpp
 )
 add_library(centric::centric ALIAS centric)
 target_include_directories(centric PUBLIC

@@ -5,6 +5,7 @@
 //   centric frames scenes/stacking.yaml [--dot]
 #include "centric/check_scene.hpp"
 #include "centric/run_scene.hpp"
+#include "centric/planning/path_planning_process.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -13,6 +14,8 @@
 
 int main(int argc, char** argv) {
   using namespace centric::app;
+  // OMPL quiet and seeded for the whole run: the same scene plans the same paths every run.
+  centric::set_path_planning_process({.quiet = true, .seed = 1});
   CLI::App app{"centric: object-centric robot programs from scene files"};
   app.require_subcommand(1);
 

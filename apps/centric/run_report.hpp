@@ -5,7 +5,7 @@
 #include "centric/command/command.hpp"
 #include "centric/control/physics_control.hpp"
 #include "centric/math/pose.hpp"
-#include "centric/planning/motion_guard.hpp"
+#include "centric/command/motion_guard.hpp"
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_description.hpp"
 

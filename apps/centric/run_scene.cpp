@@ -155,7 +155,7 @@ RunReport make_report(scene::SceneCell& scene, const scene::Task& task, const St
   report.sim_duration_s = scene.control().now() - t0;
   report.planning_wall_s = scene.cell().planning().wall_s;
   report.collision_policy = to_string(d.collisions.policy);
-  if (const MotionGuard* guard = scene.cell().motion_guard()) report.guard = guard->totals();
+  if (const MotionGuard& guard = scene.cell().motion_guard(); guard.checks()) report.guard = guard.totals();
   report.timeline = scene.timeline_log();
   if (physics) judge_physics(report, *physics);
   for (const auto& e : scene.objects())

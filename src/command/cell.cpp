@@ -3,6 +3,7 @@
 #include "centric/command/delegation_strategy.hpp"
 #include "centric/command/gripper_strategy.hpp"
 #include "centric/command/load_sharing_strategy.hpp"
+#include "centric/command/motion_guard.hpp"
 #include "centric/command/resting_strategy.hpp"
 #include "centric/command/robot_strategy.hpp"
 #include "centric/command/shared_hold.hpp"
@@ -21,7 +22,13 @@ Cell::Cell(World& world, RobotControl& control)
       delegation_(std::make_shared<DelegationStrategy>()),
       resting_(std::make_shared<RestingStrategy>()),
       load_sharing_(std::make_shared<LoadSharingStrategy>()),
-      geometric_(std::make_shared<GeometricTransformation>()) {}
+      geometric_(std::make_shared<GeometricTransformation>()),
+      guard_(std::make_shared<MotionGuard>()) {}
+
+void Cell::set_motion_guard(std::shared_ptr<MotionGuard> guard) {
+  if (!guard) throw InvalidArgument("Cell::set_motion_guard: no guard given (a MotionGuard() checks nothing)");
+  guard_ = std::move(guard);
+}
 
 void Cell::add(Robot& robot) {
   std::lock_guard lock(mutex_);

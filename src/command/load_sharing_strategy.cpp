@@ -1,17 +1,18 @@
 #include "centric/command/load_sharing_strategy.hpp"
 
-#include "centric/planning/motion_guard.hpp"
-
 #include "centric/command/cell.hpp"
 #include "centric/command/device_commands.hpp"
 #include "centric/command/macro_commands.hpp"
+#include "centric/command/motion_guard.hpp"
 #include "centric/command/motion_command.hpp"
 #include "centric/command/robot_strategy.hpp"
 #include "centric/command/shared_hold.hpp"
 #include "centric/robot/carrying_capacity.hpp"
 #include "centric/motion/synchronize.hpp"
+#include "centric/planning/trajectory_check.hpp"
 #include "command_reporter.hpp"
 #include "delegation.hpp"
+#include "guarded_submit.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -141,53 +142,33 @@ void move_together(const CommandableObject& object, MotionCommand& motion, const
   options.cycle = control.cycle();
   // Throws MotionError naming the robot that cannot follow: nothing has moved yet.
   SynchronizedCartesianMotion planned = plan_object_lin(holders.arms, X_W_goal, scaled(holders.limits, goal.speed), options);
-  std::string who;
-  for (const Robot* r : robots) {
-    if (!who.empty()) who += " and ";
-    who += r->name();
-  }
+  const std::string who = robot_names(robots);
   // The holders move together: checked together (a shared piece's line is not planned around
-  // anything; a collision on it fails the command before anything moves).
-  MotionGuard* guard = cell.motion_guard();
-  const std::vector<const Robot*> movers(robots.begin(), robots.end());
-  double waited = 0.0;
-  if (guard) {
-    const std::string what = internal::cat("lin of the shared ", object.name(), " to ", goal.target.name());
-    guard->check(movers, planned.trajectories, what);
-    planned.trajectories = guard->admit(movers, std::move(planned.trajectories), what, control, &waited);
-  }
-  std::vector<RobotMotion> motions;
-  for (std::size_t i = 0; i < robots.size(); ++i) motions.push_back({robots[i], planned.trajectories[i]});
-  char buf[96];
-  if (waited > 0.0)
-    std::snprintf(buf, sizeof buf, ", %.3f s (waits %.1f s for another robot to pass): ", planned.duration, waited);
-  else
-    std::snprintf(buf, sizeof buf, ", %.3f s: ", planned.duration);
-  motion.shared_trace()->add(
-      {object.name(), by.name(),
-       internal::cat("executes lin with ", who, " as one execution", buf, "held by ", holder_names(hold), ", ",
-                     motion.point_name(), " to ", describe_pose(X_W_goal), " in the world"),
-       motion.text()});
-  // Held until the command is bound, so that no cycle of the motion runs before it can be
-  // cancelled or report progress.
-  // The guard watches it: a stop because the world changed in its way fails the command (a
-  // shared line is not planned again).
-  ControlHold control_hold = control.hold();
-  const Execution execution = control.execute(motions);
-  if (!guard) {
-    CommandReporter::bind(motion, control, execution);
-    return;
-  }
-  const MotionGuard::WatchId id = guard->watch(movers, std::move(planned.trajectories), execution, control);
-  CommandReporter::bind(motion, control, execution, {}, [guard, id, who, text = motion.text()](const Execution&) {
-    const std::optional<MotionBlock> block = guard->take_block(id);
-    if (!block) return false;
-    char when[96];
-    std::snprintf(when, sizeof when, " at %.3f s, %.3f s into it", block->control_time, block->time);
-    throw CollisionError(internal::cat(who, ": ", text, ": stopped, the path became blocked (", block->pair.describe(),
-                                       when, "); a shared line is not planned again"),
-                         who, block->pair, block->time);
-  });
+  // anything; a collision on it fails the command before anything moves), watched as one: a
+  // stop because the world changed in its way fails the command (a shared line is not planned
+  // again).
+  const std::string what = internal::cat("lin of the shared ", object.name(), " to ", goal.target.name());
+  cell.motion_guard().check(robots, planned.trajectories, what);
+  const double duration = planned.duration;
+  const std::string action = internal::cat("held by ", holder_names(hold), ", ", motion.point_name(), " to ",
+                                           describe_pose(X_W_goal), " in the world");
+  guarded_submit(
+      object, motion, {robots, std::move(planned.trajectories), what, by.name()},
+      [&](const std::vector<Trajectory>&, double waited) {
+        char buf[96];
+        if (waited > 0.0)
+          std::snprintf(buf, sizeof buf, ", %.3f s (waits %.1f s for another robot to pass): ", duration, waited);
+        else
+          std::snprintf(buf, sizeof buf, ", %.3f s: ", duration);
+        return internal::cat("executes lin with ", who, " as one execution", buf, action);
+      },
+      [who, text = motion.text()](const MotionBlock& block) -> bool {
+        char when[96];
+        std::snprintf(when, sizeof when, " at %.3f s, %.3f s into it", block.control_time, block.time);
+        throw CollisionError(internal::cat(who, ": ", text, ": stopped, the path became blocked (", block.pair.describe(),
+                                           when, "); a shared line is not planned again"),
+                             who, block.pair, block.time);
+      });
 }
 
 }  // namespace

@@ -1,19 +1,23 @@
 #include "centric/command/robot_strategy.hpp"
 
 #include "centric/command/cell.hpp"
+#include "centric/command/motion_guard.hpp"
 #include "centric/command/motion_command.hpp"
 #include "centric/motion/cartesian_error.hpp"
 #include "centric/motion/cartesian_motion.hpp"
 #include "centric/motion/waypoint_motion.hpp"
-#include "centric/planning/motion_guard.hpp"
 #include "centric/robot/model_limits.hpp"
 #include "command_reporter.hpp"
 #include "delegation.hpp"
+#include "guarded_submit.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <span>
+#include <string>
 #include <vector>
 #include "internal/concat.hpp"
 
@@ -51,19 +55,17 @@ std::vector<JointLimits> scaled_limits(const RobotModel& model, double f) {
   throw MotionError(msg, f);
 }
 
-// The joints that put the point X_FP (on the flange) at X_BG, nearest to q_seed; with a motion
-// guard, of the closed-form solutions the nearest where the robot collides with nothing (an arm
-// reaching over a box with its elbow down hits it; elbow up it does not).
+// The joints that put the point X_FP (on the flange) at X_BG, nearest to q_seed; of the
+// closed-form solutions the nearest where the robot collides with nothing, when the guard checks
+// (an arm reaching over a box with its elbow down hits it; elbow up it does not).
 JointVector goal_joints(const Cell& cell, const Robot& robot, const MotionCommand& m, const JointVector& q_seed,
                         const Pose& X_FP, const Pose& X_BG) {
   IkSolver::Candidates all;
   const int n = robot.ik().candidates(X_BG, q_seed, all, X_FP, IkSolver::exact());
   if (n == 0) unreachable(robot, m, robot.ik().nearest(X_BG, q_seed, X_FP, IkSolver::exact()));
-  if (MotionGuard* guard = cell.motion_guard()) {
-    const int free = guard->first_free(robot, std::span<const JointVector>(all.data(), static_cast<std::size_t>(n)));
-    if (free >= 0) return all[static_cast<std::size_t>(free)];
-  }
-  return all[0];
+  const auto free =
+      cell.motion_guard().first_free(robot, std::span<const JointVector>(all.data(), static_cast<std::size_t>(n)));
+  return all[free.value_or(0)];
 }
 
 Trajectory follow(const Cell& cell, const Robot& robot, const JointVector& q0, const Pose& X_FP, const CartesianPath& path,
@@ -90,7 +92,7 @@ Trajectory follow(const Cell& cell, const Robot& robot, const JointVector& q0, c
 Trajectory line_detour(const Cell& cell, const Robot& robot, const MotionCommand& m, const JointVector& q0,
                        const Pose& X_FP, const Pose& X_BP0, const Pose& X_BG, std::span<const JointLimits> limits,
                        const std::string& what) {
-  MotionGuard& guard = *cell.motion_guard();
+  MotionGuard& guard = cell.motion_guard();
   const FrameGraph& frames = cell.world().frames();
   const double approach = guard.options().detour_approach;
   const Eigen::Vector3d line = X_BG.translation() - X_BP0.translation();
@@ -137,16 +139,15 @@ void run_motion(const CommandableObject& object, Command& command, MotionCommand
 // stopped (true); a stop it could not keep clear, a cancel, or too many replans end it (false or
 // the error).
 bool replan_after_stop(const CommandableObject& object, const std::shared_ptr<Command>& command, MotionCommand& motion,
-                       Robot& robot, MotionGuard& guard, MotionGuard::WatchId id, int replans) {
-  const std::optional<MotionBlock> block = guard.take_block(id);
-  if (!block || CommandReporter::cancel_requested(*command)) return false;
+                       Robot& robot, const MotionBlock& block, int replans) {
+  if (CommandReporter::cancel_requested(*command)) return false;
   char buf[128];
-  std::snprintf(buf, sizeof buf, " at %.3f s, %.3f s into its motion", block->control_time, block->time);
-  const std::string blocked = internal::cat(block->pair.describe(), buf);
-  if (block->unavoidable || replans >= max_replans) {
+  std::snprintf(buf, sizeof buf, " at %.3f s, %.3f s into its motion", block.control_time, block.time);
+  const std::string blocked = internal::cat(block.pair.describe(), buf);
+  if (block.unavoidable || replans >= max_replans) {
     throw CollisionError(internal::cat(robot.name(), ": ", command->text(), ": the path became blocked (", blocked, ")",
-                                       block->unavoidable ? " too close to stop clear of it" : ", again and again"),
-                         robot.name(), block->pair, block->time);
+                                       block.unavoidable ? " too close to stop clear of it" : ", again and again"),
+                         robot.name(), block.pair, block.time);
   }
   command->shared_trace()->add({object.name(), "RobotMotion",
                                 internal::cat("stopped: the path became blocked (", blocked, "); plans again from there"),
@@ -155,93 +156,100 @@ bool replan_after_stop(const CommandableObject& object, const std::shared_ptr<Co
   return true;
 }
 
+// A motion made for the guard's check: its trajectory and how it came about ("lin", "ptp
+// planned around obstacles"); none: the point is already there.
+struct PlannedMotion {
+  Trajectory trajectory;
+  std::string how;
+};
+
+PlannedMotion plan_ptp_motion(const Cell& cell, const Robot& robot, const MotionCommand& motion, const JointVector& q0,
+                              const Pose& X_FP, const Pose& X_BG, std::span<const JointLimits> limits) {
+  const MotionGoal& goal = motion.goal();
+  const JointVector& near = goal.arm_near && goal.arm_near->size() == q0.size() ? *goal.arm_near : q0;
+  const std::vector<std::string> names = joint_names(robot.model());
+  Trajectory direct(plan_ptp(q0, goal_joints(cell, robot, motion, near, X_FP, X_BG), limits, names));
+  MotionGuard::Ptp ptp = cell.motion_guard().ptp(robot, std::move(direct), limits, internal::cat("ptp to ", goal.target.name()));
+  return {std::move(ptp.trajectory), ptp.planned ? "ptp planned around obstacles" : "ptp"};
+}
+
+// A LIN or CIRC along its path; a blocked line a detour where the guard allows it.
+std::optional<PlannedMotion> plan_path_motion(const Cell& cell, const Robot& robot, const MotionCommand& motion,
+                                              const JointVector& q0, const Pose& X_FP, const Pose& X_BG,
+                                              std::span<const JointLimits> limits) {
+  const MotionGoal& goal = motion.goal();
+  const Pose X_BP0 = robot.kinematics().flange_pose(q0) * X_FP;
+  CartesianPath path;
+  PlannedMotion out;
+  if (goal.kind == MotionKind::lin) {
+    path = CartesianPath::line(X_BP0, X_BG);
+    out.how = "lin";
+  } else {
+    const Eigen::Vector3d via = cell.world().frames().lookup(robot.base(), goal.via->frame_id()).translation();
+    path = CartesianPath::arc(X_BP0, via, X_BG);
+    out.how = "circ";
+  }
+  if (path.length() <= 1e-12 && path.angle() <= 1e-12) return std::nullopt;
+  out.trajectory = follow(cell, robot, q0, X_FP, path, goal);
+  MotionGuard& guard = cell.motion_guard();
+  const std::string what = internal::cat(out.how, " to ", goal.target.name());
+  if (auto blocked = guard.find_collision(robot, out.trajectory, what)) {
+    const bool detour = goal.kind == MotionKind::lin && (guard.options().line_detours || goal.may_detour) &&
+                        guard.options().policy == CollisionPolicy::plan;
+    if (!detour) {
+      guard.count_refusal();
+      throw *blocked;
+    }
+    out.trajectory = line_detour(cell, robot, motion, q0, X_FP, X_BP0, X_BG, limits, what);
+    out.how = "lin with a planned detour (" + blocked->pair().describe() + " on the line)";
+  }
+  return out;
+}
+
+// "executes lin of 6 joints, 1.234 s: flange point ... to ... in the base (waits ...)".
+std::string motion_action(const Robot& robot, const std::string& how, const Trajectory& trajectory, double waited,
+                          const Pose& X_FP, const Pose& X_BG) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, " of %d joints, %.3f s", robot.dof(), trajectory.duration());
+  std::string action = internal::cat("executes ", how, buf, ": flange point ", describe_pose(X_FP), " to ",
+                                     describe_pose(X_BG), " in the base");
+  if (waited > 0.0) {
+    std::snprintf(buf, sizeof buf, " (waits %.1f s at its start for another robot to pass)", waited);
+    action += buf;
+  }
+  return action;
+}
+
 void run_motion(const CommandableObject& object, Command& command, MotionCommand& motion_command, Robot& robot_ref,
                 int replans) {
   MotionCommand* motion = &motion_command;
   Robot* robot = &robot_ref;
   Cell& cell = object.cell();
   const FrameGraph& frames = cell.world().frames();
-  RobotControl& control = cell.control();
-  const RobotState state = control.state(*robot);
-  const JointVector& q0 = state.q;
+  const JointVector q0 = cell.control().state(*robot).q;
   const Pose X_FP = frames.lookup(robot->flange(), motion->moved_frame()) * motion->X_moved_point();
   const Pose X_BG = frames.lookup(robot->base(), motion->goal().target.frame_id()) * motion->goal().offset;
   const MotionGoal& goal = motion->goal();
-
-  Trajectory trajectory;
-  std::string how;
-  MotionGuard* guard = cell.motion_guard();
   const auto limits = scaled_limits(robot->model(), goal.speed);
-  if (goal.kind == MotionKind::ptp) {
-    how = "ptp";
-    const JointVector& near = goal.arm_near && goal.arm_near->size() == q0.size() ? *goal.arm_near : q0;
-    const std::vector<std::string> names = joint_names(robot->model());
-    Trajectory direct(plan_ptp(q0, goal_joints(cell, *robot, *motion, near, X_FP, X_BG), limits, names));
-    bool planned = false;
-    trajectory = guard ? guard->ptp(*robot, std::move(direct), limits, internal::cat("ptp to ", goal.target.name()), &planned)
-                       : std::move(direct);
-    if (planned) how = "ptp planned around obstacles";
-  } else {
-    const Pose X_BP0 = robot->kinematics().flange_pose(q0) * X_FP;
-    CartesianPath path;
-    if (goal.kind == MotionKind::lin) {
-      path = CartesianPath::line(X_BP0, X_BG);
-      how = "lin";
-    } else {
-      const Eigen::Vector3d via = frames.lookup(robot->base(), goal.via->frame_id()).translation();
-      path = CartesianPath::arc(X_BP0, via, X_BG);
-      how = "circ";
-    }
-    if (path.length() <= 1e-12 && path.angle() <= 1e-12) {
-      command.shared_trace()->add({object.name(), "RobotMotion", "already there: nothing to move", command.text()});
-      CommandReporter::running(command);
-      CommandReporter::succeed(command);
-      return;
-    }
-    trajectory = follow(cell, *robot, q0, X_FP, path, goal);
-    const std::string what = internal::cat(how, " to ", goal.target.name());
-    if (auto blocked = guard ? guard->find_collision(*robot, trajectory, what) : std::nullopt) {
-      const bool detour = goal.kind == MotionKind::lin && (guard->options().line_detours || goal.may_detour) &&
-                          guard->options().policy == CollisionPolicy::plan;
-      if (!detour) {
-        guard->count_refusal();
-        throw *blocked;
-      }
-      trajectory = line_detour(cell, *robot, *motion, q0, X_FP, X_BP0, X_BG, limits, what);
-      how = "lin with a planned detour (" + blocked->pair().describe() + " on the line)";
-    }
-  }
-  double waited = 0.0;
-  if (guard) trajectory = guard->admit(*robot, std::move(trajectory), internal::cat(how, " to ", goal.target.name()), control, &waited);
-  char buf[96];
-  std::snprintf(buf, sizeof buf, " of %d joints, %.3f s", robot->dof(), trajectory.duration());
-  std::string action = "executes ";
-  action += how;
-  action += buf;
-  action += ": flange point ";
-  action += describe_pose(X_FP);
-  action += " to ";
-  action += describe_pose(X_BG);
-  action += " in the base";
-  if (waited > 0.0) {
-    std::snprintf(buf, sizeof buf, " (waits %.1f s at its start for another robot to pass)", waited);
-    action += buf;
-  }
-  command.shared_trace()->add({object.name(), "RobotMotion", action, command.text()});
-  // Held until the command is bound to the execution, so that on simulated time no cycle of
-  // it runs before the command can report progress or be cancelled.
-  ControlHold hold = control.hold();
-  const Robot* const moving[] = {robot};
-  const Execution execution = control.execute(*robot, trajectory);
-  if (!guard) {
-    CommandReporter::bind(command, control, execution);
+  std::optional<PlannedMotion> planned = goal.kind == MotionKind::ptp
+                                             ? plan_ptp_motion(cell, *robot, *motion, q0, X_FP, X_BG, limits)
+                                             : plan_path_motion(cell, *robot, *motion, q0, X_FP, X_BG, limits);
+  if (!planned) {
+    command.shared_trace()->add({object.name(), "RobotMotion", "already there: nothing to move", command.text()});
+    CommandReporter::running(command);
+    CommandReporter::succeed(command);
     return;
   }
-  const MotionGuard::WatchId id = guard->watch(moving, {trajectory}, execution, control);
-  CommandReporter::bind(command, control, execution, {},
-                        [object, self = command.shared_from_this(), motion, robot, guard, id, replans](const Execution&) {
-                          return replan_after_stop(object, self, *motion, *robot, *guard, id, replans);
-                        });
+  GuardedMotion submitted{{robot}, {}, internal::cat(planned->how, " to ", goal.target.name()), "RobotMotion"};
+  submitted.trajectories.push_back(std::move(planned->trajectory));
+  guarded_submit(
+      object, command, std::move(submitted),
+      [&](const std::vector<Trajectory>& admitted, double waited) {
+        return motion_action(*robot, planned->how, admitted.front(), waited, X_FP, X_BG);
+      },
+      [object, self = command.shared_from_this(), motion, robot, replans](const MotionBlock& block) {
+        return replan_after_stop(object, self, *motion, *robot, block, replans);
+      });
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include "centric/planning/joint_path_planner.hpp"
+#include "centric/planning/path_planning_process.hpp"
 
 #include "edge_check.hpp"
+#include "internal/concat.hpp"
 
 #include "centric/robot/robot.hpp"
 
@@ -20,6 +22,7 @@
 #include <cstdio>
 #include <mutex>
 #include <numbers>
+#include <optional>
 #include <utility>
 
 namespace centric {
@@ -124,12 +127,20 @@ class SeededSampler final : public ob::RealVectorStateSampler {
   }
 };
 
-void quiet_and_seeded() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    ompl::RNG::setSeed(1);  // the simplifier's and the search's other draws, per process
-  });
+// The settings made so far (set_path_planning_process or the first search), under their lock.
+std::mutex process_mutex;
+std::optional<PathPlanningProcess> process_made;
+
+void make_process_locked(const PathPlanningProcess& settings) {
+  ompl::msg::setLogLevel(settings.quiet ? ompl::msg::LOG_ERROR : ompl::msg::LOG_INFO);
+  ompl::RNG::setSeed(settings.seed);
+  process_made = settings;
+}
+
+// The first search of a program that made no settings makes the defaults.
+void ensure_process_made() {
+  std::lock_guard lock(process_mutex);
+  if (!process_made) make_process_locked({});
 }
 
 std::string joints_text(const JointVector& q) {
@@ -231,7 +242,7 @@ JointPath plan_joint_path(const CollisionWorld& world, const Robot& robot, const
     return path;
   }
 
-  quiet_and_seeded();
+  ensure_process_made();
   auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(n));
   space->setBounds(search_bounds(robot, start, goal));
   const unsigned seed = options.seed;
@@ -280,6 +291,17 @@ JointPath plan_joint_path(const CollisionWorld& world, const Robot& robot, const
   path.checks = checks;
   path.planning_s = elapsed();
   return path;
+}
+
+void set_path_planning_process(const PathPlanningProcess& settings) {
+  std::lock_guard lock(process_mutex);
+  if (process_made) {
+    if (process_made->quiet == settings.quiet && process_made->seed == settings.seed) return;
+    throw InvalidState(internal::cat("set_path_planning_process: OMPL's settings were made already (seed ",
+                                     std::to_string(process_made->seed), ", ", process_made->quiet ? "quiet" : "informs",
+                                     "); they are made once per process, before the first search"));
+  }
+  make_process_locked(settings);
 }
 
 }  // namespace centric

@@ -1,7 +1,7 @@
 #include "centric/scene/scene_cell.hpp"
 
 #include "centric/planning/collision_world.hpp"
-#include "centric/planning/motion_guard.hpp"
+#include "centric/command/motion_guard.hpp"
 
 #include "centric/robot/robot_model.hpp"
 #include "centric/scene/scene_error.hpp"
@@ -277,8 +277,8 @@ void SceneCell::Builder::make_control_and_cell() {
   cell.cell_->set_resting_strategy(std::make_shared<PickStrategy>(cell.directory_));
 }
 
-// The scene's collision settings as the cell's motion guard (policy off: none), keeping clear
-// of the obstacles it starts with and those its timeline puts down.
+// The scene's collision settings as the cell's motion guard (policy off: the cell's own, which
+// checks nothing), keeping clear of the obstacles it starts with and those its timeline puts down.
 void SceneCell::Builder::make_guard(const std::vector<detail::Timeline::Event>& events) {
   const CollisionsDescription& c = cell.description_.collisions;
   if (c.policy == CollisionPolicy::off) return;
@@ -326,7 +326,7 @@ void SceneCell::build() {
   b.problems.throw_if_any();
   b.make_control_and_cell();
   b.make_guard(events);
-  timeline_ = std::make_unique<detail::Timeline>(world_, *control_, cell_->motion_guard(), std::move(events));
+  timeline_ = std::make_unique<detail::Timeline>(world_, *control_, *cell_, std::move(events));
 }
 
 // A cell whose bodies interpenetrate as built cannot exist: each such pair is a problem, at the

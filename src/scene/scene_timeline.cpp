@@ -1,6 +1,8 @@
 #include "scene/scene_timeline.hpp"
 
-#include "centric/planning/motion_guard.hpp"
+#include "centric/command/cell.hpp"
+#include "centric/command/motion_guard.hpp"
+#include "centric/command/motion_monitor.hpp"
 #include "centric/world/frame_errors.hpp"
 #include "internal/concat.hpp"
 #include "scene/static_object.hpp"
@@ -86,8 +88,8 @@ std::vector<Timeline::Event> Timeline::check(const SceneDescription& scene, cons
   return events;
 }
 
-Timeline::Timeline(World& world, SimControl& control, MotionGuard* guard, std::vector<Event> events)
-    : world_(world), control_(control), guard_(guard), events_(std::move(events)), t0_(control.now()) {
+Timeline::Timeline(World& world, SimControl& control, const Cell& cell, std::vector<Event> events)
+    : world_(world), control_(control), cell_(cell), events_(std::move(events)), t0_(control.now()) {
   if (!events_.empty()) observer_ = control_.on_cycle([this](double t) { on_cycle(t); });
 }
 
@@ -117,8 +119,8 @@ void Timeline::on_cycle(double t) {
     ++next_;
   }
   if (done.empty()) return;
-  // The guard checks the running motions once for everything that changed at this cycle.
-  if (changed && guard_) done.back().stopped = guard_->world_changed();
+  // The monitor checks the running motions once for everything that changed at this cycle.
+  if (changed) done.back().stopped = cell_.motion_guard().monitor().world_changed();
   std::lock_guard lock(mutex_);
   log_.insert(log_.end(), done.begin(), done.end());
 }

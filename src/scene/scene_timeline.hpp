@@ -12,7 +12,7 @@
 #include <vector>
 
 namespace centric {
-class MotionGuard;
+class Cell;
 }
 
 namespace centric::scene::detail {
@@ -31,7 +31,8 @@ class Timeline {
   /// start. What is wrong goes to `problems`.
   static std::vector<Event> check(const SceneDescription& scene, const World& world, Problems& problems);
 
-  Timeline(World& world, SimControl& control, MotionGuard* guard, std::vector<Event> events);
+  /// `cell`: whose guard's monitor is told what changed.
+  Timeline(World& world, SimControl& control, const Cell& cell, std::vector<Event> events);
   ~Timeline();
   Timeline(const Timeline&) = delete;
   Timeline& operator=(const Timeline&) = delete;
@@ -46,7 +47,7 @@ class Timeline {
 
   World& world_;
   SimControl& control_;
-  MotionGuard* guard_;
+  const Cell& cell_;
   std::vector<Event> events_;
   double t0_;
   std::size_t next_ = 0;  // control thread only

@@ -2,6 +2,7 @@
 
 #include "centric/command/cell.hpp"
 #include "centric/command/device_commands.hpp"
+#include "centric/command/motion_guard.hpp"
 #include "centric/command/motion_command.hpp"
 #include "centric/error.hpp"
 #include "centric/world/triangle_mesh.hpp"
@@ -96,7 +97,7 @@ void PickStrategy::pick(const CommandableObject& object, MotionCommand& command)
   options.lift = std::max(options_.lift, height_of(cell.world(), piece) + options_.clearance);
   request.approach = options.approach;
   request.lift = options.lift;
-  request.guard = cell.motion_guard();
+  request.guard = cell.motion_guard().checks() ? &cell.motion_guard() : nullptr;
   const std::uint64_t seen = directory_->releases();  // before selecting: no release is missed
   const Selection selection = directory_->select(request);
   const std::string asked = request.hint.empty() ? std::string() : internal::cat(" (asked for ", request.hint, ")");

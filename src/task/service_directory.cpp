@@ -1,7 +1,7 @@
 #include "centric/task/service_directory.hpp"
 #include "grip_order.hpp"
 
-#include "centric/planning/motion_guard.hpp"
+#include "centric/command/motion_guard.hpp"
 #include "centric/robot/model_limits.hpp"
 #include "centric/robot/reach.hpp"
 
@@ -138,8 +138,9 @@ template <class Note>
 bool free_to_take(MotionGuard& guard, const Manipulator& m, const Pose& X_B_pick, const Pose& X_B_approach,
                   const JointVector& seed, const std::string& site, const std::string& piece, const Note& note) {
   for (const auto& [X, what] : {std::pair{&X_B_approach, "the approach to "}, std::pair{&X_B_pick, ""}}) {
-    std::vector<CollisionPair> hits;
-    if (guard.free_configuration(*m.robot, *X, seed, m.X_FT, &hits)) continue;
+    const FreeConfiguration found = guard.free_configuration(*m.robot, *X, seed, m.X_FT);
+    if (found.q) continue;
+    const std::vector<CollisionPair>& hits = found.blocking;
     note(internal::cat(what, piece, " at ", site, " is blocked", hits.empty() ? "" : ": ", hits.empty() ? "" : hits.front().describe()));
     return false;
   }
@@ -166,8 +167,9 @@ bool free_to_place(MotionGuard& guard, const Manipulator& m, const std::vector<M
                    const Pose& X_B_place, const Pose& X_B_retreat, const JointVector& seed, const std::string& site,
                    const std::string& piece, const Note& note) {
   for (const auto& [X, what] : {std::pair{&X_B_place, "the place of "}, std::pair{&X_B_retreat, "the retreat from "}}) {
-    std::vector<CollisionPair> hits;
-    if (guard.free_configuration(*m.robot, *X, seed, m.X_FT, &hits)) continue;
+    const FreeConfiguration found = guard.free_configuration(*m.robot, *X, seed, m.X_FT);
+    if (found.q) continue;
+    const std::vector<CollisionPair>& hits = found.blocking;
     if (!hits.empty() && std::all_of(hits.begin(), hits.end(), [&](const CollisionPair& h) {
           return with_another_manipulator(h, m, all);
         }))
@@ -209,7 +211,7 @@ std::optional<JointVector> transfer_configuration(MotionGuard& guard, const Mani
     }
     if (!reached) continue;
     bool free = true;
-    for (const JointVector& q : along) free = free && guard.first_free(robot, std::span<const JointVector>(&q, 1)) == 0;
+    for (const JointVector& q : along) free = free && guard.first_free(robot, std::span<const JointVector>(&q, 1)).has_value();
     if (!free && blocking && blocking->empty()) {
       for (const JointVector& q : along)
         if (auto hits = guard.collisions_at(robot, q); !hits.empty() && blocking->empty()) *blocking = hits.front().describe();

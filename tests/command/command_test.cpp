@@ -6,6 +6,7 @@
 #include "centric/command/device_commands.hpp"
 #include "centric/command/macro_commands.hpp"
 #include "centric/command/motion_command.hpp"
+#include "centric/command/motion_guard.hpp"
 #include "centric/command/resting_strategy.hpp"
 #include "centric/motion/cartesian_error.hpp"
 #include "centric/world/frame_errors.hpp"
@@ -56,6 +57,24 @@ TEST(CommandChain, StacksBox1OnBox2ThroughGripperAndRobot) {
   EXPECT_NE(steps[3].command.find("lin ur10e/flange (point box1/bottom)"), std::string::npos) << steps[3].command;
   // Still held: the box moved with the robot, it was not teleported.
   EXPECT_EQ(c.gripper.held(), c.box1);
+}
+
+// A cell made without collision settings has a guard too: one that checks nothing, counts
+// nothing and plans nothing, so every strategy takes the same path through it.
+TEST(CommandChain, ACellsOwnGuardChecksNothingAndCannotBeRemoved) {
+  StackingCell c;
+  MotionGuard& guard = c.cell->motion_guard();
+  EXPECT_FALSE(guard.checks());
+  auto cmd = c.cell->object("box1").frame("bottom").move(lin(c.cell->object("box2").frame("top")));
+  EXPECT_EQ(cmd->status(), CommandStatus::succeeded);
+  const GuardTotals totals = guard.totals();
+  EXPECT_EQ(totals.checked, 0);
+  EXPECT_EQ(totals.refused, 0);
+  EXPECT_EQ(totals.wall_s, 0.0);
+  const JointVector q = c.robot.joint_positions();
+  EXPECT_TRUE(throws<InvalidState>([&] { guard.path(c.robot, q, q, {}, "ptp home"); }, {"ptp home", "policy is off"}));
+  EXPECT_TRUE(throws<InvalidArgument>([&] { c.cell->set_motion_guard(nullptr); }, {"no guard"}));
+  EXPECT_EQ(&c.cell->motion_guard(), &guard);
 }
 
 TEST(CommandChain, TheBoxFollowsTheLineAtEveryCycle) {

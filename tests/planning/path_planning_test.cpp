@@ -2,6 +2,10 @@
 // plan_joint_path (OMPL) with an independent check of what it returns, the timing of waypoint
 // paths, and the errors that name what blocks.
 #include "centric/planning/joint_path_planner.hpp"
+#include "centric/planning/free_configuration.hpp"
+#include "centric/planning/path_planning_process.hpp"
+#include "centric/planning/plan_around.hpp"
+#include "centric/planning/trajectory_check.hpp"
 
 #include "centric/error.hpp"
 #include "centric/motion/joint_trajectory.hpp"
@@ -13,7 +17,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <optional>
 #include <cmath>
 #include <random>
 
@@ -337,6 +343,88 @@ TEST(WaypointMotion, ConcatenatedMotionsMeetAtRestAndKeepTheirKnots) {
   EXPECT_TRUE(validate(Trajectory(joined), limits, 1e-3).ok());
   const std::array<Trajectory, 2> gap{Trajectory(plan_ptp(a, b, limits)), Trajectory(plan_ptp(a, c, limits))};
   EXPECT_TRUE(test_support::throws<InvalidArgument>([&] { concatenate(gap); }, {"does not start where"}));
+}
+
+// The stateless checks the cell's guard runs: a blocked PTP is named (robot, motion, time,
+// bodies), planned around (exactly from start to goal, within limits, free), and the branch
+// choice skips configurations that collide.
+// A configuration on the straight way where the held box is in the post (the first contact).
+JointVector in_the_post(const PostCell& c, const CollisionWorld& cw) {
+  const Trajectory direct(plan_ptp(c.home, c.goal, limits_of(c.robot)));
+  const auto hit = cw.first_collision_within(c.robot, direct, 0.001);
+  JointVector q, qd, qdd;
+  direct.sample(hit ? hit->time : 0.0, q, qd, qdd);
+  return q;
+}
+
+TEST(TrajectoryCheck, NamesTheRobotTheMotionTheTimeAndTheBodies) {
+  PostCell c;
+  CollisionWorld cw(c.world, {&c.robot});
+  const auto limits = limits_of(c.robot);
+  const Trajectory direct(plan_ptp(c.home, c.goal, limits));
+  const auto hit = find_collision(cw, c.robot, direct, "ptp to goal", {});
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->robot(), "ur10e");
+  EXPECT_TRUE(hit->pair().a == "post" || hit->pair().b == "post") << hit->what();
+  EXPECT_GT(hit->time(), 0.0);
+  EXPECT_LT(hit->time(), direct.duration());
+  EXPECT_EQ(std::string(hit->what()).rfind("ur10e: ptp to goal would collide ", 0), 0u) << hit->what();
+  const Robot* const robots[] = {&c.robot};
+  const auto together = find_collision(cw, robots, std::span<const Trajectory>(&direct, 1), "lin of both", {});
+  ASSERT_TRUE(together);
+  EXPECT_NEAR(together->time(), hit->time(), 1e-9);
+  EXPECT_EQ(std::string(together->what()).rfind("ur10e: lin of both would collide ", 0), 0u) << together->what();
+  JointVector aside = c.home;
+  aside[0] = -0.3;  // away from the post
+  EXPECT_FALSE(find_collision(cw, c.robot, Trajectory(plan_ptp(c.home, aside, limits)), "ptp aside", {}));
+}
+
+TEST(PlanAround, GoesAroundWhatBlocksAPtpWithinLimitsFromStartToGoal) {
+  PostCell c;
+  CollisionWorld cw(c.world, {&c.robot});
+  const auto limits = limits_of(c.robot);
+  const Trajectory timed = plan_around(cw, c.robot, c.home, c.goal, limits, "ptp to goal", {}, {});
+  EXPECT_EQ((timed.start() - c.home).norm(), 0.0);
+  EXPECT_LT((timed.goal() - c.goal).norm(), 1e-12);
+  EXPECT_TRUE(validate(timed, limits, 1e-3).ok());
+  EXPECT_FALSE(cw.first_collision_within(c.robot, timed, 0.002));
+  // A goal inside the post: no path, and the message says which motion it was.
+  const JointVector inside = in_the_post(c, cw);
+  ASSERT_FALSE(cw.is_free(c.robot, inside));
+  EXPECT_TRUE(test_support::throws<PathPlanningError>(
+      [&] { plan_around(cw, c.robot, c.home, inside, limits, "ptp into the post", {}, {}); }, {"ptp into the post: "}));
+}
+
+TEST(FreeConfiguration, SkipsTheBranchesThatCollideAndNamesWhatBlocksWhenAllDo) {
+  PostCell c;
+  CollisionWorld cw(c.world, {&c.robot});
+  const JointVector inside = in_the_post(c, cw);
+  ASSERT_FALSE(cw.is_free(c.robot, inside));
+  const std::array<JointVector, 2> candidates{inside, c.home};
+  EXPECT_EQ(first_free(cw, c.robot, candidates), std::optional<std::size_t>(1));
+  EXPECT_FALSE(first_free(cw, c.robot, std::span<const JointVector>(candidates.data(), 1)));
+  // The flange where it is now: free, and the nearest solution is where the arm is.
+  const Pose X_here = c.robot.kinematics().flange_pose(c.home);
+  const FreeConfiguration here = free_configuration(cw, c.robot, X_here, c.home, Pose::identity());
+  ASSERT_TRUE(here.q);
+  EXPECT_LT((*here.q - c.home).norm(), 1e-9);
+  EXPECT_TRUE(here.blocking.empty());
+  // The flange where the box it holds is inside the post: every branch holds it there.
+  const FreeConfiguration blocked =
+      free_configuration(cw, c.robot, c.robot.kinematics().flange_pose(inside), c.home, Pose::identity());
+  EXPECT_FALSE(blocked.q);
+  ASSERT_FALSE(blocked.blocking.empty());
+  EXPECT_TRUE(std::any_of(blocked.blocking.begin(), blocked.blocking.end(),
+                          [](const CollisionPair& p) { return p.a == "post" || p.b == "post"; }));
+}
+
+TEST(PathPlanningProcess, IsMadeOnceAndRefusesOtherSettingsAfterwards) {
+  PostCell c;
+  CollisionWorld cw(c.world, {&c.robot});
+  plan_joint_path(cw, c.robot, c.home, c.goal);  // a search made the defaults, if nothing did before
+  EXPECT_NO_THROW(set_path_planning_process({}));
+  EXPECT_TRUE(test_support::throws<InvalidState>([] { set_path_planning_process({.quiet = true, .seed = 7}); },
+                                                 {"made already", "seed 1"}));
 }
 
 }  // namespace

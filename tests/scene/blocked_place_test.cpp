@@ -4,7 +4,7 @@
 // its sides, is refused before anything moves, the refusal naming the pocket at the place.
 #include "centric/command/cell.hpp"
 #include "centric/scene/scene_cell.hpp"
-#include "centric/planning/motion_guard.hpp"
+#include "centric/command/motion_guard.hpp"
 #include "centric/scene/scene_parser.hpp"
 #include "support/stacked_run.hpp"
 
@@ -87,8 +87,8 @@ TEST(BlockedPickLine, ABlockedLiftDetoursAndThePickFinishes) {
   test::run_and_expect_stacked(scene, {{"box2/top", "box1/bottom"}}, {"bar"});
   // The straight lift was blocked by the bar and became a detour (the guard detours only a line
   // it found blocked); nothing was refused.
-  EXPECT_EQ(scene.cell().motion_guard()->totals().detours, 1);
-  EXPECT_EQ(scene.cell().motion_guard()->totals().refused, 0);
+  EXPECT_EQ(scene.cell().motion_guard().totals().detours, 1);
+  EXPECT_EQ(scene.cell().motion_guard().totals().refused, 0);
 }
 
 }  // namespace

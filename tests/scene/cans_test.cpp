@@ -3,7 +3,7 @@
 // cycle (a CollisionWorld of its own, the held can included); jaws that open less than a can's
 // diameter refused before anything moves, naming why.
 #include "centric/command/cell.hpp"
-#include "centric/planning/motion_guard.hpp"
+#include "centric/command/motion_guard.hpp"
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_error.hpp"
 #include "centric/scene/scene_parser.hpp"
@@ -99,7 +99,7 @@ TEST(CansScene, EveryCanIsTakenFromTheSideAndStandsOnItsPlaceWithoutACollision) 
   EXPECT_EQ(check.collisions(), 0u) << check.describe();
   EXPECT_LE(check.velocity_ratio(), 1.0 + 1e-9);
   EXPECT_LE(check.acceleration_ratio(), 1.0 + 1e-9);
-  EXPECT_EQ(scene.cell().motion_guard()->totals().refused, 0);
+  EXPECT_EQ(scene.cell().motion_guard().totals().refused, 0);
 }
 
 TEST(CansScene, JawsThatOpenLessThanTheCanIsWideAreRefusedBeforeAnythingMoves) {

@@ -4,7 +4,7 @@
 // Without the guard the same task collides (the check can fail). scenes/load_sharing.yaml: two
 // robots carry one box; the selection chose arm configurations that clear box2 at the place.
 #include "centric/command/cell.hpp"
-#include "centric/planning/motion_guard.hpp"
+#include "centric/command/motion_guard.hpp"
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_parser.hpp"
 #include "support/every_cycle.hpp"
@@ -41,7 +41,7 @@ TEST(Crossing, TheSecondRobotWaitsForTheFirstToPassAndNothingTouches) {
   ASSERT_EQ(task.root->status(), CommandStatus::succeeded) << task.root->reason();
   EXPECT_LE(tcp_error(scene, "left_cup/tcp", "left_goal"), 1e-6);
   EXPECT_LE(tcp_error(scene, "right_cup/tcp", "middle"), 1e-6);
-  EXPECT_EQ(scene.cell().motion_guard()->totals().waits, 1);
+  EXPECT_EQ(scene.cell().motion_guard().totals().waits, 1);
   // The parallel block's second move (right) waited; the first (left) did not.
   const TaskEntry& left = task.steps[3];
   const TaskEntry& right = task.steps[4];

@@ -4,7 +4,7 @@
 // of a box pushed into the stand against the closed form; the run checked at every cycle.
 #include "centric/command/cell.hpp"
 #include "centric/planning/collision_world.hpp"
-#include "centric/planning/motion_guard.hpp"
+#include "centric/command/motion_guard.hpp"
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_error.hpp"
 #include "centric/scene/scene_parser.hpp"
@@ -128,7 +128,7 @@ TEST(MeshFixtureScene, BothBoxesStandOnTheirPlacesOnTheStandWithoutACollision) {
   }
   EXPECT_GT(check.cycles(), 10000);
   EXPECT_EQ(check.collisions(), 0u) << check.describe();
-  EXPECT_EQ(scene.cell().motion_guard()->totals().refused, 0);
+  EXPECT_EQ(scene.cell().motion_guard().totals().refused, 0);
 }
 
 }  // namespace

@@ -3,7 +3,7 @@
 // strictly, a file that cannot be used named with the path tried at its line; the run checked
 // independently at every control cycle (the held part checked as its mesh's hull).
 #include "centric/command/cell.hpp"
-#include "centric/planning/motion_guard.hpp"
+#include "centric/command/motion_guard.hpp"
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_error.hpp"
 #include "centric/scene/scene_parser.hpp"
@@ -121,7 +121,7 @@ TEST(MeshPartScene, EveryPartIsTakenOnItsTopAndStandsOnItsPlaceWithoutACollision
   EXPECT_EQ(check.collisions(), 0u) << check.describe();
   EXPECT_LE(check.velocity_ratio(), 1.0 + 1e-9);
   EXPECT_LE(check.acceleration_ratio(), 1.0 + 1e-9);
-  EXPECT_EQ(scene.cell().motion_guard()->totals().refused, 0);
+  EXPECT_EQ(scene.cell().motion_guard().totals().refused, 0);
 }
 
 }  // namespace

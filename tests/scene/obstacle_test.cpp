@@ -4,7 +4,7 @@
 // not detour, and a goal inside an obstacle, fail before anything moves, naming what blocks.
 #include "centric/command/cell.hpp"
 #include "centric/planning/collision_world.hpp"
-#include "centric/planning/motion_guard.hpp"
+#include "centric/command/motion_guard.hpp"
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_parser.hpp"
 #include "support/every_cycle.hpp"
@@ -53,7 +53,7 @@ TEST(ObstacleScene, GoesAroundTheWallWithoutTouchingItAndStacksTheBox) {
   EXPECT_LE(check.velocity_ratio(), 1.0 + 1e-9);
   EXPECT_LE(check.acceleration_ratio(), 1.0 + 1e-9);
   // The line was a detour: a planned path, then the last stretch straight.
-  const GuardTotals totals = scene.cell().motion_guard()->totals();
+  const GuardTotals totals = scene.cell().motion_guard().totals();
   EXPECT_EQ(totals.detours, 1);
   EXPECT_GE(totals.planned, 1);
   EXPECT_EQ(totals.refused, 0);
@@ -82,7 +82,7 @@ TEST(ObstacleScene, ALineThatMayNotDetourFailsNamingTheWallAndTheTime) {
   EXPECT_THAT(task.root->reason(), ::testing::HasSubstr(" and wall"));
   EXPECT_THAT(task.root->reason(), ::testing::ContainsRegex("would collide [0-9.]+ s into its [0-9.]+ s"));
   EXPECT_TRUE(Snapshot(scene).same_as(before));
-  EXPECT_EQ(scene.cell().motion_guard()->totals().refused, 1);
+  EXPECT_EQ(scene.cell().motion_guard().totals().refused, 1);
 }
 
 TEST(ObstacleScene, AGoalInsideAnObstacleFailsBeforeAnythingMoves) {

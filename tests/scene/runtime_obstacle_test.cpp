@@ -5,7 +5,8 @@
 // independently at every control cycle (support/every_cycle.hpp): no collision, the clearance
 // kept, no limit exceeded, the robot at rest between the two motions.
 #include "centric/command/cell.hpp"
-#include "centric/planning/motion_guard.hpp"
+#include "centric/command/motion_guard.hpp"
+#include "centric/command/motion_monitor.hpp"
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_error.hpp"
 #include "centric/scene/scene_parser.hpp"
@@ -59,7 +60,7 @@ TEST(RuntimeObstacle, TheRobotStopsOnItsLineAndDetoursAroundTheWallThatAppeared)
   EXPECT_EQ(log[0].what, "wall added");
   EXPECT_EQ(log[0].error, "");
   EXPECT_EQ(log[0].stopped, 1);
-  const GuardTotals totals = scene.cell().motion_guard()->totals();
+  const GuardTotals totals = scene.cell().motion_guard().totals();
   EXPECT_EQ(totals.stops, 1);
   EXPECT_EQ(totals.detours, 1);
   EXPECT_EQ(totals.refused, 0);
@@ -88,7 +89,7 @@ TEST(RuntimeObstacle, APtpMoveIsStoppedAndPlannedAroundTheWall) {
   run(scene, task);
   ASSERT_EQ(task.root->status(), CommandStatus::succeeded) << task.root->reason();
   EXPECT_LE(box1_on_box2_error(scene, ptp.offset), 1e-6);
-  const GuardTotals totals = scene.cell().motion_guard()->totals();
+  const GuardTotals totals = scene.cell().motion_guard().totals();
   EXPECT_EQ(totals.stops, 1);
   EXPECT_EQ(totals.planned, 1);
   EXPECT_EQ(check.collisions(), 0u) << check.describe();
@@ -116,14 +117,14 @@ TEST(RuntimeObstacle, AnObstacleAddedThroughTheApiStopsAndReplansTheRunningMotio
     crate.geometry.push_back({Box{Eigen::Vector3d(0.04, 0.9, 0.6)}, Pose::identity()});
     scene.world().add_object(std::move(crate), Pose::from_translation(0.40, -0.45, 0.3));
     const std::string names[] = {"crate"};
-    stopped = scene.cell().motion_guard()->world_changed(names);
+    stopped = scene.cell().motion_guard().monitor().world_changed(names);
   });
   run(scene, task);
   scene.control().remove_cycle_observer(observer);
   ASSERT_EQ(task.root->status(), CommandStatus::succeeded) << task.root->reason();
   EXPECT_EQ(stopped, 1);
   EXPECT_LE(box1_on_box2_error(scene, ptp.offset), 1e-6);
-  EXPECT_EQ(scene.cell().motion_guard()->totals().planned, 1);
+  EXPECT_EQ(scene.cell().motion_guard().totals().planned, 1);
   EXPECT_EQ(check.collisions(), 0u) << check.describe();
   // The crate is an obstacle to the guard (named in world_changed): the plan kept 1 cm from it.
   EXPECT_GE(check.clearance(), 0.01) << check.describe();
@@ -165,7 +166,7 @@ TEST(RuntimeObstacle, AnObstacleOffThePathStopsNothing) {
   run(scene, task);
   ASSERT_EQ(task.root->status(), CommandStatus::succeeded) << task.root->reason();
   EXPECT_EQ(scene.timeline_log().at(0).stopped, 0);
-  const GuardTotals totals = scene.cell().motion_guard()->totals();
+  const GuardTotals totals = scene.cell().motion_guard().totals();
   EXPECT_EQ(totals.stops, 0);
   EXPECT_EQ(totals.detours, 0);
   EXPECT_LE(box1_on_box2_error(scene), 1e-6);

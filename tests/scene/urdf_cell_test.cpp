@@ -4,7 +4,7 @@
 // pick-and-place task a built-in robot runs, with no keys beyond naming its tip; what the scene
 // relies on by default is listed; what is wrong is reported at its line.
 #include "centric/command/cell.hpp"
-#include "centric/planning/motion_guard.hpp"
+#include "centric/command/motion_guard.hpp"
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_error.hpp"
 #include "centric/scene/scene_parser.hpp"
@@ -192,7 +192,7 @@ TEST_F(UrdfCell, ContinuousJointsArePlannedAroundAnObstacle) {
   SceneCell cell(parse(scene("{file: " + urdf_.string() + ", tip_link: tool0}") + wall));
   EXPECT_TRUE(std::isinf(cell.robots().at(0)->kinematics().model().joints[0].limits.upper));
   run_and_expect_stacked(cell, {{"box2/top", "box1/bottom"}});
-  EXPECT_GE(cell.cell().motion_guard()->totals().planned, 1);
+  EXPECT_GE(cell.cell().motion_guard().totals().planned, 1);
 }
 
 }  // namespace

@@ -68,9 +68,10 @@ class Cell {
   std::shared_ptr<PlanningTally> planning_tally() const { return planning_; }
 
   /// The collision check every robot trajectory passes before it is executed (see
-  /// motion_guard.hpp), or null: trajectories go unchecked. Set before commands run.
-  void set_motion_guard(std::shared_ptr<MotionGuard> guard) { guard_ = std::move(guard); }
-  MotionGuard* motion_guard() const { return guard_.get(); }
+  /// motion_guard.hpp); a new cell's checks nothing (policy off). Set before commands run;
+  /// InvalidArgument if null.
+  void set_motion_guard(std::shared_ptr<MotionGuard> guard);
+  MotionGuard& motion_guard() const { return *guard_; }
 
   /// Cartesian limits of lines and arcs (per robot if set, else the cell's default).
   CartesianLimits cartesian_limits(const Robot& robot) const;

@@ -26,8 +26,9 @@ struct PickRequest {
   /// (world z) at both ends: those poses must be reachable too.
   double approach = 0.1;
   double lift = 0.1;
-  /// The cell's motion guard, if it has one: then a grip site counts only where some arm
+  /// The cell's motion guard, if it checks: then a grip site counts only where some arm
   /// configuration reaches its approach and the piece without colliding (as things are now).
+  /// Null: no geometric check.
   MotionGuard* guard = nullptr;
 };
 

@@ -1,0 +1,33 @@
+// guarded_submit: the one way a checked motion reaches the control. Both the robot strategy and
+// load sharing hand their (already checked) trajectories to it: admitted against the running
+// motions (a robot waits at its start for another to pass), traced, executed under a hold (no
+// cycle runs before the command is bound), watched while it runs, and bound to its command.
+#pragma once
+
+#include "centric/command/command.hpp"
+#include "centric/command/commandable_object.hpp"
+#include "centric/command/motion_monitor.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace centric {
+
+struct GuardedMotion {
+  std::vector<const Robot*> robots;      // robots[r] along trajectories[r], as one execution
+  std::vector<Trajectory> trajectories;
+  std::string what;                      // names the motion in a refusal ("lin to box2/top")
+  std::string strategy;                  // the strategy's name, for the trace
+};
+
+/// The trace's line, from the trajectories as admitted and the wait before them [s].
+using DescribeMotion = std::function<std::string(const std::vector<Trajectory>& admitted, double waited)>;
+/// Runs when the monitor stopped the motion because its path became blocked: true, and the
+/// command goes on (it planned again); false, or a throw, and it fails.
+using OnBlocked = std::function<bool(const MotionBlock& block)>;
+
+void guarded_submit(const CommandableObject& object, Command& command, GuardedMotion motion,
+                    const DescribeMotion& describe, OnBlocked on_blocked);
+
+}  // namespace centric
