@@ -70,3 +70,11 @@ add_executable(physics physics.cpp)
 target_link_libraries(physics PRIVATE centric::centric centric::physics centric_warnings)
 target_compile_definitions(physics PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(physics PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")
+
+# `picks`: seeded random cells (one or two UR10e with vacuum cups, two to four boxes, box1 onto
+# box2) run through `centric run`'s run_scene with the collision check every cycle, some under
+# physics: tasks done, refused before motion, failed after it, and why (see the file's header);
+# `--summary` prints one JSON object.
+add_executable(picks picks.cpp picks_cells.cpp)
+target_link_libraries(picks PRIVATE centric_app centric_warnings)
+set_target_properties(picks PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")
