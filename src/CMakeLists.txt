@@ -97,6 +97,7 @@ add_library(centric
   scene/scene_timeline.cpp
   scene/static_object.cpp
   task/manipulator.cpp
+  task/pick_lines.cpp
   task/pick_steps.cpp
   task/pick_strategy.cpp
   task/selection.cpp

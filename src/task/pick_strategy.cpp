@@ -98,6 +98,8 @@ void PickStrategy::pick(const CommandableObject& object, MotionCommand& command)
   request.approach = options.approach;
   request.lift = options.lift;
   request.guard = cell.motion_guard().checks() ? &cell.motion_guard() : nullptr;
+  request.cell = &cell;
+  request.speed = motion->goal().speed;
   const std::uint64_t seen = directory_->releases();  // before selecting: no release is missed
   const Selection selection = directory_->select(request);
   const std::string asked = request.hint.empty() ? std::string() : internal::cat(" (asked for ", request.hint, ")");

@@ -1,6 +1,8 @@
 #include "centric/task/service_directory.hpp"
 #include "grip_order.hpp"
+#include "pick_lines.hpp"
 
+#include "centric/command/cell.hpp"
 #include "centric/command/motion_guard.hpp"
 #include "centric/robot/model_limits.hpp"
 #include "centric/robot/reach.hpp"
@@ -132,21 +134,6 @@ void ServiceDirectory::uncross(const PickRequest& request, std::size_t i, std::s
 
 namespace {
 
-// Some arm configuration reaches the approach to the site and the site itself with nothing in
-// the way (a neighbouring box, another robot where it is now); else the note says what blocks.
-template <class Note>
-bool free_to_take(MotionGuard& guard, const Manipulator& m, const Pose& X_B_pick, const Pose& X_B_approach,
-                  const JointVector& seed, const std::string& site, const std::string& piece, const Note& note) {
-  for (const auto& [X, what] : {std::pair{&X_B_approach, "the approach to "}, std::pair{&X_B_pick, ""}}) {
-    const FreeConfiguration found = guard.free_configuration(*m.robot, *X, seed, m.X_FT);
-    if (found.q) continue;
-    const std::vector<CollisionPair>& hits = found.blocking;
-    note(internal::cat(what, piece, " at ", site, " is blocked", hits.empty() ? "" : ": ", hits.empty() ? "" : hits.front().describe()));
-    return false;
-  }
-  return true;
-}
-
 // Whether a body of the pair belongs to another manipulator (its robot's links, its gripper):
 // those move on before the piece gets to its place, so they do not block it now.
 bool with_another_manipulator(const CollisionPair& pair, const Manipulator& m, const std::vector<Manipulator>& all) {
@@ -159,22 +146,30 @@ bool with_another_manipulator(const CollisionPair& pair, const Manipulator& m, c
   return false;
 }
 
-// Some arm configuration reaches the place pose and the retreat from it with nothing static in
-// the way (a side grip whose wrist would stand in a neighbour is not offered; other robots are
-// left out, they move meanwhile); else the note says what blocks.
+// A pose of the TCP the pick stops at ("the approach to "), in the robot's base frame.
+struct PickStop {
+  Pose X_B;
+  const char* what;
+};
+
+// Some arm configuration reaches each stop with nothing in the way (a neighbouring box,
+// another robot where it is now; with `moving_on` the other manipulators are left out, they
+// move on meanwhile: a side grip whose wrist would stand in a neighbour is not offered); else
+// the note says what blocks.
 template <class Note>
-bool free_to_place(MotionGuard& guard, const Manipulator& m, const std::vector<Manipulator>& all,
-                   const Pose& X_B_place, const Pose& X_B_retreat, const JointVector& seed, const std::string& site,
-                   const std::string& piece, const Note& note) {
-  for (const auto& [X, what] : {std::pair{&X_B_place, "the place of "}, std::pair{&X_B_retreat, "the retreat from "}}) {
-    const FreeConfiguration found = guard.free_configuration(*m.robot, *X, seed, m.X_FT);
+bool free_at(MotionGuard& guard, const Manipulator& m, std::initializer_list<PickStop> stops, const JointVector& seed,
+             const std::vector<Manipulator>* moving_on, const std::string& site, const std::string& piece,
+             const Note& note) {
+  for (const PickStop& stop : stops) {
+    const FreeConfiguration found = guard.free_configuration(*m.robot, stop.X_B, seed, m.X_FT);
     if (found.q) continue;
     const std::vector<CollisionPair>& hits = found.blocking;
-    if (!hits.empty() && std::all_of(hits.begin(), hits.end(), [&](const CollisionPair& h) {
-          return with_another_manipulator(h, m, all);
+    if (moving_on && !hits.empty() && std::all_of(hits.begin(), hits.end(), [&](const CollisionPair& h) {
+          return with_another_manipulator(h, m, *moving_on);
         }))
       continue;
-    note(internal::cat(what, piece, " at ", site, " is blocked", hits.empty() ? "" : ": ", hits.empty() ? "" : hits.front().describe()));
+    note(internal::cat(stop.what, piece, " at ", site, " is blocked", hits.empty() ? "" : ": ",
+                       hits.empty() ? "" : hits.front().describe()));
     return false;
   }
   return true;
@@ -276,8 +271,11 @@ std::optional<std::pair<IkResult, IkResult>> judge_pick(SiteQuery& s, const Grip
     s.note(internal::cat("cannot lift ", piece, " at ", site.frame));
     return std::nullopt;
   }
-  if (s.request.guard && !free_to_take(*s.request.guard, m, s.X_BW * X_W_pick, s.X_BW * X_W_pick * s.back, pick.q,
-                                       site.frame, piece, note))
+  if (s.request.guard &&
+      !free_at(*s.request.guard, m,
+               {{s.X_BW * X_W_pick * s.back, "the approach to "}, {s.X_BW * X_W_pick, ""},
+                {s.X_BW * s.up * X_W_pick, "the lift of "}},
+               pick.q, nullptr, site.frame, piece, note))
     return std::nullopt;
   return std::pair{pick, approach};
 }
@@ -302,8 +300,10 @@ std::optional<IkResult> judge_place(SiteQuery& s, const GripSite& site, const Po
     return std::nullopt;
   }
   if (s.request.guard && s.share == 1 &&
-      !free_to_place(*s.request.guard, m, s.all, s.X_BW * X_W_place, s.X_BW * X_W_place * s.back, place.q, site.frame,
-                     piece, note))
+      !free_at(*s.request.guard, m,
+               {{s.X_BW * s.up * X_W_place, "above the place of "}, {s.X_BW * X_W_place, "the place of "},
+                {s.X_BW * X_W_place * s.back, "the retreat from "}},
+               place.q, &s.all, site.frame, piece, note))
     return std::nullopt;
   return place;
 }
@@ -323,6 +323,20 @@ std::optional<Candidate> judge_site(SiteQuery& s, const GripSite& site) {
   if (!pick) return std::nullopt;
   const auto place = judge_place(s, site, X_W_place, pick->first.q);
   if (!place) return std::nullopt;
+  if (s.request.cell && s.share == 1) {
+    const PickLines lines{.pick = s.X_BW * X_W_pick,
+                          .lift = s.X_BW * s.up * X_W_pick,
+                          .above_place = s.X_BW * s.up * X_W_place,
+                          .place = s.X_BW * X_W_place,
+                          .retreat = s.X_BW * X_W_place * s.back,
+                          .q_approach = pick->second.q};
+    const Cell& cell = *s.request.cell;
+    const LineFollowing how{cell.cartesian_limits(*s.m.robot), s.request.speed, cell.control().cycle(), s.request.guard};
+    if (auto why = unfollowable_line(s.m, lines, how, internal::cat(piece.name(), " at ", site.frame))) {
+      s.note(*why);
+      return std::nullopt;
+    }
+  }
   const auto limits = joint_limits(s.m.robot->model());
   Candidate c;
   c.manipulator = s.m;
@@ -357,28 +371,40 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
     why->reason = internal::cat("payload ", kg(m.payload()), " < ", kg(mass));
     return std::nullopt;
   }
+  const PhysicalObject* busy_with = nullptr;
   {
     std::lock_guard lock(mutex_);
     for (std::size_t i = 0; i < manipulators_.size(); ++i)
-      if (manipulators_[i].robot == m.robot && reserved_[i]) {
-        why->reason = internal::cat("busy with ", reserved_[i]->name());
-        why->busy = true;
-        return std::nullopt;
-      }
+      if (manipulators_[i].robot == m.robot && reserved_[i]) busy_with = reserved_[i];
   }
-  if (m.gripper->holding()) {
+  if (!busy_with && m.gripper->holding()) {
     why->reason = internal::cat(m.gripper->name(), " holds ", m.gripper->held()->name());
     return std::nullopt;
   }
+  // A busy manipulator is judged by reach alone (where it is and what is in the way will have
+  // changed once it is free): one that could not take the piece even then is not worth waiting
+  // for, so the piece is refused now, before the others of its block have moved.
+  PickRequest asked = request;
+  if (busy_with) {
+    asked.guard = nullptr;
+    asked.cell = nullptr;
+  }
   const FrameGraph& frames = world_->frames();
   const Pose X_WB = frames.world_pose(m.robot->base());
-  SiteQuery query{m, request, frames, manipulators_, share, X_WB.inverse(), control_->state(*m.robot).q,
+  SiteQuery query{m, asked, frames, manipulators_, share, X_WB.inverse(), control_->state(*m.robot).q,
                   Pose::from_translation(0, 0, -request.approach), Pose::from_translation(0, 0, request.lift), {}};
   for (const GripSite* site : task_detail::grip_order(piece, frames, request.X_W_place, X_WB.translation())) {
     if (site->frame == taken || (!only.empty() && site->frame != only)) continue;
-    if (auto c = judge_site(query, *site)) return c;
+    auto c = judge_site(query, *site);
+    if (!c) continue;
+    if (!busy_with) return c;
+    why->reason = internal::cat("busy with ", busy_with->name());
+    why->busy = true;
+    return std::nullopt;
   }
-  why->reason = query.reasons.empty() ? internal::cat(piece.name(), " has no grip sites") : query.reasons;
+  const std::string reasons = query.reasons.empty() ? internal::cat(piece.name(), " has no grip sites") : query.reasons;
+  why->reason = busy_with ? internal::cat("busy with ", busy_with->name(), ", and free it could not take it either: ", reasons)
+                          : reasons;
   return std::nullopt;
 }
 

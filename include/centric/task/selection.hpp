@@ -14,6 +14,7 @@
 
 namespace centric {
 
+class Cell;
 class MotionGuard;
 
 class PhysicalObject;
@@ -30,6 +31,11 @@ struct PickRequest {
   /// configuration reaches its approach and the piece without colliding (as things are now).
   /// Null: no geometric check.
   MotionGuard* guard = nullptr;
+  /// The cell (its Cartesian limits and control cycle), if set: then a grip site counts only
+  /// where the pick's straight lines (onto it, the lift, down onto the place, the retreat) can be
+  /// followed in the arm configuration chosen, at `speed` for the place (the issuer's fraction).
+  const Cell* cell = nullptr;
+  double speed = 1.0;
 };
 
 /// One manipulator that can do it, with the plan it was judged by.
