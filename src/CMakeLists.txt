@@ -85,6 +85,8 @@ add_library(centric
   scene/scene_object_readers.cpp
   scene/scene_grip_reader.cpp
   scene/scene_parser.cpp
+  scene/scene_loader.cpp
+  scene/scene_files.cpp
   scene/scene_pose_reader.cpp
   scene/scene_robot_readers.cpp
   scene/task_reader.cpp

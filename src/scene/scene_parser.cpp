@@ -1,4 +1,4 @@
-// parse_scene and load_scene: YAML text to a SceneDescription, every problem reported at once.
+// parse_scene: YAML text to a SceneDescription, every problem reported at once.
 #include "centric/scene/scene_parser.hpp"
 
 #include "centric/scene/scene_error.hpp"
@@ -10,12 +10,8 @@
 
 #include <yaml-cpp/depthguard.h>
 
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <memory>
 
 namespace centric::scene {
 
@@ -209,49 +205,6 @@ SceneDescription parse_scene(std::string_view text, const std::string& file) {
     d.final_error(d.at(e.mark), cat("internal error reading YAML: ", e.msg));
   }
   if (d.any()) throw SceneError(d.take());
-  return scene;
-}
-
-namespace {
-
-// The task of `scene.task_file`: a file of the scene format that holds only a task.
-std::vector<TaskStep> load_task_file(const SceneDescription& scene) {
-  SceneDescription tasks;
-  try {
-    tasks = load_scene(scene.task_file_resolved);
-  } catch (const SceneError& e) {
-    // Say which scene asked for it when the file itself cannot be read.
-    std::vector<Diagnostic> diagnostics = e.diagnostics();
-    if (diagnostics.size() == 1 && diagnostics[0].where.line == 0)
-      diagnostics[0] = {scene.task_file_where, cat("task_file '", scene.task_file, "': ", diagnostics[0].message)};
-    throw SceneError(std::move(diagnostics));
-  }
-  const bool only_task = tasks.robots.empty() && tasks.grippers.empty() && tasks.workpieces.empty() &&
-                         tasks.fixtures.empty() && tasks.frames.empty() && tasks.task_file.empty();
-  if (!only_task)
-    throw SceneError({{scene.task_file_where, cat("task_file '", scene.task_file,
-                                                  "' must hold only 'task' (and 'description'), not a cell")}});
-  return tasks.task;
-}
-
-}  // namespace
-
-SceneDescription load_scene(const std::string& path) {
-  const auto cannot_read = [&](int err) {
-    std::vector<Diagnostic> diagnostics(1);
-    diagnostics[0].where.file = path;
-    diagnostics[0].message = cat("cannot read scene file: ", std::strerror(err));
-    return SceneError(std::move(diagnostics));
-  };
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!f) throw cannot_read(errno);
-  std::string text;
-  char buffer[1 << 14];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, f.get())) > 0) text.append(buffer, n);
-  if (std::ferror(f.get())) throw cannot_read(errno);
-  SceneDescription scene = parse_scene(text, path);
-  if (!scene.task_file.empty()) scene.task = load_task_file(scene);
   return scene;
 }
 

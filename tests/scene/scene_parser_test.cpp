@@ -393,7 +393,7 @@ TEST(SceneParserErrors, LoadSceneOfAMissingFileNamesThePathAndTheReason) {
     load_scene(CENTRIC_SOURCE_DIR);
     ADD_FAILURE() << "no error";
   } catch (const SceneError& e) {
-    EXPECT_THAT(e.what(), HasSubstr(": error: cannot read scene file: Is a directory"));
+    EXPECT_THAT(e.what(), HasSubstr(": error: cannot read scene file: a folder, not a regular file"));
   }
 }
 

@@ -16,7 +16,9 @@ namespace centric::scene {
 /// Throws SceneError.
 SceneDescription parse_scene(std::string_view text, const std::string& file);
 
-/// Reads and parses a file. SceneError also when the file cannot be read.
+/// Reads and parses a file and the task files it names (scene_limits.hpp: only regular files
+/// of a bounded size, task files at most kMaxTaskFileDepth deep and without cycles); checks
+/// that its URDF and mesh files are such files. SceneError also when a file cannot be read.
 SceneDescription load_scene(const std::string& path);
 
 }  // namespace centric::scene

@@ -1,0 +1,28 @@
+// The documented bounds on what a scene file may say (docs/scene-format.md, "Limits"). Values
+// outside them are refused with file:line:col and the range, never clamped: a cell kilometres
+// wide, a wait of 1e300 s or a control cycle of a nanosecond is a mistake in the file, and would
+// otherwise overflow the simulation's cycle counters or run for ever.
+#pragma once
+
+#include <cstdint>
+
+namespace centric::scene {
+
+/// Every coordinate of a position (`xyz` of a pose or an offset) is within +-kMaxCoordinate m.
+inline constexpr double kMaxCoordinate = 1000.0;
+/// Every length (box sizes, radii, cylinder lengths) is > 0 and at most kMaxLength m.
+inline constexpr double kMaxLength = 1000.0;
+/// Waits, timeline times and actuation times: 0 to kMaxTime s (a day of control time).
+inline constexpr double kMaxTime = 86400.0;
+/// The control cycle: from kMinCycle (10 kHz) to kMaxCycle (10 Hz) seconds.
+inline constexpr double kMinCycle = 1e-4;
+inline constexpr double kMaxCycle = 0.1;
+
+/// Files a scene names are read only when they are regular files of at most these sizes.
+inline constexpr std::uintmax_t kMaxSceneFileBytes = std::uintmax_t{16} << 20;  // scene and task files
+inline constexpr std::uintmax_t kMaxUrdfFileBytes = std::uintmax_t{16} << 20;
+inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{256} << 20;
+/// A task file may name another task file; the chain below the scene is at most this long.
+inline constexpr int kMaxTaskFileDepth = 8;
+
+}  // namespace centric::scene

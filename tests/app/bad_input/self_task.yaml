@@ -1,0 +1,3 @@
+# The task file is this file itself.
+scene: self_task
+task_file: self_task.yaml

@@ -1,0 +1,3 @@
+# A device named as the task file: refused unread.
+scene: task_dev_zero
+task_file: /dev/zero

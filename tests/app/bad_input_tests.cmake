@@ -1,0 +1,20 @@
+# Bad input as a user gives it to the command: refused at its key with exit code 2, fast (the
+# TIMEOUT catches a hang).
+set(bad_input_dir ${CMAKE_CURRENT_SOURCE_DIR}/bad_input)
+# bad_input_test(<name> <exit code> <stderr regex> <command args...>)
+function(bad_input_test name code err)
+  add_test(NAME app.${name}
+           COMMAND ${CMAKE_COMMAND} -DEXPECT_CODE=${code} "-DEXPECT_ERR=${err}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake -- $<TARGET_FILE:centric_cli> ${ARGN})
+  set_tests_properties(app.${name} PROPERTIES TIMEOUT 10)
+endfunction()
+
+bad_input_test(cli_check_self_task 2
+  "self_task.yaml:3:12: error: task_file 'self_task.yaml' makes a cycle: self_task.yaml -> self_task.yaml"
+  check ${bad_input_dir}/self_task.yaml)
+bad_input_test(cli_check_urdf_dev_zero 2
+  "urdf_dev_zero.yaml:3:21: error: 'urdf' of robot 'r': '/dev/zero' is a character device, not a regular file"
+  check ${bad_input_dir}/urdf_dev_zero.yaml)
+bad_input_test(cli_run_task_dev_zero 2
+  "task_dev_zero.yaml:3:12: error: task_file '/dev/zero': cannot read scene file: a character device, not a regular file"
+  run ${bad_input_dir}/task_dev_zero.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_task_dev_zero)

@@ -1,0 +1,148 @@
+// Files a user gets wrong: a task file that names the scene itself or closes a longer cycle,
+// task files nested beyond the limit, devices and oversized files named as scene, task, URDF
+// or mesh files. Each is refused at the key that names it, fast: nothing recurses, hangs or
+// reads for ever (a watchdog ends the program should a read hang).
+#include "centric/scene/scene_error.hpp"
+#include "centric/scene/scene_limits.hpp"
+#include "centric/scene/scene_parser.hpp"
+
+#include "support/test_support.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <string>
+
+namespace centric::scene {
+namespace {
+
+using test_support::cat;
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+// A fresh folder per test, so that files of one test cannot satisfy another.
+fs::path test_dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::temp_directory_path() / "centric_bad_input_test" / info->name();
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+fs::path write(const fs::path& dir, const std::string& name, const std::string& text) {
+  const fs::path path = dir / name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// The message of load_scene(path)'s SceneError, within a second; a hang ends the program after
+// 10 s (a blocked read cannot be interrupted), a crash ends it anyway.
+std::string load_error(const fs::path& path) {
+  const auto start = Clock::now();
+  auto result = std::async(std::launch::async, [&]() -> std::string {
+    try {
+      load_scene(path.string());
+    } catch (const SceneError& e) {
+      return e.what();
+    }
+    return "loaded without error";
+  });
+  if (result.wait_for(std::chrono::seconds(10)) != std::future_status::ready) {
+    std::fprintf(stderr, "load_scene(%s) still runs after 10 s\n", path.c_str());
+    std::_Exit(EXIT_FAILURE);
+  }
+  const std::string message = result.get();
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), 1.0) << path;
+  return message;
+}
+
+TEST(SceneIncludes, ATaskFileNamingTheSceneItselfIsACycle) {
+  const fs::path scene = write(test_dir(), "a.yaml", "scene: a\ntask_file: a.yaml\n");
+  EXPECT_EQ(load_error(scene), cat(scene.string(), ":2:12: error: task_file 'a.yaml' makes a cycle: a.yaml -> a.yaml"));
+}
+
+TEST(SceneIncludes, ACycleOfThreeFilesIsNamedWhereItCloses) {
+  const fs::path dir = test_dir();
+  const fs::path scene = write(dir, "a.yaml", "scene: a\ntask_file: b.yaml\n");
+  write(dir, "b.yaml", "task_file: sub/c.yaml\n");
+  fs::create_directories(dir / "sub");
+  write(dir, "sub/c.yaml", "# back up\ntask_file: ../a.yaml\n");
+  EXPECT_EQ(load_error(scene), cat((dir / "sub/c.yaml").string(),
+                                   ":2:12: error: task_file '../a.yaml' makes a cycle: a.yaml -> b.yaml -> sub/c.yaml "
+                                   "-> a.yaml"));
+}
+
+// scene -> t1.yaml -> ... -> t<depth>.yaml, the last holding the task.
+fs::path task_file_chain(const fs::path& dir, int depth) {
+  for (int i = 1; i < depth; ++i) write(dir, cat("t", std::to_string(i), ".yaml"), cat("task_file: t", std::to_string(i + 1), ".yaml\n"));
+  write(dir, cat("t", std::to_string(depth), ".yaml"), "task:\n  - wait: 0.5\n");
+  return write(dir, "scene.yaml", "scene: s\ntask_file: t1.yaml\n");
+}
+
+TEST(SceneIncludes, TaskFilesNestUpToTheLimit) {
+  const SceneDescription d = load_scene(task_file_chain(test_dir(), kMaxTaskFileDepth).string());
+  ASSERT_EQ(d.task.size(), 1u);
+  EXPECT_EQ(std::get<WaitStep>(d.task[0].step).seconds, 0.5);
+}
+
+TEST(SceneIncludes, TaskFilesNestedAHundredDeepAreRefusedAtTheLimit) {
+  const fs::path dir = test_dir();
+  const std::string e = load_error(task_file_chain(dir, 100));
+  EXPECT_THAT(e, HasSubstr(cat((dir / "t8.yaml").string(), ":1:12: error: task_file 't9.yaml' nests too deeply: task "
+                                                            "files nest at most 8 below the scene (scene.yaml -> t1.yaml -> ")));
+  EXPECT_THAT(e, HasSubstr("-> t8.yaml -> t9.yaml)"));
+}
+
+TEST(SceneFiles, ADeviceAsTheSceneOrItsTaskFileIsRefusedUnread) {
+  EXPECT_EQ(load_error("/dev/zero"),
+            "/dev/zero: error: cannot read scene file: a character device, not a regular file (only regular files "
+            "are read)");
+  const fs::path scene = write(test_dir(), "a.yaml", "scene: a\ntask_file: /dev/zero\n");
+  EXPECT_EQ(load_error(scene), cat(scene.string(), ":2:12: error: task_file '/dev/zero': cannot read scene file: a "
+                                                   "character device, not a regular file (only regular files are read)"));
+}
+
+TEST(SceneFiles, ADeviceOrAFolderAsAUrdfOrAMeshIsRefusedAtItsKey) {
+  const fs::path dir = test_dir();
+  const fs::path scene = write(dir, "a.yaml", R"(robots:
+  - {name: r, urdf: /dev/zero}
+  - name: r2
+    urdf: {file: /dev/null}
+workpieces:
+  - {name: w, mesh: {file: /dev/zero}, mass: 1, pose: {}}
+fixtures:
+  - {name: f, pose: {}, shapes: [{mesh: {file: .}}]}
+)");
+  const std::string e = load_error(scene);
+  const std::string at = scene.string();
+  EXPECT_THAT(e, HasSubstr(cat(at, ":2:21: error: 'urdf' of robot 'r': '/dev/zero' is a character device, not a "
+                                   "regular file (only regular files are read)")));
+  EXPECT_THAT(e, HasSubstr(cat(at, ":4:11: error: 'urdf' of robot 'r2': '/dev/null' is a character device")));
+  EXPECT_THAT(e, HasSubstr(cat(at, ":6:28: error: 'file' of 'mesh' of workpiece 'w': '/dev/zero' is a character device")));
+  EXPECT_THAT(e, HasSubstr(cat(at, ":8:48: error: 'file' of 'mesh' of fixture 'f': '.' is a folder, not a regular file")));
+}
+
+TEST(SceneFiles, FilesOverTheSizeLimitAreRefusedUnread) {
+  const fs::path dir = test_dir();
+  write(dir, "big_task.yaml", "task: []\n");
+  fs::resize_file(dir / "big_task.yaml", kMaxSceneFileBytes + 1);  // sparse: nothing written
+  write(dir, "big.urdf", "<robot/>");
+  fs::resize_file(dir / "big.urdf", kMaxUrdfFileBytes + 1);
+  const fs::path task_scene = write(dir, "a.yaml", "scene: a\ntask_file: big_task.yaml\n");
+  EXPECT_EQ(load_error(task_scene), cat(task_scene.string(), ":2:12: error: task_file 'big_task.yaml': cannot read "
+                                                             "scene file: larger than the limit of 16777216 bytes (16 "
+                                                             "MiB): 16777217 bytes"));
+  const fs::path urdf_scene = write(dir, "b.yaml", "robots:\n  - {name: r, urdf: big.urdf}\n");
+  EXPECT_EQ(load_error(urdf_scene), cat(urdf_scene.string(), ":2:21: error: 'urdf' of robot 'r': 'big.urdf' is larger "
+                                                             "than the limit of 16777216 bytes (16 MiB): 16777217 bytes"));
+}
+
+}  // namespace
+}  // namespace centric::scene
