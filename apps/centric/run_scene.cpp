@@ -7,6 +7,7 @@
 #include "centric/replay_html.hpp"
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_error.hpp"
+#include "centric/scene/scene_limits.hpp"
 #include "centric/scene/physics_factory.hpp"
 #include "centric/scene/scene_parser.hpp"
 #include "centric/step_tracker.hpp"
@@ -46,8 +47,10 @@ std::optional<int> load(const RunOptions& options, std::ostream& err, std::uniqu
   try {
     scene::SceneDescription description = scene::load_scene(options.scene);
     if (options.rate != 0) {
-      if (!(std::isfinite(options.rate) && options.rate > 0)) {
-        err << "centric: --rate must be a positive number of Hz, got " << options.rate << '\n';
+      // The scene's own bounds on the cycle (scene_limits.hpp): 10 Hz to 10 kHz.
+      if (!(options.rate >= 1.0 / scene::kMaxCycle && options.rate <= 1.0 / scene::kMinCycle)) {
+        err << "centric: --rate must be in [" << 1.0 / scene::kMaxCycle << ", " << 1.0 / scene::kMinCycle
+            << "] Hz, got " << options.rate << '\n';
         return exit_bad_scene;
       }
       description.control.cycle = 1.0 / options.rate;

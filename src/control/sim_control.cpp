@@ -305,6 +305,10 @@ Execution SimControl::wait(double seconds) {
   Impl& im = *impl_;
   if (!(seconds >= 0.0) || !std::isfinite(seconds))
     throw ControlError(cat("wait: the time must be finite and >= 0 s, got ", number(seconds), " s"));
+  // Beyond 2^53 cycles the count would no longer be exact, and past 2^63 it would wrap.
+  if (seconds / im.dt > 9007199254740992.0)
+    throw ControlError(cat("wait: ", number(seconds), " s is more control cycles of ", number(im.dt),
+                           " s than can be counted (at most 2^53)"));
   Execution handle;
   {
     std::lock_guard lock(im.mutex);

@@ -74,17 +74,17 @@ ShapeDescription read_shape(ElementContext& context, const MapReader& object, co
   }
   if (m.has("box")) {
     s.type = ShapeDescription::Type::box;
-    s.size = m.vector3("box", Range::positive).value_or(s.size);
+    s.size = m.vector3("box", Range::length).value_or(s.size);
   } else if (m.has("cylinder")) {
     s.type = ShapeDescription::Type::cylinder;
     const MapReader c(d, *m.find("cylinder"), m.value_where("cylinder"), cat("'cylinder' of ", m.what()),
                       {"radius", "length"});
-    if (c.require("radius")) s.radius = c.number("radius", Range::positive).value_or(s.radius);
-    if (c.require("length")) s.length = c.number("length", Range::positive).value_or(s.length);
+    if (c.require("radius")) s.radius = c.number("radius", Range::length).value_or(s.radius);
+    if (c.require("length")) s.length = c.number("length", Range::length).value_or(s.length);
   } else if (m.has("sphere")) {
     s.type = ShapeDescription::Type::sphere;
     const MapReader c(d, *m.find("sphere"), m.value_where("sphere"), cat("'sphere' of ", m.what()), {"radius"});
-    if (c.require("radius")) s.radius = c.number("radius", Range::positive).value_or(s.radius);
+    if (c.require("radius")) s.radius = c.number("radius", Range::length).value_or(s.radius);
   } else if (m.has("mesh")) {
     s.type = ShapeDescription::Type::mesh;
     if (auto k = read_mesh_keys(context, m)) s.mesh = *k;
@@ -115,7 +115,7 @@ bool read_workpiece_shape(ElementContext& context, const MapReader& m, Workpiece
   }
   if (m.has("size")) {
     w.shape = WorkpieceDescription::Shape::box;
-    const auto size = m.vector3("size", Range::positive);
+    const auto size = m.vector3("size", Range::length);
     w.size = size.value_or(w.size);
     return size.has_value();
   }
@@ -125,8 +125,8 @@ bool read_workpiece_shape(ElementContext& context, const MapReader& m, Workpiece
                     {"radius", "length"});
   if (!c.is_map()) return false;
   std::optional<double> radius, length;
-  if (c.require("radius")) radius = c.number("radius", Range::positive);
-  if (c.require("length")) length = c.number("length", Range::positive);
+  if (c.require("radius")) radius = c.number("radius", Range::length);
+  if (c.require("length")) length = c.number("length", Range::length);
   w.radius = radius.value_or(w.radius);
   w.length = length.value_or(w.length);
   return radius && length;

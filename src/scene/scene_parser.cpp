@@ -32,7 +32,7 @@ void read_control(const MapReader& top, ControlDescription& control) {
   if (!node || node->IsNull()) return;
   const MapReader m(top.diagnostics(), *node, top.value_where("control"), "'control'",
                     {"cycle", "following_error_limit"});
-  control.cycle = m.number("cycle", Range::positive).value_or(control.cycle);
+  control.cycle = m.number("cycle", Range::cycle).value_or(control.cycle);
   control.following_error_limit =
       m.number("following_error_limit", Range::positive).value_or(control.following_error_limit);
 }
@@ -83,7 +83,7 @@ TimelineEvent read_event(detail::ElementContext& c, const YAML::Node& node, std:
   const MapReader m(d, node, e.where, cat("timeline entry ", std::to_string(index + 1)),
                     {"at", "add_obstacle", "move_obstacle", "remove_obstacle"});
   if (!m.is_map()) return e;
-  if (m.require("at")) e.at = m.number("at", Range::non_negative).value_or(0.0);
+  if (m.require("at")) e.at = m.number("at", Range::duration).value_or(0.0);
   const std::vector<std::string_view> kinds{"add_obstacle", "move_obstacle", "remove_obstacle"};
   int given = 0;
   for (std::string_view k : kinds) given += m.has(k) ? 1 : 0;

@@ -10,7 +10,7 @@ namespace centric::scene::detail {
 using internal::cat;
 
 Pose read_pose_keys(const MapReader& m) {
-  const Eigen::Vector3d xyz = m.vector3("xyz", Range::any).value_or(Eigen::Vector3d::Zero());
+  const Eigen::Vector3d xyz = m.vector3("xyz", Range::position).value_or(Eigen::Vector3d::Zero());
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
   if (m.exclusive("rpy", "rpy_deg")) {
     if (const auto rad = m.vector3("rpy", Range::any)) rpy = *rad;

@@ -128,7 +128,7 @@ GripperDescription read_gripper(ElementContext& c, const YAML::Node& node, std::
   g.mass = m.number("mass", Range::positive).value_or(g.mass);
   // The body: a box of `size`, or a mesh file in the gripper's base frame (one, not both).
   if (m.exclusive("size", "mesh")) {
-    g.size = m.vector3("size", Range::positive).value_or(g.size);
+    g.size = m.vector3("size", Range::length).value_or(g.size);
     if (m.has("mesh")) {
       if (auto k = read_mesh_keys(c, m)) g.mesh = *k;
     }
@@ -136,7 +136,7 @@ GripperDescription read_gripper(ElementContext& c, const YAML::Node& node, std::
   g.max_payload = m.number("max_payload", Range::non_negative).value_or(g.max_payload);
   g.grip_force = m.number("grip_force", Range::non_negative).value_or(g.grip_force);
   g.stroke = m.number("stroke", Range::non_negative).value_or(g.stroke);
-  g.actuation_time = m.number("actuation_time", Range::non_negative).value_or(g.actuation_time);
+  g.actuation_time = m.number("actuation_time", Range::duration).value_or(g.actuation_time);
   return g;
 }
 

@@ -59,7 +59,7 @@ class TaskReader {
     } else if (kind == "release") {
       t.step = release(value, value_where, path);
     } else if (kind == "wait") {
-      t.step = WaitStep{read_number(d_, value, value_where, cat("'wait' at ", path), Range::non_negative).value_or(0)};
+      t.step = WaitStep{read_number(d_, value, value_where, cat("'wait' at ", path), Range::duration).value_or(0)};
     } else if (kind == "sequence" || kind == "parallel") {
       std::vector<TaskStep> children = nested(value, value_where, cat(path, ".", kind), depth);
       if (kind == "sequence")

@@ -1,8 +1,10 @@
 #include "scene/yaml_reader.hpp"
 
+#include "centric/scene/scene_limits.hpp"
 #include "internal/concat.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 namespace centric::scene::detail {
 
@@ -17,7 +19,8 @@ std::string shortened(const std::string& text) {
   return cat(std::string_view(text).substr(0, kShownScalarLength), "...");
 }
 
-const char* range_text(Range range) {
+std::string range_text(Range range) {
+  char buf[96];
   switch (range) {
     case Range::any:
       return "finite";
@@ -27,6 +30,18 @@ const char* range_text(Range range) {
       return ">= 0";
     case Range::unit_interval:
       return "in (0, 1]";
+    case Range::position:
+      std::snprintf(buf, sizeof buf, "within [-%g, %g] m (a cell's plausible size)", kMaxCoordinate, kMaxCoordinate);
+      return buf;
+    case Range::length:
+      std::snprintf(buf, sizeof buf, "in (0, %g] m (a cell's plausible size)", kMaxLength);
+      return buf;
+    case Range::duration:
+      std::snprintf(buf, sizeof buf, "in [0, %g] s (a day of control time)", kMaxTime);
+      return buf;
+    case Range::cycle:
+      std::snprintf(buf, sizeof buf, "in [%g, %g] s (10 kHz to 10 Hz)", kMinCycle, kMaxCycle);
+      return buf;
   }
   return "?";
 }
@@ -41,6 +56,14 @@ bool in_range(double v, Range range) {
       return v >= 0;
     case Range::unit_interval:
       return v > 0 && v <= 1;
+    case Range::position:
+      return std::abs(v) <= kMaxCoordinate;
+    case Range::length:
+      return v > 0 && v <= kMaxLength;
+    case Range::duration:
+      return v >= 0 && v <= kMaxTime;
+    case Range::cycle:
+      return v >= kMinCycle && v <= kMaxCycle;
   }
   return false;
 }

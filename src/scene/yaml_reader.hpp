@@ -50,8 +50,10 @@ std::string quoted(std::string_view name);
 /// "a, b, c".
 std::string join(const std::vector<std::string_view>& words);
 
-/// What a number may be; all must be finite.
-enum class Range { any, positive, non_negative, unit_interval };
+/// What a number may be; all must be finite. The bounded ones are scene_limits.hpp's:
+/// `position` a coordinate within a cell, `length` a size, `duration` a wait or a time of the
+/// run, `cycle` the control cycle.
+enum class Range { any, positive, non_negative, unit_interval, position, length, duration, cycle };
 
 /// A number in `range`; else reports "<subject> must be ..." at `where` and returns nullopt.
 std::optional<double> read_number(Diagnostics& diagnostics, const YAML::Node& value, const SourceLocation& where,

@@ -18,3 +18,8 @@ bad_input_test(cli_check_urdf_dev_zero 2
 bad_input_test(cli_run_task_dev_zero 2
   "task_dev_zero.yaml:3:12: error: task_file '/dev/zero': cannot read scene file: a character device, not a regular file"
   run ${bad_input_dir}/task_dev_zero.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_task_dev_zero)
+bad_input_test(cli_run_wait_forever 2
+  "wait_forever.yaml:4:11: error: 'wait' at task\\[0\\] must be in \\[0, 86400\\] s \\(a day of control time\\), got 1e300"
+  run ${bad_input_dir}/wait_forever.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_wait_forever)
+bad_input_test(cli_run_rate_too_high 2 "centric: --rate must be in \\[10, 10000\\] Hz, got 1e\\+09"
+  run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --rate 1e9 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_rate_too_high)

@@ -189,6 +189,9 @@ TEST(SimControl, RefusesWithNames) {
   EXPECT_LT((control.state(cell.c).q - cell.c.home()).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_THROW(control.add(cell.a), ControlError);
   EXPECT_THROW(control.wait(-1.0), ControlError);
+  // A wait of more cycles than can be counted is refused, not wrapped into a short one.
+  EXPECT_TRUE(throws<ControlError>([&] { control.wait(1e300); },
+                                   {"wait: 1e+300 s is more control cycles of 0.001 s than can be counted"}));
   EXPECT_THROW((void)control.state(cell.b), ControlError);
 }
 

@@ -6,6 +6,7 @@
 #include "centric/scene/scene_limits.hpp"
 #include "centric/scene/scene_parser.hpp"
 
+#include "support/scene_errors.hpp"
 #include "support/test_support.hpp"
 
 #include <gmock/gmock.h>
@@ -142,6 +143,47 @@ TEST(SceneFiles, FilesOverTheSizeLimitAreRefusedUnread) {
   const fs::path urdf_scene = write(dir, "b.yaml", "robots:\n  - {name: r, urdf: big.urdf}\n");
   EXPECT_EQ(load_error(urdf_scene), cat(urdf_scene.string(), ":2:21: error: 'urdf' of robot 'r': 'big.urdf' is larger "
                                                              "than the limit of 16777216 bytes (16 MiB): 16777217 bytes"));
+}
+
+}  // namespace
+}  // namespace centric::scene
+
+// Numbers beyond what a cell can mean are refused with the range, not clamped or wrapped.
+namespace centric::scene {
+namespace {
+
+using test::errors_of;
+
+TEST(SceneRanges, AWaitOrATimelineTimeBeyondADayIsRefused) {
+  EXPECT_EQ(errors_of("task:\n  - wait: 1e300\n"),
+            "t.yaml:2:11: error: 'wait' at task[0] must be in [0, 86400] s (a day of control time), got 1e300");
+  EXPECT_THAT(errors_of("timeline:\n  - {at: 86401, remove_obstacle: o}\n"),
+              HasSubstr("t.yaml:2:10: error: 'at' of timeline entry 1 must be in [0, 86400] s (a day of control time), "
+                        "got 86401"));
+  EXPECT_NO_THROW(parse_scene("task:\n  - wait: 86400\n", "t.yaml"));
+}
+
+TEST(SceneRanges, AControlCycleOutsideTenHzToTenKHzIsRefused) {
+  EXPECT_EQ(errors_of("control: {cycle: 1e-9}\n"),
+            "t.yaml:1:18: error: 'cycle' of 'control' must be in [0.0001, 0.1] s (10 kHz to 10 Hz), got 1e-9");
+  EXPECT_EQ(errors_of("control: {cycle: 0.5}\n"),
+            "t.yaml:1:18: error: 'cycle' of 'control' must be in [0.0001, 0.1] s (10 kHz to 10 Hz), got 0.5");
+  EXPECT_EQ(parse_scene("control: {cycle: 0.0001}\n", "t.yaml").control.cycle, 0.0001);
+  EXPECT_EQ(parse_scene("control: {cycle: 0.1}\n", "t.yaml").control.cycle, 0.1);
+}
+
+TEST(SceneRanges, PositionsAndSizesBeyondACellsPlausibleSizeAreRefused) {
+  const std::string e = errors_of(R"(workpieces:
+  - {name: box1, size: [0.1, 1e5, 0.1], mass: 1, pose: {xyz: [1e308, 0, 0]}}
+task:
+  - move: {frame: box1, onto: box1, offset: {xyz: [0, 0, -1000.5]}}
+)");
+  EXPECT_THAT(e, HasSubstr("t.yaml:2:30: error: 'size[1]' of workpiece 'box1' must be in (0, 1000] m (a cell's plausible "
+                           "size), got 1e5"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:2:63: error: 'xyz[0]' of 'pose' of workpiece 'box1' must be within [-1000, 1000] m "
+                           "(a cell's plausible size), got 1e308"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:4:58: error: 'xyz[2]' of 'offset' of move at task[0] must be within [-1000, 1000] m"));
+  EXPECT_NO_THROW(parse_scene("frames:\n  - {name: far, xyz: [1000, -1000, 0]}\n", "t.yaml"));
 }
 
 }  // namespace

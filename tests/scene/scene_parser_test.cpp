@@ -508,9 +508,9 @@ TEST(SceneParserErrors, RobotNeedsModelOrUrdfButNotBoth) {
 
 TEST(SceneParserErrors, NonPositiveAndNonFiniteSizesAndMasses) {
   EXPECT_THAT(errors_of(workpiece("    size: [0.2, -0.2, 0.1]\n    mass: 1\n    pose: {}\n")),
-              HasSubstr("t.yaml:3:17: error: 'size[1]' of workpiece 'box1' must be > 0, got -0.2"));
+              HasSubstr("t.yaml:3:17: error: 'size[1]' of workpiece 'box1' must be in (0, 1000] m (a cell's plausible size), got -0.2"));
   EXPECT_THAT(errors_of(workpiece("    size: [0.2, 0.2, 0]\n    mass: 1\n    pose: {}\n")),
-              HasSubstr("t.yaml:3:22: error: 'size[2]' of workpiece 'box1' must be > 0, got 0"));
+              HasSubstr("t.yaml:3:22: error: 'size[2]' of workpiece 'box1' must be in (0, 1000] m (a cell's plausible size), got 0"));
   EXPECT_THAT(errors_of(workpiece("    size: [1, 1, 1]\n    mass: 0\n    pose: {}\n")),
               HasSubstr("t.yaml:4:11: error: 'mass' of workpiece 'box1' must be > 0, got 0"));
   EXPECT_THAT(errors_of(workpiece("    size: [1, 1, 1]\n    mass: .inf\n    pose: {}\n")),
@@ -532,12 +532,12 @@ TEST(SceneParserErrors, NonPositiveRadiiAndLengths) {
 )");
   EXPECT_THAT(
       e,
-      HasSubstr("t.yaml:4:28: error: 'radius' of 'cylinder' of shape at index 0 of obstacle 'o' must be > 0, got 0"));
+      HasSubstr("t.yaml:4:28: error: 'radius' of 'cylinder' of shape at index 0 of obstacle 'o' must be in (0, 1000] m (a cell's plausible size), got 0"));
   EXPECT_THAT(
-      e, HasSubstr("t.yaml:5:26: error: 'radius' of 'sphere' of shape at index 1 of obstacle 'o' must be > 0, got -1"));
+      e, HasSubstr("t.yaml:5:26: error: 'radius' of 'sphere' of shape at index 1 of obstacle 'o' must be in (0, 1000] m (a cell's plausible size), got -1"));
   EXPECT_THAT(
       e,
-      HasSubstr("t.yaml:6:39: error: 'length' of 'cylinder' of shape at index 2 of obstacle 'o' must be > 0, got -2"));
+      HasSubstr("t.yaml:6:39: error: 'length' of 'cylinder' of shape at index 2 of obstacle 'o' must be in (0, 1000] m (a cell's plausible size), got -2"));
 }
 
 TEST(SceneParserErrors, GripperValuesOutOfRange) {
@@ -552,11 +552,11 @@ TEST(SceneParserErrors, GripperValuesOutOfRange) {
     actuation_time: -0.5
 )");
   EXPECT_THAT(e, HasSubstr("t.yaml:4:11: error: 'mass' of gripper 'g' must be > 0, got 0"));
-  EXPECT_THAT(e, HasSubstr("t.yaml:5:17: error: 'size[1]' of gripper 'g' must be > 0, got 0"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:5:17: error: 'size[1]' of gripper 'g' must be in (0, 1000] m (a cell's plausible size), got 0"));
   EXPECT_THAT(e, HasSubstr("t.yaml:6:18: error: 'max_payload' of gripper 'g' must be >= 0, got -1"));
   EXPECT_THAT(e, HasSubstr("t.yaml:7:17: error: 'grip_force' of gripper 'g' must be >= 0, got -2"));
   EXPECT_THAT(e, HasSubstr("t.yaml:8:13: error: 'stroke' of gripper 'g' must be >= 0, got -0.1"));
-  EXPECT_THAT(e, HasSubstr("t.yaml:9:21: error: 'actuation_time' of gripper 'g' must be >= 0, got -0.5"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:9:21: error: 'actuation_time' of gripper 'g' must be in [0, 86400] s (a day of control time), got -0.5"));
   EXPECT_NO_THROW(
       parse_scene("grippers:\n  - {name: g, mount: r, max_payload: 0, stroke: 0, actuation_time: 0}\n", "t.yaml"));
 }
@@ -571,13 +571,13 @@ TEST(SceneParserErrors, SpeedOutsideZeroToOne) {
 
 TEST(SceneParserErrors, CycleAndFollowingErrorLimitMustBePositive) {
   const std::string e = errors_of("control:\n  cycle: 0\n  following_error_limit: -1\n");
-  EXPECT_THAT(e, HasSubstr("t.yaml:2:10: error: 'cycle' of 'control' must be > 0, got 0"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:2:10: error: 'cycle' of 'control' must be in [0.0001, 0.1] s (10 kHz to 10 Hz), got 0"));
   EXPECT_THAT(e, HasSubstr("t.yaml:3:26: error: 'following_error_limit' of 'control' must be > 0, got -1"));
 }
 
 TEST(SceneParserErrors, NegativeWait) {
   EXPECT_THAT(errors_of("task:\n  - wait: -1\n"),
-              HasSubstr("t.yaml:2:11: error: 'wait' at task[0] must be >= 0, got -1"));
+              HasSubstr("t.yaml:2:11: error: 'wait' at task[0] must be in [0, 86400] s (a day of control time), got -1"));
   EXPECT_THAT(errors_of("task:\n  - wait: soon\n"),
               HasSubstr("t.yaml:2:11: error: 'wait' at task[0] must be a number, got 'soon'"));
   EXPECT_NO_THROW(parse_scene("task:\n  - wait: 0\n", "t.yaml"));
