@@ -245,7 +245,8 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
   const int code = write_outputs(report, recorder, physics, out_dir, options, err);
   if (!options.quiet) {
     if (report.succeeded)
-      out << "succeeded: " << report.steps.size() << " step(s) by " << join(report.robots_used, ", ")
+      out << "succeeded: " << report.steps.size() << " step(s) by "
+          << (report.robots_used.empty() ? "no robot" : join(report.robots_used, ", "))
           << format(", %.3f s of control time in %.2f s wall time", report.sim_duration_s, report.wall_s) << '\n';
     out << "wrote " << out_dir << "/{summary.json, trace.csv, joints.svg, replay.html" << (physics ? ", physics.xml" : "")
         << "}\n";

@@ -82,10 +82,7 @@ void StepTracker::changed(std::size_t i, const Command& c) {
     s.start_s = now;
     s.status = status;
     if (!s.is_block) {
-      ++started_;
-      if (numbers_.size() <= i) numbers_.resize(steps_.size(), 0);
-      numbers_[i] = started_;
-      last_started_ = i;
+      number(i);
       running_.insert(i);
       current_ = s.text;
       recorder_.set_step(static_cast<int>(i));
@@ -103,16 +100,31 @@ void StepTracker::changed(std::size_t i, const Command& c) {
       ++finished_;
     }
     if (!s.is_block || status != CommandStatus::succeeded) {
+      // A step that ends without a start line shown (a block, or a step that failed or was
+      // cancelled before it ran) gets one, so that its result says what it is the result of.
+      if (s.is_block) {
+        progress_.line(start_line(s, 0));
+      } else if (i >= numbers_.size() || numbers_[i] == 0) {
+        number(i);
+        progress_.line(start_line(s, started_));
+      }
       // Another step started since (a parallel block): say which one this is.
-      const int n = !s.is_block && i != last_started_ && i < numbers_.size() ? numbers_[i] : 0;
+      const int n = !s.is_block && i != last_started_ ? numbers_[i] : 0;
       progress_.line(result_line(s, n));
     }
   }
 }
 
+void StepTracker::number(std::size_t i) {
+  ++started_;
+  if (numbers_.size() <= i) numbers_.resize(steps_.size(), 0);
+  numbers_[i] = started_;
+  last_started_ = i;
+}
+
 std::string StepTracker::start_line(const StepReport& s, int n) const {
-  char head[32];
-  std::snprintf(head, sizeof head, "[%d/%d] ", n, leaves_);
+  char head[32] = "";
+  if (n > 0) std::snprintf(head, sizeof head, "[%d/%d] ", n, leaves_);
   return std::string(static_cast<std::size_t>(2 * s.depth), ' ') + head + s.text + "  (" + s.where.to_string() + ")";
 }
 

@@ -33,6 +33,9 @@ class StepTracker {
 
  private:
   void changed(std::size_t i, const Command& c);
+  /// Step i is the next one shown: its "[n/N]" number.
+  void number(std::size_t i);
+  /// "[n/N] text  (where)"; without the number for n = 0 (a block).
   std::string start_line(const StepReport& s, int n) const;
   /// `n` > 0: prefixed with the step's "[n/N]" (its start line is not the last one shown).
   std::string result_line(const StepReport& s, int n = 0) const;

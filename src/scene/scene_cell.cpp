@@ -160,7 +160,7 @@ void SceneCell::Builder::add_robot(const RobotDescription& r) {
         try {
           robot->set_joint_positions(Eigen::Map<const Eigen::VectorXd>(q.data(), robot->dof()));
         } catch (const Error& e) {
-          problems.add(r.joints_where, internal::cat("robot '", r.name, "': ", e.what()));
+          problems.add(r.joints_where, e.what());  // it names the robot and the joint
         }
       }
     }

@@ -23,3 +23,8 @@ bad_input_test(cli_run_wait_forever 2
   run ${bad_input_dir}/wait_forever.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_wait_forever)
 bad_input_test(cli_run_rate_too_high 2 "centric: --rate must be in \\[10, 10000\\] Hz, got 1e\\+09"
   run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --rate 1e9 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_rate_too_high)
+
+# What the command says about failed, cancelled and robotless steps (run_scene in-process).
+centric_app_test(app_bad_input_tests ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_run_test.cpp)
+target_link_libraries(app_bad_input_tests PRIVATE GTest::gmock)
+target_compile_definitions(app_bad_input_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

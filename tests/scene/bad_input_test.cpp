@@ -2,6 +2,7 @@
 // task files nested beyond the limit, devices and oversized files named as scene, task, URDF
 // or mesh files. Each is refused at the key that names it, fast: nothing recurses, hangs or
 // reads for ever (a watchdog ends the program should a read hang).
+#include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_error.hpp"
 #include "centric/scene/scene_limits.hpp"
 #include "centric/scene/scene_parser.hpp"
@@ -184,6 +185,16 @@ task:
                            "(a cell's plausible size), got 1e308"));
   EXPECT_THAT(e, HasSubstr("t.yaml:4:58: error: 'xyz[2]' of 'offset' of move at task[0] must be within [-1000, 1000] m"));
   EXPECT_NO_THROW(parse_scene("frames:\n  - {name: far, xyz: [1000, -1000, 0]}\n", "t.yaml"));
+}
+
+TEST(SceneRanges, AJointValueOutsideItsRangeNamesTheRobotOnce) {
+  try {
+    SceneCell cell(parse_scene("robots:\n  - {name: r, model: ur5e, joints: [9, 0, 0, 0, 0, 0]}\n", "t.yaml"));
+    ADD_FAILURE() << "built";
+  } catch (const SceneError& e) {
+    EXPECT_STREQ(e.what(), "t.yaml:2:36: error: robot 'r' joint 'shoulder_pan': value 9 is outside its range "
+                           "[-6.283185307, 6.283185307]");
+  }
 }
 
 }  // namespace

@@ -1,0 +1,58 @@
+// What `centric run` says when things go wrong or are unusual: a step that fails or is
+// cancelled before it runs is named by its own "[i/n] ..." line, a block that fails by its
+// text and place; a task that no robot executed says so.
+#include "centric/run_scene.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace centric::app {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+namespace fs = std::filesystem;
+
+const std::string kSource = CENTRIC_SOURCE_DIR;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("centric_bad_input_run_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(CentricRunMessages, StepsThatFailOrAreCancelledBeforeTheyRunHaveTheirHeaderLine) {
+  RunOptions options;
+  options.scene = kSource + "/scenes/variations/no-capable-robot.yaml";
+  options.out = (fresh_dir("no_capable") / "out").string();
+  std::ostringstream progress, errors;
+  EXPECT_EQ(run_scene(options, progress, errors), exit_task_failed);
+  const std::string task = kSource + "/scenes/variations/task.yaml";
+  EXPECT_THAT(progress.str(), HasSubstr("  [1/2] move box1/bottom onto box2/top (lin)  (" + task +
+                                        ":7:9)\n        failed at 0.000 s (0.000 s), delegated box1/bottom -> box1: "
+                                        "no object could handle"));
+  EXPECT_THAT(progress.str(), HasSubstr("  [2/2] move box3/bottom onto box4/top (lin)  (" + task +
+                                        ":8:9)\n        cancelled at 0.000 s (0.000 s): cancelled before it started"));
+  EXPECT_THAT(progress.str(), HasSubstr("parallel of 2  (" + task + ":6:5)\n      failed at 0.000 s (0.000 s): parallel"));
+}
+
+TEST(CentricRunMessages, ATaskThatNoRobotExecutedSaysSo) {
+  const fs::path dir = fresh_dir("no_robot");
+  std::ofstream(dir / "wait.yaml") << "scene: wait\ntask:\n  - wait: 0.5\n";
+  RunOptions options;
+  options.scene = (dir / "wait.yaml").string();
+  options.out = (dir / "out").string();
+  std::ostringstream progress, errors;
+  EXPECT_EQ(run_scene(options, progress, errors), exit_ok);
+  EXPECT_THAT(progress.str(), HasSubstr("succeeded: 1 step(s) by no robot, 0.50"));
+  EXPECT_THAT(progress.str(), Not(HasSubstr("by ,")));
+}
+
+}  // namespace
+}  // namespace centric::app
