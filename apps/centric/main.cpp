@@ -38,6 +38,10 @@ int main(int argc, char** argv) {
                     "run the robots and workpieces in a MuJoCo physics simulation behind the control; what physics "
                     "finds (a piece that does not stay where it was placed, a slip, a saturated drive) fails the "
                     "run; summary.json gets \"physics\"");
+  run_cmd->add_option("--max-sim-time", run.max_sim_time,
+                      "stop a task still running after this many seconds of control time, as a failure with its "
+                      "outputs written (default 86400: a day)")
+      ->check(CLI::PositiveNumber);
   run_cmd->add_option("--physics-settle", run.physics_settle,
                       "with --physics: seconds physics runs on after the task before the pieces are judged (default 1)")
       ->check(CLI::NonNegativeNumber);

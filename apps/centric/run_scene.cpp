@@ -15,6 +15,7 @@
 #include "centric/trace_csv.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -69,10 +70,42 @@ std::optional<int> load(const RunOptions& options, std::ostream& err, std::uniqu
   return std::nullopt;
 }
 
+// Cancels the task at the first cycle after it has run `seconds` of control time (its motions
+// stop within their limits). A cycle observer rather than a wait beside the task: a wait would
+// keep the control cycling while the task plans, which costs it no control time otherwise.
+class SimTimeLimit {
+ public:
+  SimTimeLimit(SimControl& control, Command& task, double seconds) : control_(control) {
+    const double end = control.now() + seconds;
+    id_ = control.on_cycle([this, &task, end](double t) {
+      if (t <= end || reached_.load()) return;
+      reached_at_ = t;
+      reached_.store(true);
+      task.cancel();
+    });
+  }
+  ~SimTimeLimit() { control_.remove_cycle_observer(id_); }
+  SimTimeLimit(const SimTimeLimit&) = delete;
+  SimTimeLimit& operator=(const SimTimeLimit&) = delete;
+  /// The control time at which the task was cancelled, if it was.
+  std::optional<double> reached_at() const {
+    if (!reached_.load()) return std::nullopt;
+    return reached_at_;
+  }
+
+ private:
+  SimControl& control_;
+  int id_ = 0;
+  double reached_at_ = 0;
+  std::atomic<bool> reached_{false};
+};
+
 // Runs the task to its end, telling progress and what the timeline changed in the cell as it
 // happens; physics runs on with the robots at rest, so that what slides or topples late is seen.
-void run_task(scene::SceneCell& scene, scene::Task& task, const RunOptions& options, PhysicsControl* physics,
-              Progress& progress, const StepTracker& tracker, Clock::time_point wall_start) {
+// Returns when the task was cancelled for running longer than options.max_sim_time.
+std::optional<double> run_task(scene::SceneCell& scene, scene::Task& task, const RunOptions& options,
+                               PhysicsControl* physics, Progress& progress, const StepTracker& tracker,
+                               Clock::time_point wall_start) {
   const double t0 = scene.control().now();
   std::size_t events_told = 0;
   const auto tell_events = [&] {
@@ -85,6 +118,7 @@ void run_task(scene::SceneCell& scene, scene::Task& task, const RunOptions& opti
       progress.line(text);
     }
   };
+  const SimTimeLimit limit(scene.control(), *task.root, options.max_sim_time);
   task.root->execute();
   while (!task.root->wait_for(0.05)) {
     const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
@@ -95,6 +129,9 @@ void run_task(scene::SceneCell& scene, scene::Task& task, const RunOptions& opti
   if (physics && task.root->status() == CommandStatus::succeeded && options.physics_settle > 0)
     physics->wait(options.physics_settle).wait();
   tell_events();
+  const std::optional<double> reached = limit.reached_at();
+  if (reached) return *reached - t0;
+  return std::nullopt;
 }
 
 // What makes a run that ended fail after all: a limit broken, a collision seen at a cycle.
@@ -234,12 +271,17 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
   const double t0 = scene->control().now();
   recorder.start();
   if (monitor) monitor->start();
-  run_task(*scene, task, options, physics, progress, tracker, wall_start);
+  const std::optional<double> cancelled_at = run_task(*scene, task, options, physics, progress, tracker, wall_start);
   recorder.stop();
   if (monitor) monitor->stop();
   recorder.set_step(-1);
 
   RunReport report = make_report(*scene, task, tracker, recorder, monitor.get(), physics, t0);
+  if (cancelled_at) {
+    report.succeeded = false;
+    report.error = "the task ran longer than --max-sim-time " + format("%g s of control time", options.max_sim_time) +
+                   format(": cancelled at %.3f s, at rest at %.3f s", *cancelled_at, report.sim_duration_s);
+  }
   report.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   progress.finish();
   const int code = write_outputs(report, recorder, physics, out_dir, options, err);

@@ -10,6 +10,9 @@
 
 namespace centric::app {
 
+/// A day of control time: the default bound on a run (`--max-sim-time`).
+inline constexpr double kDefaultMaxSimTime = 86400.0;
+
 struct RunOptions {
   std::string scene;       // path of the scene file
   std::string out;         // output folder; empty: out/<scene name>
@@ -22,6 +25,7 @@ struct RunOptions {
   int collisions_every = 0;  // --collisions: an independent collision check every N cycles (0: off)
   bool physics = false;      // --physics: run on PhysicsControl (MuJoCo) instead of SimControl alone
   double physics_settle = 1.0;  // [s] physics runs on after the task before the pieces are judged
+  double max_sim_time = kDefaultMaxSimTime;  // [s] of control time; a longer task is stopped
 };
 
 /// Exit codes of `centric run` and `centric check`.

@@ -1,7 +1,10 @@
 // What `centric run` says when things go wrong or are unusual: a step that fails or is
 // cancelled before it runs is named by its own "[i/n] ..." line, a block that fails by its
-// text and place; a task that no robot executed says so.
+// text and place; a task that no robot executed says so; a task that runs longer than
+// --max-sim-time is stopped there, a failure with its outputs written.
 #include "centric/run_scene.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -52,6 +55,28 @@ TEST(CentricRunMessages, ATaskThatNoRobotExecutedSaysSo) {
   EXPECT_EQ(run_scene(options, progress, errors), exit_ok);
   EXPECT_THAT(progress.str(), HasSubstr("succeeded: 1 step(s) by no robot, 0.50"));
   EXPECT_THAT(progress.str(), Not(HasSubstr("by ,")));
+}
+
+TEST(CentricRunMessages, ATaskLongerThanTheMaximumSimulatedTimeStopsThereWithItsOutputs) {
+  const fs::path out = fresh_dir("max_sim_time") / "out";
+  RunOptions options;
+  options.scene = kSource + "/scenes/stacking.yaml";  // about 6 s of control time
+  options.out = out.string();
+  options.max_sim_time = 0.5;
+  std::ostringstream progress, errors;
+  EXPECT_EQ(run_scene(options, progress, errors), exit_task_failed);
+  const std::string why = "the task ran longer than --max-sim-time 0.5 s of control time: cancelled at 0.501 s, at rest at ";
+  EXPECT_THAT(errors.str(), HasSubstr("centric: task failed: " + why));
+  for (const char* file : {"summary.json", "trace.csv", "joints.svg", "replay.html"}) EXPECT_TRUE(fs::exists(out / file)) << file;
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_EQ(s.at("status"), "failed");
+  EXPECT_THAT(s.at("error").get<std::string>(), HasSubstr(why));
+  // Stopped within the robot's limits, well before the task's end.
+  EXPECT_EQ(s.at("limit_violations").get<int>(), 0);
+  EXPECT_GT(s.at("sim_duration_s").get<double>(), 0.5);
+  EXPECT_LT(s.at("sim_duration_s").get<double>(), 1.5);
+  EXPECT_EQ(s.at("commands")[0].at("status"), "cancelled");
 }
 
 }  // namespace

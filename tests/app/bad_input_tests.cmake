@@ -28,3 +28,8 @@ bad_input_test(cli_run_rate_too_high 2 "centric: --rate must be in \\[10, 10000\
 centric_app_test(app_bad_input_tests ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_run_test.cpp)
 target_link_libraries(app_bad_input_tests PRIVATE GTest::gmock)
 target_compile_definitions(app_bad_input_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+bad_input_test(cli_run_max_sim_time 1
+  "centric: task failed: the task ran longer than --max-sim-time 0.5 s of control time: cancelled at 0.501 s"
+  run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --max-sim-time 0.5 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_max_sim_time)
+bad_input_test(cli_run_max_sim_time_zero 2 "--max-sim-time: Value 0 not in range"
+  run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --max-sim-time 0 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_max_sim_time_zero)
