@@ -8,8 +8,25 @@
 
 #include <CLI/CLI.hpp>
 
+#include <atomic>
+#include <csignal>
 #include <iostream>
 #include <unistd.h>
+
+namespace {
+
+// The first SIGINT or SIGTERM asks the run to stop (run_scene cancels the task and writes the
+// outputs); the handler then steps aside, so that a second one ends the program at once.
+std::atomic<int> interrupt_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "set from a signal handler");
+
+extern "C" void on_interrupt(int signal) {
+  interrupt_signal.store(signal);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace centric::app;
@@ -65,6 +82,9 @@ int main(int argc, char** argv) {
   if (*run_cmd) {
     run.terminal = isatty(STDOUT_FILENO) != 0;
     run.collisions_every = collisions ? collision_every : 0;
+    run.interrupt = &interrupt_signal;
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
     return run_scene(run, std::cout, std::cerr);
   }
   if (*check_cmd) return check_scene(check_path, std::cout, std::cerr);

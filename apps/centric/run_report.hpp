@@ -37,6 +37,7 @@ struct RunReport {
   std::string scene;
   std::string file;
   bool succeeded = false;
+  bool interrupted = false;  // by a signal; then not succeeded, and `error` says which
   std::string error;
   std::vector<StepReport> steps;
   std::vector<std::string> robots_used;

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -100,10 +101,17 @@ class SimTimeLimit {
   std::atomic<bool> reached_{false};
 };
 
+// How a run ended early: cancelled at a control time for running longer than the limit, or
+// for a signal.
+struct EarlyEnd {
+  std::optional<double> limit_at;
+  int signal = 0;
+  double signal_at = 0;
+};
+
 // Runs the task to its end, telling progress and what the timeline changed in the cell as it
 // happens; physics runs on with the robots at rest, so that what slides or topples late is seen.
-// Returns when the task was cancelled for running longer than options.max_sim_time.
-std::optional<double> run_task(scene::SceneCell& scene, scene::Task& task, const RunOptions& options,
+EarlyEnd run_task(scene::SceneCell& scene, scene::Task& task, const RunOptions& options,
                                PhysicsControl* physics, Progress& progress, const StepTracker& tracker,
                                Clock::time_point wall_start) {
   const double t0 = scene.control().now();
@@ -118,20 +126,30 @@ std::optional<double> run_task(scene::SceneCell& scene, scene::Task& task, const
       progress.line(text);
     }
   };
+  EarlyEnd end;
   const SimTimeLimit limit(scene.control(), *task.root, options.max_sim_time);
   task.root->execute();
+  // A signal is looked at every 50 ms of wall time: then the task is cancelled and the loop
+  // goes on until its robots are at rest.
+  const auto interrupted = [&] {
+    if (end.signal != 0 || !options.interrupt || options.interrupt->load() == 0) return;
+    end.signal = options.interrupt->load();
+    end.signal_at = scene.control().now() - t0;
+    task.root->cancel();
+  };
+  interrupted();
   while (!task.root->wait_for(0.05)) {
     const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
     tell_events();
     progress.poll(tracker.fraction(), tracker.current(), scene.control().now() - t0, wall);
+    interrupted();
   }
   scene.control().wait_idle();
   if (physics && task.root->status() == CommandStatus::succeeded && options.physics_settle > 0)
     physics->wait(options.physics_settle).wait();
   tell_events();
-  const std::optional<double> reached = limit.reached_at();
-  if (reached) return *reached - t0;
-  return std::nullopt;
+  if (const std::optional<double> reached = limit.reached_at()) end.limit_at = *reached - t0;
+  return end;
 }
 
 // What makes a run that ended fail after all: a limit broken, a collision seen at a cycle.
@@ -203,6 +221,21 @@ RunReport make_report(scene::SceneCell& scene, const scene::Task& task, const St
   return report;
 }
 
+// Why a run that ended early failed: the time limit, or the signal (whichever came first).
+void explain_early_end(RunReport& report, const EarlyEnd& early, const RunOptions& options) {
+  const std::string at_rest = format(", at rest at %.3f s", report.sim_duration_s);
+  if (early.signal != 0 && !(early.limit_at && *early.limit_at <= early.signal_at)) {
+    report.succeeded = false;
+    report.interrupted = true;
+    report.error = std::string("interrupted by ") + (early.signal == SIGTERM ? "SIGTERM" : "SIGINT") +
+                   format(": cancelled at %.3f s", early.signal_at) + at_rest;
+  } else if (early.limit_at) {
+    report.succeeded = false;
+    report.error = "the task ran longer than --max-sim-time " + format("%g s of control time", options.max_sim_time) +
+                   format(": cancelled at %.3f s", *early.limit_at) + at_rest;
+  }
+}
+
 // summary.json, trace.csv, joints.svg, replay.html (and physics.xml); exit_io if one cannot be
 // written.
 int write_outputs(const RunReport& report, const Recorder& recorder, const PhysicsControl* physics,
@@ -225,7 +258,7 @@ int write_outputs(const RunReport& report, const Recorder& recorder, const Physi
     err << "centric: " << e.what() << '\n';
     return exit_io;
   }
-  return report.succeeded ? exit_ok : exit_task_failed;
+  return report.succeeded ? exit_ok : report.interrupted ? exit_interrupted : exit_task_failed;
 }
 
 }  // namespace
@@ -271,17 +304,13 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
   const double t0 = scene->control().now();
   recorder.start();
   if (monitor) monitor->start();
-  const std::optional<double> cancelled_at = run_task(*scene, task, options, physics, progress, tracker, wall_start);
+  const EarlyEnd early = run_task(*scene, task, options, physics, progress, tracker, wall_start);
   recorder.stop();
   if (monitor) monitor->stop();
   recorder.set_step(-1);
 
   RunReport report = make_report(*scene, task, tracker, recorder, monitor.get(), physics, t0);
-  if (cancelled_at) {
-    report.succeeded = false;
-    report.error = "the task ran longer than --max-sim-time " + format("%g s of control time", options.max_sim_time) +
-                   format(": cancelled at %.3f s, at rest at %.3f s", *cancelled_at, report.sim_duration_s);
-  }
+  explain_early_end(report, early, options);
   report.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   progress.finish();
   const int code = write_outputs(report, recorder, physics, out_dir, options, err);
@@ -293,7 +322,7 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
     out << "wrote " << out_dir << "/{summary.json, trace.csv, joints.svg, replay.html" << (physics ? ", physics.xml" : "")
         << "}\n";
   }
-  if (!report.succeeded) err << "centric: task failed: " << report.error << '\n';
+  if (!report.succeeded) err << "centric: " << (report.interrupted ? "" : "task failed: ") << report.error << '\n';
   if (report_out) *report_out = std::move(report);
   return code;
 }

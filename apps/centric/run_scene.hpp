@@ -5,6 +5,7 @@
 
 #include "centric/run_report.hpp"
 
+#include <atomic>
 #include <ostream>
 #include <string>
 
@@ -26,10 +27,14 @@ struct RunOptions {
   bool physics = false;      // --physics: run on PhysicsControl (MuJoCo) instead of SimControl alone
   double physics_settle = 1.0;  // [s] physics runs on after the task before the pieces are judged
   double max_sim_time = kDefaultMaxSimTime;  // [s] of control time; a longer task is stopped
+  /// Set to a signal number (SIGINT, SIGTERM) by the caller's signal handler: the task is
+  /// cancelled, its robots stopped within their limits, the outputs written; null: none.
+  const std::atomic<int>* interrupt = nullptr;
 };
 
 /// Exit codes of `centric run` and `centric check`.
-enum ExitCode { exit_ok = 0, exit_task_failed = 1, exit_bad_scene = 2, exit_io = 3 };
+/// exit_interrupted: by SIGINT or SIGTERM (130 for both, as a shell reports Ctrl-C).
+enum ExitCode { exit_ok = 0, exit_task_failed = 1, exit_bad_scene = 2, exit_io = 3, exit_interrupted = 130 };
 
 /// Runs the scene; progress goes to `out`, errors to `err`. Returns an ExitCode.
 int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, RunReport* report = nullptr);

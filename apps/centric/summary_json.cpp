@@ -17,7 +17,7 @@ nlohmann::json summary_json(const RunReport& r) {
   nlohmann::json j;
   j["scene"] = r.scene;
   j["file"] = r.file;
-  j["status"] = r.succeeded ? "succeeded" : "failed";
+  j["status"] = r.succeeded ? "succeeded" : r.interrupted ? "interrupted" : "failed";
   if (!r.succeeded) j["error"] = r.error;
   nlohmann::json commands = nlohmann::json::array();
   for (const StepReport& s : r.steps) {

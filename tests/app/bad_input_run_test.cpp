@@ -1,7 +1,8 @@
 // What `centric run` says when things go wrong or are unusual: a step that fails or is
 // cancelled before it runs is named by its own "[i/n] ..." line, a block that fails by its
 // text and place; a task that no robot executed says so; a task that runs longer than
-// --max-sim-time is stopped there, a failure with its outputs written.
+// --max-sim-time is stopped there, a failure with its outputs written; a signal at a random
+// moment stops the robots within their limits, writes the outputs and exits with 130.
 #include "centric/run_scene.hpp"
 
 #include <nlohmann/json.hpp>
@@ -9,10 +10,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 
 namespace centric::app {
 namespace {
@@ -77,6 +82,39 @@ TEST(CentricRunMessages, ATaskLongerThanTheMaximumSimulatedTimeStopsThereWithIts
   EXPECT_GT(s.at("sim_duration_s").get<double>(), 0.5);
   EXPECT_LT(s.at("sim_duration_s").get<double>(), 1.5);
   EXPECT_EQ(s.at("commands")[0].at("status"), "cancelled");
+}
+
+TEST(CentricRunMessages, ASignalAtARandomMomentStopsTheRobotsWithinTheirLimitsAndWritesTheOutputs) {
+  const fs::path out = fresh_dir("interrupted") / "out";
+  RunOptions options;
+  options.scene = kSource + "/scenes/stacking.yaml";  // about 6 s, paced at wall time
+  options.out = out.string();
+  options.realtime = true;
+  options.quiet = true;
+  std::atomic<int> signal{0};
+  options.interrupt = &signal;
+  std::random_device seed;
+  const int delay = std::uniform_int_distribution<int>(200, 2500)(seed);
+  SCOPED_TRACE("SIGINT after " + std::to_string(delay) + " ms");
+  std::thread sender([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay));
+    signal.store(SIGINT);
+  });
+  std::ostringstream progress, errors;
+  const int code = run_scene(options, progress, errors);
+  sender.join();
+  EXPECT_EQ(code, exit_interrupted);
+  EXPECT_THAT(errors.str(), HasSubstr("centric: interrupted by SIGINT: cancelled at "));
+  for (const char* file : {"summary.json", "trace.csv", "joints.svg", "replay.html"}) EXPECT_TRUE(fs::exists(out / file)) << file;
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_EQ(s.at("status"), "interrupted");
+  EXPECT_THAT(s.at("error").get<std::string>(), HasSubstr("interrupted by SIGINT: cancelled at "));
+  EXPECT_EQ(s.at("limit_violations").get<int>(), 0);
+  // Consistent: nothing left running, and the first step (running when the signal came, or
+  // before it started) cancelled.
+  EXPECT_EQ(s.at("commands")[0].at("status"), "cancelled");
+  for (const auto& c : s.at("commands")) EXPECT_NE(c.at("status"), "running") << c.at("text");
 }
 
 }  // namespace

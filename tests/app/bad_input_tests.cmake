@@ -33,3 +33,12 @@ bad_input_test(cli_run_max_sim_time 1
   run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --max-sim-time 0.5 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_max_sim_time)
 bad_input_test(cli_run_max_sim_time_zero 2 "--max-sim-time: Value 0 not in range"
   run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --max-sim-time 0 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_max_sim_time_zero)
+
+# Ctrl-C and SIGTERM at a random moment of a run paced at wall time (the stacking task, about
+# 6 s): the robots stopped within their limits, the outputs written, exit code 130.
+foreach(sig INT TERM)
+  add_test(NAME app.cli_run_interrupted_${sig}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_run.sh $<TARGET_FILE:centric_cli>
+                   ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_interrupted_${sig} ${sig})
+  set_tests_properties(app.cli_run_interrupted_${sig} PROPERTIES TIMEOUT 30)
+endforeach()
