@@ -10,12 +10,12 @@
 #include "centric/scene/scene_limits.hpp"
 #include "centric/scene/physics_factory.hpp"
 #include "centric/scene/scene_parser.hpp"
+#include "centric/sim_time_limit.hpp"
 #include "centric/step_tracker.hpp"
 #include "centric/summary_json.hpp"
 #include "centric/trace_csv.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cmath>
@@ -70,36 +70,6 @@ std::optional<int> load(const RunOptions& options, std::ostream& err, std::uniqu
   }
   return std::nullopt;
 }
-
-// Cancels the task at the first cycle after it has run `seconds` of control time (its motions
-// stop within their limits). A cycle observer rather than a wait beside the task: a wait would
-// keep the control cycling while the task plans, which costs it no control time otherwise.
-class SimTimeLimit {
- public:
-  SimTimeLimit(SimControl& control, Command& task, double seconds) : control_(control) {
-    const double end = control.now() + seconds;
-    id_ = control.on_cycle([this, &task, end](double t) {
-      if (t <= end || reached_.load()) return;
-      reached_at_ = t;
-      reached_.store(true);
-      task.cancel();
-    });
-  }
-  ~SimTimeLimit() { control_.remove_cycle_observer(id_); }
-  SimTimeLimit(const SimTimeLimit&) = delete;
-  SimTimeLimit& operator=(const SimTimeLimit&) = delete;
-  /// The control time at which the task was cancelled, if it was.
-  std::optional<double> reached_at() const {
-    if (!reached_.load()) return std::nullopt;
-    return reached_at_;
-  }
-
- private:
-  SimControl& control_;
-  int id_ = 0;
-  double reached_at_ = 0;
-  std::atomic<bool> reached_{false};
-};
 
 // How a run ended early: cancelled at a control time for running longer than the limit, or
 // for a signal.

@@ -49,7 +49,8 @@ TEST(CansScene, CylinderKeysAreCheckedWithTheirPositions) {
   EXPECT_THAT(errors_of("workpieces:\n  - {name: c, cylinder: {radius: 0.04}, mass: 1, pose: {xyz: [0, 0, 0]}}\n"),
               HasSubstr("t.yaml:2:25: error: 'cylinder' of workpiece 'c' has no 'length'"));
   EXPECT_THAT(errors_of("workpieces:\n  - {name: c, cylinder: {radius: -0.04, length: 0.1}, mass: 1, pose: {}}\n"),
-              HasSubstr("t.yaml:2:34: error: 'radius' of 'cylinder' of workpiece 'c' must be > 0, got -0.04"));
+              HasSubstr("t.yaml:2:34: error: 'radius' of 'cylinder' of workpiece 'c' must be in (0, 1000] m (a cell's "
+                        "plausible size), got -0.04"));
   EXPECT_THAT(errors_of("workpieces:\n  - {name: c, cylinder: {radius: 0.04, length: 0.1, height: 0.1}, mass: 1, pose: {}}\n"),
               HasSubstr("t.yaml:2:53: error: unknown key 'height' in 'cylinder' of workpiece 'c' (expected one of: "
                         "radius, length)"));

@@ -131,10 +131,10 @@ TEST(SceneCell, UnknownModelNamesTheLine) {
 TEST(SceneCell, JointValuesAreCheckedAgainstTheModel) {
   EXPECT_THAT(build_error("robots:\n  - {name: r1, model: ur5e, joints: [0, 0, 0]}\n"),
               HasSubstr("t.yaml:2:37: error: robot 'r1' has 6 joints, 'joints' gives 3 values"));
-  // Every ur5e joint is limited to +-2 pi: 7 rad is refused, nothing is clamped.
+  // The ur5e elbow is limited to +-pi: 7 rad is refused, nothing is clamped; the robot is named once.
   const std::string e = build_error("robots:\n  - {name: r1, model: ur5e, joints: [0, 0, 7, 0, 0, 0]}\n");
-  EXPECT_THAT(e, HasSubstr("t.yaml:2:37: error: robot 'r1': "));
-  EXPECT_THAT(e, HasSubstr("7"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:2:37: error: robot 'r1' joint 'elbow': value 7 is outside its range "
+                           "[-3.141592654, 3.141592654]"));
 }
 
 TEST(SceneCell, SeveralProblemsAreReportedTogether) {
