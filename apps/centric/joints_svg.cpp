@@ -2,6 +2,7 @@
 
 #include "centric/error.hpp"
 #include "centric/number_text.hpp"
+#include "centric/output_file.hpp"
 #include "centric/plot_decimation.hpp"
 #include "centric/recording_checks.hpp"
 #include "centric/svg_axes.hpp"
@@ -9,7 +10,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <string_view>
 #include <vector>
@@ -347,21 +347,7 @@ std::string joints_svg(const Recording& recording) {
 
 void write_joints_svg(const Recording& recording, const std::string& path) {
   const std::string svg = joints_svg(recording);
-  std::ofstream file(path, std::ios::binary);
-  if (!file) {
-    std::string message = "joints.svg: cannot open '";
-    message += path;
-    message += "' for writing";
-    throw Error(message);
-  }
-  file << svg;
-  file.close();
-  if (!file) {
-    std::string message = "joints.svg: writing '";
-    message += path;
-    message += "' failed";
-    throw Error(message);
-  }
+  write_output_file(path, "joints.svg", [&](std::ostream& out) { out << svg; });
 }
 
 }  // namespace centric::app

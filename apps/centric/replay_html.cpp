@@ -1,9 +1,9 @@
 #include "centric/replay_html.hpp"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "centric/error.hpp"
+#include "centric/output_file.hpp"
 #include "centric/replay_assets.hpp"
 
 namespace centric::app {
@@ -116,14 +116,8 @@ void write_replay_html(const Recording& recording, const std::string& path) {
       fill_template(detail::replay_template_html(), detail::replay_css(), detail::replay_js(),
                     escape_script_text(detail::three_module_js()), data);
 
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (file) file.write(page.data(), static_cast<std::streamsize>(page.size()));
-  if (file) file.close();
-  if (!file) {
-    std::string what = "cannot write replay page ";
-    what += path;
-    throw Error(what);
-  }
+  write_output_file(path, "replay.html",
+                    [&](std::ostream& out) { out.write(page.data(), static_cast<std::streamsize>(page.size())); });
 }
 
 }  // namespace centric::app

@@ -2,6 +2,7 @@
 
 #include "centric/collision_monitor.hpp"
 #include "centric/joints_svg.hpp"
+#include "centric/output_file.hpp"
 #include "centric/progress.hpp"
 #include "centric/recorder.hpp"
 #include "centric/replay_html.hpp"
@@ -21,7 +22,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <optional>
 
@@ -206,13 +206,16 @@ void explain_early_end(RunReport& report, const EarlyEnd& early, const RunOption
   }
 }
 
-// summary.json, trace.csv, joints.svg, replay.html (and physics.xml); exit_io if one cannot be
-// written.
+// trace.csv, joints.svg, replay.html (and physics.xml), then summary.json: a folder with a
+// summary.json has every output of its run (an older run's summary is removed first). exit_io
+// if one cannot be written.
 int write_outputs(const RunReport& report, const Recorder& recorder, const PhysicsControl* physics,
                   const std::string& out_dir, const RunOptions& options, std::ostream& err) {
   try {
     const Recording& recording = recorder.recording();
-    write_summary_json(report, out_dir + "/summary.json");
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(out_dir + "/summary.json", ec))
+      std::filesystem::remove(out_dir + "/summary.json", ec);
     write_trace_csv(recording, out_dir + "/trace.csv");
     write_joints_svg(recording, out_dir + "/joints.svg");
     const double sample_period = recording.cycle * recording.decimation;
@@ -220,10 +223,10 @@ int write_outputs(const RunReport& report, const Recorder& recorder, const Physi
     write_replay_html(decimate(recording, factor), out_dir + "/replay.html");
     if (physics) {
       // The MJCF the physics ran on, for MuJoCo's own viewer (`simulate physics.xml`).
-      std::ofstream mjcf(out_dir + "/physics.xml");
-      mjcf << physics->model_xml();
-      if (!mjcf) throw Error("cannot write " + out_dir + "/physics.xml");
+      const std::string xml = physics->model_xml();
+      write_output_file(out_dir + "/physics.xml", "physics.xml", [&](std::ostream& out) { out << xml; });
     }
+    write_summary_json(report, out_dir + "/summary.json");
   } catch (const Error& e) {
     err << "centric: " << e.what() << '\n';
     return exit_io;

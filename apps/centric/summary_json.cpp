@@ -1,9 +1,9 @@
 #include "centric/summary_json.hpp"
 
 #include "centric/error.hpp"
+#include "centric/output_file.hpp"
 
 #include <cmath>
-#include <fstream>
 
 namespace centric::app {
 namespace {
@@ -114,10 +114,8 @@ nlohmann::json summary_json(const RunReport& r) {
 }
 
 void write_summary_json(const RunReport& report, const std::string& path) {
-  std::ofstream out(path);
-  out << summary_json(report).dump(2) << '\n';
-  out.close();
-  if (!out) throw Error("cannot write '" + path + "'");
+  const std::string text = summary_json(report).dump(2);
+  write_output_file(path, "summary.json", [&](std::ostream& out) { out << text << '\n'; });
 }
 
 }  // namespace centric::app

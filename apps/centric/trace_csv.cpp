@@ -2,10 +2,10 @@
 
 #include "centric/error.hpp"
 #include "centric/number_text.hpp"
+#include "centric/output_file.hpp"
 #include "centric/recording_checks.hpp"
 
 #include <array>
-#include <fstream>
 #include <string_view>
 
 namespace centric::app {
@@ -132,21 +132,7 @@ void write_trace_csv(const Recording& recording, std::ostream& out) {
 void write_trace_csv(const Recording& recording, const std::string& path) {
   // A recording that cannot be written must not leave an empty file behind.
   require_samples(recording);
-  std::ofstream file(path, std::ios::binary);
-  if (!file) {
-    std::string message = "trace.csv: cannot open '";
-    message += path;
-    message += "' for writing";
-    throw Error(message);
-  }
-  write_trace_csv(recording, file);
-  file.close();
-  if (!file) {
-    std::string message = "trace.csv: writing '";
-    message += path;
-    message += "' failed";
-    throw Error(message);
-  }
+  write_output_file(path, "trace.csv", [&](std::ostream& out) { write_trace_csv(recording, out); });
 }
 
 }  // namespace centric::app

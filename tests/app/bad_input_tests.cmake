@@ -42,3 +42,10 @@ foreach(sig INT TERM)
                    ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_interrupted_${sig} ${sig})
   set_tests_properties(app.cli_run_interrupted_${sig} PROPERTIES TIMEOUT 30)
 endforeach()
+
+# A disk that fills while the outputs are written (files limited to 1 MiB; the stacking run's
+# trace.csv is about 2.5 MB): exit code 3 naming the file, nothing half-written left.
+add_test(NAME app.cli_run_full_disk
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/full_disk_run.sh $<TARGET_FILE:centric_cli>
+                 ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_full_disk)
+set_tests_properties(app.cli_run_full_disk PROPERTIES TIMEOUT 30)
