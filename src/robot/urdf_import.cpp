@@ -259,7 +259,10 @@ JointModel moving_joint(const urdf::Joint& j, const Pose& X_PJ, const std::strin
 }
 
 void apply_derivative_limits(RobotModel& m, const UrdfImportOptions& options, const std::string& source) {
-  for (const auto& [joint, limits] : options.derivative_limits) {
+  for (const auto& entry : options.derivative_limits) {
+    // Not a structured binding: clang 14 (the fuzz build) cannot capture one in the lambda.
+    const std::string& joint = entry.first;
+    const auto& limits = entry.second;
     auto it = std::find_if(m.joints.begin(), m.joints.end(), [&](const JointModel& jm) { return jm.name == joint; });
     if (it == m.joints.end())
       throw ModelError(source + ": derivative limits given for joint '" + joint + "', which is not a moving joint of the chain");
@@ -325,6 +328,12 @@ RobotModel import_urdf(const std::string& xml, const UrdfImportOptions& options,
 }
 
 RobotModel import_urdf_file(const std::string& path, const UrdfImportOptions& options) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw ModelError(path + ": not a regular file (only regular files are read)");
+  if (std::filesystem::is_regular_file(status) && std::filesystem::file_size(path, ec) > kMaxUrdfFileBytes && !ec)
+    throw ModelError(path + ": larger than the limit of " + std::to_string(kMaxUrdfFileBytes) + " bytes");
   std::ifstream in(path);
   if (!in) throw ModelError(path + ": cannot read the file");
   std::stringstream text;

@@ -158,6 +158,14 @@ TEST(UrdfImport, RoundTripOfBuiltinModelsKeepsForwardKinematics) {
 TEST(UrdfImport, ErrorsNameTheElement) {
   EXPECT_TRUE(throws<ModelError>([] { (void)import_urdf("<robot name='x'><link name='a'/>", {}, "broken.urdf"); }, {"broken.urdf", "not a valid URDF"}));
   EXPECT_TRUE(throws<ModelError>([] { (void)import_urdf_file("/nonexistent/arm.urdf"); }, {"/nonexistent/arm.urdf", "cannot read"}));
+  // A device is refused unread (it would be read for ever), and so is a file over the limit.
+  EXPECT_TRUE(throws<ModelError>([] { (void)import_urdf_file("/dev/zero"); }, {"/dev/zero: not a regular file"}));
+  const auto big = std::filesystem::temp_directory_path() / "centric_urdf_import_test_big.urdf";
+  std::ofstream(big) << "<robot/>";
+  std::filesystem::resize_file(big, kMaxUrdfFileBytes + 1);  // sparse: nothing written
+  EXPECT_TRUE(throws<ModelError>([&] { (void)import_urdf_file(big.string()); },
+                                 {big.string(), "larger than the limit of 16777216 bytes"}));
+  std::filesystem::remove(big);
 
   // Two leaves: the chain is ambiguous; naming one resolves it.
   const std::string branched = R"(<robot name="y">

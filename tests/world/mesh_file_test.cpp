@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <filesystem>
 #include <fstream>
 #include <thread>
 #include <vector>
@@ -114,6 +115,14 @@ TEST(MeshFile, FilesThatCannotBeUsedAreErrorsNamingThePathTried) {
   test_support::TempDir dir;
   const std::string missing = dir.file("nowhere/link1.stl");
   EXPECT_TRUE(throws<MeshFileError>([&] { read_mesh_file(missing); }, {missing, "no such file"}));
+  // A folder named like a mesh is not one; a file over the size limit is refused unread.
+  std::filesystem::create_directories(dir.file("folder.stl"));
+  std::ofstream(dir.file("big.stl")) << "solid big\n";
+  std::filesystem::resize_file(dir.file("big.stl"), kMaxMeshFileBytes + 1);  // sparse: nothing written
+  EXPECT_TRUE(throws<MeshFileError>([&] { read_mesh_file(dir.file("folder.stl")); },
+                                    {dir.file("folder.stl"), "not a regular file"}));
+  EXPECT_TRUE(throws<MeshFileError>([&] { read_mesh_file(dir.file("big.stl")); },
+                                    {dir.file("big.stl"), "larger than the limit of 268435456 bytes"}));
   std::ofstream(dir.file("empty.stl")).flush();
   EXPECT_TRUE(throws<MeshFileError>([&] { read_mesh_file(dir.file("empty.stl")); }, {dir.file("empty.stl"), "cannot be read"}));
   std::ofstream(dir.file("garbage.stl")) << "this is not a mesh\n";

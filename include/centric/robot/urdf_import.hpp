@@ -10,6 +10,7 @@
 
 #include "centric/robot/robot_model.hpp"
 
+#include <cstdint>
 #include <map>
 #include <string>
 
@@ -28,8 +29,12 @@ struct UrdfImportOptions {
   bool default_limits = true;
 };
 
+/// The largest URDF file import_urdf_file reads.
+inline constexpr std::uintmax_t kMaxUrdfFileBytes = std::uintmax_t{16} << 20;
+
 /// Throws ModelError naming the file, the element (joint, link) and, where it can be found,
-/// the line.
+/// the line; also for a file that is not a regular one (a device would be read for ever) or is
+/// larger than kMaxUrdfFileBytes.
 RobotModel import_urdf_file(const std::string& path, const UrdfImportOptions& options = {});
 /// From URDF text; `source` names it in messages.
 RobotModel import_urdf(const std::string& xml, const UrdfImportOptions& options = {},

@@ -4,6 +4,9 @@
 // otherwise overflow the simulation's cycle counters or run for ever.
 #pragma once
 
+#include "centric/robot/urdf_import.hpp"
+#include "centric/world/triangle_mesh.hpp"
+
 #include <cstdint>
 
 namespace centric::scene {
@@ -20,8 +23,8 @@ inline constexpr double kMaxCycle = 0.1;
 
 /// Files a scene names are read only when they are regular files of at most these sizes.
 inline constexpr std::uintmax_t kMaxSceneFileBytes = std::uintmax_t{16} << 20;  // scene and task files
-inline constexpr std::uintmax_t kMaxUrdfFileBytes = std::uintmax_t{16} << 20;
-inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{256} << 20;
+inline constexpr std::uintmax_t kMaxUrdfFileBytes = centric::kMaxUrdfFileBytes;  // import_urdf_file's
+inline constexpr std::uintmax_t kMaxMeshFileBytes = centric::kMaxMeshFileBytes;  // read_mesh_file's
 /// A task file may name another task file; the chain below the scene is at most this long.
 inline constexpr int kMaxTaskFileDepth = 8;
 

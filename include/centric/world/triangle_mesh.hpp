@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,8 @@ class MeshFileError : public Error {
 /// its <unit> applied, and its <up_axis> honoured, so a Y_UP file comes out z up). Every mesh in
 /// the file, placed by its node transforms, becomes one TriangleMesh. Throws MeshFileError.
 TriangleMesh read_mesh_file(const std::string& path);
+/// The largest mesh file read_mesh_file reads (MeshFileError beyond it).
+inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{256} << 20;
 
 /// mesh.path's triangles with mesh.scale applied, the file read once per process and shared by
 /// every caller (a file edited since it was read, as its size and modification time tell, is read
