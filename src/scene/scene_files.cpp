@@ -53,7 +53,8 @@ std::optional<std::string> file_refusal(const std::string& path, std::uintmax_t 
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);  // follows symbolic links
   if (ec || !fs::exists(status)) return std::nullopt;
-  if (!fs::is_regular_file(status)) return cat(kind_of(status.type()), "not a regular file (only regular files are read)");
+  if (!fs::is_regular_file(status))
+    return cat(kind_of(status.type()), "not a regular file (only regular files are read)");
   const std::uintmax_t size = fs::file_size(path, ec);
   if (!ec && size > max_bytes) return over_limit(size, max_bytes);
   return std::nullopt;
@@ -96,7 +97,8 @@ void check_named_files(const SceneDescription& scene, Problems& problems) {
   for (const FixtureDescription& f : scene.fixtures)
     check_shapes(f.shapes, cat(f.obstacle ? "obstacle '" : "fixture '", f.name, "'"), problems);
   for (const TimelineEvent& e : scene.timeline)
-    if (e.kind == TimelineEvent::Kind::add_obstacle) check_shapes(e.obstacle.shapes, cat("obstacle '", e.obstacle.name, "'"), problems);
+    if (e.kind == TimelineEvent::Kind::add_obstacle)
+      check_shapes(e.obstacle.shapes, cat("obstacle '", e.obstacle.name, "'"), problems);
 }
 
 }  // namespace centric::scene::detail

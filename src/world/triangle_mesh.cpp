@@ -113,7 +113,8 @@ TriangleMesh read_mesh_file(const std::string& path) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (!std::filesystem::exists(status)) throw MeshFileError(path, "no such file");
-  if (!std::filesystem::is_regular_file(status)) throw MeshFileError(path, "not a regular file (only regular files are read)");
+  if (!std::filesystem::is_regular_file(status))
+    throw MeshFileError(path, "not a regular file (only regular files are read)");
   if (std::filesystem::file_size(path, ec) > kMaxMeshFileBytes && !ec)
     throw MeshFileError(path, "larger than the limit of " + std::to_string(kMaxMeshFileBytes) + " bytes");
   if (!std::ifstream(path).good()) throw MeshFileError(path, "cannot be opened for reading");

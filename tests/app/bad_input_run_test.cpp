@@ -72,7 +72,8 @@ TEST(CentricRunMessages, ATaskLongerThanTheMaximumSimulatedTimeStopsThereWithIts
   EXPECT_EQ(run_scene(options, progress, errors), exit_task_failed);
   const std::string why = "the task ran longer than --max-sim-time 0.5 s of control time: cancelled at 0.501 s, at rest at ";
   EXPECT_THAT(errors.str(), HasSubstr("centric: task failed: " + why));
-  for (const char* file : {"summary.json", "trace.csv", "joints.svg", "replay.html"}) EXPECT_TRUE(fs::exists(out / file)) << file;
+  for (const char* file : {"summary.json", "trace.csv", "joints.svg", "replay.html"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
   std::ifstream in(out / "summary.json");
   const nlohmann::json s = nlohmann::json::parse(in);
   EXPECT_EQ(s.at("status"), "failed");
@@ -105,7 +106,8 @@ TEST(CentricRunMessages, ASignalAtARandomMomentStopsTheRobotsWithinTheirLimitsAn
   sender.join();
   EXPECT_EQ(code, exit_interrupted);
   EXPECT_THAT(errors.str(), HasSubstr("centric: interrupted by SIGINT: cancelled at "));
-  for (const char* file : {"summary.json", "trace.csv", "joints.svg", "replay.html"}) EXPECT_TRUE(fs::exists(out / file)) << file;
+  for (const char* file : {"summary.json", "trace.csv", "joints.svg", "replay.html"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
   std::ifstream in(out / "summary.json");
   const nlohmann::json s = nlohmann::json::parse(in);
   EXPECT_EQ(s.at("status"), "interrupted");

@@ -83,7 +83,8 @@ TEST(SceneIncludes, ACycleOfThreeFilesIsNamedWhereItCloses) {
 
 // scene -> t1.yaml -> ... -> t<depth>.yaml, the last holding the task.
 fs::path task_file_chain(const fs::path& dir, int depth) {
-  for (int i = 1; i < depth; ++i) write(dir, cat("t", std::to_string(i), ".yaml"), cat("task_file: t", std::to_string(i + 1), ".yaml\n"));
+  for (int i = 1; i < depth; ++i)
+    write(dir, cat("t", std::to_string(i), ".yaml"), cat("task_file: t", std::to_string(i + 1), ".yaml\n"));
   write(dir, cat("t", std::to_string(depth), ".yaml"), "task:\n  - wait: 0.5\n");
   return write(dir, "scene.yaml", "scene: s\ntask_file: t1.yaml\n");
 }
