@@ -5,6 +5,7 @@
 //   centric frames scenes/stacking.yaml [--dot]
 #include "centric/check_scene.hpp"
 #include "centric/run_scene.hpp"
+#include "centric/scene/scene_limits.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -42,8 +43,9 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--quiet", run.quiet, "no progress output");
   run_cmd->add_option("--trace-every", run.trace_every, "trace.csv: a row every N control cycles (default 1)")
       ->check(CLI::PositiveNumber);
-  run_cmd->add_option("--replay-hz", run.replay_hz, "replay.html: samples per second (default 50)")
-      ->check(CLI::PositiveNumber);
+  // Bounded, so that the decimation of the replay's samples stays a countable number.
+  run_cmd->add_option("--replay-hz", run.replay_hz, "replay.html: samples per second, 0.1 to 1000 (default 50)")
+      ->check(CLI::Range(0.1, 1000.0));
   bool collisions = false;
   int collision_every = 10;
   run_cmd->add_flag("--collisions", collisions,
@@ -60,8 +62,9 @@ int main(int argc, char** argv) {
                       "outputs written (default 86400: a day)")
       ->check(CLI::PositiveNumber);
   run_cmd->add_option("--physics-settle", run.physics_settle,
-                      "with --physics: seconds physics runs on after the task before the pieces are judged (default 1)")
-      ->check(CLI::NonNegativeNumber);
+                      "with --physics: seconds physics runs on after the task before the pieces are judged, "
+                      "at most 86400 (default 1)")
+      ->check(CLI::Range(0.0, centric::scene::kMaxTime));
 
   std::string check_path;
   auto* check_cmd = app.add_subcommand("check", "validate a scene without running it");

@@ -49,3 +49,9 @@ add_test(NAME app.cli_run_full_disk
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/full_disk_run.sh $<TARGET_FILE:centric_cli>
                  ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_full_disk)
 set_tests_properties(app.cli_run_full_disk PROPERTIES TIMEOUT 30)
+# Options whose values would overflow a counter are bounded (a settle of 1e300 s ended the
+# program with an uncaught error).
+bad_input_test(cli_run_physics_settle_too_long 2 "--physics-settle: Value 1e300 not in range"
+  run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --physics --physics-settle 1e300 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_settle)
+bad_input_test(cli_run_replay_hz_too_low 2 "--replay-hz: Value 1e-300 not in range"
+  run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --replay-hz 1e-300 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_replay_hz)
