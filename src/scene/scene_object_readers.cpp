@@ -142,7 +142,7 @@ WorkpieceDescription read_workpiece(ElementContext& c, const YAML::Node& node, s
   if (!m.is_map()) return w;
   read_and_register_name(m, c.names, w.name);
   const bool shape_known = read_workpiece_shape(c, m, w);
-  if (m.require("mass")) w.mass = m.number("mass", Range::positive).value_or(w.mass);
+  if (m.require("mass")) w.mass = m.number("mass", Range::mass).value_or(w.mass);
   if (!m.has("pose") && !m.has("held_by"))
     c.diagnostics.error(m.where(), cat(m.what(), " has neither 'pose' nor 'held_by' (give one)"));
   if (m.exclusive("pose", "held_by")) {

@@ -63,9 +63,9 @@ void read_collisions(const MapReader& top, CollisionsDescription& collisions) {
       d.error(m.value_where("line_detours"),
               cat("'line_detours' of 'collisions' must be true or false, got ", describe(*m.find("line_detours"))));
   }
-  collisions.detour_approach = m.number("detour_approach", Range::positive).value_or(collisions.detour_approach);
-  collisions.max_move = m.number("max_move", Range::positive).value_or(collisions.max_move);
-  collisions.planning_time = m.number("planning_time", Range::positive).value_or(collisions.planning_time);
+  collisions.detour_approach = m.number("detour_approach", Range::length).value_or(collisions.detour_approach);
+  collisions.max_move = m.number("max_move", Range::max_move).value_or(collisions.max_move);
+  collisions.planning_time = m.number("planning_time", Range::planning_time).value_or(collisions.planning_time);
   if (auto checks = m.number("planning_checks", Range::positive)) {
     if (*checks != std::floor(*checks) || *checks > 1e12)
       d.error(m.value_where("planning_checks"),
@@ -73,7 +73,7 @@ void read_collisions(const MapReader& top, CollisionsDescription& collisions) {
     else
       collisions.planning_checks = static_cast<long>(*checks);
   }
-  collisions.clearance = m.number("clearance", Range::non_negative).value_or(collisions.clearance);
+  collisions.clearance = m.number("clearance", Range::distance).value_or(collisions.clearance);
 }
 
 TimelineEvent read_event(detail::ElementContext& c, const YAML::Node& node, std::size_t index) {
@@ -155,7 +155,9 @@ void read_top_level(const MapReader& top, const std::string& file, SceneDescript
       top.exclusive("task", "task_file");
       scene.task = detail::read_task(d, *top.find("task"), top.value_where("task"));
     } else if (key == "task_file") {
-      if (auto path = top.string("task_file")) {
+      if (auto path = top.string("task_file"); path && path->empty()) {
+        d.error(top.value_where("task_file"), "'task_file' of the scene must not be empty");
+      } else if (path) {
         scene.task_file = *path;
         scene.task_file_where = top.value_where("task_file");
         const std::filesystem::path p(*path);

@@ -25,11 +25,15 @@ std::optional<UrdfDescription> read_urdf(ElementContext& c, const MapReader& rob
   UrdfDescription u;
   if (node->IsScalar()) {
     u.file = robot.string("urdf").value_or("");
+    // `urdf: ""` names nothing: said so, rather than looked up as a built-in model named ''.
+    if (u.file.empty()) c.diagnostics.error(robot.value_where("urdf"), cat("'urdf' of ", robot.what(), " must not be empty"));
   } else {
     const MapReader m(c.diagnostics, *node, robot.value_where("urdf"), cat("'urdf' of ", robot.what()),
                       {"file", "base_link", "tip_link", "package_paths"});
     if (!m.is_map()) return std::nullopt;
     if (m.require("file")) u.file = m.string("file").value_or("");
+    if (m.has("file") && m.find("file")->IsScalar() && u.file.empty())
+      c.diagnostics.error(m.value_where("file"), cat("'file' of ", m.what(), " must not be empty"));
     u.base_link = m.string("base_link").value_or("");
     u.tip_link = m.string("tip_link").value_or("");
     if (const YAML::Node* packages = m.find("package_paths")) {
@@ -98,7 +102,7 @@ RobotDescription read_robot(ElementContext& c, const YAML::Node& node, std::size
   r.joints_where = m.value_where("joints");
   r.limits = read_limits(c, m);
   r.limits_where = m.value_where("limits");
-  r.payload = m.number("payload", Range::non_negative);
+  r.payload = m.number("payload", Range::load);
   r.payload_where = m.value_where("payload");
   return r;
 }
@@ -125,7 +129,7 @@ GripperDescription read_gripper(ElementContext& c, const YAML::Node& node, std::
   g.mount_where = m.value_where("mount");
   g.mount_pose = read_pose(m, "mount_pose").value_or(g.mount_pose);
   g.tcp = read_pose(m, "tcp").value_or(g.tcp);
-  g.mass = m.number("mass", Range::positive).value_or(g.mass);
+  g.mass = m.number("mass", Range::mass).value_or(g.mass);
   // The body: a box of `size`, or a mesh file in the gripper's base frame (one, not both).
   if (m.exclusive("size", "mesh")) {
     g.size = m.vector3("size", Range::length).value_or(g.size);
@@ -133,7 +137,7 @@ GripperDescription read_gripper(ElementContext& c, const YAML::Node& node, std::
       if (auto k = read_mesh_keys(c, m)) g.mesh = *k;
     }
   }
-  g.max_payload = m.number("max_payload", Range::non_negative).value_or(g.max_payload);
+  g.max_payload = m.number("max_payload", Range::load).value_or(g.max_payload);
   g.grip_force = m.number("grip_force", Range::non_negative).value_or(g.grip_force);
   g.stroke = m.number("stroke", Range::non_negative).value_or(g.stroke);
   g.actuation_time = m.number("actuation_time", Range::duration).value_or(g.actuation_time);

@@ -42,6 +42,21 @@ std::string range_text(Range range) {
     case Range::cycle:
       std::snprintf(buf, sizeof buf, "in [%g, %g] s (10 kHz to 10 Hz)", kMinCycle, kMaxCycle);
       return buf;
+    case Range::mass:
+      std::snprintf(buf, sizeof buf, "in (0, %g] kg", kMaxMass);
+      return buf;
+    case Range::load:
+      std::snprintf(buf, sizeof buf, "in [0, %g] kg", kMaxMass);
+      return buf;
+    case Range::distance:
+      std::snprintf(buf, sizeof buf, "in [0, %g] m (a cell's plausible size)", kMaxLength);
+      return buf;
+    case Range::max_move:
+      std::snprintf(buf, sizeof buf, "in [%g, %g] m", kMinMaxMove, kMaxMaxMove);
+      return buf;
+    case Range::planning_time:
+      std::snprintf(buf, sizeof buf, "in (0, %g] s", kMaxPlanningTime);
+      return buf;
   }
   return "?";
 }
@@ -64,6 +79,16 @@ bool in_range(double v, Range range) {
       return v >= 0 && v <= kMaxTime;
     case Range::cycle:
       return v >= kMinCycle && v <= kMaxCycle;
+    case Range::mass:
+      return v > 0 && v <= kMaxMass;
+    case Range::load:
+      return v >= 0 && v <= kMaxMass;
+    case Range::distance:
+      return v >= 0 && v <= kMaxLength;
+    case Range::max_move:
+      return v >= kMinMaxMove && v <= kMaxMaxMove;
+    case Range::planning_time:
+      return v > 0 && v <= kMaxPlanningTime;
   }
   return false;
 }

@@ -52,8 +52,12 @@ std::string join(const std::vector<std::string_view>& words);
 
 /// What a number may be; all must be finite. The bounded ones are scene_limits.hpp's:
 /// `position` a coordinate within a cell, `length` a size, `duration` a wait or a time of the
-/// run, `cycle` the control cycle.
-enum class Range { any, positive, non_negative, unit_interval, position, length, duration, cycle };
+/// run, `cycle` the control cycle, `mass` and `load` masses > 0 and >= 0, `distance` a length
+/// that may be 0, `max_move` and `planning_time` those keys of `collisions`.
+enum class Range {
+  any, positive, non_negative, unit_interval, position, length, duration, cycle, mass, load, distance, max_move,
+  planning_time
+};
 
 /// A number in `range`; else reports "<subject> must be ..." at `where` and returns nullopt.
 std::optional<double> read_number(Diagnostics& diagnostics, const YAML::Node& value, const SourceLocation& where,

@@ -198,5 +198,23 @@ TEST(SceneRanges, AJointValueOutsideItsRangeNamesTheRobotOnce) {
   }
 }
 
+TEST(SceneRanges, MassesAndTheSearchBoundsOfCollisionsHaveRanges) {
+  EXPECT_EQ(errors_of("workpieces:\n  - {name: w, size: [0.1, 0.1, 0.1], mass: 1e300, pose: {}}\n"),
+            "t.yaml:2:44: error: 'mass' of workpiece 'w' must be in (0, 100000] kg, got 1e300");
+  // A step of 1e-300 m between checks would check one path for ever.
+  const std::string e = errors_of("collisions: {max_move: 1e-300, planning_time: 1e300, clearance: 2000}\n");
+  EXPECT_THAT(e, HasSubstr("t.yaml:1:24: error: 'max_move' of 'collisions' must be in [0.0001, 1] m, got 1e-300"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:1:47: error: 'planning_time' of 'collisions' must be in (0, 600] s, got 1e300"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:1:65: error: 'clearance' of 'collisions' must be in [0, 1000] m"));
+}
+
+TEST(SceneRanges, AnEmptyTaskFileOrUrdfNamesNothingAndIsRefused) {
+  // Before, `task_file: ""` ran a task of no steps and reported success.
+  EXPECT_EQ(errors_of("task_file: \"\"\n"), "t.yaml:1:12: error: 'task_file' of the scene must not be empty");
+  EXPECT_EQ(errors_of("robots:\n  - {name: r, urdf: \"\"}\n"), "t.yaml:2:21: error: 'urdf' of robot 'r' must not be empty");
+  EXPECT_EQ(errors_of("robots:\n  - {name: r, urdf: {file: \"\"}}\n"),
+            "t.yaml:2:28: error: 'file' of 'urdf' of robot 'r' must not be empty");
+}
+
 }  // namespace
 }  // namespace centric::scene

@@ -512,7 +512,7 @@ TEST(SceneParserErrors, NonPositiveAndNonFiniteSizesAndMasses) {
   EXPECT_THAT(errors_of(workpiece("    size: [0.2, 0.2, 0]\n    mass: 1\n    pose: {}\n")),
               HasSubstr("t.yaml:3:22: error: 'size[2]' of workpiece 'box1' must be in (0, 1000] m (a cell's plausible size), got 0"));
   EXPECT_THAT(errors_of(workpiece("    size: [1, 1, 1]\n    mass: 0\n    pose: {}\n")),
-              HasSubstr("t.yaml:4:11: error: 'mass' of workpiece 'box1' must be > 0, got 0"));
+              HasSubstr("t.yaml:4:11: error: 'mass' of workpiece 'box1' must be in (0, 100000] kg, got 0"));
   EXPECT_THAT(errors_of(workpiece("    size: [1, 1, 1]\n    mass: .inf\n    pose: {}\n")),
               HasSubstr("t.yaml:4:11: error: 'mass' of workpiece 'box1' must be a finite number, got .inf"));
   EXPECT_THAT(errors_of(workpiece("    size: [1, 1, .nan]\n    mass: 1\n    pose: {}\n")),
@@ -551,9 +551,9 @@ TEST(SceneParserErrors, GripperValuesOutOfRange) {
     stroke: -0.1
     actuation_time: -0.5
 )");
-  EXPECT_THAT(e, HasSubstr("t.yaml:4:11: error: 'mass' of gripper 'g' must be > 0, got 0"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:4:11: error: 'mass' of gripper 'g' must be in (0, 100000] kg, got 0"));
   EXPECT_THAT(e, HasSubstr("t.yaml:5:17: error: 'size[1]' of gripper 'g' must be in (0, 1000] m (a cell's plausible size), got 0"));
-  EXPECT_THAT(e, HasSubstr("t.yaml:6:18: error: 'max_payload' of gripper 'g' must be >= 0, got -1"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:6:18: error: 'max_payload' of gripper 'g' must be in [0, 100000] kg, got -1"));
   EXPECT_THAT(e, HasSubstr("t.yaml:7:17: error: 'grip_force' of gripper 'g' must be >= 0, got -2"));
   EXPECT_THAT(e, HasSubstr("t.yaml:8:13: error: 'stroke' of gripper 'g' must be >= 0, got -0.1"));
   EXPECT_THAT(e, HasSubstr("t.yaml:9:21: error: 'actuation_time' of gripper 'g' must be in [0, 86400] s (a day of control time), got -0.5"));
@@ -955,7 +955,7 @@ task:
 )";
   const auto d = diagnostics_of(text);
   ASSERT_EQ(d.size(), 3u);
-  EXPECT_EQ(d[0].to_string(), "t.yaml:5:11: error: 'mass' of workpiece 'box1' must be > 0, got -2");
+  EXPECT_EQ(d[0].to_string(), "t.yaml:5:11: error: 'mass' of workpiece 'box1' must be in (0, 100000] kg, got -2");
   EXPECT_EQ(d[1].to_string(),
             "t.yaml:10:5: error: unknown key 'colour' in robot 'r' (expected one of: name, model, urdf, base, joints, "
             "limits, payload)");

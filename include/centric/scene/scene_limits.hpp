@@ -17,6 +17,13 @@ inline constexpr double kMaxCoordinate = 1000.0;
 inline constexpr double kMaxLength = 1000.0;
 /// Waits, timeline times and actuation times: 0 to kMaxTime s (a day of control time).
 inline constexpr double kMaxTime = 86400.0;
+/// Masses (workpieces, tools) are > 0 and at most kMaxMass kg, payloads 0 to kMaxMass kg.
+inline constexpr double kMaxMass = 1e5;
+/// `collisions`: `max_move` from kMinMaxMove to kMaxMaxMove m (a smaller step would check a
+/// path for ever), `planning_time` > 0 and at most kMaxPlanningTime s of wall time per search.
+inline constexpr double kMinMaxMove = 1e-4;
+inline constexpr double kMaxMaxMove = 1.0;
+inline constexpr double kMaxPlanningTime = 600.0;
 /// The control cycle: from kMinCycle (10 kHz) to kMaxCycle (10 Hz) seconds.
 inline constexpr double kMinCycle = 1e-4;
 inline constexpr double kMaxCycle = 0.1;
