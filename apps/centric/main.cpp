@@ -6,11 +6,29 @@
 #include "centric/check_scene.hpp"
 #include "centric/run_scene.hpp"
 #include "centric/planning/path_planning_process.hpp"
+#include "centric/scene/scene_limits.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <atomic>
+#include <csignal>
 #include <iostream>
 #include <unistd.h>
+
+namespace {
+
+// The first SIGINT or SIGTERM asks the run to stop (run_scene cancels the task and writes the
+// outputs); the handler then steps aside, so that a second one ends the program at once.
+std::atomic<int> interrupt_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "set from a signal handler");
+
+extern "C" void on_interrupt(int signal) {
+  interrupt_signal.store(signal);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace centric::app;
@@ -28,8 +46,9 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--quiet", run.quiet, "no progress output");
   run_cmd->add_option("--trace-every", run.trace_every, "trace.csv: a row every N control cycles (default 1)")
       ->check(CLI::PositiveNumber);
-  run_cmd->add_option("--replay-hz", run.replay_hz, "replay.html: samples per second (default 50)")
-      ->check(CLI::PositiveNumber);
+  // Bounded, so that the decimation of the replay's samples stays a countable number.
+  run_cmd->add_option("--replay-hz", run.replay_hz, "replay.html: samples per second, 0.1 to 1000 (default 50)")
+      ->check(CLI::Range(0.1, 1000.0));
   bool collisions = false;
   int collision_every = 10;
   run_cmd->add_flag("--collisions", collisions,
@@ -41,9 +60,14 @@ int main(int argc, char** argv) {
                     "run the robots and workpieces in a MuJoCo physics simulation behind the control; what physics "
                     "finds (a piece that does not stay where it was placed, a slip, a saturated drive) fails the "
                     "run; summary.json gets \"physics\"");
+  run_cmd->add_option("--max-sim-time", run.max_sim_time,
+                      "stop a task still running after this many seconds of control time, as a failure with its "
+                      "outputs written (default 86400: a day)")
+      ->check(CLI::PositiveNumber);
   run_cmd->add_option("--physics-settle", run.physics_settle,
-                      "with --physics: seconds physics runs on after the task before the pieces are judged (default 1)")
-      ->check(CLI::NonNegativeNumber);
+                      "with --physics: seconds physics runs on after the task before the pieces are judged, "
+                      "at most 86400 (default 1)")
+      ->check(CLI::Range(0.0, centric::scene::kMaxTime));
 
   std::string check_path;
   auto* check_cmd = app.add_subcommand("check", "validate a scene without running it");
@@ -64,6 +88,9 @@ int main(int argc, char** argv) {
   if (*run_cmd) {
     run.terminal = isatty(STDOUT_FILENO) != 0;
     run.collisions_every = collisions ? collision_every : 0;
+    run.interrupt = &interrupt_signal;
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
     return run_scene(run, std::cout, std::cerr);
   }
   if (*check_cmd) return check_scene(check_path, std::cout, std::cerr);

@@ -2,23 +2,26 @@
 
 #include "centric/collision_monitor.hpp"
 #include "centric/joints_svg.hpp"
+#include "centric/output_file.hpp"
 #include "centric/progress.hpp"
 #include "centric/recorder.hpp"
 #include "centric/replay_html.hpp"
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_error.hpp"
+#include "centric/scene/scene_limits.hpp"
 #include "centric/scene/physics_factory.hpp"
 #include "centric/scene/scene_parser.hpp"
+#include "centric/sim_time_limit.hpp"
 #include "centric/step_tracker.hpp"
 #include "centric/summary_json.hpp"
 #include "centric/trace_csv.hpp"
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <optional>
 
@@ -46,8 +49,10 @@ std::optional<int> load(const RunOptions& options, std::ostream& err, std::uniqu
   try {
     scene::SceneDescription description = scene::load_scene(options.scene);
     if (options.rate != 0) {
-      if (!(std::isfinite(options.rate) && options.rate > 0)) {
-        err << "centric: --rate must be a positive number of Hz, got " << options.rate << '\n';
+      // The scene's own bounds on the cycle (scene_limits.hpp): 10 Hz to 10 kHz.
+      if (!(options.rate >= 1.0 / scene::kMaxCycle && options.rate <= 1.0 / scene::kMinCycle)) {
+        err << "centric: --rate must be in [" << 1.0 / scene::kMaxCycle << ", " << 1.0 / scene::kMinCycle
+            << "] Hz, got " << options.rate << '\n';
         return exit_bad_scene;
       }
       description.control.cycle = 1.0 / options.rate;
@@ -66,10 +71,19 @@ std::optional<int> load(const RunOptions& options, std::ostream& err, std::uniqu
   return std::nullopt;
 }
 
+// How a run ended early: cancelled at a control time for running longer than the limit, or
+// for a signal.
+struct EarlyEnd {
+  std::optional<double> limit_at;
+  int signal = 0;
+  double signal_at = 0;
+};
+
 // Runs the task to its end, telling progress and what the timeline changed in the cell as it
 // happens; physics runs on with the robots at rest, so that what slides or topples late is seen.
-void run_task(scene::SceneCell& scene, scene::Task& task, const RunOptions& options, PhysicsControl* physics,
-              Progress& progress, const StepTracker& tracker, Clock::time_point wall_start) {
+EarlyEnd run_task(scene::SceneCell& scene, scene::Task& task, const RunOptions& options,
+                               PhysicsControl* physics, Progress& progress, const StepTracker& tracker,
+                               Clock::time_point wall_start) {
   const double t0 = scene.control().now();
   std::size_t events_told = 0;
   const auto tell_events = [&] {
@@ -82,16 +96,30 @@ void run_task(scene::SceneCell& scene, scene::Task& task, const RunOptions& opti
       progress.line(text);
     }
   };
+  EarlyEnd end;
+  const SimTimeLimit limit(scene.control(), *task.root, options.max_sim_time);
   task.root->execute();
+  // A signal is looked at every 50 ms of wall time: then the task is cancelled and the loop
+  // goes on until its robots are at rest.
+  const auto interrupted = [&] {
+    if (end.signal != 0 || !options.interrupt || options.interrupt->load() == 0) return;
+    end.signal = options.interrupt->load();
+    end.signal_at = scene.control().now() - t0;
+    task.root->cancel();
+  };
+  interrupted();
   while (!task.root->wait_for(0.05)) {
     const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
     tell_events();
     progress.poll(tracker.fraction(), tracker.current(), scene.control().now() - t0, wall);
+    interrupted();
   }
   scene.control().wait_idle();
   if (physics && task.root->status() == CommandStatus::succeeded && options.physics_settle > 0)
     physics->wait(options.physics_settle).wait();
   tell_events();
+  if (const std::optional<double> reached = limit.reached_at()) end.limit_at = *reached - t0;
+  return end;
 }
 
 // What makes a run that ended fail after all: a limit broken, a collision seen at a cycle.
@@ -163,13 +191,31 @@ RunReport make_report(scene::SceneCell& scene, const scene::Task& task, const St
   return report;
 }
 
-// summary.json, trace.csv, joints.svg, replay.html (and physics.xml); exit_io if one cannot be
-// written.
+// Why a run that ended early failed: the time limit, or the signal (whichever came first).
+void explain_early_end(RunReport& report, const EarlyEnd& early, const RunOptions& options) {
+  const std::string at_rest = format(", at rest at %.3f s", report.sim_duration_s);
+  if (early.signal != 0 && !(early.limit_at && *early.limit_at <= early.signal_at)) {
+    report.succeeded = false;
+    report.interrupted = true;
+    report.error = std::string("interrupted by ") + (early.signal == SIGTERM ? "SIGTERM" : "SIGINT") +
+                   format(": cancelled at %.3f s", early.signal_at) + at_rest;
+  } else if (early.limit_at) {
+    report.succeeded = false;
+    report.error = "the task ran longer than --max-sim-time " + format("%g s of control time", options.max_sim_time) +
+                   format(": cancelled at %.3f s", *early.limit_at) + at_rest;
+  }
+}
+
+// trace.csv, joints.svg, replay.html (and physics.xml), then summary.json: a folder with a
+// summary.json has every output of its run (an older run's summary is removed first). exit_io
+// if one cannot be written.
 int write_outputs(const RunReport& report, const Recorder& recorder, const PhysicsControl* physics,
                   const std::string& out_dir, const RunOptions& options, std::ostream& err) {
   try {
     const Recording& recording = recorder.recording();
-    write_summary_json(report, out_dir + "/summary.json");
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(out_dir + "/summary.json", ec))
+      std::filesystem::remove(out_dir + "/summary.json", ec);
     write_trace_csv(recording, out_dir + "/trace.csv");
     write_joints_svg(recording, out_dir + "/joints.svg");
     const double sample_period = recording.cycle * recording.decimation;
@@ -177,15 +223,15 @@ int write_outputs(const RunReport& report, const Recorder& recorder, const Physi
     write_replay_html(decimate(recording, factor), out_dir + "/replay.html");
     if (physics) {
       // The MJCF the physics ran on, for MuJoCo's own viewer (`simulate physics.xml`).
-      std::ofstream mjcf(out_dir + "/physics.xml");
-      mjcf << physics->model_xml();
-      if (!mjcf) throw Error("cannot write " + out_dir + "/physics.xml");
+      const std::string xml = physics->model_xml();
+      write_output_file(out_dir + "/physics.xml", "physics.xml", [&](std::ostream& out) { out << xml; });
     }
+    write_summary_json(report, out_dir + "/summary.json");
   } catch (const Error& e) {
     err << "centric: " << e.what() << '\n';
     return exit_io;
   }
-  return report.succeeded ? exit_ok : exit_task_failed;
+  return report.succeeded ? exit_ok : report.interrupted ? exit_interrupted : exit_task_failed;
 }
 
 }  // namespace
@@ -231,23 +277,25 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
   const double t0 = scene->control().now();
   recorder.start();
   if (monitor) monitor->start();
-  run_task(*scene, task, options, physics, progress, tracker, wall_start);
+  const EarlyEnd early = run_task(*scene, task, options, physics, progress, tracker, wall_start);
   recorder.stop();
   if (monitor) monitor->stop();
   recorder.set_step(-1);
 
   RunReport report = make_report(*scene, task, tracker, recorder, monitor.get(), physics, t0);
+  explain_early_end(report, early, options);
   report.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   progress.finish();
   const int code = write_outputs(report, recorder, physics, out_dir, options, err);
   if (!options.quiet) {
     if (report.succeeded)
-      out << "succeeded: " << report.steps.size() << " step(s) by " << join(report.robots_used, ", ")
+      out << "succeeded: " << report.steps.size() << " step(s) by "
+          << (report.robots_used.empty() ? "no robot" : join(report.robots_used, ", "))
           << format(", %.3f s of control time in %.2f s wall time", report.sim_duration_s, report.wall_s) << '\n';
     out << "wrote " << out_dir << "/{summary.json, trace.csv, joints.svg, replay.html" << (physics ? ", physics.xml" : "")
         << "}\n";
   }
-  if (!report.succeeded) err << "centric: task failed: " << report.error << '\n';
+  if (!report.succeeded) err << "centric: " << (report.interrupted ? "" : "task failed: ") << report.error << '\n';
   if (report_out) *report_out = std::move(report);
   return code;
 }

@@ -1,9 +1,9 @@
 #include "centric/summary_json.hpp"
 
 #include "centric/error.hpp"
+#include "centric/output_file.hpp"
 
 #include <cmath>
-#include <fstream>
 
 namespace centric::app {
 namespace {
@@ -17,7 +17,7 @@ nlohmann::json summary_json(const RunReport& r) {
   nlohmann::json j;
   j["scene"] = r.scene;
   j["file"] = r.file;
-  j["status"] = r.succeeded ? "succeeded" : "failed";
+  j["status"] = r.succeeded ? "succeeded" : r.interrupted ? "interrupted" : "failed";
   if (!r.succeeded) j["error"] = r.error;
   nlohmann::json commands = nlohmann::json::array();
   for (const StepReport& s : r.steps) {
@@ -114,10 +114,8 @@ nlohmann::json summary_json(const RunReport& r) {
 }
 
 void write_summary_json(const RunReport& report, const std::string& path) {
-  std::ofstream out(path);
-  out << summary_json(report).dump(2) << '\n';
-  out.close();
-  if (!out) throw Error("cannot write '" + path + "'");
+  const std::string text = summary_json(report).dump(2);
+  write_output_file(path, "summary.json", [&](std::ostream& out) { out << text << '\n'; });
 }
 
 }  // namespace centric::app

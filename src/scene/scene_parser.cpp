@@ -1,4 +1,4 @@
-// parse_scene and load_scene: YAML text to a SceneDescription, every problem reported at once.
+// parse_scene: YAML text to a SceneDescription, every problem reported at once.
 #include "centric/scene/scene_parser.hpp"
 
 #include "centric/scene/scene_error.hpp"
@@ -10,12 +10,8 @@
 
 #include <yaml-cpp/depthguard.h>
 
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <memory>
 
 namespace centric::scene {
 
@@ -36,7 +32,7 @@ void read_control(const MapReader& top, ControlDescription& control) {
   if (!node || node->IsNull()) return;
   const MapReader m(top.diagnostics(), *node, top.value_where("control"), "'control'",
                     {"cycle", "following_error_limit"});
-  control.cycle = m.number("cycle", Range::positive).value_or(control.cycle);
+  control.cycle = m.number("cycle", Range::cycle).value_or(control.cycle);
   control.following_error_limit =
       m.number("following_error_limit", Range::positive).value_or(control.following_error_limit);
 }
@@ -67,9 +63,9 @@ void read_collisions(const MapReader& top, CollisionsDescription& collisions) {
       d.error(m.value_where("line_detours"),
               cat("'line_detours' of 'collisions' must be true or false, got ", describe(*m.find("line_detours"))));
   }
-  collisions.detour_approach = m.number("detour_approach", Range::positive).value_or(collisions.detour_approach);
-  collisions.max_move = m.number("max_move", Range::positive).value_or(collisions.max_move);
-  collisions.planning_time = m.number("planning_time", Range::positive).value_or(collisions.planning_time);
+  collisions.detour_approach = m.number("detour_approach", Range::length).value_or(collisions.detour_approach);
+  collisions.max_move = m.number("max_move", Range::max_move).value_or(collisions.max_move);
+  collisions.planning_time = m.number("planning_time", Range::planning_time).value_or(collisions.planning_time);
   if (auto checks = m.number("planning_checks", Range::positive)) {
     if (*checks != std::floor(*checks) || *checks > 1e12)
       d.error(m.value_where("planning_checks"),
@@ -77,7 +73,7 @@ void read_collisions(const MapReader& top, CollisionsDescription& collisions) {
     else
       collisions.planning_checks = static_cast<long>(*checks);
   }
-  collisions.clearance = m.number("clearance", Range::non_negative).value_or(collisions.clearance);
+  collisions.clearance = m.number("clearance", Range::distance).value_or(collisions.clearance);
 }
 
 TimelineEvent read_event(detail::ElementContext& c, const YAML::Node& node, std::size_t index) {
@@ -87,7 +83,7 @@ TimelineEvent read_event(detail::ElementContext& c, const YAML::Node& node, std:
   const MapReader m(d, node, e.where, cat("timeline entry ", std::to_string(index + 1)),
                     {"at", "add_obstacle", "move_obstacle", "remove_obstacle"});
   if (!m.is_map()) return e;
-  if (m.require("at")) e.at = m.number("at", Range::non_negative).value_or(0.0);
+  if (m.require("at")) e.at = m.number("at", Range::duration).value_or(0.0);
   const std::vector<std::string_view> kinds{"add_obstacle", "move_obstacle", "remove_obstacle"};
   int given = 0;
   for (std::string_view k : kinds) given += m.has(k) ? 1 : 0;
@@ -159,7 +155,9 @@ void read_top_level(const MapReader& top, const std::string& file, SceneDescript
       top.exclusive("task", "task_file");
       scene.task = detail::read_task(d, *top.find("task"), top.value_where("task"));
     } else if (key == "task_file") {
-      if (auto path = top.string("task_file")) {
+      if (auto path = top.string("task_file"); path && path->empty()) {
+        d.error(top.value_where("task_file"), "'task_file' of the scene must not be empty");
+      } else if (path) {
         scene.task_file = *path;
         scene.task_file_where = top.value_where("task_file");
         const std::filesystem::path p(*path);
@@ -209,49 +207,6 @@ SceneDescription parse_scene(std::string_view text, const std::string& file) {
     d.final_error(d.at(e.mark), cat("internal error reading YAML: ", e.msg));
   }
   if (d.any()) throw SceneError(d.take());
-  return scene;
-}
-
-namespace {
-
-// The task of `scene.task_file`: a file of the scene format that holds only a task.
-std::vector<TaskStep> load_task_file(const SceneDescription& scene) {
-  SceneDescription tasks;
-  try {
-    tasks = load_scene(scene.task_file_resolved);
-  } catch (const SceneError& e) {
-    // Say which scene asked for it when the file itself cannot be read.
-    std::vector<Diagnostic> diagnostics = e.diagnostics();
-    if (diagnostics.size() == 1 && diagnostics[0].where.line == 0)
-      diagnostics[0] = {scene.task_file_where, cat("task_file '", scene.task_file, "': ", diagnostics[0].message)};
-    throw SceneError(std::move(diagnostics));
-  }
-  const bool only_task = tasks.robots.empty() && tasks.grippers.empty() && tasks.workpieces.empty() &&
-                         tasks.fixtures.empty() && tasks.frames.empty() && tasks.task_file.empty();
-  if (!only_task)
-    throw SceneError({{scene.task_file_where, cat("task_file '", scene.task_file,
-                                                  "' must hold only 'task' (and 'description'), not a cell")}});
-  return tasks.task;
-}
-
-}  // namespace
-
-SceneDescription load_scene(const std::string& path) {
-  const auto cannot_read = [&](int err) {
-    std::vector<Diagnostic> diagnostics(1);
-    diagnostics[0].where.file = path;
-    diagnostics[0].message = cat("cannot read scene file: ", std::strerror(err));
-    return SceneError(std::move(diagnostics));
-  };
-  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!f) throw cannot_read(errno);
-  std::string text;
-  char buffer[1 << 14];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, f.get())) > 0) text.append(buffer, n);
-  if (std::ferror(f.get())) throw cannot_read(errno);
-  SceneDescription scene = parse_scene(text, path);
-  if (!scene.task_file.empty()) scene.task = load_task_file(scene);
   return scene;
 }
 

@@ -1,0 +1,38 @@
+// The documented bounds on what a scene file may say (docs/scene-format.md, "Limits"). Values
+// outside them are refused with file:line:col and the range, never clamped: a cell kilometres
+// wide, a wait of 1e300 s or a control cycle of a nanosecond is a mistake in the file, and would
+// otherwise overflow the simulation's cycle counters or run for ever.
+#pragma once
+
+#include "centric/robot/urdf_import.hpp"
+#include "centric/world/triangle_mesh.hpp"
+
+#include <cstdint>
+
+namespace centric::scene {
+
+/// Every coordinate of a position (`xyz` of a pose or an offset) is within +-kMaxCoordinate m.
+inline constexpr double kMaxCoordinate = 1000.0;
+/// Every length (box sizes, radii, cylinder lengths) is > 0 and at most kMaxLength m.
+inline constexpr double kMaxLength = 1000.0;
+/// Waits, timeline times and actuation times: 0 to kMaxTime s (a day of control time).
+inline constexpr double kMaxTime = 86400.0;
+/// Masses (workpieces, tools) are > 0 and at most kMaxMass kg, payloads 0 to kMaxMass kg.
+inline constexpr double kMaxMass = 1e5;
+/// `collisions`: `max_move` from kMinMaxMove to kMaxMaxMove m (a smaller step would check a
+/// path for ever), `planning_time` > 0 and at most kMaxPlanningTime s of wall time per search.
+inline constexpr double kMinMaxMove = 1e-4;
+inline constexpr double kMaxMaxMove = 1.0;
+inline constexpr double kMaxPlanningTime = 600.0;
+/// The control cycle: from kMinCycle (10 kHz) to kMaxCycle (10 Hz) seconds.
+inline constexpr double kMinCycle = 1e-4;
+inline constexpr double kMaxCycle = 0.1;
+
+/// Files a scene names are read only when they are regular files of at most these sizes.
+inline constexpr std::uintmax_t kMaxSceneFileBytes = std::uintmax_t{16} << 20;  // scene and task files
+inline constexpr std::uintmax_t kMaxUrdfFileBytes = centric::kMaxUrdfFileBytes;  // import_urdf_file's
+inline constexpr std::uintmax_t kMaxMeshFileBytes = centric::kMaxMeshFileBytes;  // read_mesh_file's
+/// A task file may name another task file; the chain below the scene is at most this long.
+inline constexpr int kMaxTaskFileDepth = 8;
+
+}  // namespace centric::scene

@@ -1,0 +1,123 @@
+// What `centric run` says when things go wrong or are unusual: a step that fails or is
+// cancelled before it runs is named by its own "[i/n] ..." line, a block that fails by its
+// text and place; a task that no robot executed says so; a task that runs longer than
+// --max-sim-time is stopped there, a failure with its outputs written; a signal at a random
+// moment stops the robots within their limits, writes the outputs and exits with 130.
+#include "centric/run_scene.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+
+namespace centric::app {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+namespace fs = std::filesystem;
+
+const std::string kSource = CENTRIC_SOURCE_DIR;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("centric_bad_input_run_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(CentricRunMessages, StepsThatFailOrAreCancelledBeforeTheyRunHaveTheirHeaderLine) {
+  RunOptions options;
+  options.scene = kSource + "/scenes/variations/no-capable-robot.yaml";
+  options.out = (fresh_dir("no_capable") / "out").string();
+  std::ostringstream progress, errors;
+  EXPECT_EQ(run_scene(options, progress, errors), exit_task_failed);
+  const std::string task = kSource + "/scenes/variations/task.yaml";
+  EXPECT_THAT(progress.str(), HasSubstr("  [1/2] move box1/bottom onto box2/top (lin)  (" + task +
+                                        ":7:9)\n        failed at 0.000 s (0.000 s), delegated box1/bottom -> box1: "
+                                        "no object could handle"));
+  EXPECT_THAT(progress.str(), HasSubstr("  [2/2] move box3/bottom onto box4/top (lin)  (" + task +
+                                        ":8:9)\n        cancelled at 0.000 s (0.000 s): cancelled before it started"));
+  EXPECT_THAT(progress.str(), HasSubstr("parallel of 2  (" + task + ":6:5)\n      failed at 0.000 s (0.000 s): parallel"));
+}
+
+TEST(CentricRunMessages, ATaskThatNoRobotExecutedSaysSo) {
+  const fs::path dir = fresh_dir("no_robot");
+  std::ofstream(dir / "wait.yaml") << "scene: wait\ntask:\n  - wait: 0.5\n";
+  RunOptions options;
+  options.scene = (dir / "wait.yaml").string();
+  options.out = (dir / "out").string();
+  std::ostringstream progress, errors;
+  EXPECT_EQ(run_scene(options, progress, errors), exit_ok);
+  EXPECT_THAT(progress.str(), HasSubstr("succeeded: 1 step(s) by no robot, 0.50"));
+  EXPECT_THAT(progress.str(), Not(HasSubstr("by ,")));
+}
+
+TEST(CentricRunMessages, ATaskLongerThanTheMaximumSimulatedTimeStopsThereWithItsOutputs) {
+  const fs::path out = fresh_dir("max_sim_time") / "out";
+  RunOptions options;
+  options.scene = kSource + "/scenes/stacking.yaml";  // about 6 s of control time
+  options.out = out.string();
+  options.max_sim_time = 0.5;
+  std::ostringstream progress, errors;
+  EXPECT_EQ(run_scene(options, progress, errors), exit_task_failed);
+  const std::string why = "the task ran longer than --max-sim-time 0.5 s of control time: cancelled at 0.501 s, at rest at ";
+  EXPECT_THAT(errors.str(), HasSubstr("centric: task failed: " + why));
+  for (const char* file : {"summary.json", "trace.csv", "joints.svg", "replay.html"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_EQ(s.at("status"), "failed");
+  EXPECT_THAT(s.at("error").get<std::string>(), HasSubstr(why));
+  // Stopped within the robot's limits, well before the task's end.
+  EXPECT_EQ(s.at("limit_violations").get<int>(), 0);
+  EXPECT_GT(s.at("sim_duration_s").get<double>(), 0.5);
+  EXPECT_LT(s.at("sim_duration_s").get<double>(), 1.5);
+  EXPECT_EQ(s.at("commands")[0].at("status"), "cancelled");
+}
+
+TEST(CentricRunMessages, ASignalAtARandomMomentStopsTheRobotsWithinTheirLimitsAndWritesTheOutputs) {
+  const fs::path out = fresh_dir("interrupted") / "out";
+  RunOptions options;
+  options.scene = kSource + "/scenes/stacking.yaml";  // about 6 s, paced at wall time
+  options.out = out.string();
+  options.realtime = true;
+  options.quiet = true;
+  std::atomic<int> signal{0};
+  options.interrupt = &signal;
+  std::random_device seed;
+  const int delay = std::uniform_int_distribution<int>(200, 2500)(seed);
+  SCOPED_TRACE("SIGINT after " + std::to_string(delay) + " ms");
+  std::thread sender([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay));
+    signal.store(SIGINT);
+  });
+  std::ostringstream progress, errors;
+  const int code = run_scene(options, progress, errors);
+  sender.join();
+  EXPECT_EQ(code, exit_interrupted);
+  EXPECT_THAT(errors.str(), HasSubstr("centric: interrupted by SIGINT: cancelled at "));
+  for (const char* file : {"summary.json", "trace.csv", "joints.svg", "replay.html"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_EQ(s.at("status"), "interrupted");
+  EXPECT_THAT(s.at("error").get<std::string>(), HasSubstr("interrupted by SIGINT: cancelled at "));
+  EXPECT_EQ(s.at("limit_violations").get<int>(), 0);
+  // Consistent: nothing left running, and the first step (running when the signal came, or
+  // before it started) cancelled.
+  EXPECT_EQ(s.at("commands")[0].at("status"), "cancelled");
+  for (const auto& c : s.at("commands")) EXPECT_NE(c.at("status"), "running") << c.at("text");
+}
+
+}  // namespace
+}  // namespace centric::app
