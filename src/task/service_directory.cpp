@@ -381,14 +381,11 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
     why->reason = internal::cat(m.gripper->name(), " holds ", m.gripper->held()->name());
     return std::nullopt;
   }
-  // A busy manipulator is judged by reach alone (where it is and what is in the way will have
-  // changed once it is free): one that could not take the piece even then is not worth waiting
-  // for, so the piece is refused now, before the others of its block have moved.
+  // A busy manipulator is judged by reach and its lines, not by what is in the way (that will
+  // have changed once it is free): one that could not take the piece even then is not worth
+  // waiting for, so the piece is refused now, before the others of its block have moved.
   PickRequest asked = request;
-  if (busy_with) {
-    asked.guard = nullptr;
-    asked.cell = nullptr;
-  }
+  if (busy_with) asked.guard = nullptr;
   const FrameGraph& frames = world_->frames();
   const Pose X_WB = frames.world_pose(m.robot->base());
   SiteQuery query{m, asked, frames, manipulators_, share, X_WB.inverse(), control_->state(*m.robot).q,
