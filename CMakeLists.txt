@@ -9,6 +9,7 @@ option(CENTRIC_BUILD_APPS "Build the centric command (needs CLI11, nlohmann-json
 option(CENTRIC_SANITIZE_ADDRESS "Build with -fsanitize=address,undefined" OFF)
 option(CENTRIC_SANITIZE_THREAD "Build with -fsanitize=thread" OFF)
 option(CENTRIC_WERROR "Treat warnings as errors" ON)
+option(CENTRIC_BUILD_PYTHON "Build the Python module when pybind11 and Python 3 are found" ON)
 
 if(CENTRIC_SANITIZE_ADDRESS AND CENTRIC_SANITIZE_THREAD)
   message(FATAL_ERROR "CENTRIC_SANITIZE_ADDRESS and CENTRIC_SANITIZE_THREAD cannot be combined")
@@ -60,6 +61,12 @@ if(CENTRIC_BUILD_BENCH)
 endif()
 if(CENTRIC_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+
+# The Python module (python/): only when pybind11 is found, and not in sanitizer builds (an
+# instrumented extension cannot load into an uninstrumented interpreter without preloading).
+if(CENTRIC_BUILD_PYTHON AND CENTRIC_BUILD_APPS AND NOT CENTRIC_SANITIZE_ADDRESS AND NOT CENTRIC_SANITIZE_THREAD)
+  include(python/CentricPython.cmake)
 endif()
 
 include(cmake/CentricInstall.cmake)

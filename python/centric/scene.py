@@ -1,0 +1,92 @@
+"""Scenes from Python: load a scene file into a cell, or run it as `centric run` does."""
+
+import csv
+import json
+import os
+
+import numpy as np
+
+from . import _centric
+
+
+class RunResult:
+    """What a scene run left: success, summary.json as a dict, trace.csv as numpy arrays."""
+
+    def __init__(self, raw):
+        self.succeeded = raw["succeeded"]
+        self.exit_code = raw["exit_code"]
+        self.error = raw["error"]
+        self.out = raw["out"]
+        self.log = raw["log"]
+        self.sim_duration_s = raw["sim_duration_s"]
+        self.wall_s = raw["wall_s"]
+        self._summary = None
+        self._recording = None
+
+    @property
+    def summary(self):
+        """summary.json, read back (None if the run wrote none)."""
+        if self._summary is None and os.path.exists(self._path("summary.json")):
+            with open(self._path("summary.json"), encoding="utf-8") as f:
+                self._summary = json.load(f)
+        return self._summary
+
+    @property
+    def recording(self):
+        """trace.csv as a dict of column name -> numpy array (float), e.g. "t"."""
+        if self._recording is None:
+            self._recording = read_trace_csv(self._path("trace.csv"))
+        return self._recording
+
+    def replay_html(self):
+        """Path of replay.html, the run in a browser."""
+        return self._path("replay.html")
+
+    def _path(self, name):
+        return os.path.join(self.out, name)
+
+    def __repr__(self):
+        return f"RunResult(succeeded={self.succeeded}, out={self.out!r})"
+
+
+def read_trace_csv(path):
+    """Columns of a trace.csv as numpy arrays; a column that is not numeric stays text."""
+    with open(path, newline="", encoding="utf-8") as f:
+        rows = list(csv.reader(f))
+    header, body = rows[0], rows[1:]
+    columns = {}
+    for i, name in enumerate(header):
+        values = [row[i] for row in body]
+        try:
+            columns[name] = np.array([float(v) for v in values])
+        except ValueError:
+            columns[name] = np.array(values)
+    return columns
+
+
+class Scene:
+    """A scene file and the cell built from it (world, control, cell, task)."""
+
+    def __init__(self, native):
+        self._native = native
+
+    @staticmethod
+    def load(path):
+        """Parses and builds the scene; centric.SceneError lists every problem with its place."""
+        return Scene(_centric._Scene.load(os.fspath(path)))
+
+    path = property(lambda self: self._native.path)
+    name = property(lambda self: self._native.name)
+    world = property(lambda self: self._native.world)
+    cell = property(lambda self: self._native.cell)
+    control = property(lambda self: self._native.control)
+    robot_names = property(lambda self: self._native.robot_names)
+
+    def task(self):
+        """The task as a new Command (a Sequence of the steps) on this scene's cell."""
+        return self._native.task()
+
+    def run(self, out="", physics=False, trace_every=1, replay_hz=50.0):
+        """Runs the file as `centric run` does, on a fresh cell; outputs go to `out`
+        (default out/<scene name>). Returns a RunResult."""
+        return RunResult(self._native._run(os.fspath(out), physics, trace_every, replay_hz))
