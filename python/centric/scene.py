@@ -33,7 +33,7 @@ class RunResult:
 
     @property
     def recording(self):
-        """trace.csv as a dict of column name -> numpy array (float), e.g. "t"."""
+        """trace.csv as numpy arrays (a Recording: t, joints(robot), pose(body))."""
         if self._recording is None:
             self._recording = read_trace_csv(self._path("trace.csv"))
         return self._recording
@@ -49,19 +49,31 @@ class RunResult:
         return f"RunResult(succeeded={self.succeeded}, out={self.out!r})"
 
 
+class Recording:
+    """trace.csv as numpy arrays: t [s], each robot's joints, each moving body's pose."""
+
+    _POSE = ("x", "y", "z", "qw", "qx", "qy", "qz")
+
+    def __init__(self, columns):
+        self.columns = columns  # column name ("t", "ur10e.elbow", "box1.qw") -> numpy array
+        self.t = columns["t"]
+
+    def joints(self, robot):
+        """An (N, dof) array of the robot's joint values, columns in joint order."""
+        names = [n for n in self.columns if n.startswith(robot + ".") and n[len(robot) + 1:] not in self._POSE]
+        return np.column_stack([self.columns[n] for n in names])
+
+    def pose(self, body):
+        """An (N, 7) array of the body's world pose: x y z [m], qw qx qy qz."""
+        return np.column_stack([self.columns[f"{body}.{c}"] for c in self._POSE])
+
+
 def read_trace_csv(path):
-    """Columns of a trace.csv as numpy arrays; a column that is not numeric stays text."""
+    """A trace.csv (its # comment lines skipped) as a Recording."""
     with open(path, newline="", encoding="utf-8") as f:
-        rows = list(csv.reader(f))
-    header, body = rows[0], rows[1:]
-    columns = {}
-    for i, name in enumerate(header):
-        values = [row[i] for row in body]
-        try:
-            columns[name] = np.array([float(v) for v in values])
-        except ValueError:
-            columns[name] = np.array(values)
-    return columns
+        rows = list(csv.reader(line for line in f if not line.startswith("#")))
+    header, body = rows[0], np.array(rows[1:], dtype=float)
+    return Recording({name: body[:, i] for i, name in enumerate(header)})
 
 
 class Scene:
