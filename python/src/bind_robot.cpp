@@ -9,6 +9,7 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <map>
 #include <string>
 
 namespace centric::python {
@@ -22,11 +23,18 @@ void bind_model(py::module_& m) {
       .def_static("builtin", &RobotModel::builtin, py::arg("name"), "A model of models/ (\"ur10e\", \"kr6_r900\", ...).")
       .def_static("builtin_names", &RobotModel::builtin_names)
       .def_static("load", &RobotModel::load, py::arg("path"), "A model file (YAML) or a URDF file.")
-      .def_static("from_urdf", [](const std::string& path, double payload) {
+      .def_static("from_urdf", [](const std::string& path, std::string tip_link, std::string name, double payload,
+                                  std::map<std::string, std::string> package_paths) {
         UrdfImportOptions options;
+        options.tip_link = std::move(tip_link);
+        options.name = std::move(name);
         options.payload = payload;
+        options.package_paths = std::move(package_paths);
         return import_urdf_file(path, options);
-      }, py::arg("path"), py::arg("payload") = 0.0, "A URDF file, its missing limits filled by defaults.")
+      }, py::arg("path"), py::arg("tip_link") = "", py::arg("name") = "", py::arg("payload") = 0.0,
+         py::arg("package_paths") = std::map<std::string, std::string>{},
+         "A URDF file (tip_link: the link at the end of the arm; package_paths: package -> folder for "
+         "package:// meshes); missing acceleration and jerk limits are filled by defaults.")
       .def_readonly("name", &RobotModel::name)
       .def_readonly("payload", &RobotModel::payload)
       .def_readonly("reach", &RobotModel::reach)
