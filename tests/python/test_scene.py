@@ -45,3 +45,12 @@ def test_a_bad_scene_raises_scene_error_at_its_place(tmp_path):
     with pytest.raises(centric.SceneError) as raised:
         Scene.load(path)
     assert str(raised.value).startswith(f"{path}:4:12: error: robot 'r1': no built-in robot model 'no_such_robot' in ")
+
+
+def test_run_on_physics_judges_the_pieces(tmp_path):
+    result = Scene.load(STACKING).run(out=tmp_path, physics=True)
+    assert result.succeeded
+    physics = result.summary["physics"]
+    assert physics["failures"] == []
+    assert physics["final_pose_error_m"]["box1"] < 1e-3  # MuJoCo's contact settles box1 within a millimetre
+    assert os.path.exists(tmp_path / "physics.xml")
