@@ -40,6 +40,35 @@ py::list trace_list(const Command& c) {
   return steps;
 }
 
+// A Python callable held by a C++ observer, which the command may destroy on the control
+// thread: the reference is dropped with the GIL taken.
+struct GilFunction {
+  py::function f;
+  ~GilFunction() {
+    py::gil_scoped_acquire gil;
+    f = py::function();
+  }
+};
+
+// Observers run on the thread that changed the status (the control's, for motions), with the
+// GIL taken. They get the status and progress, not the command: a command held by its own
+// observer would never be freed. What one raises goes to sys.unraisablehook.
+void observe(const PyCommand& p, py::function callback) {
+  auto fn = std::make_shared<GilFunction>();
+  fn->f = std::move(callback);
+  py::gil_scoped_release release;  // a final command calls the observer at once, here
+  p.command()->observe([fn](const Command& c) {
+    const CommandStatus status = c.status();
+    const double progress = c.progress();
+    py::gil_scoped_acquire gil;
+    try {
+      fn->f(status, progress);
+    } catch (py::error_already_set& e) {
+      e.discard_as_unraisable("a centric command observer");
+    }
+  });
+}
+
 // A new Python command for a C++ one, keeping `owner` (and what it keeps) alive.
 PyCommand wrap(CommandPtr command, const py::object& owner) { return PyCommand(std::move(command), {owner}); }
 
@@ -79,6 +108,8 @@ void bind_lifecycle(py::class_<PyCommand>& c) {
         py::gil_scoped_release release;
         p.command()->get();
       }, "Waits, then raises the command's error unless it succeeded.")
+      .def("observe", &observe, py::arg("callback"),
+           "Calls callback(status, progress) on every status change from now on (at once if final).")
       .def("cancel", [](const PyCommand& p) {
         py::gil_scoped_release release;
         p.command()->cancel();

@@ -28,7 +28,7 @@ void bind_options(py::module_& m) {
       .def_readwrite("following_error_limit", &SimControlOptions::following_error_limit);
 }
 
-void bind_faults(py::class_<SimControl, RobotControl>& c) {
+void bind_faults(py::class_<SimControl, RobotControl, HolderWithoutGil<SimControl>>& c) {
   c.def("inject_drive_fault", &SimControl::inject_drive_fault, py::arg("robot"), py::arg("t"), py::arg("axis") = -1,
         "Tests: a drive fault of the robot at the first cycle at or after control time t [s].")
       .def("inject_emergency_stop", &SimControl::inject_emergency_stop, py::arg("t"))
@@ -42,7 +42,7 @@ void bind_control(py::module_& m) {
   py::class_<RobotControl>(m, "RobotControl", "What executes motions: a SimControl, a physics backend.")
       .def_property_readonly("now", &RobotControl::now, "Control time [s].")
       .def_property_readonly("cycle", &RobotControl::cycle, "Control cycle [s].");
-  py::class_<SimControl, RobotControl> c(m, "SimControl", "The embedded kinematic control (1 kHz by default).");
+  py::class_<SimControl, RobotControl, HolderWithoutGil<SimControl>> c(m, "SimControl", "The embedded kinematic control (1 kHz by default).");
   c.def(py::init<World&, SimControlOptions>(), py::arg("world"), py::arg("options") = SimControlOptions{},
         py::keep_alive<1, 2>())
       .def("add", py::overload_cast<const Robot&>(&SimControl::add), py::arg("robot"), py::keep_alive<1, 2>())

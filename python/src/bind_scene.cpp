@@ -64,7 +64,7 @@ py::list robot_names(const PyScene& s) {
 }  // namespace
 
 void bind_scene(py::module_& m) {
-  py::class_<PyScene>(m, "_Scene")
+  py::class_<PyScene, HolderWithoutGil<PyScene>>(m, "_Scene")
       .def_static("load", &load, py::arg("path"), "Parses the scene file and builds its cell; SceneError lists every problem.")
       .def_readonly("path", &PyScene::path)
       .def_property_readonly("name", [](const PyScene& s) { return s.cell->description().name; })

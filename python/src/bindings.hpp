@@ -7,6 +7,7 @@
 
 #include <pybind11/pybind11.h>
 
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -24,6 +25,18 @@ void bind_command(py::module_& m);
 void bind_command_builders(py::module_& m);
 void bind_history(py::module_& m);
 void bind_scene(py::module_& m);
+
+/// Deletes without the GIL: for objects whose destructor joins or waits for a control thread
+/// that may be calling a Python observer (which takes the GIL).
+struct DeleteWithoutGil {
+  template <class T>
+  void operator()(T* p) const {
+    py::gil_scoped_release release;
+    delete p;
+  }
+};
+template <class T>
+using HolderWithoutGil = std::unique_ptr<T, DeleteWithoutGil>;
 
 /// A command as Python holds it: the C++ command plus the Python objects it refers to (the
 /// handles, and through them the cell, control and world), so that none of those is freed
