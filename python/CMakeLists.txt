@@ -11,8 +11,11 @@ pybind11_add_module(centric_python MODULE
   src/bind_command.cpp
   src/bind_builders.cpp
   src/bind_history.cpp
-  src/bind_scene.cpp)
+  src/bind_scene.cpp
+  src/bind_bench.cpp)
 target_link_libraries(centric_python PRIVATE centric::centric centric_app centric_warnings)
+# bind_bench.cpp times the examples' paper cell (examples/paper_cell.hpp) in C++.
+target_include_directories(centric_python PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 set(CENTRIC_PYTHON_PACKAGE_DIR "${PROJECT_BINARY_DIR}/python/centric")
 set_target_properties(centric_python PROPERTIES
   OUTPUT_NAME _centric

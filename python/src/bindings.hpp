@@ -25,6 +25,7 @@ void bind_command(py::module_& m);
 void bind_command_builders(py::module_& m);
 void bind_history(py::module_& m);
 void bind_scene(py::module_& m);
+void bind_bench(py::module_& m);
 
 /// Deletes without the GIL: for objects whose destructor joins or waits for a control thread
 /// that may be calling a Python observer (which takes the GIL).

@@ -14,4 +14,5 @@ PYBIND11_MODULE(_centric, m) {
   centric::python::bind_command_builders(m);
   centric::python::bind_history(m);
   centric::python::bind_scene(m);
+  centric::python::bind_bench(m);
 }
