@@ -36,6 +36,13 @@ foreach(file IN LISTS centric_python_sources)
 endforeach()
 add_custom_target(centric_python_package ALL DEPENDS ${copied})
 add_dependencies(centric_python centric_python_package)
+# Type stubs from the signatures in the extension's docstrings, after every link; py.typed
+# tells type checkers that the package has them (PEP 561).
+add_custom_command(TARGET centric_python POST_BUILD
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/make_stubs.py
+          "${CENTRIC_PYTHON_PACKAGE_DIR}" "${CENTRIC_PYTHON_PACKAGE_DIR}/_centric.pyi"
+  COMMAND ${CMAKE_COMMAND} -E touch "${CENTRIC_PYTHON_PACKAGE_DIR}/py.typed"
+  VERBATIM)
 
 # Installed where the interpreter looks: Debian's dist-packages layout under the prefix, else
 # the interpreter's own site-packages path relative to its prefix.
@@ -49,6 +56,8 @@ install(TARGETS centric_python LIBRARY DESTINATION "${CENTRIC_PYTHON_INSTALL_DIR
 foreach(file IN LISTS centric_python_sources)
   install(FILES "${CMAKE_CURRENT_SOURCE_DIR}/centric/${file}" DESTINATION "${CENTRIC_PYTHON_INSTALL_DIR}/centric")
 endforeach()
+install(FILES "${CENTRIC_PYTHON_PACKAGE_DIR}/_centric.pyi" "${CENTRIC_PYTHON_PACKAGE_DIR}/py.typed"
+        DESTINATION "${CENTRIC_PYTHON_INSTALL_DIR}/centric")
 
 # The pytest suites and the Python examples, run against the build tree's package.
 if(CENTRIC_BUILD_TESTS)
@@ -59,6 +68,8 @@ if(CENTRIC_BUILD_TESTS)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   add_test(NAME python.example.listing4
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/listing4.py)
-  set_tests_properties(python.pytest python.example.listing4 PROPERTIES
+  add_test(NAME python.example.variations
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/variations.py)
+  set_tests_properties(python.pytest python.example.listing4 python.example.variations PROPERTIES
     LABELS python ENVIRONMENT "${python_env}")
 endif()
