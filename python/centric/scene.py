@@ -1,6 +1,7 @@
 """Scenes from Python: load a scene file into a cell, or run it as `centric run` does."""
 
 import csv
+import html
 import json
 import os
 
@@ -41,6 +42,12 @@ class RunResult:
     def replay_html(self):
         """Path of replay.html, the run in a browser."""
         return self._path("replay.html")
+
+    def _repr_html_(self):
+        """A notebook shows the replay inline: replay.html is self-contained (three.js included)."""
+        with open(self.replay_html(), encoding="utf-8") as f:
+            page = f.read()
+        return f'<iframe srcdoc="{html.escape(page, quote=True)}" width="100%" height="480"></iframe>'
 
     def _path(self, name):
         return os.path.join(self.out, name)

@@ -37,6 +37,9 @@ def test_run_returns_the_summary_and_the_recording(tmp_path):
     assert rec.joints("ur10e").shape == (len(rec.t), 6)
     np.testing.assert_allclose(rec.pose("box1")[-1, :3], [0.7, -0.35, 0.4], rtol=0, atol=1e-9)
     assert os.path.getsize(result.replay_html()) > 1000
+    shown = result._repr_html_()
+    assert shown.startswith('<iframe srcdoc="&lt;!doctype html&gt;')
+    assert '"' not in shown[len('<iframe srcdoc="'):shown.index('" width=')]  # the page is escaped whole
 
 
 def test_a_bad_scene_raises_scene_error_at_its_place(tmp_path):
