@@ -63,9 +63,9 @@ if(CENTRIC_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 
-# The Python module (python/): only when pybind11 is found, and not in sanitizer builds (an
-# instrumented extension cannot load into an uninstrumented interpreter without preloading).
-if(CENTRIC_BUILD_PYTHON AND CENTRIC_BUILD_APPS AND NOT CENTRIC_SANITIZE_ADDRESS AND NOT CENTRIC_SANITIZE_THREAD)
+# The Python module (python/): only when pybind11 is found; not under ThreadSanitizer (the
+# interpreter is not instrumented). Under ASan its tests preload the sanitizer runtime.
+if(CENTRIC_BUILD_PYTHON AND CENTRIC_BUILD_APPS AND NOT CENTRIC_SANITIZE_THREAD)
   include(python/CentricPython.cmake)
 endif()
 

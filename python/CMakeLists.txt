@@ -36,10 +36,19 @@ foreach(file IN LISTS centric_python_sources)
 endforeach()
 add_custom_target(centric_python_package ALL DEPENDS ${copied})
 add_dependencies(centric_python centric_python_package)
+# Under ASan the interpreter (not instrumented) needs the runtimes loaded before anything else;
+# CPython frees little at exit, so leak detection would report the interpreter itself.
+set(sanitizer_env)
+if(CENTRIC_SANITIZE_ADDRESS)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so OUTPUT_VARIABLE ubsan OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(sanitizer_env "LD_PRELOAD=${asan}:${ubsan}" "ASAN_OPTIONS=detect_leaks=0")
+endif()
+
 # Type stubs from the signatures in the extension's docstrings, after every link; py.typed
 # tells type checkers that the package has them (PEP 561).
 add_custom_command(TARGET centric_python POST_BUILD
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/make_stubs.py
+  COMMAND ${CMAKE_COMMAND} -E env ${sanitizer_env} ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/make_stubs.py
           "${CENTRIC_PYTHON_PACKAGE_DIR}" "${CENTRIC_PYTHON_PACKAGE_DIR}/_centric.pyi"
   COMMAND ${CMAKE_COMMAND} -E touch "${CENTRIC_PYTHON_PACKAGE_DIR}/py.typed"
   VERBATIM)
@@ -70,6 +79,7 @@ if(CENTRIC_BUILD_TESTS)
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/listing4.py)
   add_test(NAME python.example.variations
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/variations.py)
+  list(APPEND python_env ${sanitizer_env})
   set_tests_properties(python.pytest python.example.listing4 python.example.variations PROPERTIES
     LABELS python ENVIRONMENT "${python_env}")
 endif()
