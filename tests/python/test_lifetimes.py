@@ -56,3 +56,19 @@ def test_objects_and_frames_keep_their_world():
     assert box2.name == "box2"
     assert gripper.held.name == "box1"
     assert box2.frame_names[:3] == ["center", "top", "bottom"]
+
+
+def test_a_cell_dropped_before_its_control_leaves_the_control_usable():
+    paper = make_paper_cell()
+    world, control, ur10e, gripper = paper.world, paper.control, paper.ur10e, paper.gripper
+    paper.cell.object("box1").frame("bottom").move(centric.ptp(paper.cell.object("box2").frame("top"),
+                                                               centric.Pose.from_translation(0, 0, 0.1)))
+    del paper
+    gc.collect()
+    cell = centric.Cell(world, control)  # a new cell on the same control and world
+    cell.add(ur10e)
+    cell.add(gripper)
+    before = control.now
+    cmd = cell.object("box1").frame("bottom").move(lin(cell.object("box2").frame("top")))
+    assert cmd.status == CommandStatus.succeeded and control.now > before
+    assert np.linalg.norm(world.lookup("box2/top", "box1/bottom").translation) <= 1e-6
