@@ -1,0 +1,111 @@
+"""Scenes from Python: load a scene file into a cell, or run it as `centric run` does."""
+
+import csv
+import html
+import json
+import os
+
+import numpy as np
+
+from . import _centric
+
+
+class RunResult:
+    """What a scene run left: success, summary.json as a dict, trace.csv as numpy arrays."""
+
+    def __init__(self, raw):
+        self.succeeded = raw["succeeded"]
+        self.exit_code = raw["exit_code"]
+        self.error = raw["error"]
+        self.out = raw["out"]
+        self.log = raw["log"]
+        self.sim_duration_s = raw["sim_duration_s"]
+        self.wall_s = raw["wall_s"]
+        self._summary = None
+        self._recording = None
+
+    @property
+    def summary(self):
+        """summary.json, read back (None if the run wrote none)."""
+        if self._summary is None and os.path.exists(self._path("summary.json")):
+            with open(self._path("summary.json"), encoding="utf-8") as f:
+                self._summary = json.load(f)
+        return self._summary
+
+    @property
+    def recording(self):
+        """trace.csv as numpy arrays (a Recording: t, joints(robot), pose(body))."""
+        if self._recording is None:
+            self._recording = read_trace_csv(self._path("trace.csv"))
+        return self._recording
+
+    def replay_html(self):
+        """Path of replay.html, the run in a browser."""
+        return self._path("replay.html")
+
+    def _repr_html_(self):
+        """A notebook shows the replay inline: replay.html is self-contained (three.js included)."""
+        with open(self.replay_html(), encoding="utf-8") as f:
+            page = f.read()
+        return f'<iframe srcdoc="{html.escape(page, quote=True)}" width="100%" height="480"></iframe>'
+
+    def _path(self, name):
+        return os.path.join(self.out, name)
+
+    def __repr__(self):
+        return f"RunResult(succeeded={self.succeeded}, out={self.out!r})"
+
+
+class Recording:
+    """trace.csv as numpy arrays: t [s], each robot's joints, each moving body's pose."""
+
+    _POSE = ("x", "y", "z", "qw", "qx", "qy", "qz")
+
+    def __init__(self, columns):
+        self.columns = columns  # column name ("t", "ur10e.elbow", "box1.qw") -> numpy array
+        self.t = columns["t"]
+
+    def joints(self, robot):
+        """An (N, dof) array of the robot's joint values, columns in joint order."""
+        names = [n for n in self.columns if n.startswith(robot + ".") and n[len(robot) + 1:] not in self._POSE]
+        return np.column_stack([self.columns[n] for n in names])
+
+    def pose(self, body):
+        """An (N, 7) array of the body's world pose: x y z [m], qw qx qy qz."""
+        return np.column_stack([self.columns[f"{body}.{c}"] for c in self._POSE])
+
+
+def read_trace_csv(path):
+    """A trace.csv (its # comment lines skipped) as a Recording."""
+    with open(path, newline="", encoding="utf-8") as f:
+        rows = list(csv.reader(line for line in f if not line.startswith("#")))
+    header, body = rows[0], np.array(rows[1:], dtype=float)
+    return Recording({name: body[:, i] for i, name in enumerate(header)})
+
+
+class Scene:
+    """A scene file and the cell built from it (world, control, cell, task)."""
+
+    def __init__(self, native):
+        self._native = native
+
+    @staticmethod
+    def load(path):
+        """Parses and builds the scene; centric.SceneError lists every problem with its place."""
+        return Scene(_centric._Scene.load(os.fspath(path)))
+
+    path = property(lambda self: self._native.path)
+    name = property(lambda self: self._native.name)
+    world = property(lambda self: self._native.world)
+    cell = property(lambda self: self._native.cell)
+    control = property(lambda self: self._native.control)
+    robot_names = property(lambda self: self._native.robot_names)
+
+    def task(self):
+        """The task as a new Command (a Sequence of the steps) on this scene's cell."""
+        return self._native.task()
+
+    def run(self, out="", physics=False, trace_every=1, replay_hz=50.0):
+        """Runs the file as `centric run` does, on a fresh cell; outputs go to `out`
+        (default out/<scene name>). Returns a RunResult."""
+        return RunResult(self._native._run(os.fspath(out), physics, trace_every, replay_hz))
