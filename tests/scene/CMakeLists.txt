@@ -9,3 +9,5 @@ target_compile_definitions(mesh_part_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT
 centric_test(mesh_fixture_tests ${CMAKE_CURRENT_SOURCE_DIR}/mesh_fixture_test.cpp)
 target_link_libraries(mesh_fixture_tests PRIVATE GTest::gmock)
 target_compile_definitions(mesh_fixture_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+centric_test(pick_lines_tests ${CMAKE_CURRENT_SOURCE_DIR}/pick_lines_test.cpp)
+target_link_libraries(pick_lines_tests PRIVATE GTest::gmock)
