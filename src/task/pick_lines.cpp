@@ -1,7 +1,7 @@
 #include "pick_lines.hpp"
 
 #include "centric/command/motion_guard.hpp"
-#include "centric/motion/cartesian_error.hpp"
+#include "centric/error.hpp"
 #include "centric/motion/cartesian_motion.hpp"
 #include "internal/concat.hpp"
 
@@ -57,7 +57,7 @@ std::optional<std::string> unfollowable_line(const Manipulator& m, const PickLin
     q = follow_line(m, *above, lines.place, how, how.speed);
     line = "the retreat from ";
     follow_line(m, q, lines.retreat, how, 1.0);
-  } catch (const MotionError& e) {
+  } catch (const Error& e) {  // MotionError; InvalidArgument for an arm that follows no lines
     return internal::cat(line, what, ": ", e.what());
   }
   return std::nullopt;
