@@ -70,6 +70,7 @@ add_library(centric
   command/gripper_strategy.cpp
   command/load_sharing_strategy.cpp
   command/guarded_submit.cpp
+  command/line_detour.cpp
   command/motion_guard.cpp
   command/motion_monitor.cpp
   command/macro_commands.cpp

@@ -28,6 +28,12 @@ Trajectory counted_plan(detail::GuardedWorld& g, const Robot& robot, const Joint
   }
 }
 
+// The world as it is now, then what the check assumes of it (until the next read).
+void read(detail::GuardedWorld& g, const AssumedState& assumed) {
+  g.world->update();
+  if (!assumed.empty()) g.world->assume(assumed);
+}
+
 }  // namespace
 
 MotionGuard::MotionGuard() : shared_(std::make_shared<detail::GuardedWorld>()) {
@@ -53,12 +59,12 @@ MotionGuard::~MotionGuard() = default;
 const MotionGuardOptions& MotionGuard::options() const { return shared_->options; }
 
 std::optional<CollisionError> MotionGuard::find_collision(const Robot& robot, const Trajectory& trajectory,
-                                                          std::string_view what) {
+                                                          std::string_view what, const AssumedState& assumed) {
   detail::GuardedWorld& g = *shared_;
   if (g.off()) return std::nullopt;
   std::lock_guard lock(g.mutex);
   WallTime wall(g.totals.wall_s);
-  g.world->update();
+  read(g, assumed);
   ++g.totals.checked;
   return centric::find_collision(*g.world, robot, trajectory, what, g.check());
 }
@@ -100,45 +106,47 @@ MotionGuard::Ptp MotionGuard::ptp(const Robot& robot, Trajectory direct, std::sp
 }
 
 Trajectory MotionGuard::path(const Robot& robot, const JointVector& q0, const JointVector& q1,
-                             std::span<const JointLimits> limits, std::string_view what) {
+                             std::span<const JointLimits> limits, std::string_view what, const AssumedState& assumed) {
   detail::GuardedWorld& g = *shared_;
   if (g.off()) throw InvalidState(internal::cat(what, ": the motion guard's policy is off; it plans no paths"));
   std::lock_guard lock(g.mutex);
   WallTime wall(g.totals.wall_s);
-  g.world->update();
+  read(g, assumed);
   return counted_plan(g, robot, q0, q1, limits, what);
 }
 
-std::optional<std::size_t> MotionGuard::first_free(const Robot& robot, std::span<const JointVector> candidates) {
+std::optional<std::size_t> MotionGuard::first_free(const Robot& robot, std::span<const JointVector> candidates,
+                                                   const AssumedState& assumed) {
   detail::GuardedWorld& g = *shared_;
   if (g.off()) return candidates.empty() ? std::nullopt : std::optional<std::size_t>(0);
   std::lock_guard lock(g.mutex);
   WallTime wall(g.totals.wall_s);
-  g.world->update();
+  read(g, assumed);
   return centric::first_free(*g.world, robot, candidates);
 }
 
 FreeConfiguration MotionGuard::free_configuration(const Robot& robot, const Pose& X_BG, const JointVector& seed,
-                                                  const Pose& X_FP) {
+                                                  const Pose& X_FP, const AssumedState& assumed) {
   detail::GuardedWorld& g = *shared_;
   if (g.off()) {
     FreeConfiguration out;
     IkSolver::Candidates all;
-    if (robot.ik().candidates(X_BG, seed, all, X_FP, IkSolver::exact()) > 0) out.q = all[0];
+    if (robot.ik().candidates(X_BG, seed, all, X_FP, IkSolver::exact()) > 0) out.q = out.nearest = all[0];
     return out;
   }
   std::lock_guard lock(g.mutex);
   WallTime wall(g.totals.wall_s);
-  g.world->update();
+  read(g, assumed);
   return centric::free_configuration(*g.world, robot, X_BG, seed, X_FP);
 }
 
-std::vector<CollisionPair> MotionGuard::collisions_at(const Robot& robot, const JointVector& q) {
+std::vector<CollisionPair> MotionGuard::collisions_at(const Robot& robot, const JointVector& q,
+                                                    const AssumedState& assumed) {
   detail::GuardedWorld& g = *shared_;
   if (g.off()) return {};
   std::lock_guard lock(g.mutex);
   WallTime wall(g.totals.wall_s);
-  g.world->update();
+  read(g, assumed);
   return g.world->collisions_at(robot, q);
 }
 

@@ -1,5 +1,7 @@
 #include "centric/command/robot_strategy.hpp"
 
+#include "centric/command/line_detour.hpp"
+
 #include "centric/command/cell.hpp"
 #include "centric/command/motion_guard.hpp"
 #include "centric/command/motion_command.hpp"
@@ -25,18 +27,6 @@ namespace centric {
 
 namespace {
 
-std::vector<JointLimits> scaled_limits(const RobotModel& model, double f) {
-  std::vector<JointLimits> out;
-  for (const auto& j : model.joints) {
-    JointLimits l = j.limits;
-    l.velocity *= f;
-    l.acceleration *= f * f;
-    l.jerk *= f * f * f;
-    out.push_back(l);
-  }
-  return out;
-}
-
 [[noreturn]] void unreachable(const Robot& robot, const MotionCommand& m, const IkResult& r) {
   char buf[96];
   std::snprintf(buf, sizeof buf, " (IK %s, %.3g m / %.3g rad from it)", to_string(r.status), r.position_error,
@@ -60,72 +50,29 @@ std::vector<JointLimits> scaled_limits(const RobotModel& model, double f) {
 // (an arm reaching over a box with its elbow down hits it; elbow up it does not).
 JointVector goal_joints(const Cell& cell, const Robot& robot, const MotionCommand& m, const JointVector& q_seed,
                         const Pose& X_FP, const Pose& X_BG) {
-  IkSolver::Candidates all;
-  const int n = robot.ik().candidates(X_BG, q_seed, all, X_FP, IkSolver::exact());
-  if (n == 0) unreachable(robot, m, robot.ik().nearest(X_BG, q_seed, X_FP, IkSolver::exact()));
-  const auto free =
-      cell.motion_guard().first_free(robot, std::span<const JointVector>(all.data(), static_cast<std::size_t>(n)));
-  return all[free.value_or(0)];
+  const FreeConfiguration found = cell.motion_guard().free_configuration(robot, X_BG, q_seed, X_FP);
+  if (!found.goal()) unreachable(robot, m, robot.ik().nearest(X_BG, q_seed, X_FP, IkSolver::exact()));
+  return *found.goal();
 }
 
-Trajectory follow(const Cell& cell, const Robot& robot, const JointVector& q0, const Pose& X_FP, const CartesianPath& path,
-                  const MotionGoal& goal) {
-  CartesianTask task;
-  task.kinematics = &robot.kinematics();
-  task.ik = &robot.ik();
-  task.q0 = q0;
-  task.X_FT = X_FP;
-  task.path = path;
-  task.name = robot.name();
-  CartesianOptions options;
-  options.cycle = cell.control().cycle();
-  const JointLimits s_limits =
-      path_parameter_limits(cell.cartesian_limits(robot), path.length(), path.angle(), goal.speed);
-  const char* label = goal.kind == MotionKind::lin ? "LIN" : "CIRC";
-  return std::move(follow_path(task, s_limits, options, label).trajectory);
+PathFollowing following(const Cell& cell, const Robot& robot, const Pose& X_FP, const MotionGoal& goal) {
+  return {&robot, X_FP, cell.cartesian_limits(robot), goal.speed, cell.control().cycle()};
 }
 
-// A blocked line as a detour: a planned joint-space path to a point short of the goal, then
-// the rest straight to the goal, so the piece arrives the way a line would: first back along
-// the line itself (by the guard's detour_approach, at most half the line), else from above (the
-// world's z: a line that runs flat into its goal next to a wall cannot end on the line).
-Trajectory line_detour(const Cell& cell, const Robot& robot, const MotionCommand& m, const JointVector& q0,
-                       const Pose& X_FP, const Pose& X_BP0, const Pose& X_BG, std::span<const JointLimits> limits,
-                       const std::string& what) {
+// A blocked line as a detour (line_detour.hpp), counted.
+Trajectory counted_detour(const Cell& cell, const Robot& robot, const MotionCommand& m, const JointVector& q0,
+                          const Pose& X_FP, const Pose& X_BG, std::span<const JointLimits> limits, const std::string& what) {
   MotionGuard& guard = cell.motion_guard();
-  const FrameGraph& frames = cell.world().frames();
-  const double approach = guard.options().detour_approach;
-  const Eigen::Vector3d line = X_BG.translation() - X_BP0.translation();
-  const Eigen::Vector3d up = frames.world_pose(robot.base()).rotation().inverse() * Eigen::Vector3d::UnitZ();
-  std::vector<Eigen::Vector3d> backs;  // from the goal to the detour's end
-  if (line.norm() > 1e-12) backs.push_back(-line.normalized() * std::min(approach, 0.5 * line.norm()));
-  backs.push_back(up * approach);
-  const JointVector q_goal = goal_joints(cell, robot, m, q0, X_FP, X_BG);
-  if (const auto hits = guard.collisions_at(robot, q_goal); !hits.empty()) {  // no way in can help
+  const Eigen::Vector3d up =
+      cell.world().frames().world_pose(robot.base()).rotation().inverse() * Eigen::Vector3d::UnitZ();
+  try {
+    Trajectory detour = line_detour(guard, following(cell, robot, X_FP, m.goal()), q0, X_BG, up, limits, what);
+    guard.count_detour();
+    return detour;
+  } catch (const Error&) {
     guard.count_refusal();
-    std::string pairs;
-    for (const CollisionPair& p : hits) pairs += (pairs.empty() ? "" : "; ") + p.describe();
-    throw PathPlanningError(
-        internal::cat(what, ": ", robot.name(), ": the goal collides in every arm configuration: ", pairs),
-        PathPlanningError::Reason::goal_in_collision, hits.front());
+    throw;
   }
-  for (std::size_t k = 0; k < backs.size(); ++k) {
-    const Pose X_BA(X_BG.rotation(), X_BG.translation() + backs[k]);
-    try {
-      const JointVector q_a = goal_joints(cell, robot, m, q_goal, X_FP, X_BA);
-      const Trajectory last = follow(cell, robot, q_a, X_FP, CartesianPath::line(X_BA, X_BG), m.goal());
-      if (auto blocked = guard.find_collision(robot, last, what + " (the detour's last stretch)")) throw *blocked;
-      const Trajectory to_a = guard.path(robot, q0, q_a, limits, what + " (detour)");
-      const std::array<Trajectory, 2> parts{to_a, last};
-      guard.count_detour();
-      return Trajectory(concatenate(parts, cell.control().cycle()));
-    } catch (const Error&) {
-      if (k + 1 < backs.size()) continue;
-      guard.count_refusal();  // the last way in: its error says why
-      throw;
-    }
-  }
-  throw InvalidArgument("line_detour: no way in");  // not reached: the loop returns or throws
 }
 
 // How often a command plans again after the guard stopped its motion (the world keeps changing
@@ -190,7 +137,7 @@ std::optional<PlannedMotion> plan_path_motion(const Cell& cell, const Robot& rob
     out.how = "circ";
   }
   if (path.length() <= 1e-12 && path.angle() <= 1e-12) return std::nullopt;
-  out.trajectory = follow(cell, robot, q0, X_FP, path, goal);
+  out.trajectory = follow_path(following(cell, robot, X_FP, goal), q0, path, goal.kind == MotionKind::lin ? "LIN" : "CIRC");
   MotionGuard& guard = cell.motion_guard();
   const std::string what = internal::cat(out.how, " to ", goal.target.name());
   if (auto blocked = guard.find_collision(robot, out.trajectory, what)) {
@@ -200,7 +147,7 @@ std::optional<PlannedMotion> plan_path_motion(const Cell& cell, const Robot& rob
       guard.count_refusal();
       throw *blocked;
     }
-    out.trajectory = line_detour(cell, robot, motion, q0, X_FP, X_BP0, X_BG, limits, what);
+    out.trajectory = counted_detour(cell, robot, motion, q0, X_FP, X_BG, limits, what);
     out.how = "lin with a planned detour (" + blocked->pair().describe() + " on the line)";
   }
   return out;
@@ -230,7 +177,7 @@ void run_motion(const CommandableObject& object, Command& command, MotionCommand
   const Pose X_FP = frames.lookup(robot->flange(), motion->moved_frame()) * motion->X_moved_point();
   const Pose X_BG = frames.lookup(robot->base(), motion->goal().target.frame_id()) * motion->goal().offset;
   const MotionGoal& goal = motion->goal();
-  const auto limits = scaled_limits(robot->model(), goal.speed);
+  const auto limits = joint_limits(robot->model(), goal.speed);
   std::optional<PlannedMotion> planned = goal.kind == MotionKind::ptp
                                              ? plan_ptp_motion(cell, *robot, *motion, q0, X_FP, X_BG, limits)
                                              : plan_path_motion(cell, *robot, *motion, q0, X_FP, X_BG, limits);

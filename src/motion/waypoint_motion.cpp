@@ -12,6 +12,11 @@ namespace centric {
 
 namespace {
 
+// Planned this much inside the limits: a profile of a given duration reaches its jerk to a few
+// ulps of the bound, and sampled cycle by cycle the joints' jerk could then exceed it by more
+// than validate()'s 1e-12, refusing a motion made within the limits.
+constexpr double kInside = 1.0 - 1e-9;
+
 // The path parameter's limits along direction u (unit): each joint's limit over its share.
 JointLimits along(const JointVector& u, std::span<const JointLimits> limits) {
   JointLimits s;
@@ -20,9 +25,9 @@ JointLimits along(const JointVector& u, std::span<const JointLimits> limits) {
     const double share = std::abs(u[i]);
     if (share < 1e-15) continue;
     const JointLimits& l = limits[static_cast<std::size_t>(i)];
-    s.velocity = std::min(s.velocity, l.velocity / share);
-    s.acceleration = std::min(s.acceleration, l.acceleration / share);
-    s.jerk = std::min(s.jerk, l.jerk / share);
+    s.velocity = std::min(s.velocity, kInside * l.velocity / share);
+    s.acceleration = std::min(s.acceleration, kInside * l.acceleration / share);
+    s.jerk = std::min(s.jerk, kInside * l.jerk / share);
   }
   return s;
 }

@@ -8,6 +8,7 @@
 #include "centric/robot/robot.hpp"
 #include "centric/world/triangle_mesh.hpp"
 #include "centric/world/world.hpp"
+#include "internal/concat.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -298,6 +299,67 @@ struct CollisionWorld::Impl {
         if (mounted(a, b) || mounted(b, a)) allow_pair(i, j);
       }
     }
+  }
+
+  std::optional<std::size_t> body_of(const PhysicalObject* o) const {
+    for (std::size_t i = 0; i < n(); ++i)
+      if (bodies[i].object == o) return i;
+    return std::nullopt;
+  }
+
+  void place_at(std::size_t i, const Pose& X_WB) {
+    placed[i].clear();
+    for (const ShapeEntry& s : bodies[i].shapes) placed[i].push_back(place(s, X_WB));
+    bounds[i] = bounds_of(placed[i]);
+  }
+
+  void let_go(std::size_t i) {
+    for (std::size_t j = 0; j < n(); ++j) held[i * n() + j] = held[j * n() + i] = 0;
+  }
+
+  // `visit(j, X_PB)` for the piece's body and every object body resting on it (its frames below
+  // the piece's base), X_PB: that body in the piece's base frame.
+  template <class Visit>
+  void with_load(const PhysicalObject& piece, Visit visit) const {
+    const FrameGraph& frames = world->frames();
+    for (std::size_t j = 0; j < n(); ++j) {
+      if (bodies[j].robot) continue;
+      for (FrameId f = bodies[j].frame; f.valid(); f = frames.parent(f))
+        if (f == piece.base()) {
+          visit(j, frames.lookup(piece.base(), bodies[j].frame));
+          break;
+        }
+    }
+  }
+
+  void assume_hold(const AssumedHold& h) {
+    if (!h.piece || !h.tool) throw InvalidArgument("CollisionWorld::assume: a held piece needs the piece and its tool");
+    const auto t = body_of(h.tool);
+    if (!t || !bodies[*t].carrier)
+      throw InvalidArgument(internal::cat("CollisionWorld::assume: '", h.tool->name(), "' is no tool a robot carries"));
+    const Body tool = bodies[*t];
+    const Pose X_WT = world->frames().world_pose(h.tool->base());
+    with_load(*h.piece, [&](std::size_t j, const Pose& X_PB) {
+      Body& b = bodies[j];
+      b.carrier = tool.carrier;
+      b.carrier_link = tool.carrier_link;
+      b.X_LB = tool.X_LB * h.X_TP * X_PB;
+      b.T_LB.linear() = b.X_LB.rotation_matrix();
+      b.T_LB.translation() = b.X_LB.translation();
+      let_go(j);
+      place_at(j, X_WT * h.X_TP * X_PB);
+    });
+    if (const auto i = body_of(h.piece)) held[*i * n() + *t] = held[*t * n() + *i] = 1;
+  }
+
+  void assume_place(const AssumedPlace& p) {
+    if (!p.piece) throw InvalidArgument("CollisionWorld::assume: a placed piece needs the piece");
+    with_load(*p.piece, [&](std::size_t j, const Pose& X_PB) {
+      bodies[j].carrier = nullptr;
+      bodies[j].carrier_link = -1;
+      let_go(j);
+      place_at(j, p.X_WP * X_PB);
+    });
   }
 
   // The deepest penetration of two bodies' shapes, if any pair collides.
@@ -811,6 +873,24 @@ void CollisionWorld::track_grippers(std::vector<const Gripper*> grippers) {
   impl_->grippers = std::move(grippers);
   impl_->read_poses();
   impl_->plan_pairs();
+}
+
+void CollisionWorld::assume(const AssumedState& state) {
+  Impl& m = *impl_;
+  for (const AssumedHold& h : state.held) m.assume_hold(h);
+  for (const AssumedPlace& p : state.placed) m.assume_place(p);
+  const auto left_out = [&](const Body& b) {
+    const auto& robots = state.absent_robots;
+    const auto& objects = state.absent_objects;
+    return (b.carrier && std::find(robots.begin(), robots.end(), b.carrier) != robots.end()) ||
+           (b.object && std::find(objects.begin(), objects.end(), b.object) != objects.end());
+  };
+  for (std::size_t i = 0; i < m.n(); ++i)
+    if (left_out(m.bodies[i])) {
+      m.placed[i].clear();
+      m.bounds[i] = Bounds{};
+    }
+  m.plan_pairs();
 }
 
 void CollisionWorld::allow(std::string_view a, std::string_view b) {

@@ -11,6 +11,7 @@ FreeConfiguration free_configuration(const CollisionWorld& world, const Robot& r
   const std::span<const JointVector> candidates(all.data(), static_cast<std::size_t>(n));
   FreeConfiguration out;
   if (candidates.empty()) return out;
+  out.nearest = candidates.front();
   if (const auto free = first_free(world, robot, candidates)) {
     out.q = candidates[*free];
     return out;

@@ -1,64 +1,134 @@
 #include "pick_lines.hpp"
 
+#include "centric/command/line_detour.hpp"
 #include "centric/command/motion_guard.hpp"
 #include "centric/error.hpp"
-#include "centric/motion/cartesian_motion.hpp"
+#include "centric/motion/joint_trajectory.hpp"
+#include "centric/robot/model_limits.hpp"
+#include "centric/robot/robot.hpp"
 #include "internal/concat.hpp"
-
-#include <span>
 
 namespace centric {
 
 namespace {
 
-// The line of the TCP from where the arm is at q0 to `to`, followed; its end state, or the
-// follower's MotionError.
-JointVector follow_line(const Manipulator& m, const JointVector& q0, const Pose& to, const LineFollowing& how,
-                        double speed) {
-  const Robot& robot = *m.robot;
-  CartesianTask task;
-  task.kinematics = &robot.kinematics();
-  task.ik = &robot.ik();
-  task.q0 = q0;
-  task.X_FT = m.X_FT;
-  task.path = CartesianPath::line(robot.kinematics().flange_pose(q0) * m.X_FT, to);
-  task.name = robot.name();
-  if (task.path.length() <= 1e-12 && task.path.angle() <= 1e-12) return q0;
-  CartesianOptions options;
-  options.cycle = how.cycle;
-  const JointLimits s = path_parameter_limits(how.limits, task.path.length(), task.path.angle(), speed);
-  return follow_path(task, s, options, "LIN").trajectory.goal();
+// One pick's motions, made and checked one after the other from where the last one ended (q).
+struct PickCheck {
+  const Manipulator& m;
+  const LineFollowing& how;
+  AssumedState lifted, held, placed, now;
+  JointVector q;
+  Eigen::Vector3d up_B;
+
+  MotionGuard& guard() const {
+    static MotionGuard unguarded;  // policy off: the nearest configuration, no checks
+    return how.guard ? *how.guard : unguarded;
+  }
+
+  // The line of the TCP to `to`, followed (MotionError where it cannot be) and checked with the
+  // world as `assumed`; blocked, the detour the robot would drive instead (line_detour.hpp), or
+  // why there is none.
+  std::optional<std::string> line(const Pose& to, double speed, const AssumedState& assumed) {
+    const Robot& robot = *m.robot;
+    const PathFollowing following{&robot, m.X_FT, how.limits, speed, how.cycle};
+    const CartesianPath path = CartesianPath::line(robot.kinematics().flange_pose(q) * m.X_FT, to);
+    if (path.length() <= 1e-12 && path.angle() <= 1e-12) return std::nullopt;
+    const Trajectory t = follow_path(following, q, path);
+    if (how.guard) {
+      if (const auto hit = how.guard->find_collision(robot, t, "the line", assumed)) {
+        if (how.guard->options().policy != CollisionPolicy::plan) return hit->what();
+        try {
+          q = line_detour(*how.guard, following, q, to, up_B, joint_limits(robot.model(), speed), "the line", assumed)
+                  .goal();
+        } catch (const PathPlanningError& e) {
+          return internal::cat("blocked, and no detour: ", e.what());
+        }
+        return std::nullopt;
+      }
+    }
+    q = t.goal();
+    return std::nullopt;
+  }
+
+  // The joint move to `to` from q, where the robot strategy takes it: the goal the guard
+  // chooses from `seed`; blocked on the way, a path around what blocks it.
+  std::optional<std::string> joint_move(const Pose& to, const JointVector& seed, const AssumedState& assumed) {
+    const Robot& robot = *m.robot;
+    const FreeConfiguration found = guard().free_configuration(robot, to, seed, m.X_FT, assumed);
+    if (!found.goal()) return "cannot reach it";
+    if (!found.q)
+      return internal::cat("the arm collides there in every configuration", found.blocking.empty() ? "" : ": ",
+                           found.blocking.empty() ? "" : found.blocking.front().describe());
+    const JointVector goal = *found.q;
+    if (how.guard) {
+      const std::vector<JointLimits> limits = joint_limits(robot.model(), how.speed);
+      const Trajectory direct(plan_ptp(q, goal, limits, joint_names(robot.model())));
+      if (const auto hit = how.guard->find_collision(robot, direct, "the joint move", assumed)) {
+        if (how.guard->options().policy != CollisionPolicy::plan) return hit->what();
+        try {
+          how.guard->path(robot, q, goal, limits, "no path around what blocks it", assumed);
+        } catch (const PathPlanningError& e) {
+          return e.what();
+        }
+      }
+    }
+    q = goal;
+    return std::nullopt;
+  }
+};
+
+// Held from the grip on; the others left out once they have moved on (after the lift).
+AssumedState in_the_gripper(const PickPiece& p, const Manipulator& m, bool others_moved_on) {
+  AssumedState s;
+  s.absent_objects = p.elsewhere;
+  s.held.push_back({p.piece, &m.gripper->object(), p.X_TP});
+  if (others_moved_on) s.absent_robots = p.moving_on;
+  return s;
 }
 
-// The transfer's goal as the robot strategy takes it: of the solutions nearest the seed first,
-// the first free one (with a guard), else the nearest.
-std::optional<JointVector> transfer_goal(const Manipulator& m, const Pose& X_B, const JointVector& seed,
-                                         MotionGuard* guard) {
-  IkSolver::Candidates all;
-  const int n = m.robot->ik().candidates(X_B, seed, all, m.X_FT, IkSolver::exact());
-  if (n == 0) return std::nullopt;
-  const std::span<const JointVector> candidates(all.data(), static_cast<std::size_t>(n));
-  const auto free = guard ? guard->first_free(*m.robot, candidates) : std::nullopt;
-  return candidates[free.value_or(0)];
+AssumedState on_its_place(const PickPiece& p) {
+  AssumedState s;
+  s.absent_objects = p.elsewhere;
+  s.placed.push_back({p.piece, p.X_WP});
+  s.absent_robots = p.moving_on;
+  return s;
 }
 
 }  // namespace
 
-std::optional<std::string> unfollowable_line(const Manipulator& m, const PickLines& lines, const LineFollowing& how,
-                                             const std::string& what) {
-  const char* line = "the line onto ";
+std::optional<std::string> unplannable_pick(const Manipulator& m, const PickLines& lines, const PickPiece& piece,
+                                            const LineFollowing& how, const std::string& what) {
+  PickCheck check{m,  how, in_the_gripper(piece, m, false), in_the_gripper(piece, m, true), on_its_place(piece),
+                  {.absent_objects = piece.elsewhere}, lines.q_start, lines.up_B};
+  // The approach's goal as the robot strategy takes it: a closed-form arm's free solution
+  // nearest where it is, a numeric arm's near the configuration the selection judged.
+  const JointVector& near = m.robot->ik().closed_form() ? lines.q_start : lines.arm_near;
+  const char* motion = "the move to the approach to ";
   try {
-    JointVector q = follow_line(m, lines.q_approach, lines.pick, how, 1.0);
-    line = "the lift of ";
-    q = follow_line(m, q, lines.lift, how, 1.0);
-    const auto above = transfer_goal(m, lines.above_place, q, how.guard);
-    if (!above) return internal::cat("cannot reach above the place of ", what);
-    line = "the line down onto the place of ";
-    q = follow_line(m, *above, lines.place, how, how.speed);
-    line = "the retreat from ";
-    follow_line(m, q, lines.retreat, how, 1.0);
+    std::optional<std::string> why = check.joint_move(lines.approach, near, check.now);
+    if (!why) {
+      motion = "the line onto ";
+      why = check.line(lines.pick, 1.0, check.now);
+    }
+    if (!why) {
+      motion = "the lift of ";
+      why = check.line(lines.lift, 1.0, check.lifted);
+    }
+    if (!why) {
+      motion = "the move above the place of ";
+      why = check.joint_move(lines.above_place, check.q, check.held);
+    }
+    if (!why) {
+      motion = "the line down onto the place of ";
+      why = check.line(lines.place, how.speed, check.held);
+    }
+    if (!why) {
+      motion = "the retreat from ";
+      why = check.line(lines.retreat, 1.0, check.placed);
+    }
+    if (why) return internal::cat(motion, what, ": ", *why);
   } catch (const Error& e) {  // MotionError; InvalidArgument for an arm that follows no lines
-    return internal::cat(line, what, ": ", e.what());
+    return internal::cat(motion, what, ": ", e.what());
   }
   return std::nullopt;
 }

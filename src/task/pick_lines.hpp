@@ -1,12 +1,16 @@
-// The straight lines of a pick (onto the grip frame, the lift, down onto the place, the
-// retreat), followed the way the robot will follow them before the pick is chosen: a line that
-// runs into a singularity or out of the joint limits rules the grip site out now, so the
-// selection takes the next one, instead of the pick failing at 90 % of a line after the robot
-// has begun to move.
+// A pick planned whole before its first motion: the straight lines of a pick (onto the grip
+// frame, the lift, down onto the place, the retreat) and the joint move between them (the
+// transfer) are made the way the robot will make them, and, with the cell's guard, checked for
+// collisions with the piece where it will be: in the gripper from the grip to the release, on
+// its place for the retreat. A line into a singularity, out of the joint range, or whose goal
+// collides in every arm configuration, and a transfer with no free goal or path, rule the grip
+// site out now, so the selection takes the next one, instead of the pick failing half-way after
+// the robot has begun to move.
 #pragma once
 
 #include "centric/math/pose.hpp"
 #include "centric/motion/cartesian_limits.hpp"
+#include "centric/planning/assumed_state.hpp"
 #include "centric/robot/kinematics.hpp"
 #include "centric/task/manipulator.hpp"
 
@@ -16,17 +20,30 @@
 namespace centric {
 
 class MotionGuard;
+class PhysicalObject;
 
-/// The pick's poses of the TCP in the robot's base frame (where each motion ends), and the arm
-/// configuration at the approach, where the first line starts.
+/// The pick's poses of the TCP in the robot's base frame (where each motion ends), where the
+/// robot starts (its joints now) and the configuration a numeric arm's approach is sought near
+/// (the one the selection judged; its steps ask for it).
 struct PickLines {
-  Pose pick, lift, above_place, place, retreat;
-  JointVector q_approach;
+  Pose approach, pick, lift, above_place, place, retreat;
+  JointVector q_start, arm_near;
+  Eigen::Vector3d up_B = Eigen::Vector3d::UnitZ();  // the world's z in the base (detours come from above)
+};
+
+/// Where the piece is assumed to be for the checks: its base in the tool's base frame once
+/// gripped (X_TP), in the world once placed (X_WP); and the other robots, which move on
+/// meanwhile (left out of the checks from the lift on, as the stops above the place are).
+struct PickPiece {
+  const PhysicalObject* piece = nullptr;
+  Pose X_TP, X_WP;
+  std::vector<const Robot*> moving_on;
+  std::vector<const PhysicalObject*> elsewhere;  // pieces left out of every check (a busy robot's own)
 };
 
 /// How the lines are followed: the robot's Cartesian limits, the issuer's speed fraction (the
-/// place line's), the control cycle [s], and the guard that chooses the transfer's arm
-/// configuration as the robot strategy does (null: the nearest).
+/// place line's and the transfer's), the control cycle [s], and the cell's guard (null: no
+/// collision check; the transfer's goal is then the nearest arm configuration).
 struct LineFollowing {
   CartesianLimits limits;
   double speed = 1.0;
@@ -34,11 +51,11 @@ struct LineFollowing {
   MotionGuard* guard = nullptr;
 };
 
-/// Why one of the lines cannot be followed ("the lift of box1 at grip_top: LIN ... near a
-/// singularity ..."), or none. Each starts where the motion before it ends, as when the pick
-/// runs: the transfer to above the place goes to the arm configuration nearest the end of the
-/// lift (of those free, with a guard).
-std::optional<std::string> unfollowable_line(const Manipulator& m, const PickLines& lines, const LineFollowing& how,
-                                             const std::string& what);
+/// Why the pick cannot be made whole ("the lift of box1 at grip_top: LIN ... near a
+/// singularity ..."), or none. Each motion starts where the one before it ends, as when the pick
+/// runs; the joint moves (to the approach, the transfer above the place) go where the robot
+/// strategy would take them (MotionGuard::free_configuration's goal).
+std::optional<std::string> unplannable_pick(const Manipulator& m, const PickLines& lines, const PickPiece& piece,
+                                            const LineFollowing& how, const std::string& what);
 
 }  // namespace centric

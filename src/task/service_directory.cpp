@@ -146,10 +146,12 @@ bool with_another_manipulator(const CollisionPair& pair, const Manipulator& m, c
   return false;
 }
 
-// A pose of the TCP the pick stops at ("the approach to "), in the robot's base frame.
+// A pose of the TCP the pick stops at ("the approach to "), in the robot's base frame, and
+// what the check assumes of the piece there (held, placed; null: where it is now).
 struct PickStop {
   Pose X_B;
   const char* what;
+  const AssumedState* assumed = nullptr;
 };
 
 // Some arm configuration reaches each stop with nothing in the way (a neighbouring box,
@@ -158,10 +160,11 @@ struct PickStop {
 // the note says what blocks.
 template <class Note>
 bool free_at(MotionGuard& guard, const Manipulator& m, std::initializer_list<PickStop> stops, const JointVector& seed,
-             const std::vector<Manipulator>* moving_on, const std::string& site, const std::string& piece,
-             const Note& note) {
+             const std::vector<Manipulator>* moving_on, const AssumedState& otherwise, const std::string& site,
+             const std::string& piece, const Note& note) {
   for (const PickStop& stop : stops) {
-    const FreeConfiguration found = guard.free_configuration(*m.robot, stop.X_B, seed, m.X_FT);
+    const FreeConfiguration found =
+        guard.free_configuration(*m.robot, stop.X_B, seed, m.X_FT, stop.assumed ? *stop.assumed : otherwise);
     if (found.q) continue;
     const std::vector<CollisionPair>& hits = found.blocking;
     if (moving_on && !hits.empty() && std::all_of(hits.begin(), hits.end(), [&](const CollisionPair& h) {
@@ -228,7 +231,35 @@ struct SiteQuery {
   JointVector q_now;
   Pose back;  // along the grip frame's -z: the approach and the retreat
   Pose up;    // in the world: the lift and above the place
+  // Busy with this piece: it will be elsewhere when the manipulator is free, and so will the
+  // other robots: the checks leave them out.
+  const PhysicalObject* busy_with;
   std::string reasons;
+
+  AssumedState as_now() const {
+    AssumedState a;
+    if (!busy_with) return a;
+    a.absent_objects.push_back(busy_with);
+    for (const Manipulator& o : all)
+      if (o.robot != m.robot) a.absent_robots.push_back(o.robot);
+    return a;
+  }
+
+  // The piece taken at `site`: its base in the tool's base frame once gripped, in the world once
+  // placed; the other manipulators' robots, which move on meanwhile.
+  PickPiece taken_at(const GripSite& site) const {
+    const PhysicalObject& piece = *request.object;
+    PickPiece p{&piece,
+                frames.lookup(m.gripper->object().base(), m.gripper->tcp()) *
+                    frames.lookup(piece.frame(site.frame), piece.base()),
+                request.X_W_place,
+                {},
+                as_now().absent_objects};
+    for (const Manipulator& o : all)
+      if (o.robot != m.robot && std::find(p.moving_on.begin(), p.moving_on.end(), o.robot) == p.moving_on.end())
+        p.moving_on.push_back(o.robot);
+    return p;
+  }
 
   void note(const std::string& r) {
     if (reasons.find(r) != std::string::npos) return;  // the same for several sites
@@ -245,7 +276,7 @@ std::optional<std::pair<IkResult, IkResult>> judge_pick(SiteQuery& s, const Grip
   const std::string& piece = s.request.object->name();
   const auto note = [&s](const std::string& r) { s.note(r); };
   IkResult pick = m.reach->solve(s.X_BW * X_W_pick, s.q_now, m.X_FT);
-  if (pick.ok() && s.share > 1 && s.request.guard) {
+  if (pick.ok() && s.share > 1 && s.request.guard && !s.busy_with) {
     // Carried together, the piece's line keeps each holder's arm configuration from the grip.
     std::string blocking;
     const auto q = transfer_configuration(*s.request.guard, m, s.X_BW * X_W_pick, s.X_BW * X_W_pick * s.back,
@@ -271,12 +302,16 @@ std::optional<std::pair<IkResult, IkResult>> judge_pick(SiteQuery& s, const Grip
     s.note(internal::cat("cannot lift ", piece, " at ", site.frame));
     return std::nullopt;
   }
-  if (s.request.guard &&
-      !free_at(*s.request.guard, m,
-               {{s.X_BW * X_W_pick * s.back, "the approach to "}, {s.X_BW * X_W_pick, ""},
-                {s.X_BW * s.up * X_W_pick, "the lift of "}},
-               pick.q, nullptr, site.frame, piece, note))
-    return std::nullopt;
+  if (s.request.guard) {
+    AssumedState lifted = s.as_now();
+    lifted.held.push_back({s.request.object, &m.gripper->object(), s.taken_at(site).X_TP});
+    if (!free_at(*s.request.guard, m,
+                 {{s.X_BW * X_W_pick * s.back, "the approach to "},
+                  {s.X_BW * X_W_pick, ""},
+                  {s.X_BW * s.up * X_W_pick, "the lift of ", &lifted}},
+                 pick.q, nullptr, s.as_now(), site.frame, piece, note))
+      return std::nullopt;
+  }
   return std::pair{pick, approach};
 }
 
@@ -299,12 +334,18 @@ std::optional<IkResult> judge_place(SiteQuery& s, const GripSite& site, const Po
     s.note(internal::cat("cannot reach the retreat from ", piece, " at ", site.frame, " at the place pose"));
     return std::nullopt;
   }
-  if (s.request.guard && s.share == 1 &&
-      !free_at(*s.request.guard, m,
-               {{s.X_BW * s.up * X_W_place, "above the place of "}, {s.X_BW * X_W_place, "the place of "},
-                {s.X_BW * X_W_place * s.back, "the retreat from "}},
-               place.q, &s.all, site.frame, piece, note))
-    return std::nullopt;
+  if (s.request.guard && s.share == 1) {
+    const PickPiece taken = s.taken_at(site);
+    AssumedState held = s.as_now(), placed = s.as_now();
+    held.held.push_back({taken.piece, &m.gripper->object(), taken.X_TP});
+    placed.placed.push_back({taken.piece, taken.X_WP});
+    if (!free_at(*s.request.guard, m,
+                 {{s.X_BW * s.up * X_W_place, "above the place of ", &held},
+                  {s.X_BW * X_W_place, "the place of ", &held},
+                  {s.X_BW * X_W_place * s.back, "the retreat from ", &placed}},
+                 place.q, &s.all, s.as_now(), site.frame, piece, note))
+      return std::nullopt;
+  }
   return place;
 }
 
@@ -324,15 +365,18 @@ std::optional<Candidate> judge_site(SiteQuery& s, const GripSite& site) {
   const auto place = judge_place(s, site, X_W_place, pick->first.q);
   if (!place) return std::nullopt;
   if (s.request.cell && s.share == 1) {
-    const PickLines lines{.pick = s.X_BW * X_W_pick,
+    const PickLines lines{.approach = s.X_BW * X_W_pick * s.back,
+                          .pick = s.X_BW * X_W_pick,
                           .lift = s.X_BW * s.up * X_W_pick,
                           .above_place = s.X_BW * s.up * X_W_place,
                           .place = s.X_BW * X_W_place,
                           .retreat = s.X_BW * X_W_place * s.back,
-                          .q_approach = pick->second.q};
+                          .q_start = s.q_now,
+                          .arm_near = pick->second.q,
+                          .up_B = s.X_BW.rotation() * Eigen::Vector3d::UnitZ()};
     const Cell& cell = *s.request.cell;
     const LineFollowing how{cell.cartesian_limits(*s.m.robot), s.request.speed, cell.control().cycle(), s.request.guard};
-    if (auto why = unfollowable_line(s.m, lines, how, internal::cat(piece.name(), " at ", site.frame))) {
+    if (auto why = unplannable_pick(s.m, lines, s.taken_at(site), how, internal::cat(piece.name(), " at ", site.frame))) {
       s.note(*why);
       return std::nullopt;
     }
@@ -381,15 +425,24 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
     why->reason = internal::cat(m.gripper->name(), " holds ", m.gripper->held()->name());
     return std::nullopt;
   }
-  // A busy manipulator is judged by reach and its lines, not by what is in the way (that will
-  // have changed once it is free): one that could not take the piece even then is not worth
+  // A busy manipulator is judged as it will be once free: without the piece it is busy with and
+  // the other robots (they will be elsewhere), against what stays (its own arm, the piece it
+  // would hold, the pieces at rest). One that could not take the piece even then is not worth
   // waiting for, so the piece is refused now, before the others of its block have moved.
-  PickRequest asked = request;
-  if (busy_with) asked.guard = nullptr;
+  const PickRequest& asked = request;
   const FrameGraph& frames = world_->frames();
   const Pose X_WB = frames.world_pose(m.robot->base());
-  SiteQuery query{m, asked, frames, manipulators_, share, X_WB.inverse(), control_->state(*m.robot).q,
-                  Pose::from_translation(0, 0, -request.approach), Pose::from_translation(0, 0, request.lift), {}};
+  SiteQuery query{m,
+                  asked,
+                  frames,
+                  manipulators_,
+                  share,
+                  X_WB.inverse(),
+                  control_->state(*m.robot).q,
+                  Pose::from_translation(0, 0, -request.approach),
+                  Pose::from_translation(0, 0, request.lift),
+                  busy_with,
+                  {}};
   for (const GripSite* site : task_detail::grip_order(piece, frames, request.X_W_place, X_WB.translation())) {
     if (site->frame == taken || (!only.empty() && site->frame != only)) continue;
     auto c = judge_site(query, *site);

@@ -267,6 +267,63 @@ TEST(CollisionWorld, AToolMountedLaterMayTouchItsLink) {
   EXPECT_TRUE(cw.is_free(robot, q));
 }
 
+// The checks a pick makes before its first motion: a piece assumed in the gripper moves with
+// the arm exactly as a gripped one does, one assumed placed rests there, absent bodies are in no
+// one's way, and the next update() reads the world as it is again.
+TEST(CollisionWorld, APieceAssumedHeldCollidesAsAGrippedOneAndUpdateForgetsIt) {
+  ArmCell c;
+  CollisionWorld cw(c.world, {&c.robot});
+  const FrameGraph& frames = c.world.frames();
+  const Pose X_TP = frames.lookup(c.cup->object().base(), c.box->base());
+  JointVector q = c.robot.joint_positions();
+  std::optional<CollisionPair> gripped;
+  for (double pan = 0.0; pan <= 3.2 && !gripped; pan += 0.01) {
+    q[0] = pan;
+    gripped = cw.first_collision(c.robot, q);
+  }
+  ASSERT_TRUE(gripped);
+  ASSERT_EQ(gripped->a, "box");
+
+  c.cup->release();  // the box stays where it is, held by nothing
+  cw.update();
+  const auto released = cw.first_collision(c.robot, q);
+  EXPECT_TRUE(!released || released->a != "box") << released->describe();
+
+  AssumedState held;
+  held.held.push_back({c.box, &c.cup->object(), X_TP});
+  cw.assume(held);
+  const auto assumed = cw.first_collision(c.robot, q);
+  ASSERT_TRUE(assumed);
+  EXPECT_EQ(assumed->a, "box");
+  EXPECT_EQ(assumed->b, "wall");
+  EXPECT_NEAR(assumed->distance, gripped->distance, 1e-9);
+  // The piece may touch the tool that holds it: at the start nothing collides.
+  EXPECT_TRUE(cw.is_free(c.robot, c.robot.joint_positions()));
+
+  cw.update();  // as it is: the box is not held
+  const auto again = cw.first_collision(c.robot, q);
+  EXPECT_TRUE(!again || again->a != "box") << again->describe();
+
+  // Placed where the arm reaches through it at the start; then the wall left out.
+  AssumedState placed;
+  placed.placed.push_back({c.box, frames.world_pose(c.robot.link(3))});
+  cw.assume(placed);
+  const auto through = cw.first_collision(c.robot, c.robot.joint_positions());
+  ASSERT_TRUE(through);
+  EXPECT_EQ(through->b, "box") << through->describe();
+  cw.update();
+  EXPECT_TRUE(cw.is_free(c.robot, c.robot.joint_positions()));
+  AssumedState no_wall;
+  no_wall.absent_objects.push_back(c.wall);
+  cw.assume(no_wall);
+  const auto turned = cw.first_collision(c.robot, q);
+  EXPECT_TRUE(!turned || turned->b != "wall") << turned->describe();
+
+  AssumedState bad;
+  bad.held.push_back({c.box, c.wall, X_TP});
+  EXPECT_TRUE(test_support::throws<InvalidArgument>([&] { cw.assume(bad); }, {"'wall' is no tool a robot carries"}));
+}
+
 TEST(CollisionWorld, AllowedPairsAndBadInput) {
   World world;
   world.add_object(block("a", {0.2, 0.2, 0.2}), Pose::identity());

@@ -77,7 +77,10 @@ class MotionGuard {
   /// The error a command fails with if `trajectory` of `robot` collides, or none (policy off:
   /// none). `what` names the motion ("lin to box2/top"). Not counted as refused: the caller
   /// decides (count_refusal).
-  std::optional<CollisionError> find_collision(const Robot& robot, const Trajectory& trajectory, std::string_view what);
+  /// With `assumed`, the check takes those pieces and robots as it says (assumed_state.hpp): a
+  /// motion that comes later, checked now.
+  std::optional<CollisionError> find_collision(const Robot& robot, const Trajectory& trajectory, std::string_view what,
+                                               const AssumedState& assumed = {});
 
   /// Robots moving at once (holders of one piece), robots[r] along trajectories[r]:
   /// CollisionError (counted as refused) if they collide.
@@ -96,18 +99,21 @@ class MotionGuard {
   /// detour. PathPlanningError if there is none (not counted as refused: the caller may try
   /// another way, and counts its refusal); InvalidState with policy off.
   Trajectory path(const Robot& robot, const JointVector& q0, const JointVector& q1, std::span<const JointLimits> limits,
-                  std::string_view what);
+                  std::string_view what, const AssumedState& assumed = {});
 
   /// The index of the first of `candidates` where `robot` collides with nothing (read now);
   /// none: every one collides. Policy off: the first.
-  std::optional<std::size_t> first_free(const Robot& robot, std::span<const JointVector> candidates);
+  std::optional<std::size_t> first_free(const Robot& robot, std::span<const JointVector> candidates,
+                                        const AssumedState& assumed = {});
 
   /// free_configuration.hpp against the world read now. Policy off: the nearest solution, free
-  /// or not.
-  FreeConfiguration free_configuration(const Robot& robot, const Pose& X_BG, const JointVector& seed, const Pose& X_FP);
+  /// or not. Its goal() is where a joint move to X_BG goes: the robot strategy's PTP and the
+  /// pick's own check of its transfer take it from here, so they cannot disagree.
+  FreeConfiguration free_configuration(const Robot& robot, const Pose& X_BG, const JointVector& seed, const Pose& X_FP,
+                                       const AssumedState& assumed = {});
 
   /// What `robot` collides with at q (read now): every pair. Policy off: none.
-  std::vector<CollisionPair> collisions_at(const Robot& robot, const JointVector& q);
+  std::vector<CollisionPair> collisions_at(const Robot& robot, const JointVector& q, const AssumedState& assumed = {});
 
   /// Admission against the running motions, and watching them (motion_monitor.hpp).
   MotionMonitor& monitor() const { return *monitor_; }

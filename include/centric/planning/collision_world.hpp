@@ -23,6 +23,7 @@
 #pragma once
 
 #include "centric/motion/trajectory.hpp"
+#include "centric/planning/assumed_state.hpp"
 #include "centric/robot/kinematics.hpp"
 
 #include <limits>
@@ -137,6 +138,14 @@ class CollisionWorld {
   /// holder of a shared piece holds it as a constraint, which the frame graph does not show).
   /// Read at every update().
   void track_grippers(std::vector<const Gripper*> grippers);
+
+  /// Until the next update(): the pieces and robots of `state` as it says instead of as read
+  /// (a piece held, and whatever rests on it, moves with the holder's robot and may touch the
+  /// holder; a piece placed rests there, held by nothing; an absent robot with what it carries,
+  /// and an absent object, are in no one's way). A piece without shapes is not a body and is
+  /// left alone.
+  /// InvalidArgument for a null piece or tool, or a tool that is not a body a robot carries.
+  void assume(const AssumedState& state);
 
   /// Never report contacts between bodies `a` and `b` (object or link names).
   void allow(std::string_view a, std::string_view b);

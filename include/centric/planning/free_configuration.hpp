@@ -18,7 +18,12 @@ class Robot;
 
 struct FreeConfiguration {
   std::optional<JointVector> q;         // none: every solution collides, or there is none
+  std::optional<JointVector> nearest;   // the solution nearest the seed, free or not
   std::vector<CollisionPair> blocking;  // none free: what the nearest solution collides with
+
+  /// Where a joint move to the pose goes: the free solution, else the nearest (whose collision
+  /// the move's check then reports); none: the pose is out of reach.
+  const std::optional<JointVector>& goal() const { return q ? q : nearest; }
 };
 
 /// X_FP: the point on the flange; X_BG: where it goes, in the base. Every closed-form solution
