@@ -40,7 +40,7 @@ struct PickCheck {
         try {
           q = line_detour(*how.guard, following, q, to, up_B, joint_limits(robot.model(), speed), "the line", assumed)
                   .goal();
-        } catch (const PathPlanningError& e) {
+        } catch (const Error& e) {  // PathPlanningError, CollisionError, MotionError of its last stretch
           return internal::cat("blocked, and no detour: ", e.what());
         }
         return std::nullopt;

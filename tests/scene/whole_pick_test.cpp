@@ -1,0 +1,116 @@
+// A pick planned whole before its first motion: its transfer is checked with the piece in the
+// gripper, its retreat with the piece on its place, its place line down to the end. Random cells
+// of bench/picks (seed 24) that failed half-way, after the robot had moved, while the pick was
+// checked with the piece where it stood: cell 95 (the transfer's goal put the held box into the
+// arm's upper link), cell 219 (the retreat ran the arm into the box it had just set down) now
+// finish; cell 181 (the line down onto the place is blocked by the arm's upper link at every
+// site that reaches it, and no detour gets in) is refused before anything moves.
+#include "centric/command/cell.hpp"
+#include "centric/scene/scene_cell.hpp"
+#include "centric/scene/scene_parser.hpp"
+#include "support/stacked_run.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace centric::scene {
+namespace {
+
+const std::string kTransferIntoTheArm = R"(
+scene: picks-95
+collisions: {policy: plan}
+robots:
+  - name: r1
+    model: ur10e
+    joints: [0.0, -1.9, 1.9, -1.5707963267948966, -1.5707963267948966, 0.0]
+grippers:
+  - {name: r1_cup, kind: vacuum, mount: r1, tcp: {xyz: [0, 0, 0.12]}, mass: 0.8, size: [0.1, 0.1, 0.12], max_payload: 12, grip_force: 300}
+workpieces:
+  - {name: box1, size: [0.3158, 0.2266, 0.3802], mass: 7.784, pose: {xyz: [0.4644, -0.2705, 0.1901], rpy: [0, 0, 0.007252]}}
+  - {name: box2, size: [0.2972, 0.1943, 0.2842], mass: 0.930, pose: {xyz: [0.5007, 0.1535, 0.1421], rpy: [0, 0, -0.132366]}}
+  - {name: box3, size: [0.3129, 0.3398, 0.2427], mass: 3.086, pose: {xyz: [-1.0407, -0.1116, 0.1214], rpy: [0, 0, 1.628162]}}
+  - {name: box4, size: [0.3643, 0.3122, 0.2577], mass: 8.674, pose: {xyz: [0.2840, 0.4492, 0.1288], rpy: [0, 0, 0.673749]}}
+task:
+  - parallel:
+      - move: {frame: box1/bottom, onto: box2/top}
+      - move: {frame: box3/bottom, onto: box4/top}
+)";
+
+TEST(WholePick, ATransferCheckedWithThePieceHeldFinishes) {
+  SceneCell scene(parse_scene(kTransferIntoTheArm, "cell95.yaml"));
+  test::run_and_expect_stacked(scene, {{"box2/top", "box1/bottom"}, {"box4/top", "box3/bottom"}});
+}
+
+const std::string kRetreatIntoThePlacedPiece = R"(
+scene: picks-219
+collisions: {policy: plan}
+robots:
+  - name: r1
+    model: ur10e
+    joints: [0.0, -1.9, 1.9, -1.5707963267948966, -1.5707963267948966, 0.0]
+  - name: r2
+    model: ur10e
+    base: {xyz: [1.9346, -0.1610, 0.3252], rpy: [0, 0, 3.141593]}
+    joints: [0.0, -1.9, 1.9, -1.5707963267948966, -1.5707963267948966, 0.0]
+grippers:
+  - {name: r1_cup, kind: vacuum, mount: r1, tcp: {xyz: [0, 0, 0.12]}, mass: 0.8, size: [0.1, 0.1, 0.12], max_payload: 12, grip_force: 300}
+  - {name: r2_cup, kind: vacuum, mount: r2, tcp: {xyz: [0, 0, 0.12]}, mass: 0.8, size: [0.1, 0.1, 0.12], max_payload: 12, grip_force: 300}
+fixtures:
+  - name: pedestal2
+    pose: {xyz: [1.9346, -0.1610, 0.1626], rpy: [0, 0, 3.141593]}
+    shapes: [{box: [0.3, 0.3, 0.3252]}]
+workpieces:
+  - {name: box1, size: [0.2184, 0.3086, 0.2637], mass: 5.488, pose: {xyz: [0.5257, -0.3511, 0.1318], rpy: [0, 0, 1.079512]}}
+  - {name: box2, size: [0.2913, 0.1583, 0.3592], mass: 3.870, pose: {xyz: [1.2788, -0.5156, 0.1796], rpy: [0, 0, -0.409492]}}
+  - {name: box3, size: [0.1672, 0.1882, 0.3398], mass: 7.241, pose: {xyz: [2.3900, -0.9358, 0.1699], rpy: [0, 0, -2.243656]}}
+  - {name: box4, size: [0.3934, 0.3469, 0.1710], mass: 7.713, pose: {xyz: [2.6505, -0.1372, 0.0855], rpy: [0, 0, -1.462552]}}
+task:
+  - parallel:
+      - move: {frame: box1/bottom, onto: box2/top}
+      - move: {frame: box3/bottom, onto: box4/top}
+)";
+
+TEST(WholePick, ARetreatCheckedWithThePiecePlacedFinishes) {
+  SceneCell scene(parse_scene(kRetreatIntoThePlacedPiece, "cell219.yaml"));
+  test::run_and_expect_stacked(scene, {{"box2/top", "box1/bottom"}, {"box4/top", "box3/bottom"}});
+}
+
+const std::string kBlockedPlaceLine = R"(
+scene: picks-181
+collisions: {policy: plan}
+robots:
+  - name: r1
+    model: ur10e
+    joints: [0.0, -1.9, 1.9, -1.5707963267948966, -1.5707963267948966, 0.0]
+grippers:
+  - {name: r1_cup, kind: vacuum, mount: r1, tcp: {xyz: [0, 0, 0.12]}, mass: 0.8, size: [0.1, 0.1, 0.12], max_payload: 12, grip_force: 300}
+workpieces:
+  - {name: box1, size: [0.3767, 0.3517, 0.3777], mass: 8.982, pose: {xyz: [0.1673, 0.8293, 0.1889], rpy: [0, 0, 0.600558]}}
+  - {name: box2, size: [0.1661, 0.3376, 0.3094], mass: 1.852, pose: {xyz: [-0.2991, 0.3768, 0.1547], rpy: [0, 0, -1.404159]}}
+task:
+  - move: {frame: box1/bottom, onto: box2/top}
+)";
+
+TEST(WholePick, APlaceLineBlockedWithNoDetourIsRefusedBeforeAnythingMoves) {
+  SceneCell scene(parse_scene(kBlockedPlaceLine, "cell181.yaml"));
+  const Robot& robot = *scene.robots().front();
+  const JointVector q0 = robot.joint_positions();
+  const Pose box1 = scene.world().pose(scene.world().object("box1"));
+  Task task = scene.make_task();
+  task.root->execute();
+  task.root->wait();
+  scene.control().wait_idle();
+  ASSERT_EQ(task.root->status(), CommandStatus::failed);
+  const std::string& why = task.root->reason();
+  EXPECT_THAT(why, ::testing::HasSubstr("no manipulator can carry box1"));
+  EXPECT_THAT(why, ::testing::HasSubstr("the line down onto the place of box1 at grip_ny: blocked, and no detour"));
+  EXPECT_THAT(why, ::testing::HasSubstr("r1/link2 and box2"));
+  EXPECT_EQ((robot.joint_positions() - q0).norm(), 0.0);
+  EXPECT_EQ(translation_distance(scene.world().pose(scene.world().object("box1")), box1), 0.0);
+  EXPECT_EQ(scene.control().now(), 0.0);
+}
+
+}  // namespace
+}  // namespace centric::scene
