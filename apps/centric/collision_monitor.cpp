@@ -8,11 +8,14 @@
 
 namespace centric::app {
 
-CollisionMonitor::CollisionMonitor(scene::SceneCell& scene, int every, double horizon) : scene_(&scene) {
+CollisionMonitor::CollisionMonitor(scene::SceneCell& scene, int every, double horizon, double contact_tolerance)
+    : scene_(&scene) {
   if (every < 1) throw InvalidArgument("collision check: a sample every " + std::to_string(every) + " cycles");
   std::vector<const Robot*> robots;
   for (const auto& r : scene.robots()) robots.push_back(r.get());
-  world_ = std::make_unique<CollisionWorld>(scene.world(), std::move(robots));
+  CollisionOptions options;
+  options.contact_tolerance = contact_tolerance;
+  world_ = std::make_unique<CollisionWorld>(scene.world(), std::move(robots), options);
   std::vector<const Gripper*> grippers;
   for (const auto& g : scene.grippers()) grippers.push_back(g.get());
   world_->track_grippers(std::move(grippers));
@@ -23,6 +26,7 @@ CollisionMonitor::CollisionMonitor(scene::SceneCell& scene, int every, double ho
   world_->set_obstacles(std::move(obstacles));
   report_.every = every;
   report_.horizon_m = horizon;
+  report_.contact_tolerance_m = contact_tolerance;
 }
 
 CollisionMonitor::~CollisionMonitor() { stop(); }

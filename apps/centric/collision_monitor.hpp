@@ -22,9 +22,18 @@ struct CollisionRecord {
   int samples = 0;
 };
 
+/// [m] The penetration the check counts as contact under physics. MuJoCo's contacts are soft
+/// (solref 0.004 s in the physics model): a piece pressed onto another by the arm that sets it
+/// down, or resting under a load, sinks into it, and the world model takes the pieces' and the
+/// arm's poses from physics. Measured: 0.12 mm for a 9.5 kg box set on a 0.6 kg one
+/// (tests/app, CentricRun.AHeavyBoxSetOnASmallOneUnderPhysicsIsContactNotCollision); the check
+/// keeps a margin of about eight times that. A body driven into another goes deeper at once.
+inline constexpr double kPhysicsContactTolerance = 1e-3;
+
 struct CollisionReport {
   int every = 0;                 // cycles between samples
   double horizon_m = 0;          // clearances are measured up to this distance
+  double contact_tolerance_m = 0;  // penetration up to about this is contact, not collision
   /// The robots' smallest clearance seen (CollisionWorld::min_clearance: a link to anything,
   /// a tool or held piece to an obstacle or another robot; negative: penetration); NaN if no
   /// such pair ever came within the horizon.
@@ -36,8 +45,10 @@ struct CollisionReport {
 
 class CollisionMonitor {
  public:
-  /// `every` >= 1 control cycles between samples; clearances measured up to `horizon` [m].
-  CollisionMonitor(scene::SceneCell& scene, int every = 10, double horizon = 0.2);
+  /// `every` >= 1 control cycles between samples; clearances measured up to `horizon` [m];
+  /// bodies penetrating by up to about `contact_tolerance` [m] touch (CollisionOptions).
+  CollisionMonitor(scene::SceneCell& scene, int every = 10, double horizon = 0.2,
+                   double contact_tolerance = CollisionOptions{}.contact_tolerance);
   ~CollisionMonitor();
   CollisionMonitor(const CollisionMonitor&) = delete;
   CollisionMonitor& operator=(const CollisionMonitor&) = delete;

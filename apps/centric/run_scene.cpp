@@ -272,7 +272,9 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
     });
   StepTracker tracker(*scene, task, recorder, progress);
   std::unique_ptr<CollisionMonitor> monitor;
-  if (options.collisions_every > 0) monitor = std::make_unique<CollisionMonitor>(*scene, options.collisions_every);
+  if (options.collisions_every > 0)
+    monitor = std::make_unique<CollisionMonitor>(*scene, options.collisions_every, 0.2,
+                                                 physics ? kPhysicsContactTolerance : CollisionOptions{}.contact_tolerance);
 
   const double t0 = scene->control().now();
   recorder.start();

@@ -96,6 +96,7 @@ nlohmann::json summary_json(const RunReport& r) {
     nlohmann::json check;
     check["every_cycles"] = c.every;
     check["horizon_m"] = c.horizon_m;
+    check["contact_tolerance_m"] = c.contact_tolerance_m;
     nlohmann::json hits = nlohmann::json::array();
     for (const CollisionRecord& h : c.collisions)
       hits.push_back({{"a", h.a}, {"b", h.b}, {"first_s", h.first_s}, {"last_s", h.last_s}, {"deepest_m", h.deepest_m},

@@ -82,13 +82,17 @@ AssumedState in_the_gripper(const PickPiece& p, const Manipulator& m, bool other
   AssumedState s;
   s.absent_objects = p.elsewhere;
   s.held.push_back({p.piece, &m.gripper->object(), p.X_TP});
-  if (others_moved_on) s.absent_robots = p.moving_on;
+  if (others_moved_on) {
+    s.absent_robots = p.moving_on;
+    s.placed = p.set_down;
+  }
   return s;
 }
 
 AssumedState on_its_place(const PickPiece& p) {
   AssumedState s;
   s.absent_objects = p.elsewhere;
+  s.placed = p.set_down;
   s.placed.push_back({p.piece, p.X_WP});
   s.absent_robots = p.moving_on;
   return s;

@@ -39,6 +39,7 @@ struct PickPiece {
   Pose X_TP, X_WP;
   std::vector<const Robot*> moving_on;
   std::vector<const PhysicalObject*> elsewhere;  // pieces left out of every check (a busy robot's own)
+  std::vector<AssumedPlace> set_down;            // from the transfer on: others' pieces at their places
 };
 
 /// How the lines are followed: the robot's Cartesian limits, the issuer's speed fraction (the

@@ -124,7 +124,7 @@ void PickStrategy::pick(const CommandableObject& object, MotionCommand& command)
   // Best first; one taken since the selection (a parallel pick) gives way to the next.
   const Candidate* chosen = nullptr;
   for (const Candidate& c : selection.ranked) {
-    if (directory_->reserve(c.manipulator, piece)) {
+    if (directory_->reserve(c.manipulator, piece, request.X_W_place)) {
       chosen = &c;
       break;
     }

@@ -40,6 +40,7 @@ void ServiceDirectory::add(Robot& robot, Gripper& gripper) {
   std::lock_guard lock(mutex_);
   manipulators_.push_back(std::move(m));
   reserved_.push_back(nullptr);
+  places_.emplace_back();
 }
 
 Selection ServiceDirectory::select(const PickRequest& request) const {
@@ -231,17 +232,30 @@ struct SiteQuery {
   JointVector q_now;
   Pose back;  // along the grip frame's -z: the approach and the retreat
   Pose up;    // in the world: the lift and above the place
-  // Busy with this piece: it will be elsewhere when the manipulator is free, and so will the
-  // other robots: the checks leave them out.
+  // Busy with this piece: it will be elsewhere when the manipulator is free (at its place, if
+  // the reservation says), and so will the other robots: the checks leave them out.
   const PhysicalObject* busy_with;
+  std::optional<Pose> busy_place;
+  // The pieces other picks have reserved, at the places they go to: where they will be when
+  // this pick carries its piece across.
+  std::vector<AssumedPlace> set_down;
   std::string reasons;
 
   AssumedState as_now() const {
     AssumedState a;
     if (!busy_with) return a;
-    a.absent_objects.push_back(busy_with);
+    if (busy_place)
+      a.placed.push_back({busy_with, *busy_place});
+    else
+      a.absent_objects.push_back(busy_with);
     for (const Manipulator& o : all)
       if (o.robot != m.robot) a.absent_robots.push_back(o.robot);
+    return a;
+  }
+  // From the transfer on: the other picks' pieces set down too.
+  AssumedState later() const {
+    AssumedState a = as_now();
+    a.placed.insert(a.placed.end(), set_down.begin(), set_down.end());
     return a;
   }
 
@@ -254,7 +268,8 @@ struct SiteQuery {
                     frames.lookup(piece.frame(site.frame), piece.base()),
                 request.X_W_place,
                 {},
-                as_now().absent_objects};
+                as_now().absent_objects,
+                later().placed};
     for (const Manipulator& o : all)
       if (o.robot != m.robot && std::find(p.moving_on.begin(), p.moving_on.end(), o.robot) == p.moving_on.end())
         p.moving_on.push_back(o.robot);
@@ -336,7 +351,7 @@ std::optional<IkResult> judge_place(SiteQuery& s, const GripSite& site, const Po
   }
   if (s.request.guard && s.share == 1) {
     const PickPiece taken = s.taken_at(site);
-    AssumedState held = s.as_now(), placed = s.as_now();
+    AssumedState held = s.later(), placed = s.later();
     held.held.push_back({taken.piece, &m.gripper->object(), taken.X_TP});
     placed.placed.push_back({taken.piece, taken.X_WP});
     if (!free_at(*s.request.guard, m,
@@ -416,10 +431,19 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
     return std::nullopt;
   }
   const PhysicalObject* busy_with = nullptr;
+  std::optional<Pose> busy_place;
+  std::vector<AssumedPlace> set_down;
   {
     std::lock_guard lock(mutex_);
-    for (std::size_t i = 0; i < manipulators_.size(); ++i)
-      if (manipulators_[i].robot == m.robot && reserved_[i]) busy_with = reserved_[i];
+    for (std::size_t i = 0; i < manipulators_.size(); ++i) {
+      if (!reserved_[i]) continue;
+      if (manipulators_[i].robot == m.robot) {
+        busy_with = reserved_[i];
+        busy_place = places_[i];
+      } else if (places_[i]) {
+        set_down.push_back({reserved_[i], *places_[i]});
+      }
+    }
   }
   if (!busy_with && m.gripper->holding()) {
     why->reason = internal::cat(m.gripper->name(), " holds ", m.gripper->held()->name());
@@ -442,6 +466,8 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
                   Pose::from_translation(0, 0, -request.approach),
                   Pose::from_translation(0, 0, request.lift),
                   busy_with,
+                  busy_place,
+                  std::move(set_down),
                   {}};
   for (const GripSite* site : task_detail::grip_order(piece, frames, request.X_W_place, X_WB.translation())) {
     if (site->frame == taken || (!only.empty() && site->frame != only)) continue;
@@ -458,7 +484,8 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
   return std::nullopt;
 }
 
-bool ServiceDirectory::reserve(const Manipulator& manipulator, const PhysicalObject& object) {
+bool ServiceDirectory::reserve(const Manipulator& manipulator, const PhysicalObject& object,
+                               std::optional<Pose> X_W_place) {
   std::lock_guard lock(mutex_);
   std::size_t mine = manipulators_.size();
   for (std::size_t i = 0; i < manipulators_.size(); ++i) {
@@ -469,6 +496,7 @@ bool ServiceDirectory::reserve(const Manipulator& manipulator, const PhysicalObj
   if (mine == manipulators_.size())
     throw InvalidArgument(internal::cat("service directory: '", manipulator.name(), "' is not registered"));
   reserved_[mine] = &object;
+  places_[mine] = X_W_place;
   return true;
 }
 
@@ -495,8 +523,10 @@ void ServiceDirectory::release(const Manipulator& manipulator, bool wake) {
   {
     std::lock_guard lock(mutex_);
     for (std::size_t i = 0; i < manipulators_.size(); ++i)
-      if (manipulators_[i].robot == manipulator.robot && manipulators_[i].gripper == manipulator.gripper)
+      if (manipulators_[i].robot == manipulator.robot && manipulators_[i].gripper == manipulator.gripper) {
         reserved_[i] = nullptr;
+        places_[i].reset();
+      }
     if (wake) {
       ++releases_;
       waiters.swap(waiters_);

@@ -290,6 +290,50 @@ TEST(CentricRun, TheCollisionCheckFindsAPlateInTheWayAndPassesTheShippedScene) {
   EXPECT_LT(s.at("min_clearance_m").get<double>(), 0.0);
 }
 
+// A heavy box set on a small light one under physics: MuJoCo's soft contact lets it sink about
+// 0.1 mm into the small one while the arm still holds it; that is contact, not a collision,
+// and the pick succeeds with the collision check on every cycle.
+TEST(CentricRun, AHeavyBoxSetOnASmallOneUnderPhysicsIsContactNotCollision) {
+  const fs::path dir = fresh_dir("heavy_on_small");
+  fs::create_directories(dir);
+  std::ofstream(dir / "heavy.yaml") << R"(
+scene: heavy-on-small
+collisions: {policy: plan}
+robots:
+  - name: r1
+    model: ur10e
+    joints: [0.0, -1.9, 1.9, -1.5707963267948966, -1.5707963267948966, 0.0]
+grippers:
+  - {name: r1_cup, kind: vacuum, mount: r1, tcp: {xyz: [0, 0, 0.12]}, mass: 0.8, size: [0.1, 0.1, 0.12], max_payload: 12, grip_force: 300}
+workpieces:
+  - {name: big, size: [0.36, 0.32, 0.3], mass: 9.5, pose: {xyz: [0.75, -0.3, 0.15]}}
+  - {name: small, size: [0.14, 0.14, 0.14], mass: 0.6, pose: {xyz: [0.7, 0.35, 0.07], rpy: [0, 0, 0.4]}}
+task:
+  - move: {frame: big/bottom, onto: small/top}
+)";
+  RunOptions options;
+  options.scene = (dir / "heavy.yaml").string();
+  options.out = (dir / "out").string();
+  options.quiet = true;
+  options.physics = true;
+  options.collisions_every = 1;
+  std::ostringstream progress, errors;
+  ASSERT_EQ(run_scene(options, progress, errors), exit_ok) << errors.str();
+  std::ifstream in(dir / "out" / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  const nlohmann::json& check = s.at("collision_check");
+  EXPECT_EQ(check.at("collisions").size(), 0u) << check.dump();
+  EXPECT_EQ(check.at("contact_tolerance_m").get<double>(), 1e-3);
+  EXPECT_EQ(s.at("physics").at("failures").size(), 0u);
+  EXPECT_LE(s.at("physics").at("final_pose_error_m").at("big").get<double>(), 5e-3);
+  EXPECT_LE(s.at("physics").at("final_pose_error_m").at("small").get<double>(), 5e-3);
+  // Sitting on the small box's top, within physics' sink.
+  const Pose big = pose_of(s.at("final_poses").at("big"));
+  const Pose small = pose_of(s.at("final_poses").at("small"));
+  const double bottom = big.translation().z() - 0.15, top = small.translation().z() + 0.07;
+  EXPECT_NEAR(bottom, top, 1e-3);
+}
+
 TEST(CentricRun, TheTimelineIsShownAndRecordedAndItsObstacleOnlyWhileItIsThere) {
   const fs::path out = fresh_dir("runtime_obstacle");
   RunOptions options;

@@ -43,8 +43,11 @@ class ServiceDirectory {
   TeamSelection select_team(const PickRequest& request) const;
 
   /// Reserves the manipulator for `object`: false if it is reserved already or the object is
-  /// reserved by another manipulator.
-  bool reserve(const Manipulator& manipulator, const PhysicalObject& object);
+  /// reserved by another manipulator. `X_W_place`, if given, is where the object's base is to be
+  /// put: the selections made meanwhile check the later motions of their picks (the transfer,
+  /// the place, the retreat) with the object there.
+  bool reserve(const Manipulator& manipulator, const PhysicalObject& object,
+               std::optional<Pose> X_W_place = std::nullopt);
   /// Reserves all of them for `object` at once (load sharing), or none: false if any is busy or
   /// the object is reserved already.
   bool reserve_team(const std::vector<Manipulator>& team, const PhysicalObject& object);
@@ -77,6 +80,7 @@ class ServiceDirectory {
   std::vector<Manipulator> manipulators_;
   mutable std::mutex mutex_;
   std::vector<const PhysicalObject*> reserved_;  // per manipulator, null if free
+  std::vector<std::optional<Pose>> places_;      // per manipulator: where its reserved object goes
   std::uint64_t releases_ = 0;
   int next_waiter_ = 0;
   std::vector<std::pair<int, std::function<void()>>> waiters_;
