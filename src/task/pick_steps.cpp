@@ -26,7 +26,7 @@ CommandableObject moved_point(Cell& cell, const MotionCommand& motion, const Phy
 }  // namespace
 
 std::shared_ptr<Sequence> make_pick_steps(Cell& cell, const MotionCommand& motion, const PhysicalObject& piece,
-                                          const Candidate& chosen, const PickOptions& options) {
+                                          const Candidate& chosen) {
   const Manipulator& m = chosen.manipulator;
   const std::string& site = chosen.site;
   const FrameGraph& frames = cell.world().frames();
@@ -35,8 +35,9 @@ std::shared_ptr<Sequence> make_pick_steps(Cell& cell, const MotionCommand& motio
   const CommandableObject grip_frame = cell.object(piece).frame(site);
   const CommandableObject world(cell, frames.world(), false);
   const CommandableObject point = moved_point(cell, motion, piece);
-  const Pose back_off = Pose::from_translation(0, 0, -options.approach);
-  const Pose up = Pose::from_translation(0, 0, options.lift);
+  // The lengths the selection judged the pick with (options' or shorter ones).
+  const Pose back_off = Pose::from_translation(0, 0, -chosen.approach);
+  const Pose up = Pose::from_translation(0, 0, chosen.lift);
   std::string site_name = site;  // as the piece's grip sites name it: "grip_top"
   if (site_name.starts_with(piece.name() + "/")) site_name.erase(0, piece.name().size() + 1);
 

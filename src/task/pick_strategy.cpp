@@ -138,7 +138,7 @@ void PickStrategy::pick(const CommandableObject& object, MotionCommand& command)
 
   std::shared_ptr<Sequence> steps;
   try {
-    steps = make_pick_steps(cell, *motion, piece, *chosen, options);
+    steps = make_pick_steps(cell, *motion, piece, *chosen);
   } catch (...) {
     directory_->release(m);
     throw;

@@ -414,6 +414,26 @@ std::optional<Candidate> judge_site(SiteQuery& s, const GripSite& site) {
   return c;
 }
 
+// The site with the approach and lift asked for, else with shorter ones (halved, for a piece
+// carried alone): the pick's own stand-off motions must not rule out a site another length
+// makes work (every variant is checked whole, as the first).
+std::optional<Candidate> judge_site_shortened(SiteQuery& s, const GripSite& site) {
+  const double approach = s.request.approach, lift = s.request.lift;
+  const std::pair<double, double> variants[] = {
+      {approach, lift}, {0.5 * approach, lift}, {approach, 0.5 * lift}, {0.5 * approach, 0.5 * lift}};
+  for (const auto& [a, l] : variants) {
+    s.back = Pose::from_translation(0, 0, -a);
+    s.up = Pose::from_translation(0, 0, l);
+    if (auto c = judge_site(s, site)) {
+      c->approach = a;
+      c->lift = l;
+      return c;
+    }
+    if (s.share > 1) break;  // a shared piece's steps take the asked-for lengths
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const PickRequest& request, Rejection* why,
@@ -471,7 +491,7 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
                   {}};
   for (const GripSite* site : task_detail::grip_order(piece, frames, request.X_W_place, X_WB.translation())) {
     if (site->frame == taken || (!only.empty() && site->frame != only)) continue;
-    auto c = judge_site(query, *site);
+    auto c = judge_site_shortened(query, *site);
     if (!c) continue;
     if (!busy_with) return c;
     why->reason = internal::cat("busy with ", busy_with->name());

@@ -3,8 +3,9 @@
 // of bench/picks (seed 24) that failed half-way, after the robot had moved, while the pick was
 // checked with the piece where it stood: cell 95 (the transfer's goal put the held box into the
 // arm's upper link), cell 219 (the retreat ran the arm into the box it had just set down) now
-// finish; cell 181 (the line down onto the place is blocked by the arm's upper link at every
-// site that reaches it, and no detour gets in) is refused before anything moves.
+// finish; cell 181 (with the approach and lift asked for, the line down onto the place is
+// blocked by the arm's upper link at every site that reaches it, and no detour gets in) was
+// refused, and now finishes with a shorter approach and lift, checked whole as well.
 #include "centric/command/cell.hpp"
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_parser.hpp"
@@ -93,23 +94,9 @@ task:
   - move: {frame: box1/bottom, onto: box2/top}
 )";
 
-TEST(WholePick, APlaceLineBlockedWithNoDetourIsRefusedBeforeAnythingMoves) {
+TEST(WholePick, APlaceLineBlockedAtTheLiftAskedForFinishesWithAShorterOne) {
   SceneCell scene(parse_scene(kBlockedPlaceLine, "cell181.yaml"));
-  const Robot& robot = *scene.robots().front();
-  const JointVector q0 = robot.joint_positions();
-  const Pose box1 = scene.world().pose(scene.world().object("box1"));
-  Task task = scene.make_task();
-  task.root->execute();
-  task.root->wait();
-  scene.control().wait_idle();
-  ASSERT_EQ(task.root->status(), CommandStatus::failed);
-  const std::string& why = task.root->reason();
-  EXPECT_THAT(why, ::testing::HasSubstr("no manipulator can carry box1"));
-  EXPECT_THAT(why, ::testing::HasSubstr("the line down onto the place of box1 at grip_ny: blocked, and no detour"));
-  EXPECT_THAT(why, ::testing::HasSubstr("r1/link2 and box2"));
-  EXPECT_EQ((robot.joint_positions() - q0).norm(), 0.0);
-  EXPECT_EQ(translation_distance(scene.world().pose(scene.world().object("box1")), box1), 0.0);
-  EXPECT_EQ(scene.control().now(), 0.0);
+  test::run_and_expect_stacked(scene, {{"box2/top", "box1/bottom"}});
 }
 
 }  // namespace

@@ -46,6 +46,10 @@ struct Candidate {
   JointVector q_approach;  // TCP at the approach to it (the arm configuration of q_pick)
   JointVector q_place;     // TCP on the grip frame at the place pose
   double estimated_s = 0;  // PTP durations start -> pick -> place [s], the ranking key
+  /// The approach (and retreat) distance and the lift the pick was judged with [m]: the ones
+  /// asked for, or shorter ones where those are out of reach or blocked.
+  double approach = 0.1;
+  double lift = 0.1;
 };
 
 /// Manipulators that carry one piece together (load sharing), each at its own grip site.
