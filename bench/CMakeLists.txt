@@ -78,3 +78,10 @@ set_target_properties(physics PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BIN
 add_executable(picks picks.cpp picks_cells.cpp)
 target_link_libraries(picks PRIVATE centric_app centric_warnings)
 set_target_properties(picks PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")
+
+# `scaling`: generated cells of 10 to 80 boxes carried by one UR10e (or two) through `centric run`'s
+# run_scene with the default outputs, each in a fresh process: wall time, peak RSS and output size
+# per box count (see the file's header); `--summary` prints one JSON object.
+add_executable(scaling scaling.cpp)
+target_link_libraries(scaling PRIVATE centric_app centric_warnings)
+set_target_properties(scaling PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")
