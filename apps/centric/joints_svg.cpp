@@ -292,8 +292,9 @@ void append_robot(std::string& svg, const Recording& recording, const RobotTrack
 }
 
 std::string subtitle(const Recording& recording) {
-  std::string text = std::to_string(recording.t.size());
-  text += recording.t.size() == 1 ? " sample" : " samples";
+  const std::size_t taken = recording.samples_taken > 0 ? recording.samples_taken : recording.t.size();
+  std::string text = std::to_string(taken);
+  text += taken == 1 ? " sample" : " samples";
   if (!recording.t.empty()) {
     text += " from ";
     append_general(text, recording.t.front(), 6);

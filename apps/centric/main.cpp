@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--realtime", run.realtime, "pace the control at wall time instead of as fast as possible");
   run_cmd->add_option("--rate", run.rate, "control rate [Hz] (default: the scene's, 1000)");
   run_cmd->add_flag("--quiet", run.quiet, "no progress output");
-  run_cmd->add_option("--trace-every", run.trace_every, "trace.csv: a row every N control cycles (default 1)")
+  run_cmd->add_option("--trace-every", run.trace_every, "trace.csv: a row every N control cycles (default: every 5 ms of control time)")
       ->check(CLI::PositiveNumber);
   // Bounded, so that the decimation of the replay's samples stays a countable number.
   run_cmd->add_option("--replay-hz", run.replay_hz, "replay.html: samples per second, 0.1 to 1000 (default 50)")

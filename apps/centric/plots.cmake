@@ -5,4 +5,6 @@ target_sources(centric_app PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/svg_axes.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/plot_decimation.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/trace_csv.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/trace_reader.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/joint_envelope.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/joints_svg.cpp)

@@ -2,7 +2,10 @@
 
 #include "centric/world/mesh_cache.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <memory>
 
 namespace centric::app {
@@ -105,12 +108,33 @@ bool exceeds(double value, double limit) { return std::abs(value) > limit * (1 +
 
 }  // namespace
 
-Recorder::Recorder(scene::SceneCell& scene, int every)
-    : scene_(&scene), every_(every < 1 ? 1 : every), states_(scene.robots().size()) {
+namespace {
+
+constexpr std::uint32_t kNone = 0xffffffffu;
+// A body's replay record: sample index (4 bytes), present (1), pose (7 doubles).
+constexpr std::size_t kBodyRecord = 4 + 1 + sizeof(PoseSample);
+// A sample time's record: t (a double), the running step (4 bytes).
+constexpr std::size_t kTimeRecord = sizeof(double) + 4;
+
+// q, qd, qdd of every joint of every robot: the series of joints.svg's envelope.
+std::size_t joint_series(const scene::SceneCell& scene) {
+  std::size_t n = 0;
+  for (const auto& robot : scene.robots()) n += 3 * robot->model().joints.size();
+  return n;
+}
+
+}  // namespace
+
+Recorder::Recorder(scene::SceneCell& scene, int trace_every, int replay_every)
+    : scene_(&scene),
+      trace_every_(std::max(1, trace_every)),
+      replay_every_(trace_every_ * std::max(1, replay_every / trace_every_)),
+      envelope_(joint_series(scene)),
+      states_(scene.robots().size()) {
   World& world = scene.world();
   recording_.scene = scene.description().name;
   recording_.cycle = scene.control().cycle();
-  recording_.decimation = every_;
+  recording_.decimation = replay_every_;
   const auto add_body = [&](FrameId f, std::string kind, std::vector<ShapeSample> shapes, bool fixed) {
     BodyTrack b;
     b.name = world.frames().name(f);
@@ -160,6 +184,7 @@ Recorder::Recorder(scene::SceneCell& scene, int every)
     BodyTrack b;
     b.name = e.name;
     b.kind = "obstacle";
+    b.comes_and_goes = true;
     b.shapes = shapes_of(e.obstacle.shapes, recording_.meshes);
     const scene::Placement& at = e.obstacle.pose;
     const bool on_world = at.parent.empty() || at.parent == "world";
@@ -169,15 +194,90 @@ Recorder::Recorder(scene::SceneCell& scene, int every)
     body_frames_.push_back(FrameId{});
     workpieces_.push_back(nullptr);
   }
+  poses_.resize(recording_.bodies.size());
+  present_.assign(recording_.bodies.size(), 1);
+  for (const RobotTrack& track : recording_.robots) {
+    joint_offset_.push_back(joint_offset_.empty() ? 0 : joint_offset_.back() + joint_count_.back());
+    joint_count_.push_back(3 * track.joints.size());
+  }
+  kept_.resize(recording_.bodies.size());
+  kept_at_.assign(recording_.bodies.size(), kNone);
+  for (const auto& [b, name] : passing_) kept_[b] = recording_.bodies[b].poses.front();
+  // Tracks: the times, each joint of each robot, each body.
+  first_body_track_ = 1 + (joint_offset_.empty() ? 0 : (joint_offset_.back() + joint_count_.back()) / 3);
+  spill_ = std::make_unique<SampleSpill>(first_body_track_ + recording_.bodies.size());
+  tracks_ = std::make_unique<Tracks>(*this);
 }
 
+// The replay's tracks read back from the spill, one at a time.
+class Recorder::Tracks : public ReplayTracks {
+ public:
+  explicit Tracks(const Recorder& r) : r_(r) {}
+
+  std::vector<double> times() const override {
+    std::vector<double> t;
+    const std::vector<char> bytes = r_.spill_->read(0);
+    for (std::size_t at = 0; at + kTimeRecord <= bytes.size(); at += kTimeRecord) {
+      double v = 0;
+      std::memcpy(&v, bytes.data() + at, sizeof v);
+      t.push_back(v);
+    }
+    return t;
+  }
+  std::vector<int> command_at() const override {
+    std::vector<int> steps;
+    const std::vector<char> bytes = r_.spill_->read(0);
+    for (std::size_t at = 0; at + kTimeRecord <= bytes.size(); at += kTimeRecord) {
+      std::int32_t v = 0;
+      std::memcpy(&v, bytes.data() + at + sizeof(double), sizeof v);
+      steps.push_back(v);
+    }
+    return steps;
+  }
+  JointTrack joint(std::size_t r, std::size_t j) const override {
+    JointTrack track = r_.recording_.robots[r].joints[j];
+    const std::vector<char> bytes = r_.spill_->read(1 + r_.joint_offset_[r] / 3 + j);
+    for (std::size_t at = 0; at + 3 * sizeof(double) <= bytes.size(); at += 3 * sizeof(double)) {
+      double v[3];
+      std::memcpy(v, bytes.data() + at, sizeof v);
+      track.q.push_back(v[0]);
+      track.qd.push_back(v[1]);
+      track.qdd.push_back(v[2]);
+    }
+    return track;
+  }
+  BodyTrack body(std::size_t b) const override {
+    BodyTrack body = r_.recording_.bodies[b];
+    if (body.fixed) return body;
+    const bool passing = !r_.body_frames_[b].valid();
+    body.poses.clear();
+    const std::vector<char> bytes = r_.spill_->read(r_.first_body_track_ + b);
+    for (std::size_t at = 0; at + kBodyRecord <= bytes.size(); at += kBodyRecord) {
+      std::uint32_t i = 0;
+      PoseSample pose{};
+      std::memcpy(&i, bytes.data() + at, 4);
+      std::memcpy(pose.data(), bytes.data() + at + 5, sizeof pose);
+      body.poses.push_back(pose);
+      if (passing) body.present.push_back(bytes[at + 4]);
+      else body.at.push_back(i);
+    }
+    return body;
+  }
+
+ private:
+  const Recorder& r_;
+};
+
+const ReplayTracks& Recorder::replay_tracks() const { return *tracks_; }
+
 Recorder::~Recorder() {
+  tracks_.reset();
   if (observer_ >= 0) scene_->control().remove_cycle_observer(observer_);
 }
 
 void Recorder::start() {
   read_states();
-  sample(scene_->control().now());
+  sample(scene_->control().now(), true, true);
   observer_ = scene_->control().on_cycle([this](double t) { on_cycle(t); });
 }
 
@@ -185,56 +285,110 @@ void Recorder::stop() {
   if (observer_ < 0) return;
   scene_->control().remove_cycle_observer(observer_);
   observer_ = -1;
-  // The last state, unless the last cycle was sampled already.
+  // The last state, in the trace and the replay, unless the last cycle was sampled already.
   const double t = scene_->control().now();
-  if (recording_.t.empty() || recording_.t.back() < t) {
+  const bool traced = last_sample_t_ >= t;
+  const bool replayed = replay_samples_ > 0 && last_replay_t_ >= t;
+  if (!traced || !replayed) {
     read_states();
-    sample(t);
+    sample(t, !traced, !replayed);
   }
+  if (trace_out_) trace_out_->flush();
 }
 
 void Recorder::read_states() {
-  for (std::size_t r = 0; r < scene_->robots().size(); ++r) states_[r] = scene_->control().state(*scene_->robots()[r]);
+  joint_values_.clear();
+  for (std::size_t r = 0; r < scene_->robots().size(); ++r) {
+    RobotState& s = states_[r];
+    s = scene_->control().state(*scene_->robots()[r]);
+    for (Eigen::Index j = 0; j < s.q.size(); ++j) {
+      joint_values_.push_back(s.q[j]);
+      joint_values_.push_back(s.qd.size() > j ? s.qd[j] : 0.0);
+      joint_values_.push_back(s.qdd.size() > j ? s.qdd[j] : 0.0);
+    }
+  }
 }
 
 void Recorder::on_cycle(double t) {
-  read_states();  // once per cycle, for the limit check and the sample
+  read_states();  // once per cycle, for the limit check, the envelope and the samples
   check_limits(t);
-  if (++cycles_ % every_ == 0) sample(t);
+  envelope_.add(t, joint_values_);
+  ++cycles_;
+  const bool trace = cycles_ % trace_every_ == 0, replay = cycles_ % replay_every_ == 0;
+  if (trace || replay) sample(t, trace, replay);
 }
 
-void Recorder::sample(double t) {
-  recording_.t.push_back(t);
-  recording_.command_at.push_back(step_.load());
-  for (std::size_t r = 0; r < scene_->robots().size(); ++r) {
-    const RobotState& s = states_[r];
-    auto& joints = recording_.robots[r].joints;
-    for (std::size_t j = 0; j < joints.size(); ++j) {
-      const auto i = static_cast<Eigen::Index>(j);
-      joints[j].q.push_back(s.q[i]);
-      joints[j].qd.push_back(s.qd.size() > i ? s.qd[i] : 0.0);
-      joints[j].qdd.push_back(s.qdd.size() > i ? s.qdd[i] : 0.0);
-    }
-  }
+// The replay's sample first: it keeps the fixed bodies' poses, which the trace's header lists.
+void Recorder::sample(double t, bool trace, bool replay) {
+  if (envelope_.added() == 0) envelope_.add(t, joint_values_);  // the state before the run
+  read_poses();
+  if (replay) keep_replay_sample(t);
+  if (trace) write_trace_row(t);
+}
+
+// Every body's pose now (a fixed one's once), and whether a timeline body is in the cell.
+void Recorder::read_poses() {
   const FrameGraph& frames = scene_->world().frames();
+  for (std::size_t b = 0; b < body_frames_.size(); ++b) {
+    const BodyTrack& body = recording_.bodies[b];
+    if (!body_frames_[b].valid() || (body.fixed && !body.poses.empty())) continue;
+    std::optional<Pose> X;
+    if (pose_source_ && workpieces_[b] != nullptr) X = pose_source_(*workpieces_[b]);
+    poses_[b] = sample_of(X ? *X : frames.world_pose(body_frames_[b]));
+  }
+  for (const auto& [b, name] : passing_) {
+    const PhysicalObject* object = scene_->world().find_object(name);
+    present_[b] = object != nullptr;
+    // Before it first appears the pose the timeline puts it at, after it went the last it had.
+    poses_[b] = object ? sample_of(frames.world_pose(object->base())) : kept_[b];
+  }
+}
+
+// The replay keeps a body's pose where it moved: at a sample where it differs from the last one
+// kept, with the sample before it too when the body rested until then (so that the viewer
+// moves it from there rather than jumping).
+void Recorder::keep_replay_sample(double t) {
+  const std::uint32_t i = replay_samples_++;
+  last_replay_t_ = t;
+  const std::int32_t step = step_.load();
+  spill_->append(0, &t, sizeof t);
+  spill_->append(0, &step, sizeof step);
+  for (std::size_t k = 0; 3 * k < joint_values_.size(); ++k)
+    spill_->append(1 + k, joint_values_.data() + 3 * k, 3 * sizeof(double));
+  const std::size_t first_body = first_body_track_;
+  const auto keep = [&](std::size_t b, std::uint32_t at, const PoseSample& pose) {
+    char record[kBodyRecord];
+    const char there = present_[b];
+    std::memcpy(record, &at, 4);
+    std::memcpy(record + 4, &there, 1);
+    std::memcpy(record + 5, pose.data(), sizeof pose);
+    spill_->append(first_body + b, record, sizeof record);
+    kept_[b] = pose;
+    kept_at_[b] = at;
+  };
   for (std::size_t b = 0; b < body_frames_.size(); ++b) {
     BodyTrack& body = recording_.bodies[b];
     if (!body_frames_[b].valid()) continue;
-    if (body.fixed && !body.poses.empty()) continue;
-    std::optional<Pose> X;
-    if (pose_source_ && workpieces_[b] != nullptr) X = pose_source_(*workpieces_[b]);
-    body.poses.push_back(sample_of(X ? *X : frames.world_pose(body_frames_[b])));
+    if (body.fixed) {
+      if (body.poses.empty()) body.poses.push_back(poses_[b]);
+      continue;
+    }
+    if (kept_at_[b] != kNone && kept_[b] == poses_[b]) continue;
+    if (kept_at_[b] != kNone && kept_at_[b] + 1 < i) keep(b, i - 1, kept_[b]);
+    keep(b, i, poses_[b]);
   }
-  for (const auto& [b, name] : passing_) {
-    BodyTrack& body = recording_.bodies[b];
-    const PhysicalObject* object = scene_->world().find_object(name);
-    const bool there = object != nullptr;
-    // Before it first appears the pose the timeline puts it at (the track's first entry).
-    const PoseSample last = body.poses.back();
-    if (body.present.empty()) body.poses.clear();
-    body.poses.push_back(there ? sample_of(frames.world_pose(object->base())) : last);
-    body.present.push_back(there ? 1 : 0);
-  }
+  for (const auto& entry : passing_) keep(entry.first, i, poses_[entry.first]);
+}
+
+void Recorder::write_trace_row(double t) {
+  last_sample_t_ = t;
+  if (!trace_out_) return;
+  if (!trace_) trace_ = std::make_unique<TraceCsvWriter>(recording_, trace_every_, *trace_out_);
+  std::vector<double>& q = trace_joints_;
+  q.clear();
+  for (const RobotState& s : states_)
+    for (Eigen::Index j = 0; j < s.q.size(); ++j) q.push_back(s.q[j]);
+  trace_->row(t, q, poses_, present_);
 }
 
 void Recorder::check_limits(double t) {
@@ -255,35 +409,6 @@ void Recorder::check_limits(double t) {
         report("acceleration", s.qdd[i], l.acceleration);
     }
   }
-}
-
-Recording decimate(const Recording& in, int factor) {
-  if (factor <= 1 || in.t.size() < 2) return in;
-  const auto f = static_cast<std::size_t>(factor);
-  std::vector<std::size_t> keep;
-  for (std::size_t i = 0; i < in.t.size(); i += f) keep.push_back(i);
-  if (keep.back() != in.t.size() - 1) keep.push_back(in.t.size() - 1);
-  const auto pick = [&](const auto& v) {
-    std::decay_t<decltype(v)> out;
-    out.reserve(keep.size());
-    for (std::size_t i : keep) out.push_back(v[i]);
-    return out;
-  };
-  Recording out = in;
-  out.decimation = in.decimation * factor;
-  out.t = pick(in.t);
-  out.command_at = pick(in.command_at);
-  for (auto& r : out.robots)
-    for (auto& j : r.joints) {
-      j.q = pick(j.q);
-      j.qd = pick(j.qd);
-      j.qdd = pick(j.qdd);
-    }
-  for (auto& b : out.bodies) {
-    if (!b.fixed) b.poses = pick(b.poses);
-    if (!b.present.empty()) b.present = pick(b.present);
-  }
-  return out;
 }
 
 }  // namespace centric::app

@@ -1,16 +1,25 @@
-// Recorder: samples a running scene into a Recording. Every control cycle it checks every
-// robot's joint state against its limits (counting violations); every `every` cycles it stores
-// the joint states and the world pose of every moving body. Bodies: each robot's chain (base,
-// links, flange), grippers, workpieces, fixtures, obstacles and scene frames with their shapes.
+// Recorder: samples a running scene for its outputs, in memory bounded by the cell rather than
+// by the run's length. Every control cycle it checks every robot's joint state against its
+// limits (counting violations) and adds it to joints.svg's envelope; every `trace_every` cycles
+// it writes a trace.csv row (to a stream given before the start: the joints, and the bodies that
+// moved); every `replay_every` cycles it keeps a replay sample: the joint states, and the pose
+// of each body that moved since the sample before. Bodies: each robot's chain (base, links,
+// flange), grippers, workpieces, fixtures, obstacles and scene frames with their shapes.
 // Workpieces' poses come from the world model, or from a pose source (a physics simulation,
 // where the pieces are where it has them).
 #pragma once
 
+#include "centric/joint_envelope.hpp"
 #include "centric/recording.hpp"
+#include "centric/replay_html.hpp"
+#include "centric/sample_spill.hpp"
+#include "centric/trace_csv.hpp"
 #include "centric/scene/scene_cell.hpp"
 
 #include <atomic>
 #include <functional>
+#include <memory>
+#include <ostream>
 #include <optional>
 #include <string>
 
@@ -25,11 +34,15 @@ struct LimitViolation {
 
 class Recorder {
  public:
-  Recorder(scene::SceneCell& scene, int every);
+  /// `replay_every` is rounded to a multiple of `trace_every`, as the replay samples the trace.
+  Recorder(scene::SceneCell& scene, int trace_every, int replay_every);
   ~Recorder();
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
 
+  /// Before start(): trace.csv's rows go to `out` while the run goes on (it must outlive the
+  /// recording); without one no trace is written.
+  void set_trace(std::ostream& out) { trace_out_ = &out; }
   /// Records the state now (before the run starts) and then every cycle of the scene's control.
   void start();
   /// Stops recording (from a thread other than the control's); records the final state.
@@ -47,16 +60,43 @@ class Recorder {
   /// The first violations found (at most 20), for the error report.
   const std::vector<LimitViolation>& violations() const { return violations_; }
 
-  const Recording& recording() const { return recording_; }
+  /// The replay's layout: robots, bodies, shapes, meshes, step texts, fixed bodies' poses; the
+  /// samples are in replay_tracks().
+  const Recording& layout() const { return recording_; }
+  /// The replay's samples (every `replay_every` cycles and the last; bodies where they moved),
+  /// kept out of memory while the run goes on.
+  const ReplayTracks& replay_tracks() const;
+  /// joints.svg's samples: every cycle's joint states, thinned to their extremes.
+  Recording joint_recording() const { return centric::app::joint_recording(recording_, envelope_); }
 
  private:
   void read_states();
   void on_cycle(double t);
-  void sample(double t);
+  void sample(double t, bool trace, bool replay);
+  void read_poses();
+  void keep_replay_sample(double t);
+  class Tracks;
+  void write_trace_row(double t);
   void check_limits(double t);
 
   scene::SceneCell* scene_;
-  int every_;
+  int trace_every_, replay_every_;
+  std::ostream* trace_out_ = nullptr;
+  std::unique_ptr<TraceCsvWriter> trace_;
+  JointEnvelope envelope_;
+  std::unique_ptr<SampleSpill> spill_;  // track 0: times; then every joint; then the bodies
+  std::size_t first_body_track_ = 0;
+  std::unique_ptr<Tracks> tracks_;
+  std::vector<PoseSample> kept_;        // per body: the last pose the replay kept
+  std::vector<std::uint32_t> kept_at_;  // and the sample it was kept at (kNone: none yet)
+  std::uint32_t replay_samples_ = 0;
+  double last_replay_t_ = -1;
+  std::vector<double> joint_values_;  // of the cycle being recorded: q, qd, qdd per joint
+  std::vector<std::size_t> joint_offset_, joint_count_;  // per robot: where its values are in it
+  std::vector<PoseSample> poses_;     // of the sample being recorded, per body
+  std::vector<char> present_;         // the same, 1 where the body is in the cell
+  std::vector<double> trace_joints_;  // a trace row's joint positions
+  double last_sample_t_ = -1;
   long cycles_ = 0;
   int observer_ = -1;
   std::atomic<int> step_{-1};
@@ -69,8 +109,5 @@ class Recorder {
   std::size_t violation_count_ = 0;
   std::vector<LimitViolation> violations_;
 };
-
-/// Every `factor`-th sample of a recording (and the last), e.g. for a replay at 50 Hz.
-Recording decimate(const Recording& recording, int factor);
 
 }  // namespace centric::app

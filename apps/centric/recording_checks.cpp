@@ -43,6 +43,14 @@ void require_joint_samples(const Recording& recording, std::string_view output, 
 
 void require_pose_samples(const Recording& recording, std::string_view output) {
   for (const BodyTrack& body : recording.bodies) {
+    if (!body.fixed && !body.at.empty()) {
+      // Stored where it moved: a pose per entry, the entries ascending from sample 0.
+      bool ordered = body.at.front() == 0 && body.at.back() < recording.t.size();
+      for (std::size_t k = 1; ordered && k < body.at.size(); ++k) ordered = body.at[k - 1] < body.at[k];
+      if (!ordered || body.poses.size() != body.at.size())
+        throw_mismatch(output, "body", body.name, "poses", body.poses.size(), body.at.size());
+      continue;
+    }
     const std::size_t want = body.fixed ? 1 : recording.t.size();
     if (body.poses.size() != want)
       throw_mismatch(output, body.fixed ? "fixed body" : "body", body.name, "poses", body.poses.size(), want);

@@ -6,6 +6,7 @@ target_sources(centric_app PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/output_file.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/progress.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/recorder.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sample_spill.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/run_scene.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sim_time_limit.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/step_tracker.cpp

@@ -206,21 +206,30 @@ void explain_early_end(RunReport& report, const EarlyEnd& early, const RunOption
   }
 }
 
-// trace.csv, joints.svg, replay.html (and physics.xml), then summary.json: a folder with a
+// An older run's summary.json, which would say that the folder holds a complete run.
+void remove_summary(const std::string& out_dir) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(out_dir + "/summary.json", ec))
+    std::filesystem::remove(out_dir + "/summary.json", ec);
+}
+
+// Cycles between the replay's samples: `replay_hz` of control time, a multiple of the trace's.
+int replay_every(const RunOptions& options, double cycle) {
+  const int trace_every = trace_every_cycles(options, cycle);
+  const double sample_period = cycle * trace_every;
+  return trace_every * std::max(1, static_cast<int>(std::lround(1.0 / (options.replay_hz * sample_period))));
+}
+
+// trace.csv (written during the run), joints.svg, replay.html (and physics.xml), then summary.json: a folder with a
 // summary.json has every output of its run (an older run's summary is removed first). exit_io
 // if one cannot be written.
-int write_outputs(const RunReport& report, const Recorder& recorder, const PhysicsControl* physics,
-                  const std::string& out_dir, const RunOptions& options, std::ostream& err) {
+int write_outputs(const RunReport& report, const Recorder& recorder, StreamedOutputFile& trace,
+                  const PhysicsControl* physics, const std::string& out_dir, std::ostream& err) {
   try {
-    const Recording& recording = recorder.recording();
-    std::error_code ec;
-    if (std::filesystem::is_regular_file(out_dir + "/summary.json", ec))
-      std::filesystem::remove(out_dir + "/summary.json", ec);
-    write_trace_csv(recording, out_dir + "/trace.csv");
-    write_joints_svg(recording, out_dir + "/joints.svg");
-    const double sample_period = recording.cycle * recording.decimation;
-    const int factor = std::max(1, static_cast<int>(std::lround(1.0 / (options.replay_hz * sample_period))));
-    write_replay_html(decimate(recording, factor), out_dir + "/replay.html");
+    remove_summary(out_dir);
+    trace.finish();
+    write_joints_svg(recorder.joint_recording(), out_dir + "/joints.svg");
+    write_replay_html(recorder.layout(), recorder.replay_tracks(), out_dir + "/replay.html");
     if (physics) {
       // The MJCF the physics ran on, for MuJoCo's own viewer (`simulate physics.xml`).
       const std::string xml = physics->model_xml();
@@ -235,6 +244,11 @@ int write_outputs(const RunReport& report, const Recorder& recorder, const Physi
 }
 
 }  // namespace
+
+int trace_every_cycles(const RunOptions& options, double cycle) {
+  if (options.trace_every > 0) return options.trace_every;
+  return std::max(1, static_cast<int>(std::lround(kTraceSpacing / cycle)));
+}
 
 int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, RunReport* report_out) {
   const auto wall_start = Clock::now();
@@ -256,7 +270,18 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
   progress.line("scene " + d.name + " (" + d.file + "): " + std::to_string(scene->robots().size()) + " robot(s), " +
                 std::to_string(d.workpieces.size()) + " workpiece(s), " + std::to_string(task.steps.size()) +
                 " step(s), control cycle " + format("%g ms", 1e3 * scene->control().cycle()));
-  Recorder recorder(*scene, options.trace_every);
+  // trace.csv is written while the task runs: an older run's summary must not vouch for it.
+  remove_summary(out_dir);
+  std::optional<StreamedOutputFile> trace;
+  try {
+    trace.emplace(out_dir + "/trace.csv", "trace.csv");
+  } catch (const Error& e) {
+    err << "centric: " << e.what() << '\n';
+    return exit_io;
+  }
+  const double cycle = scene->control().cycle();
+  Recorder recorder(*scene, trace_every_cycles(options, cycle), replay_every(options, cycle));
+  recorder.set_trace(trace->stream());
   {
     std::vector<std::string> texts;
     for (const auto& e : task.steps) texts.push_back(e.text);
@@ -286,7 +311,7 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
   explain_early_end(report, early, options);
   report.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   progress.finish();
-  const int code = write_outputs(report, recorder, physics, out_dir, options, err);
+  const int code = write_outputs(report, recorder, *trace, physics, out_dir, err);
   if (!options.quiet) {
     if (report.succeeded)
       out << "succeeded: " << report.steps.size() << " step(s) by "

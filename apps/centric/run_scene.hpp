@@ -14,6 +14,11 @@ namespace centric::app {
 /// A day of control time: the default bound on a run (`--max-sim-time`).
 inline constexpr double kDefaultMaxSimTime = 86400.0;
 
+/// trace.csv's default spacing of rows [s of control time], rounded to whole cycles (every
+/// cycle if it is longer): 200 rows a second keep an hour's trace of a robot and its pieces
+/// within a few hundred MB; `--trace-every 1` writes every cycle.
+inline constexpr double kTraceSpacing = 0.005;
+
 struct RunOptions {
   std::string scene;       // path of the scene file
   std::string out;         // output folder; empty: out/<scene name>
@@ -21,7 +26,7 @@ struct RunOptions {
   double rate = 0;         // control rate [Hz]; 0: the scene's cycle
   bool quiet = false;      // no progress output
   bool terminal = false;   // redraw a status line (stdout is a terminal)
-  int trace_every = 1;     // trace.csv: a row every this many control cycles
+  int trace_every = 0;     // trace.csv: a row every this many control cycles; 0: kTraceSpacing
   double replay_hz = 50;   // replay.html: samples per second of control time
   int collisions_every = 0;  // --collisions: an independent collision check every N cycles (0: off)
   bool physics = false;      // --physics: run on PhysicsControl (MuJoCo) instead of SimControl alone
@@ -35,6 +40,9 @@ struct RunOptions {
 /// Exit codes of `centric run` and `centric check`.
 /// exit_interrupted: by SIGINT or SIGTERM (130 for both, as a shell reports Ctrl-C).
 enum ExitCode { exit_ok = 0, exit_task_failed = 1, exit_bad_scene = 2, exit_io = 3, exit_interrupted = 130 };
+
+/// Cycles between trace.csv's rows: `trace_every`, or kTraceSpacing's worth of cycles for 0.
+int trace_every_cycles(const RunOptions& options, double cycle);
 
 /// Runs the scene; progress goes to `out`, errors to `err`. Returns an ExitCode.
 int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, RunReport* report = nullptr);

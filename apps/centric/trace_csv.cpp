@@ -6,6 +6,7 @@
 #include "centric/recording_checks.hpp"
 
 #include <array>
+#include <vector>
 #include <string_view>
 
 namespace centric::app {
@@ -39,14 +40,14 @@ void append_comment_text(std::string& line, std::string_view text) {
 // have their one pose in the comment line.
 bool has_pose_columns(const BodyTrack& body) { return !body.fixed && body.kind != "link"; }
 
-std::string comment_lines(const Recording& recording) {
+std::string comment_lines(const Recording& recording, int every) {
   std::string text = "# centric trace of scene '";
   append_comment_text(text, recording.scene);
   text += "': every ";
-  text += std::to_string(recording.decimation);
+  text += std::to_string(every);
   text += " control cycle(s) of ";
   append_general(text, recording.cycle, kDigits);
-  text += " s\n# fixed bodies (one pose each, not in the columns; x y z qw qx qy qz):";
+  text += " s\n# fixed bodies (one pose each, not in the rows; x y z qw qx qy qz):";
   bool any_fixed = false;
   for (const BodyTrack& body : recording.bodies) {
     if (!body.fixed) continue;
@@ -59,7 +60,17 @@ std::string comment_lines(const Recording& recording) {
     }
   }
   if (!any_fixed) text += " none";
-  text += '\n';
+  text += "\n# bodies that come and go (the timeline's):";
+  bool any_passing = false;
+  for (const BodyTrack& body : recording.bodies) {
+    if (body.present.empty() && !body.comes_and_goes) continue;
+    text += any_passing ? "; " : " ";
+    any_passing = true;
+    append_comment_text(text, body.name);
+  }
+  if (!any_passing) text += " none";
+  text += "\n# a row per sample: t, every robot's joints, then body,x,y,z,qw,qx,qy,qz,present for each moving "
+          "body whose pose or presence changed since the row before (every one in the first row)\n";
   return text;
 }
 
@@ -74,41 +85,13 @@ std::string header_line(const Recording& recording) {
       append_field(line, column);
     }
   }
-  for (const BodyTrack& body : recording.bodies) {
-    if (!has_pose_columns(body)) continue;
-    for (std::string_view component : kPoseColumns) {
-      line += ',';
-      std::string column = body.name;
-      column += '.';
-      column += component;
-      append_field(line, column);
-    }
-    if (!body.present.empty()) {
-      line += ',';
-      append_field(line, body.name + ".present");
-    }
+  line += ",body";
+  for (std::string_view component : kPoseColumns) {
+    line += ',';
+    line += component;
   }
-  line += '\n';
+  line += ",present\n";
   return line;
-}
-
-void append_row(std::string& line, const Recording& recording, std::size_t sample) {
-  append_general(line, recording.t[sample], kDigits);
-  for (const RobotTrack& robot : recording.robots) {
-    for (const JointTrack& joint : robot.joints) {
-      line += ',';
-      append_general(line, joint.q[sample], kDigits);
-    }
-  }
-  for (const BodyTrack& body : recording.bodies) {
-    if (!has_pose_columns(body)) continue;
-    for (double value : body.poses[sample]) {
-      line += ',';
-      append_general(line, value, kDigits);
-    }
-    if (!body.present.empty()) line += body.present[sample] ? ",1" : ",0";
-  }
-  line += '\n';
 }
 
 void require_samples(const Recording& recording) {
@@ -118,14 +101,63 @@ void require_samples(const Recording& recording) {
 
 }  // namespace
 
+TraceCsvWriter::TraceCsvWriter(const Recording& layout, int every, std::ostream& out) : out_(&out) {
+  for (const BodyTrack& body : layout.bodies) {
+    if (!has_pose_columns(body)) continue;
+    std::string name;
+    append_field(name, body.name);
+    bodies_.push_back({&body - layout.bodies.data(), std::move(name)});
+  }
+  last_.resize(bodies_.size());
+  last_present_.resize(bodies_.size(), 1);
+  out << comment_lines(layout, every) << header_line(layout);
+}
+
+void TraceCsvWriter::row(double t, std::span<const double> joints, std::span<const PoseSample> poses,
+                         std::span<const char> present) {
+  line_.clear();
+  append_general(line_, t, kDigits);
+  for (double q : joints) {
+    line_ += ',';
+    append_general(line_, q, kDigits);
+  }
+  for (std::size_t k = 0; k < bodies_.size(); ++k) {
+    const auto b = static_cast<std::size_t>(bodies_[k].index);
+    const PoseSample& pose = poses[b];
+    const char there = b < present.size() ? present[b] : 1;
+    if (rows_ > 0 && pose == last_[k] && there == last_present_[k]) continue;
+    last_[k] = pose;
+    last_present_[k] = there;
+    line_ += ',';
+    line_ += bodies_[k].name;
+    for (double value : pose) {
+      line_ += ',';
+      append_general(line_, value, kDigits);
+    }
+    line_ += there ? ",1" : ",0";
+  }
+  line_ += '\n';
+  out_->write(line_.data(), static_cast<std::streamsize>(line_.size()));
+  ++rows_;
+}
+
 void write_trace_csv(const Recording& recording, std::ostream& out) {
   require_samples(recording);
-  out << comment_lines(recording) << header_line(recording);
-  std::string line;
+  TraceCsvWriter writer(recording, recording.decimation, out);
+  std::vector<double> joints;
+  std::vector<PoseSample> poses(recording.bodies.size());
+  std::vector<char> present(recording.bodies.size(), 1);
   for (std::size_t sample = 0; sample < recording.t.size(); ++sample) {
-    line.clear();
-    append_row(line, recording, sample);
-    out << line;
+    joints.clear();
+    for (const RobotTrack& robot : recording.robots)
+      for (const JointTrack& joint : robot.joints) joints.push_back(joint.q[sample]);
+    for (std::size_t b = 0; b < recording.bodies.size(); ++b) {
+      const BodyTrack& body = recording.bodies[b];
+      if (!has_pose_columns(body)) continue;
+      poses[b] = pose_at(body, sample);
+      present[b] = body.present.empty() ? 1 : body.present[sample];
+    }
+    writer.row(recording.t[sample], joints, poses, present);
   }
 }
 

@@ -75,12 +75,48 @@ class Recording:
         return np.column_stack([self.columns[f"{body}.{c}"] for c in self._POSE])
 
 
+_PASSING = "# bodies that come and go (the timeline's): "
+
+
 def read_trace_csv(path):
-    """A trace.csv (its # comment lines skipped) as a Recording."""
+    """A trace.csv as a Recording, one value per sample in every column.
+
+    A row holds the time, every robot's joints, then a group of nine fields (body, x, y, z, qw,
+    qx, qy, qz, present) for each body that moved since the row before: a body a row leaves out
+    is where it was (docs/scene-format.md). "<body>.present" columns only for the timeline's
+    bodies, as the comment line lists them."""
+    passing = []
     with open(path, newline="", encoding="utf-8") as f:
-        rows = list(csv.reader(line for line in f if not line.startswith("#")))
-    header, body = rows[0], np.array(rows[1:], dtype=float)
-    return Recording({name: body[:, i] for i, name in enumerate(header)})
+        lines = []
+        for line in f:
+            if line.startswith(_PASSING):
+                names = line[len(_PASSING):].rstrip("\r\n")
+                passing = [] if names == "none" else names.split("; ")
+            if not line.startswith("#"):
+                lines.append(line)
+    rows = csv.reader(lines)
+    header = next(rows)
+    joints = header.index("body")
+    names = header[:joints]
+    columns = {name: [] for name in names}
+    for n, row in enumerate(rows):
+        for name, value in zip(names, row[:joints]):
+            columns[name].append(float(value))
+        for g in range(joints, len(row), 9):
+            body, values = row[g], row[g + 1:g + 9]
+            if f"{body}.x" not in columns:
+                if n > 0:
+                    raise ValueError(f"{path}: body '{body}' first appears after the first row")
+                for c in Recording._POSE + (("present",) if body in passing else ()):
+                    columns[f"{body}.{c}"] = []
+            for c, value in zip(Recording._POSE, values):
+                columns[f"{body}.{c}"].append(float(value))
+            if body in passing:
+                columns[f"{body}.present"].append(float(values[7]))
+        for values in columns.values():
+            if len(values) == n:
+                values.append(values[-1])
+    return Recording({name: np.array(values, dtype=float) for name, values in columns.items()})
 
 
 class Scene:
@@ -105,7 +141,7 @@ class Scene:
         """The task as a new Command (a Sequence of the steps) on this scene's cell."""
         return self._native.task()
 
-    def run(self, out="", physics=False, trace_every=1, replay_hz=50.0):
+    def run(self, out="", physics=False, trace_every=0, replay_hz=50.0):
         """Runs the file as `centric run` does, on a fresh cell; outputs go to `out`
         (default out/<scene name>). Returns a RunResult."""
         return RunResult(self._native._run(os.fspath(out), physics, trace_every, replay_hz))

@@ -44,7 +44,8 @@ foreach(sig INT TERM)
 endforeach()
 
 # A disk that fills while the outputs are written (files limited to 1 MiB; the stacking run's
-# trace.csv is about 2.5 MB): exit code 3 naming the file, nothing half-written left.
+# trace.csv of every cycle is about 2.5 MB, written as the task runs): exit code 3 naming the
+# file, nothing half-written left.
 add_test(NAME app.cli_run_full_disk
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/full_disk_run.sh $<TARGET_FILE:centric_cli>
                  ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_full_disk)

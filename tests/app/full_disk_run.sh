@@ -10,7 +10,7 @@ mkdir -p "$out"
 echo "an older run's trace" > "$out/trace.csv"
 echo '{"status": "succeeded"}' > "$out/summary.json"
 trap '' XFSZ  # a write past the limit fails (EFBIG) instead of the signal ending the program
-err=$( (ulimit -f 1024 && exec "$centric" run "$scene" --quiet --out "$out") 2>&1 >/dev/null)
+err=$( (ulimit -f 1024 && exec "$centric" run "$scene" --quiet --trace-every 1 --out "$out") 2>&1 >/dev/null)
 code=$?
 fail() { echo "$1"; echo "stderr: $err"; ls -la "$out"; exit 1; }
 [ "$code" -eq 3 ] || fail "exit code $code, expected 3"

@@ -2,6 +2,8 @@
 // and nothing inlined into it (three.js, names in the recording) can end a <script> early.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -114,6 +116,9 @@ TEST(ReplayJson, CarriesEveryNumberExactly) {
       for (std::size_t c = 0; c < 7; ++c) ASSERT_NEAR(pose[c], body.poses[s][c], 1e-12) << body.name;
       EXPECT_EQ(pose, body.poses[s]) << body.name << " sample " << s;  // in fact bit for bit
     }
+    // A body stored where it moved carries the sample of each pose.
+    if (body.at.empty()) EXPECT_FALSE(jb.contains("at")) << body.name;
+    else EXPECT_EQ(jb["at"].get<std::vector<std::uint32_t>>(), body.at) << body.name;
     ASSERT_EQ(jb["shapes"].size(), body.shapes.size());
     for (std::size_t s = 0; s < body.shapes.size(); ++s) {
       const json& js = jb["shapes"][s];
@@ -126,6 +131,21 @@ TEST(ReplayJson, CarriesEveryNumberExactly) {
       EXPECT_EQ(js["pose"].get<PoseSample>(), body.shapes[s].pose);
     }
   }
+}
+
+// The synthetic box1 rests until it is picked: stored at the first sample, then where it moved,
+// and pose_at holds it in between.
+TEST(ReplayJson, ABodyStoredWhereItMovedIsHeldWhereItRests) {
+  const Recording r = testing::synthetic_recording();
+  const BodyTrack& box1 = *std::find_if(r.bodies.begin(), r.bodies.end(), [](const BodyTrack& b) { return b.name == "box1"; });
+  ASSERT_GE(box1.at.size(), 3u);
+  EXPECT_LT(box1.poses.size(), r.t.size());
+  EXPECT_EQ(box1.at[0], 0u);
+  EXPECT_GT(box1.at[1], 1u);  // it rests from sample 0 until just before it moves
+  EXPECT_EQ(box1.poses[1], box1.poses[0]);
+  for (std::uint32_t i = 0; i < box1.at[1]; ++i) EXPECT_EQ(pose_at(box1, i), box1.poses[0]) << i;
+  EXPECT_EQ(pose_at(box1, box1.at[2]), box1.poses[2]);
+  EXPECT_EQ(pose_at(box1, r.t.size() - 1), box1.poses.back());
 }
 
 TEST(ReplayJson, EmptyRecordingIsValid) {

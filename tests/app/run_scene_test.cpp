@@ -2,6 +2,7 @@
 // summary names the robot of every step, the four outputs are written; a malformed scene fails
 // before anything runs with file:line:col.
 #include "centric/run_scene.hpp"
+#include "centric/trace_reader.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -83,12 +84,12 @@ TEST(CentricRun, StackingSceneSucceedsAndWritesItsOutputs) {
   EXPECT_LE(bottom_on_top.translation().norm(), 1e-6);
   EXPECT_LE(angular_distance(bottom_on_top, Pose::identity()), 1e-6);
 
-  // trace.csv: a row per control cycle (plus the start).
-  std::ifstream trace(out / "trace.csv");
-  std::size_t rows = 0;
-  for (std::string line; std::getline(trace, line);)
-    if (!line.empty() && line[0] != '#') ++rows;
-  EXPECT_NEAR(static_cast<double>(rows - 1), previous_end / 1e-3 + 1, 2.0);  // minus the header
+  // trace.csv: a row every 5 ms of control time by default (plus the start), box1 where it ended.
+  const TraceTable trace = read_trace_csv((out / "trace.csv").string());
+  EXPECT_NEAR(static_cast<double>(trace.rows()), previous_end / kTraceSpacing + 1, 2.0);
+  EXPECT_NEAR(trace.column("box1.x").back(), box1.translation().x(), 1e-9);
+  EXPECT_NEAR(trace.column("box1.z").back(), box1.translation().z(), 1e-9);
+  EXPECT_EQ(trace.column("ur10e.elbow").size(), trace.rows());
 }
 
 TEST(CentricRun, StackingUnderPhysicsSucceedsAndReportsWhatPhysicsFound) {
@@ -148,23 +149,13 @@ TEST(CentricRun, UnderPhysicsTheTraceShowsAPieceFallingWhereTheWorldModelHasItHa
   const double judged = s.at("commands").at(1).at("end_s").get<double>();  // the release, after settling
   const double landed = pose_of(s.at("final_poses").at("box1")).translation().z();
 
-  std::ifstream trace(dir / "out" / "trace.csv");
-  std::string line;
-  std::size_t z_column = 0;
+  const TraceTable trace = read_trace_csv((dir / "out" / "trace.csv").string());
+  const std::vector<double>& t = trace.column("t");
+  const std::vector<double>& z = trace.column("box1.z");
   double z_before = 0, z_just_before_judged = 0;
-  while (std::getline(trace, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> fields;
-    std::stringstream row(line);
-    for (std::string f; std::getline(row, f, ',');) fields.push_back(f);
-    if (fields.front() == "t") {
-      z_column = static_cast<std::size_t>(std::find(fields.begin(), fields.end(), "box1.z") - fields.begin());
-      ASSERT_LT(z_column, fields.size());
-      continue;
-    }
-    const double t = std::stod(fields.front());
-    if (t <= s.at("commands").at(0).at("end_s").get<double>()) z_before = std::stod(fields[z_column]);
-    if (t <= judged - 0.05) z_just_before_judged = std::stod(fields[z_column]);
+  for (std::size_t i = 0; i < trace.rows(); ++i) {
+    if (t[i] <= s.at("commands").at(0).at("end_s").get<double>()) z_before = z[i];
+    if (t[i] <= judged - 0.05) z_just_before_judged = z[i];
   }
   // Let go 0.1 m above where it lands; 50 ms before the release is judged it has landed.
   EXPECT_NEAR(z_before - landed, 0.1, 0.01);
@@ -296,6 +287,7 @@ TEST(CentricRun, TheTimelineIsShownAndRecordedAndItsObstacleOnlyWhileItIsThere) 
   options.scene = kSource + "/scenes/runtime_obstacle.yaml";
   options.out = out.string();
   options.collisions_every = 1;
+  options.trace_every = 1;
   std::ostringstream progress, errors;
   ASSERT_EQ(run_scene(options, progress, errors), exit_ok) << errors.str();
   EXPECT_THAT(progress.str(), HasSubstr("timeline at 0.300 s: wall added; 1 running motion(s) stopped, planning again"));
@@ -307,29 +299,18 @@ TEST(CentricRun, TheTimelineIsShownAndRecordedAndItsObstacleOnlyWhileItIsThere) 
   EXPECT_EQ(summary["timeline"][0]["stopped_motions"], 1);
   EXPECT_EQ(summary["collision_guard"]["stopped_when_blocked"], 1);
   EXPECT_GE(summary["min_clearance_m"].get<double>(), 0.01);
-  // trace.csv: the wall's columns, present from 0.3 s on, at its place.
-  std::ifstream trace(out / "trace.csv");
-  std::string line;
-  std::vector<std::string> header;
-  while (std::getline(trace, line) && line.rfind('#', 0) == 0) {
-  }
-  for (std::stringstream cells(line); std::getline(cells, line, ',');) header.push_back(line);
-  const auto column = [&](const std::string& name) {
-    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
-  };
-  const std::size_t present = column("wall.present"), x = column("wall.x");
-  ASSERT_LT(present, header.size());
-  ASSERT_LT(x, header.size());
-  int before = 0, after = 0, rows = 0, wrong = 0;
-  while (std::getline(trace, line)) {
-    std::vector<std::string> cells;
-    for (std::stringstream row(line); std::getline(row, line, ',');) cells.push_back(line);
-    const double t = std::stod(cells[0]);
-    ++rows;
-    EXPECT_NEAR(std::stod(cells[x]), 0.40, 1e-12);
-    if (t < 0.2995) before += cells[present] == "0";
-    if (t > 0.3005) after += cells[present] == "1";
-    wrong += (t < 0.2995 && cells[present] != "0") || (t > 0.3005 && cells[present] != "1");
+  // trace.csv (a row per cycle): the wall's columns, present from 0.3 s on, at its place.
+  const TraceTable trace = read_trace_csv((out / "trace.csv").string());
+  const std::vector<double>& t = trace.column("t");
+  const std::vector<double>& present = trace.column("wall.present");
+  const std::vector<double>& x = trace.column("wall.x");
+  int before = 0, after = 0, wrong = 0;
+  const auto rows = static_cast<int>(trace.rows());
+  for (std::size_t i = 0; i < trace.rows(); ++i) {
+    EXPECT_NEAR(x[i], 0.40, 1e-12);
+    if (t[i] < 0.2995) before += present[i] == 0;
+    if (t[i] > 0.3005) after += present[i] == 1;
+    wrong += (t[i] < 0.2995 && present[i] != 0) || (t[i] > 0.3005 && present[i] != 1);
   }
   EXPECT_EQ(wrong, 0);
   EXPECT_GT(before, 250);

@@ -53,6 +53,21 @@ function sampleAt(t, now) {
   return [lo, span > 0 ? (now - t[lo]) / span : 0];
 }
 
+// The stored poses of body b around sample i: [k, k + 1] where poses[k] holds at sample i and
+// poses[k + 1] at sample i + 1 (k twice when the body rests there or has no later pose). With
+// `at` a body's poses are kept only where it moved: poses[k] holds from sample at[k] until the
+// next entry; without it there is one pose per sample.
+function storedAt(b, i) {
+  const n = b.poses.length, at = b.at;
+  if (!at) return [Math.min(i, n - 1), Math.min(i + 1, n - 1)];
+  let lo = 0, hi = at.length;  // the last k with at[k] <= i
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (at[mid] <= i) lo = mid; else hi = mid;
+  }
+  return [lo, lo + 1 < n && at[lo + 1] === i + 1 ? lo + 1 : lo];
+}
+
 function main(THREE, rec) {
   const view = document.getElementById('view');
   const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
@@ -78,9 +93,9 @@ function main(THREE, rec) {
   function poseInto(b, i, f, obj) {
     const poses = b.poses || [];
     if (poses.length === 0) return;
-    const i0 = Math.min(i, poses.length - 1), i1 = Math.min(i + 1, poses.length - 1);
+    const [i0, i1] = storedAt(b, i);
     // A body that comes and goes (an obstacle of the scene's timeline) is drawn while it is there.
-    if (b.present && b.present.length > i0) obj.visible = b.present[i0] === 1;
+    if (b.present && b.present.length > i) obj.visible = b.present[i] === 1;
     const p = poses[i0], r = poses[i1];
     tmpA.set(p[0], p[1], p[2]);
     qA.set(p[4], p[5], p[6], p[3]).normalize();

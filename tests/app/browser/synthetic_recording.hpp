@@ -156,6 +156,19 @@ inline Recording synthetic_recording() {
     r.bodies[box1].poses.push_back(to_sample(carrying ? frames[5] * shift(0.06, 0, 0) : grasp));
     r.command_at.push_back(carrying ? 1 : 0);
   }
+  // As a run records it: box1's poses only where it moved (the page holds it while it rests).
+  BodyTrack& b1 = r.bodies[box1];
+  std::vector<PoseSample> moved;
+  for (std::size_t i = 0; i < b1.poses.size(); ++i) {
+    if (i > 0 && b1.poses[i] == moved.back()) continue;
+    if (i > 0 && b1.at.back() + 1 < i) {
+      b1.at.push_back(static_cast<std::uint32_t>(i - 1));
+      moved.push_back(moved.back());
+    }
+    b1.at.push_back(static_cast<std::uint32_t>(i));
+    moved.push_back(b1.poses[i]);
+  }
+  b1.poses = std::move(moved);
   r.robots.push_back(robot);
   return r;
 }
