@@ -200,6 +200,7 @@ Recorder::Recorder(scene::SceneCell& scene, int trace_every, int replay_every)
     joint_offset_.push_back(joint_offset_.empty() ? 0 : joint_offset_.back() + joint_count_.back());
     joint_count_.push_back(3 * track.joints.size());
   }
+  resting_.assign(recording_.bodies.size(), 0);
   kept_.resize(recording_.bodies.size());
   kept_at_.assign(recording_.bodies.size(), kNone);
   for (const auto& [b, name] : passing_) kept_[b] = recording_.bodies[b].poses.front();
@@ -326,12 +327,29 @@ void Recorder::sample(double t, bool trace, bool replay) {
   if (trace) write_trace_row(t);
 }
 
-// Every body's pose now (a fixed one's once), and whether a timeline body is in the cell.
-void Recorder::read_poses() {
+// Which bodies rest: those whose chain to the root is fixed relations only (a piece on the
+// floor or a table, not one in a gripper), and whose pose no physics gives.
+void Recorder::find_resting() {
   const FrameGraph& frames = scene_->world().frames();
   for (std::size_t b = 0; b < body_frames_.size(); ++b) {
-    const BodyTrack& body = recording_.bodies[b];
-    if (!body_frames_[b].valid() || (body.fixed && !body.poses.empty())) continue;
+    bool fixed_chain = body_frames_[b].valid() && !(pose_source_ && workpieces_[b] != nullptr);
+    for (FrameId f = body_frames_[b]; fixed_chain && frames.parent(f).valid(); f = frames.parent(f))
+      fixed_chain = frames.relation_kind(f) == RelationKind::Fixed;
+    resting_[b] = fixed_chain;
+  }
+}
+
+// Every body's pose now, and whether a timeline body is in the cell. A resting body's pose is
+// read again only when the frame tree changed (a grip, a release, an object added): what
+// rests costs nothing per sample.
+void Recorder::read_poses() {
+  const FrameGraph& frames = scene_->world().frames();
+  const std::uint64_t revision = frames.structure_revision();
+  const bool changed = revision != revision_;
+  if (changed) find_resting();
+  revision_ = revision;
+  for (std::size_t b = 0; b < body_frames_.size(); ++b) {
+    if (!body_frames_[b].valid() || (resting_[b] && !changed)) continue;
     std::optional<Pose> X;
     if (pose_source_ && workpieces_[b] != nullptr) X = pose_source_(*workpieces_[b]);
     poses_[b] = sample_of(X ? *X : frames.world_pose(body_frames_[b]));

@@ -74,6 +74,7 @@ class Recorder {
   void on_cycle(double t);
   void sample(double t, bool trace, bool replay);
   void read_poses();
+  void find_resting();
   void keep_replay_sample(double t);
   class Tracks;
   void write_trace_row(double t);
@@ -95,6 +96,8 @@ class Recorder {
   std::vector<std::size_t> joint_offset_, joint_count_;  // per robot: where its values are in it
   std::vector<PoseSample> poses_;     // of the sample being recorded, per body
   std::vector<char> present_;         // the same, 1 where the body is in the cell
+  std::vector<char> resting_;         // per body: at rest (see find_resting) since revision_
+  std::uint64_t revision_ = ~std::uint64_t{0};  // the frame tree's structure_revision then
   std::vector<double> trace_joints_;  // a trace row's joint positions
   double last_sample_t_ = -1;
   long cycles_ = 0;

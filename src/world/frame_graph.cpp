@@ -388,6 +388,7 @@ FrameId FrameGraph::world() const { return state_->id_of(state_->world); }
 FrameId FrameGraph::add_frame(std::string_view name, FrameId parent, Relation relation) {
   State& s = *state_;
   std::unique_lock guard(s.lock);
+  ++s.structure;
   const std::uint32_t p = s.index(parent);
   validate_relation(name, relation);
   const std::uint32_t i = allocate(s, name);
@@ -402,6 +403,7 @@ FrameId FrameGraph::add_frame(std::string_view name, FrameId parent, Relation re
 FrameId FrameGraph::add_root(std::string_view name) {
   State& s = *state_;
   std::unique_lock guard(s.lock);
+  ++s.structure;
   const std::uint32_t i = allocate(s, name);
   store_relation(s.nodes[i], FixedRelation{});
   refresh_subtree(s, i);
@@ -411,6 +413,7 @@ FrameId FrameGraph::add_root(std::string_view name) {
 void FrameGraph::set_relation(FrameId f, Relation relation) {
   State& s = *state_;
   std::unique_lock guard(s.lock);
+  ++s.structure;
   const std::uint32_t i = s.index(f);
   State::Node& n = s.nodes[i];
   if (n.parent == kNone) throw InvalidFrameOperation("set_relation: frame " + quoted(n.name) + " is a root");
@@ -422,6 +425,7 @@ void FrameGraph::set_relation(FrameId f, Relation relation) {
 void FrameGraph::set_fixed_pose(FrameId f, const Pose& X_PF) {
   State& s = *state_;
   std::unique_lock guard(s.lock);
+  ++s.structure;
   const std::uint32_t i = s.index(f);
   require_kind(s, i, RelationKind::Fixed, "set_fixed_pose");
   s.nodes[i].X_PF = X_PF;
@@ -461,6 +465,7 @@ void FrameGraph::set_joint_values(std::span<const FrameId> frames, std::span<con
 void FrameGraph::add_sample(FrameId f, double t, const Pose& X_PF) {
   State& s = *state_;
   std::unique_lock guard(s.lock);
+  ++s.structure;
   const std::uint32_t i = s.index(f);
   require_kind(s, i, RelationKind::Sampled, "add_sample");
   if (!std::isfinite(t))
@@ -471,6 +476,7 @@ void FrameGraph::add_sample(FrameId f, double t, const Pose& X_PF) {
 void FrameGraph::reparent(FrameId f, FrameId new_parent) {
   State& s = *state_;
   std::unique_lock guard(s.lock);
+  ++s.structure;
   const std::uint32_t i = s.index(f);
   const std::uint32_t p = s.index(new_parent);
   if (i == s.world) throw InvalidFrameOperation("the world frame cannot be reparented");
@@ -484,12 +490,14 @@ void FrameGraph::reparent(FrameId f, FrameId new_parent) {
 void FrameGraph::reparent(FrameId f, FrameId new_parent, Relation relation) {
   State& s = *state_;
   std::unique_lock guard(s.lock);
+  ++s.structure;
   reparent_locked(s, s.index(f), s.index(new_parent), std::move(relation));
 }
 
 void FrameGraph::remove(FrameId f, RemoveMode mode) {
   State& s = *state_;
   std::unique_lock guard(s.lock);
+  ++s.structure;
   const std::uint32_t i = s.index(f);
   if (i == s.world) throw InvalidFrameOperation("the world frame cannot be removed");
   if (mode == RemoveMode::FrameOnly && !s.nodes[i].children.empty()) {
@@ -614,6 +622,11 @@ Pose FrameGraph::lookup(std::string_view A, std::string_view B, double t) const 
   const State& s = *state_;
   std::shared_lock guard(s.lock);
   return s.lookup_or_throw(s.index(A), s.index(B), t);
+}
+
+std::uint64_t FrameGraph::structure_revision() const {
+  std::shared_lock guard(state_->lock);
+  return state_->structure;
 }
 
 Pose FrameGraph::world_pose(FrameId f) const {

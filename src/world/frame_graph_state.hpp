@@ -58,6 +58,8 @@ struct FrameGraph::State {
   std::unordered_map<std::string, std::uint32_t, NameHash, std::equal_to<>> by_name;
   std::size_t count = 0;
   std::uint32_t world = kNone;
+  // Counts every edit but joint values (see FrameGraph::structure_revision).
+  std::uint64_t structure = 0;
   // Writer-only scratch (the writer holds the lock exclusively).
   std::vector<std::uint32_t> stack;
   std::vector<std::uint32_t> changed;

@@ -204,6 +204,40 @@ TEST(FrameGraphJoint, PrismaticKnownValues) {
   EXPECT_EQ(std::get<JointRelation>(g.relation(slider)).type, JointType::Prismatic);
 }
 
+// A recorder skips what rests while the revision stays: joint values move frames without
+// changing it; every edit of the tree changes it.
+TEST(FrameGraphJoint, StructureRevisionChangesWithEveryEditButJointValues) {
+  FrameGraph g;
+  const FrameId arm = g.add_frame("arm", g.world(), revolute(Eigen::Vector3d::UnitZ()));
+  const FrameId tool = g.add_frame("tool", arm, xyz(1, 0, 0));
+  const FrameId box = g.add_frame("box", g.world(), xyz(0, 2, 0));
+  std::uint64_t last = g.structure_revision();
+  const auto changed = [&] {
+    const std::uint64_t now = g.structure_revision();
+    const bool up = now > last;
+    last = now;
+    return up;
+  };
+  g.set_joint_value(arm, deg(90));
+  g.set_joint_values(std::vector<FrameId>{arm}, std::vector<double>{deg(45)});
+  EXPECT_FALSE(changed());
+  EXPECT_TRUE(poses_near(g.world_pose(box), xyz(0, 2, 0)));  // the box rests
+  g.reparent(box, tool);
+  EXPECT_TRUE(changed());
+  g.reparent(box, g.world(), fixed(xyz(0, 3, 0)));
+  EXPECT_TRUE(changed());
+  g.set_fixed_pose(box, xyz(0, 4, 0));
+  EXPECT_TRUE(changed());
+  g.set_relation(box, fixed(xyz(0, 5, 0)));
+  EXPECT_TRUE(changed());
+  const FrameId extra = g.add_frame("extra", box, xyz(0, 0, 1));
+  EXPECT_TRUE(changed());
+  g.remove(extra);
+  EXPECT_TRUE(changed());
+  EXPECT_TRUE(poses_near(g.world_pose(tool), xyz_rpy(std::sqrt(0.5), std::sqrt(0.5), 0, 0, 0, deg(45))));
+  EXPECT_FALSE(changed());  // lookups change nothing
+}
+
 // world
 // └── j1  revolute z, q1
 //     └── j2  revolute z, X_PJ = xyz(1, 0, 0), q2

@@ -110,6 +110,10 @@ class FrameGraph {
   void joint_values(std::span<const FrameId> frames, std::span<double> out) const;
   /// Number of frames, roots included.
   std::size_t size() const;
+  /// Goes up with every edit of the tree but joint values: frames added, removed or reparented,
+  /// relations or fixed poses set, samples added. While it stays, a frame whose chain to its
+  /// root is fixed relations only stays where it is (a piece resting in the world, say).
+  std::uint64_t structure_revision() const;
   /// All frames, parents before children.
   std::vector<FrameId> frames() const;
 
