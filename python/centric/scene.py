@@ -143,5 +143,6 @@ class Scene:
 
     def run(self, out="", physics=False, trace_every=0, replay_hz=50.0):
         """Runs the file as `centric run` does, on a fresh cell; outputs go to `out`
-        (default out/<scene name>). Returns a RunResult."""
+        (default out/<scene name>); trace.csv gets a row every `trace_every` control cycles
+        (0: every 5 ms of control time). Returns a RunResult."""
         return RunResult(self._native._run(os.fspath(out), physics, trace_every, replay_hz))
