@@ -146,3 +146,11 @@ add_library(centric_physics
 add_library(centric::physics ALIAS centric_physics)
 target_link_libraries(centric_physics PUBLIC centric PRIVATE mujoco::mujoco $<BUILD_INTERFACE:centric_warnings>)
 target_include_directories(centric_physics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The control over the network (centric_dds): only where Cyclone DDS and its idlc are installed.
+find_package(CycloneDDS QUIET)
+if(CycloneDDS_FOUND)
+  add_subdirectory(dds)
+else()
+  message(STATUS "Cyclone DDS not found: centric_dds, `centric serve` and `--control dds` are not built")
+endif()

@@ -1,0 +1,147 @@
+// ControllerHost's work at every control cycle, on the control's thread: start what arrived,
+// stop what is told or left by its commander, report gripper results, publish the states.
+#include "dds/controller_host_impl.hpp"
+
+#include "centric_msgs.h"
+
+#include <algorithm>
+
+namespace centric::dds {
+
+void ControllerHost::Impl::on_cycle(double t) {
+  std::vector<Arrived> now;
+  {
+    const std::lock_guard lock(mutex);
+    now.swap(arrived);
+  }
+  for (Arrived& a : now) {
+    RobotSlot& r = robots[a.robot];
+    if (!a.trajectory.stop) {
+      pending.push_back(std::move(a));
+      continue;
+    }
+    // A stop also drops what waits for its start.
+    std::erase_if(pending, [&](const Arrived& p) { return p.robot == a.robot; });
+    if (r.running.valid() && !r.running.done()) control.stop(r.running);
+  }
+  start_due(t);
+  start_grips();
+  finish_grips();
+  watch_commander();
+  if (cycles++ % publish_every == 0) publish(t);
+}
+
+// Every trajectory whose stamp has come starts now, those of one stamp in one execution.
+void ControllerHost::Impl::start_due(double t) {
+  while (true) {
+    const auto due = std::find_if(pending.begin(), pending.end(), [&](const Arrived& a) {
+      return a.trajectory.start_stamp <= t + 0.5 * control.cycle();
+    });
+    if (due == pending.end()) return;
+    const double stamp = due->trajectory.start_stamp;
+    std::vector<RobotMotion> motions;
+    std::vector<std::size_t> which;
+    for (auto it = pending.begin(); it != pending.end();)
+      if (it->trajectory.start_stamp == stamp && (stamp != 0 || which.empty())) {
+        motions.push_back({robots[it->robot].robot, std::move(it->trajectory.trajectory)});
+        which.push_back(it->robot);
+        it = pending.erase(it);
+      } else {
+        ++it;
+      }
+    try {
+      const Execution e = control.execute(motions);
+      for (std::size_t r : which) robots[r].running = e;
+    } catch (const ControlError& e) {
+      log(std::string("trajectory refused: ") + e.what());
+    }
+  }
+}
+
+void ControllerHost::Impl::start_grips() {
+  std::vector<GripRequest> requests;
+  {
+    const std::lock_guard lock(mutex);
+    requests.swap(grip_requests);
+  }
+  for (GripRequest& q : requests) {
+    Gripper& g = *grippers[q.gripper].gripper;
+    const PhysicalObject* object = q.object.empty() ? nullptr : world.find_object(q.object);
+    const std::optional<FrameId> onto = q.onto.empty() ? std::optional<FrameId>(FrameId{}) : world.frames().find(q.onto);
+    try {
+      if (!q.object.empty() && !object) throw ControlError("no object '" + q.object + "'");
+      if (!onto) throw ControlError("no frame '" + q.onto + "'");
+      grips.push_back({q.gripper, q.id, control.actuate(g, q.action, object, q.site, *onto)});
+    } catch (const Error& e) {
+      centric_msgs_msg_dds__GripperResult_ r{};
+      r.header.frame_id = const_cast<char*>("");
+      r.id = q.id;
+      r.succeeded = false;
+      r.reason = const_cast<char*>(e.what());
+      dds_write(grippers[q.gripper].results.get(), &r);
+    }
+  }
+}
+
+void ControllerHost::Impl::finish_grips() {
+  for (auto it = grips.begin(); it != grips.end();) {
+    if (!it->execution.done()) {
+      ++it;
+      continue;
+    }
+    const std::string reason = it->execution.reason();
+    centric_msgs_msg_dds__GripperResult_ r{};
+    r.header.stamp = to_time(it->execution.end_time());
+    r.header.frame_id = const_cast<char*>("");
+    r.id = it->id;
+    r.succeeded = it->execution.status() == ExecutionStatus::succeeded;
+    r.reason = const_cast<char*>(reason.c_str());
+    dds_write(grippers[it->gripper].results.get(), &r);
+    it = grips.erase(it);
+  }
+}
+
+// A commander heard once and then silent for commander_timeout: every moving robot stops.
+void ControllerHost::Impl::watch_commander() {
+  const long long last = last_heartbeat_ns.load();
+  if (last == 0 || static_cast<double>(steady_ns() - last) * 1e-9 < options.commander_timeout) return;
+  last_heartbeat_ns.store(0);
+  pending.clear();
+  for (RobotSlot& r : robots)
+    if (r.running.valid() && !r.running.done()) {
+      control.stop(r.running);
+      log("no heartbeat from the commander for " + std::to_string(std::lround(options.commander_timeout * 1e3)) +
+          " ms: stopping '" + r.robot->name() + "'");
+    }
+}
+
+void ControllerHost::Impl::publish(double t) {
+  for (RobotSlot& r : robots) {
+    const RobotState s = control.state(*r.robot);
+    std::vector<double> q(s.q.data(), s.q.data() + s.q.size()), qd(s.qd.data(), s.qd.data() + s.qd.size()),
+        qdd(s.qdd.data(), s.qdd.data() + s.qdd.size()), zero(q.size(), 0.0), none;
+    NameView names(r.joints);
+    sensor_msgs_msg_dds__JointState_ js{};
+    js.header.stamp = to_time(t);
+    js.header.frame_id = const_cast<char*>("");
+    js.name = names.get();
+    js.position = view(q);
+    js.velocity = view(qd);
+    js.effort = view(none);
+    dds_write(joint_states.get(), &js);
+
+    const double since = r.running.valid() && !r.running.done() ? t - r.running.start_time() : 0.0;
+    const auto point = [&](std::vector<double>& a, std::vector<double>& b, std::vector<double>& c) {
+      return trajectory_msgs_msg_dds__JointTrajectoryPoint_{view(a), view(b), view(c), view(none), to_duration(since)};
+    };
+    control_msgs_msg_dds__JointTrajectoryControllerState_ cs{};
+    cs.header = js.header;
+    cs.joint_names = js.name;
+    cs.desired = point(q, qd, qdd);
+    cs.actual = point(q, qd, qdd);  // kinematic: the robot is where it is commanded
+    cs.error = point(zero, zero, zero);
+    dds_write(r.states.get(), &cs);
+  }
+}
+
+}  // namespace centric::dds
