@@ -12,6 +12,7 @@ target_include_directories(centric_app PUBLIC ${PROJECT_SOURCE_DIR}/apps)
 include(${CMAKE_CURRENT_SOURCE_DIR}/run.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/replay.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/plots.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/dds.cmake)
 
 add_executable(centric_cli main.cpp)
 target_link_libraries(centric_cli PRIVATE centric_app CLI11::CLI11 centric_warnings)

@@ -3,10 +3,17 @@
 //   centric run scenes/stacking.yaml [--out DIR] [--realtime] [--rate HZ] [--quiet]
 //   centric check scenes/stacking.yaml
 //   centric frames scenes/stacking.yaml [--dot]
+//   centric serve scenes/stacking.yaml [--robots NAMES] [--domain N]   (built with Cyclone DDS)
+//   centric run scenes/stacking.yaml --control dds [--domain N]
 #include "centric/check_scene.hpp"
 #include "centric/run_scene.hpp"
 #include "centric/planning/path_planning_process.hpp"
 #include "centric/scene/scene_limits.hpp"
+
+#ifdef CENTRIC_HAVE_DDS
+#include "centric/dds/dds_factory.hpp"
+#include "centric/serve_scene.hpp"
+#endif
 
 #include <CLI/CLI.hpp>
 
@@ -69,6 +76,28 @@ int main(int argc, char** argv) {
                       "at most 86400 (default 1)")
       ->check(CLI::Range(0.0, centric::scene::kMaxTime));
 
+  std::string control = "sim";
+  int domain = 0;
+  run_cmd->add_option("--control", control,
+                      "sim: the robots in this process (default); dds: hosted by `centric serve` on a DDS domain, "
+                      "commanded over ROS 2's topics")
+      ->check(CLI::IsMember({"sim", "dds"}));
+  run_cmd->add_option("--domain", domain, "with --control dds: the DDS domain, 0 to 232 (default 0)")
+      ->check(CLI::Range(0, 232));
+#ifdef CENTRIC_HAVE_DDS
+  centric::app::ServeOptions serve;
+  auto* serve_cmd = app.add_subcommand("serve", "host a scene's robots and grippers as controllers on a DDS domain");
+  serve_cmd->add_option("scene", serve.scene, "scene file (YAML)")->required();
+  serve_cmd->add_option("--robots", serve.robots, "the robots to host (default: all)")->delimiter(',');
+  serve_cmd->add_option("--domain", serve.domain, "the DDS domain, 0 to 232 (default 0)")->check(CLI::Range(0, 232));
+  serve_cmd->add_option("--joint-state-rate", serve.joint_state_rate, "rt/joint_states per second (default 500)")
+      ->check(CLI::Range(1.0, 1000.0));
+  serve_cmd->add_option("--commander-timeout", serve.commander_timeout,
+                        "seconds without the commander's heartbeat before moving robots stop (default 0.1)")
+      ->check(CLI::Range(0.01, 60.0));
+  serve_cmd->add_flag("--quiet", serve.quiet, "no output but errors");
+#endif
+
   std::string check_path;
   auto* check_cmd = app.add_subcommand("check", "validate a scene without running it");
   check_cmd->add_option("scene", check_path, "scene file (YAML)")->required();
@@ -85,6 +114,26 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : exit_bad_scene;
   }
 
+  if (*run_cmd && control == "dds") {
+#ifdef CENTRIC_HAVE_DDS
+    if (run.physics) {
+      std::cerr << "centric: --physics runs in the controller; it cannot be combined with --control dds\n";
+      return exit_bad_scene;
+    }
+    run.control_factory = centric::dds::dds_factory({.domain = domain});
+#else
+    std::cerr << "centric: --control dds needs a centric built with Cyclone DDS\n";
+    return exit_bad_scene;
+#endif
+  }
+#ifdef CENTRIC_HAVE_DDS
+  if (*serve_cmd) {
+    serve.interrupt = &interrupt_signal;
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
+    return serve_scene(serve, std::cout, std::cerr);
+  }
+#endif
   if (*run_cmd) {
     run.terminal = isatty(STDOUT_FILENO) != 0;
     run.collisions_every = collisions ? collision_every : 0;

@@ -194,7 +194,7 @@ void Recorder::stop() {
 }
 
 void Recorder::read_states() {
-  for (std::size_t r = 0; r < scene_->robots().size(); ++r) states_[r] = scene_->control().state(*scene_->robots()[r]);
+  for (std::size_t r = 0; r < scene_->robots().size(); ++r) states_[r] = scene_->robot_control().state(*scene_->robots()[r]);
 }
 
 void Recorder::on_cycle(double t) {

@@ -57,9 +57,12 @@ std::optional<int> load(const RunOptions& options, std::ostream& err, std::uniqu
       }
       description.control.cycle = 1.0 / options.rate;
     }
+    const bool paced = options.realtime || options.control_factory;
     scene = std::make_unique<scene::SceneCell>(std::move(description),
-                                               options.realtime ? Pacing::wall_time : Pacing::as_fast_as_possible,
-                                               options.physics ? scene::physics_factory(physics) : scene::ControlFactory{});
+                                               paced ? Pacing::wall_time : Pacing::as_fast_as_possible,
+                                               options.control_factory ? options.control_factory
+                                               : options.physics       ? scene::physics_factory(physics)
+                                                                       : scene::ControlFactory{});
     task = scene->make_task();
   } catch (const scene::SceneError& e) {
     err << e.what() << '\n';

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "centric/run_report.hpp"
+#include "centric/scene/scene_cell.hpp"
 
 #include <atomic>
 #include <ostream>
@@ -26,6 +27,9 @@ struct RunOptions {
   int collisions_every = 0;  // --collisions: an independent collision check every N cycles (0: off)
   bool physics = false;      // --physics: run on PhysicsControl (MuJoCo) instead of SimControl alone
   double physics_settle = 1.0;  // [s] physics runs on after the task before the pieces are judged
+  /// Makes the control the commands run on instead of SimControl (`--control dds`); the cell's
+  /// SimControl is then paced at wall time, as the clock of a remote controller.
+  scene::ControlFactory control_factory;
   double max_sim_time = kDefaultMaxSimTime;  // [s] of control time; a longer task is stopped
   /// Set to a signal number (SIGINT, SIGTERM) by the caller's signal handler: the task is
   /// cancelled, its robots stopped within their limits, the outputs written; null: none.

@@ -19,7 +19,11 @@ add_library(centric_dds
   participant.cpp
   wire.cpp
   controller_host.cpp
-  controller_host_cycle.cpp)
+  controller_host_cycle.cpp
+  dds_control.cpp
+  dds_control_calls.cpp
+  dds_control_cycle.cpp
+  dds_factory.cpp)
 add_library(centric::dds ALIAS centric_dds)
 target_link_libraries(centric_dds PUBLIC centric PRIVATE centric_dds_msgs $<BUILD_INTERFACE:centric_warnings>)
 target_include_directories(centric_dds PRIVATE ${PROJECT_SOURCE_DIR}/src)

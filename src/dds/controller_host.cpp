@@ -73,10 +73,13 @@ ControllerHost::ControllerHost(World& world, SimControl& control, std::vector<co
   }
   im.receiver = std::thread([&im] { im.receive(); });
   im.observer = control.on_cycle([&im](double t) { im.on_cycle(t); });
+  // A controller publishes its state all the time; SimControl cycles only while it has work.
+  im.keep_alive = control.wait(kForever);
 }
 
 ControllerHost::~ControllerHost() {
   impl_->control.remove_cycle_observer(impl_->observer);
+  impl_->control.cancel(impl_->keep_alive);
   impl_->quit.store(true);
   dds_waitset_set_trigger(impl_->waitset.get(), true);
   impl_->receiver.join();

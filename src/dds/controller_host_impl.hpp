@@ -14,9 +14,6 @@
 
 namespace centric::dds {
 
-inline long long steady_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 struct RobotSlot {
   const Robot* robot;
@@ -67,6 +64,7 @@ struct ControllerHost::Impl {
   std::vector<Arrived> pending;  // control thread only: waiting for their start stamp
   std::vector<GripRunning> grips;
   int observer = -1;
+  Execution keep_alive;  // a wait that keeps the control cycling while no robot moves
   std::atomic<bool> quit{false};
   Entity waitset;
   std::thread receiver;

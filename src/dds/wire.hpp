@@ -11,10 +11,19 @@
 #include "sensor_msgs.h"
 #include "trajectory_msgs.h"
 
+#include <chrono>
 #include <string>
 #include <vector>
 
 namespace centric::dds {
+
+/// [s] a wait that keeps a control cycling: about 31 years.
+inline constexpr double kForever = 1e9;
+
+/// The steady clock [ns], for the timeouts on messages.
+inline long long steady_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 
 builtin_interfaces_msg_dds__Time_ to_time(double seconds);
 double from_time(const builtin_interfaces_msg_dds__Time_& t);

@@ -1,0 +1,195 @@
+// DdsControl's work at every cycle of its clock: joint states in, the world model updated,
+// submissions out, executions judged.
+#include "control/control_messages.hpp"
+#include "dds/dds_control_impl.hpp"
+#include "dds/reader.hpp"
+
+#include "centric_msgs.h"
+
+#include <cmath>
+
+namespace centric::dds {
+
+using control_detail::cat;
+
+void DdsControl::Impl::take_joint_states(long long now_ns) {
+  take_all<sensor_msgs_msg_dds__JointState_>(joint_states.get(), [&](const sensor_msgs_msg_dds__JointState_& msg) {
+    const double stamp = from_time(msg.header.stamp);
+    for (uint32_t k = 0; k < msg.name._length; ++k) {
+      const auto it = joint_index.find(msg.name._buffer[k]);
+      if (it == joint_index.end() || k >= msg.position._length) continue;
+      RemoteRobot& r = robots[it->second.first];
+      if (stamp < r.stamp) continue;  // older than what is known (reordered)
+      r.q[it->second.second] = msg.position._buffer[k];
+      r.qd[it->second.second] = k < msg.velocity._length ? msg.velocity._buffer[k] : 0.0;
+      r.heard = r.changed = true;
+      r.received_ns = now_ns;
+    }
+    for (RemoteRobot& r : robots)
+      if (r.received_ns == now_ns) r.stamp = stamp;
+  });
+}
+
+// One atomic frame-graph edit for all robots, as SimControl makes it.
+void DdsControl::Impl::write_world() {
+  std::vector<FrameId> frames;
+  std::vector<double> values;
+  for (RemoteRobot& r : robots)
+    if (r.changed) {
+      for (int i = 0; i < r.robot->dof(); ++i) {
+        frames.push_back(r.robot->link(i + 1));
+        values.push_back(r.q[i]);
+      }
+      r.changed = false;
+    }
+  if (!frames.empty()) world.frames().set_joint_values(frames, values);
+}
+
+void DdsControl::Impl::heartbeat(long long now_ns) {
+  if (now_ns - last_heartbeat_ns < 20'000'000) return;
+  last_heartbeat_ns = now_ns;
+  centric_msgs_msg_dds__Heartbeat_ h{};
+  h.header.stamp = to_time(clock.now());
+  h.header.frame_id = const_cast<char*>(options.name.c_str());
+  dds_write(heartbeats.get(), &h);
+}
+
+std::vector<std::shared_ptr<ExecutionState>> DdsControl::Impl::on_cycle(double t, long long now_ns) {
+  std::vector<std::shared_ptr<ExecutionState>> ended;
+  take_joint_states(now_ns);
+  write_world();
+  heartbeat(now_ns);
+  std::vector<Run*> unsent;
+  for (Run& r : runs)
+    if (r.sent_ns == 0) {
+      if (r.stop_ns != 0) finish(r, r.stop_status, "", t, ended);  // never started
+      else if (holds == 0) unsent.push_back(&r);
+    }
+  if (!unsent.empty()) send(unsent, t, now_ns);
+  take_grip_results(ended, t);
+  for (Run& r : runs)
+    if (r.sent_ns != 0 && r.sent_ns != now_ns) judge(r, t, now_ns, ended);
+  std::erase_if(runs, [](const Run& r) { return is_final(r.state->status()); });
+  if (runs.empty() && keep_alive.valid()) {
+    clock.cancel(keep_alive);
+    keep_alive = Execution();
+  }
+  return ended;
+}
+
+// Motions submitted together share a start stamp ahead of the controller's clock; one alone
+// starts at once (stamp 0).
+void DdsControl::Impl::send(std::vector<Run*>& unsent, double t, long long now_ns) {
+  std::size_t moving = 0;
+  double controller_now = 0;
+  for (const Run* r : unsent)
+    for (std::size_t i : r->robots) {
+      ++moving;
+      const RemoteRobot& rr = robots[i];
+      controller_now = std::max(controller_now, rr.stamp + static_cast<double>(now_ns - rr.received_ns) * 1e-9);
+    }
+  const double stamp = moving > 1 ? controller_now + options.start_delay : 0.0;
+  for (Run* r : unsent) {
+    if (r->motion) {
+      for (std::size_t k = 0; k < r->robots.size(); ++k) {
+        const RemoteRobot& rr = robots[r->robots[k]];
+        const TrajectoryMessage msg(rr.joints, &r->trajectories[k], clock.cycle(), stamp);
+        check(dds_write(rr.trajectories.get(), &msg.get()), cat("sending the trajectory of '", rr.robot->name(), "'"));
+      }
+    } else {
+      centric_msgs_msg_dds__GripperCommand_ c{};
+      const std::string object = r->object ? r->object->name() : "";
+      const std::string onto = r->onto.valid() ? world.frames().name(r->onto) : "";
+      c.header.stamp = to_time(t);
+      c.header.frame_id = const_cast<char*>(options.name.c_str());
+      c.id = r->id;
+      c.action = r->action == GripperAction::grip ? 0 : 1;
+      c.object = const_cast<char*>(object.c_str());
+      c.site = const_cast<char*>(r->site.c_str());
+      c.onto = const_cast<char*>(onto.c_str());
+      check(dds_write(grippers[r->gripper].commands.get(), &c), "sending a gripper command");
+    }
+    r->sent_ns = now_ns;
+    r->state->start(t);
+  }
+}
+
+namespace {
+
+bool at_rest(const RemoteRobot& r) { return r.qd.cwiseAbs().maxCoeff() <= 1e-9; }
+
+bool at_goal(const RemoteRobot& r, const Trajectory& tr) {
+  return (r.q - tr.goal()).cwiseAbs().maxCoeff() <= 1e-9 && at_rest(r);
+}
+
+}  // namespace
+
+void DdsControl::Impl::judge(Run& run, double t, long long now_ns, std::vector<std::shared_ptr<ExecutionState>>& ended) {
+  const double elapsed = static_cast<double>(now_ns - run.sent_ns) * 1e-9;
+  if (!run.motion) {
+    const Gripper& g = *grippers[run.gripper].gripper;
+    if (elapsed > actuation_time(g.spec()) + options.end_allowance)
+      finish(run, ExecutionStatus::failed, cat("no result from gripper '", g.name(), "'"), t, ended);
+    return;
+  }
+  bool goal = true, rest = true;
+  for (std::size_t k = 0; k < run.robots.size(); ++k) {
+    const RemoteRobot& r = robots[run.robots[k]];
+    if (static_cast<double>(now_ns - r.received_ns) * 1e-9 > options.state_timeout)
+      return finish(run, ExecutionStatus::failed,
+                    cat("no joint state from '", r.robot->name(), "' for ") +
+                        std::to_string(std::lround(options.state_timeout * 1e3)) + " ms",
+                    t, ended);
+    goal = goal && at_goal(r, run.trajectories[k]);
+    rest = rest && at_rest(r);
+  }
+  if (run.stop_ns != 0) {
+    // At rest in joint states sent after the stop arrived (20 ms: several joint states later).
+    if (rest && now_ns - run.stop_ns > 20'000'000)
+      finish(run, goal ? ExecutionStatus::succeeded : run.stop_status, "", t, ended);
+    return;
+  }
+  run.state->set_progress(run.duration > 0 ? std::min(1.0, elapsed / run.duration) : 1.0);
+  if (goal && elapsed >= run.duration) return finish(run, ExecutionStatus::succeeded, "", t, ended);
+  if (elapsed > run.duration + options.end_allowance)
+    finish(run, ExecutionStatus::failed,
+           cat("'", robots[run.robots.front()].robot->name(), "' did not reach the end of its trajectory ") +
+               control_detail::number(options.end_allowance) + " s after its planned end",
+           t, ended);
+}
+
+void DdsControl::Impl::take_grip_results(std::vector<std::shared_ptr<ExecutionState>>& ended, double t) {
+  for (std::size_t g = 0; g < grippers.size(); ++g)
+    take_all<centric_msgs_msg_dds__GripperResult_>(grippers[g].results.get(), [&](const auto& msg) {
+      const auto run = std::find_if(runs.begin(), runs.end(), [&](const Run& r) {
+        return !r.motion && r.gripper == g && r.id == msg.id && r.sent_ns != 0 && !is_final(r.state->status());
+      });
+      if (run == runs.end()) return;  // a duplicate, or another commander's
+      if (!msg.succeeded) return finish(*run, ExecutionStatus::failed, msg.reason, t, ended);
+      // The remote gripper holds (or let go): so does the world model.
+      try {
+        Gripper& gripper = *grippers[g].gripper;
+        if (run->action == GripperAction::grip) gripper.grip(*run->object, run->site);
+        else gripper.release(run->onto);
+        finish(*run, ExecutionStatus::succeeded, "", t, ended);
+      } catch (const Error& e) {
+        finish(*run, ExecutionStatus::failed, e.what(), t, ended);
+      }
+    });
+}
+
+void DdsControl::Impl::send_stop(const Run& run) {
+  for (std::size_t i : run.robots) {
+    const TrajectoryMessage msg(robots[i].joints, nullptr, clock.cycle(), 0.0);
+    dds_write(robots[i].trajectories.get(), &msg.get());
+  }
+}
+
+void DdsControl::Impl::finish(Run& run, ExecutionStatus status, std::string reason, double t,
+                              std::vector<std::shared_ptr<ExecutionState>>& ended) {
+  for (std::size_t i : run.robots)
+    if (robots[i].busy == run.state.get()) robots[i].busy = nullptr;
+  if (run.state->finish(status, std::move(reason), t)) ended.push_back(run.state);
+}
+
+}  // namespace centric::dds
