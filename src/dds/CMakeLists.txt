@@ -12,7 +12,8 @@ set(centric_dds_idl
 idlc_generate(TARGET centric_dds_types FILES ${centric_dds_idl} INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/idl)
 # The generated C, compiled on its own (centric's C++ warnings do not apply to it).
 add_library(centric_dds_msgs STATIC)
-target_link_libraries(centric_dds_msgs PUBLIC centric_dds_types CycloneDDS::ddsc)
+target_link_libraries(centric_dds_msgs PRIVATE centric_dds_types PUBLIC CycloneDDS::ddsc)
+target_include_directories(centric_dds_msgs PUBLIC $<TARGET_PROPERTY:centric_dds_types,INTERFACE_INCLUDE_DIRECTORIES>)
 set_target_properties(centric_dds_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(centric_dds

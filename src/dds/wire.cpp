@@ -49,7 +49,7 @@ JointStateData read(const sensor_msgs_msg_dds__JointState_& msg) {
 
 TrajectoryMessage::TrajectoryMessage(const std::vector<std::string>& joint_names, const Trajectory* trajectory,
                                      double cycle, double start_stamp)
-    : names_(joint_names) {
+    : joint_names_(joint_names), names_(joint_names_) {
   const std::size_t dof = joint_names.size();
   const long n = trajectory ? static_cast<long>(std::ceil(trajectory->duration() / cycle - 1e-9)) + 1 : 0;
   values_.resize(static_cast<std::size_t>(n) * 3 * dof);

@@ -65,6 +65,7 @@ class TrajectoryMessage {
   const trajectory_msgs_msg_dds__JointTrajectory_& get() const { return msg_; }
 
  private:
+  std::vector<std::string> joint_names_;
   NameView names_;
   std::vector<double> values_;  // per point: q, qd, qdd
   std::vector<trajectory_msgs_msg_dds__JointTrajectoryPoint_> points_;

@@ -1,0 +1,12 @@
+# The control over the network (label dds): DdsControl, ControllerHost and `centric serve` on
+# loopback, each test on a DDS domain of its own (61-79) so parallel tests do not hear each other.
+set(CENTRIC_DDS_LOOPBACK
+  "<CycloneDDS><Domain id=\"any\"><General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery></Domain></CycloneDDS>")
+
+add_executable(dds_tests dds_control_test.cpp controller_host_test.cpp)
+target_link_libraries(dds_tests PRIVATE centric::dds centric_dds_msgs GTest::gtest GTest::gtest_main centric_warnings)
+target_include_directories(dds_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(dds_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(dds_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
+gtest_discover_tests(dds_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS dds ENVIRONMENT "CYCLONEDDS_URI=${CENTRIC_DDS_LOOPBACK}" TIMEOUT 60)
