@@ -5,6 +5,7 @@ enable_language(C)
 set(centric_dds_idl
   ${CMAKE_CURRENT_SOURCE_DIR}/idl/builtin_interfaces.idl
   ${CMAKE_CURRENT_SOURCE_DIR}/idl/std_msgs.idl
+  ${CMAKE_CURRENT_SOURCE_DIR}/idl/geometry_msgs.idl
   ${CMAKE_CURRENT_SOURCE_DIR}/idl/sensor_msgs.idl
   ${CMAKE_CURRENT_SOURCE_DIR}/idl/trajectory_msgs.idl
   ${CMAKE_CURRENT_SOURCE_DIR}/idl/control_msgs.idl

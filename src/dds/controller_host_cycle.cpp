@@ -137,9 +137,11 @@ void ControllerHost::Impl::publish(double t) {
     control_msgs_msg_dds__JointTrajectoryControllerState_ cs{};
     cs.header = js.header;
     cs.joint_names = js.name;
-    cs.desired = point(q, qd, qdd);
-    cs.actual = point(q, qd, qdd);  // kinematic: the robot is where it is commanded
+    cs.reference = point(q, qd, qdd);
+    cs.feedback = point(q, qd, qdd);  // kinematic: the robot is where it is commanded
     cs.error = point(zero, zero, zero);
+    cs.output = point(q, qd, qdd);
+    cs.speed_scaling_factor = 1.0;
     dds_write(r.states.get(), &cs);
   }
 }

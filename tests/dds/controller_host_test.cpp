@@ -2,6 +2,7 @@
 // robot; a commander that sent heartbeats and went silent gets its robots stopped; one that never
 // sent any (a plain ROS 2 node) does not. Also the trajectory messages themselves.
 #include "dds/participant.hpp"
+#include "dds/reader.hpp"
 #include "dds/wire.hpp"
 #include "dds_cell.hpp"
 #include "support/test_support.hpp"
@@ -23,8 +24,10 @@ constexpr int kEmptyDomain = 65, kSilentDomain = 66;
 // A raw ROS 2-like node: the robot's trajectory topic and the heartbeat topic.
 struct Node {
   dds::Participant participant;
-  dds::Entity trajectories, heartbeats;
+  dds::Entity trajectories, heartbeats, states;
   explicit Node(int domain) : participant(domain) {
+    states = participant.reader("rt/ur10e/controller_state", control_msgs_msg_dds__JointTrajectoryControllerState__desc,
+                                dds::QosProfile::reliable);
     trajectories = participant.writer("rt/ur10e/joint_trajectory", trajectory_msgs_msg_dds__JointTrajectory__desc,
                                       dds::QosProfile::reliable);
     heartbeats = participant.writer("rt/centric/commander", centric_msgs_msg_dds__Heartbeat__desc, dds::QosProfile::reliable);
@@ -75,6 +78,20 @@ TEST(ControllerHost, AnEmptyTrajectoryStopsTheRobotWithinItsLimits) {
   EXPECT_LT(s.q[0], move.goal()[0] - 0.01);
   EXPECT_LE(s.qd.cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_TRUE(controller.logged().empty());
+  // The controller state (control_msgs 5.x) says where the robot is, by the wire's joint names.
+  std::this_thread::sleep_for(milliseconds(20));
+  int states = 0;
+  dds::take_all<control_msgs_msg_dds__JointTrajectoryControllerState_>(node.states.get(), [&](const auto& m) {
+    ++states;
+    ASSERT_EQ(m.joint_names._length, 6u);
+    EXPECT_STREQ(m.joint_names._buffer[0], "ur10e_shoulder_pan");
+    ASSERT_EQ(m.feedback.positions._length, 6u);
+    EXPECT_EQ(m.feedback.positions._buffer[0], s.q[0]);
+    EXPECT_EQ(m.reference.positions._buffer[0], s.q[0]);
+    EXPECT_EQ(m.error.positions._buffer[0], 0.0);
+    EXPECT_EQ(m.speed_scaling_factor, 1.0);
+  });
+  EXPECT_GE(states, 5);  // the reader keeps the last 10 of 500 per second
 }
 
 TEST(ControllerHost, ASilentCommanderGetsItsRobotsStopped) {
