@@ -27,3 +27,38 @@ if(TARGET centric_cli)
       LABELS dds ENVIRONMENT "CYCLONEDDS_URI=${CENTRIC_DDS_LOOPBACK}" TIMEOUT 60)
   endforeach()
 endif()
+
+# A second DDS implementation on the same wire (domain 75): eProsima Fast DDS with types that
+# fastddsgen generates at build time from centric's IDL (without -typeobject: Cyclone 0.10
+# rejects the type information Fast DDS then sends). Only where both are installed.
+find_package(fastrtps QUIET)
+find_program(CENTRIC_FASTDDSGEN fastddsgen)
+if(fastrtps_FOUND AND CENTRIC_FASTDDSGEN)
+  set(fastdds_gen ${CMAKE_CURRENT_BINARY_DIR}/fastdds)
+  set(idl_dir ${PROJECT_SOURCE_DIR}/src/dds/idl)
+  set(fastdds_sources)
+  foreach(n builtin_interfaces std_msgs geometry_msgs sensor_msgs trajectory_msgs)
+    list(APPEND fastdds_sources ${fastdds_gen}/${n}.cxx ${fastdds_gen}/${n}PubSubTypes.cxx)
+  endforeach()
+  add_custom_command(OUTPUT ${fastdds_sources}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${fastdds_gen}
+    COMMAND ${CENTRIC_FASTDDSGEN} -replace -d ${fastdds_gen} -I ${idl_dir} ${idl_dir}/sensor_msgs.idl ${idl_dir}/trajectory_msgs.idl
+    DEPENDS ${idl_dir}/builtin_interfaces.idl ${idl_dir}/std_msgs.idl ${idl_dir}/geometry_msgs.idl
+            ${idl_dir}/sensor_msgs.idl ${idl_dir}/trajectory_msgs.idl
+    COMMENT "fastddsgen: the ROS 2 message types for Fast DDS")
+  # The generated code, compiled on its own (centric's warnings do not apply to it).
+  add_library(centric_fastdds_msgs STATIC ${fastdds_sources})
+  target_link_libraries(centric_fastdds_msgs PUBLIC fastrtps fastcdr)
+  target_include_directories(centric_fastdds_msgs SYSTEM PUBLIC ${fastdds_gen})
+
+  add_executable(fastdds_interop_tests fastdds_interop_test.cpp fastdds_peer.cpp)
+  target_link_libraries(fastdds_interop_tests PRIVATE centric::dds centric_fastdds_msgs GTest::gtest GTest::gtest_main
+                        centric_warnings)
+  target_include_directories(fastdds_interop_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(fastdds_interop_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(fastdds_interop_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
+  gtest_discover_tests(fastdds_interop_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS dds ENVIRONMENT "CYCLONEDDS_URI=${CENTRIC_DDS_LOOPBACK}" TIMEOUT 60)
+else()
+  message(STATUS "Fast DDS or fastddsgen not found: the interoperability test is not built")
+endif()
