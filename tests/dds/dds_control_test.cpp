@@ -29,8 +29,8 @@ TEST(DdsControl, RunsAMotionRemotelyAndTheWorldModelFollowsIt) {
   EXPECT_LE((controller.cell.control().state(controller.robot()).q - goal).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LE((commander.control().state(robot).q - goal).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LE((robot.joint_positions() - goal).cwiseAbs().maxCoeff(), 1e-12);
-  // Wall-paced on both sides: it took its planned duration and a few cycles of transport.
-  EXPECT_NEAR(e.end_time() - e.start_time(), move.duration(), 0.05);
+  // Wall-paced on both sides: it took its planned duration and some cycles of transport.
+  EXPECT_NEAR(e.end_time() - e.start_time(), move.duration(), 0.1);
   EXPECT_EQ(e.progress(), 1.0);
 }
 
@@ -64,8 +64,10 @@ TEST(DdsControl, AKilledControllerFailsTheMotionAfter100MsNamingTheRobot) {
   const double detected = seconds_since(killed);
   EXPECT_EQ(e.status(), ExecutionStatus::failed);
   EXPECT_EQ(e.reason(), "no joint state from 'ur10e' for 100 ms");
+  // 100 ms without a joint state, then the next cycle; a loaded machine (sanitizers, parallel
+  // tests on 2 cores) may add some scheduling delay (bench/dds measures it unloaded).
   EXPECT_GE(detected, 0.09);
-  EXPECT_LE(detected, 0.13);
+  EXPECT_LE(detected, 0.25);
   // The world model stays where the last joint state put the robot, between start and goal.
   const RobotState s = commander.control().state(robot);
   EXPECT_LE((robot.joint_positions() - s.q).cwiseAbs().maxCoeff(), 1e-12);

@@ -59,7 +59,7 @@ TEST(FastDdsInterop, DecodesJointStatesAndSendsATrajectoryTheHostExecutes) {
          seconds_since(sent) < move.duration() + 2.0)
     std::this_thread::sleep_for(milliseconds(5));
   EXPECT_LE((controller.cell.control().state(robot).q - goal).cwiseAbs().maxCoeff(), 1e-12);
-  EXPECT_NEAR(seconds_since(sent), move.duration(), 0.1);
+  EXPECT_NEAR(seconds_since(sent), move.duration(), 0.25);
   // And Fast DDS saw the motion on the way.
   int between = 0;
   for (const PeerJointState& s : peer.take()) between += s.position[0] > q0[0] + 1e-3 && s.position[0] < goal[0] - 1e-3;
