@@ -78,3 +78,13 @@ set_target_properties(physics PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BIN
 add_executable(picks picks.cpp picks_cells.cpp)
 target_link_libraries(picks PRIVATE centric_app centric_warnings)
 set_target_properties(picks PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")
+
+# `dds`: the control over the network on loopback (see the file's header); `--summary` prints one
+# JSON object. Where centric_dds is built (Cyclone DDS found) and the centric command is.
+if(TARGET centric_dds AND TARGET centric_app)
+  add_executable(dds dds.cpp)
+  target_link_libraries(dds PRIVATE centric::dds centric_app centric_dds_msgs centric_warnings)
+  target_include_directories(dds PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(dds PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(dds PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")
+endif()

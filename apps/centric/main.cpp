@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
   serve_cmd->add_option("--joint-state-rate", serve.joint_state_rate, "rt/joint_states per second (default 500)")
       ->check(CLI::Range(1.0, 1000.0));
   serve_cmd->add_option("--commander-timeout", serve.commander_timeout,
-                        "seconds without the commander's heartbeat before moving robots stop (default 0.1)")
+                        "seconds without the commander's heartbeat before moving robots stop (default 0.25)")
       ->check(CLI::Range(0.01, 60.0));
   serve_cmd->add_flag("--quiet", serve.quiet, "no output but errors");
 #endif

@@ -15,7 +15,7 @@ struct ServeOptions {
   std::vector<std::string> robots;  // empty: every robot of the scene
   int domain = 0;
   double joint_state_rate = 500.0;   // [Hz]
-  double commander_timeout = 0.1;    // [s]
+  double commander_timeout = 0.25;   // [s]
   bool quiet = false;
   /// Set to a signal number by the caller's handler: the host stops and the command returns.
   const std::atomic<int>* interrupt = nullptr;

@@ -42,6 +42,7 @@ DdsControl::DdsControl(World& world, SimControl& clock, std::vector<const Robot*
     }
     for (const auto& s : ended) ExecutionState::notify(s);
   });
+  im.beats = std::thread([&im] { im.beat(); });
 }
 
 // Waits for every robot's first joint state (discovery takes a few hundred ms on loopback) and
@@ -77,6 +78,12 @@ void DdsControl::Impl::connect() {
 
 DdsControl::~DdsControl() {
   Impl& im = *impl_;
+  {
+    const std::lock_guard lock(im.beat_mutex);
+    im.beat_stop = true;
+  }
+  im.beat_wake.notify_all();
+  im.beats.join();
   im.clock.remove_cycle_observer(im.observer);
   if (im.keep_alive.valid()) im.clock.cancel(im.keep_alive);
   std::vector<std::shared_ptr<ExecutionState>> ended;

@@ -45,20 +45,23 @@ void DdsControl::Impl::write_world() {
   if (!frames.empty()) world.frames().set_joint_values(frames, values);
 }
 
-void DdsControl::Impl::heartbeat(long long now_ns) {
-  if (now_ns - last_heartbeat_ns < 20'000'000) return;
-  last_heartbeat_ns = now_ns;
-  centric_msgs_msg_dds__Heartbeat_ h{};
-  h.header.stamp = to_time(clock.now());
-  h.header.frame_id = const_cast<char*>(options.name.c_str());
-  dds_write(heartbeats.get(), &h);
+// Every 20 ms on a thread of its own while the control lives: the clock cycles only while
+// there is work, and a commander that plans for a while is not silent.
+void DdsControl::Impl::beat() {
+  std::unique_lock lock(beat_mutex);
+  while (!beat_stop) {
+    centric_msgs_msg_dds__Heartbeat_ h{};
+    h.header.stamp = to_time(clock.now());
+    h.header.frame_id = const_cast<char*>(options.name.c_str());
+    dds_write(heartbeats.get(), &h);
+    beat_wake.wait_for(lock, std::chrono::milliseconds(20), [&] { return beat_stop; });
+  }
 }
 
 std::vector<std::shared_ptr<ExecutionState>> DdsControl::Impl::on_cycle(double t, long long now_ns) {
   std::vector<std::shared_ptr<ExecutionState>> ended;
   take_joint_states(now_ns);
   write_world();
-  heartbeat(now_ns);
   std::vector<Run*> unsent;
   for (Run& r : runs)
     if (r.sent_ns == 0) {

@@ -10,7 +10,9 @@
 #include "dds/participant.hpp"
 #include "dds/wire.hpp"
 
+#include <condition_variable>
 #include <mutex>
+#include <thread>
 #include <unordered_map>
 
 namespace centric::dds {
@@ -66,7 +68,10 @@ struct DdsControl::Impl {
   std::vector<Run> runs;  // submitted, sent or stopping
   int holds = 0;
   uint32_t next_id = 1;
-  long long last_heartbeat_ns = 0;
+  std::mutex beat_mutex;
+  std::condition_variable beat_wake;
+  bool beat_stop = false;
+  std::thread beats;
   int observer = -1;
   Execution keep_alive;  // a wait on the clock that keeps it cycling while runs are on their way
 
@@ -85,7 +90,7 @@ struct DdsControl::Impl {
   void send_stop(const Run& run);
   void take_grip_results(std::vector<std::shared_ptr<ExecutionState>>& ended, double t);
   void judge(Run& run, double t, long long now_ns, std::vector<std::shared_ptr<ExecutionState>>& ended);
-  void heartbeat(long long now_ns);
+  void beat();  // the heartbeat thread
   void finish(Run& run, ExecutionStatus status, std::string reason, double t,
               std::vector<std::shared_ptr<ExecutionState>>& ended);
   Run* find(const Execution& e);

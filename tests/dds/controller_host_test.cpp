@@ -78,8 +78,9 @@ TEST(ControllerHost, AnEmptyTrajectoryStopsTheRobotWithinItsLimits) {
   EXPECT_LT(s.q[0], move.goal()[0] - 0.01);
   EXPECT_LE(s.qd.cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_TRUE(controller.logged().empty());
-  // The controller state (control_msgs 5.x) says where the robot is, by the wire's joint names.
-  std::this_thread::sleep_for(milliseconds(20));
+  // The controller state (control_msgs 5.x) says where the robot is, by the wire's joint names
+  // (the reader keeps the last 10, all sent well after the robot came to rest).
+  std::this_thread::sleep_for(milliseconds(100));
   int states = 0;
   dds::take_all<control_msgs_msg_dds__JointTrajectoryControllerState_>(node.states.get(), [&](const auto& m) {
     ++states;
@@ -91,7 +92,7 @@ TEST(ControllerHost, AnEmptyTrajectoryStopsTheRobotWithinItsLimits) {
     EXPECT_EQ(m.error.positions._buffer[0], 0.0);
     EXPECT_EQ(m.speed_scaling_factor, 1.0);
   });
-  EXPECT_GE(states, 5);  // the reader keeps the last 10 of 500 per second
+  EXPECT_EQ(states, 10);
 }
 
 TEST(ControllerHost, ASilentCommanderGetsItsRobotsStopped) {
@@ -108,14 +109,14 @@ TEST(ControllerHost, ASilentCommanderGetsItsRobotsStopped) {
   }
   ASSERT_TRUE(controller.cell.control().state(robot).moving);
   const auto silent = std::chrono::steady_clock::now();
-  // Its stop begins after 100 ms of silence: at rest before the planned end, short of the goal.
+  // Its stop begins after 250 ms of silence: at rest before the planned end, short of the goal.
   wait_for_rest(controller.cell.control(), robot, 3.0);
-  EXPECT_GT(seconds_since(silent), 0.1);
+  EXPECT_GT(seconds_since(silent), 0.25);
   EXPECT_LT(seconds_since(sent), move.duration() - 0.05);
   EXPECT_LT(controller.cell.control().state(robot).q[0], move.goal()[0] - 0.01);
   const std::vector<std::string> log = controller.logged();
   ASSERT_EQ(log.size(), 1u);
-  EXPECT_EQ(log[0], "no heartbeat from the commander for 100 ms: stopping 'ur10e'");
+  EXPECT_EQ(log[0], "no heartbeat from the commander for 250 ms: stopping 'ur10e'");
 }
 
 TEST(TrajectoryMessage, CarriesEveryCycleOfTheTrajectoryAndItsEnd) {

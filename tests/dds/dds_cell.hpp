@@ -30,7 +30,7 @@ struct Controller {
   std::vector<std::string> log;
   std::unique_ptr<dds::ControllerHost> host;
 
-  explicit Controller(int domain, double commander_timeout = 0.1)
+  explicit Controller(int domain, double commander_timeout = 0.25)
       : cell(scene::load_scene(stacking_scene()), Pacing::wall_time) {
     dds::HostOptions o{domain, 500.0, commander_timeout, [this](const std::string& text) {
                          const std::lock_guard lock(mutex);
@@ -46,12 +46,13 @@ struct Controller {
   }
 };
 
-/// `centric run --control dds` in the test.
+/// `centric run --control dds` in the test. Tests of other things than a lost controller wait
+/// 0.5 s for a joint state, so that a loaded machine does not fail them.
 struct Commander {
   scene::SceneCell cell;
-  explicit Commander(int domain, double connect_timeout = 5.0)
+  explicit Commander(int domain, double state_timeout = 0.5, double connect_timeout = 5.0)
       : cell(scene::load_scene(stacking_scene()), Pacing::wall_time,
-             dds::dds_factory({.domain = domain, .connect_timeout = connect_timeout})) {}
+             dds::dds_factory({.domain = domain, .state_timeout = state_timeout, .connect_timeout = connect_timeout})) {}
   const Robot& robot() const { return *cell.robots().front(); }
   RobotControl& control() { return cell.robot_control(); }
 };

@@ -51,7 +51,7 @@ TEST(DdsControl, ReleasesRemotelyAndTheLocalGripperLetsGoToo) {
 
 TEST(DdsControl, AKilledControllerFailsTheMotionAfter100MsNamingTheRobot) {
   auto controller = std::make_unique<Controller>(kKilledDomain);
-  Commander commander(kKilledDomain);
+  Commander commander(kKilledDomain, 0.1);
   const Robot& robot = commander.robot();
   const JointTrajectory move = turn_first_axis(robot, commander.control().state(robot).q, 1.5);
   ASSERT_GT(move.duration(), 1.0);
@@ -93,7 +93,7 @@ TEST(DdsControl, StopBringsTheRemoteRobotToRestBeforeItsGoal) {
 }
 
 TEST(DdsControl, NoControllerOnTheDomainIsAClearError) {
-  EXPECT_TRUE(throws<ControlError>([] { Commander commander(kAbsentDomain, 0.3); },
+  EXPECT_TRUE(throws<ControlError>([] { Commander commander(kAbsentDomain, 0.5, 0.3); },
                                    {"no joint state from 'ur10e' within 0.3 s on DDS domain 63"}));
 }
 

@@ -50,7 +50,7 @@ silent)
   sleep 0.5
   kill -TERM $serve
   wait $serve
-  grep -q "no heartbeat from the commander for 100 ms: stopping 'ur10e'" "$out/serve.txt" ||
+  grep -q "no heartbeat from the commander for 250 ms: stopping 'ur10e'" "$out/serve.txt" ||
     fail "serve did not stop its robot"
   echo "serve: $(grep -o "no heartbeat.*" "$out/serve.txt")"
   ;;

@@ -24,8 +24,9 @@ namespace centric::dds {
 struct HostOptions {
   int domain = 0;
   double joint_state_rate = 500.0;  // [Hz] rt/joint_states and the controller states
-  /// [s] without a commander's heartbeat after which moving robots are stopped.
-  double commander_timeout = 0.1;
+  /// [s] without a commander's heartbeat after which moving robots are stopped. chosen: 0.25,
+  /// a dozen heartbeats (20 ms apart): a commander on a loaded machine is not taken for dead.
+  double commander_timeout = 0.25;
   /// Told what the host refused or did on its own (a bad trajectory, a stop); any thread.
   std::function<void(const std::string&)> log;
 };

@@ -18,9 +18,10 @@
 //     execution ends once the robots' joint states show them at rest;
 //   - a gripper action is sent on rt/<gripper>/command; when the controller reports success the
 //     local Gripper grips or releases too, so the world model holds what the remote one holds.
-// It sends a heartbeat every 20 ms, by which the controller stops its robots when this side
-// goes silent. state() is the last joint state (qdd 0: joint states carry none); a robot
-// whose joint state is overdue shows the reason in RobotState::fault.
+// A thread of its own sends a heartbeat every 20 ms while the control lives, by which the
+// controller stops its robots when this side goes silent (killed, or the network gone).
+// state() is the last joint state (qdd 0: joint states carry none); a robot whose joint state is
+// overdue shows the reason in RobotState::fault.
 #pragma once
 
 #include "centric/control/sim_control.hpp"
