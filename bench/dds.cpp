@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <sstream>
@@ -138,7 +139,10 @@ double stacking_control_time(bool remote) {
   }
   std::ostringstream out, err;
   app::RunReport report;
-  if (app::run_scene(o, out, err, &report) != app::exit_ok) std::fprintf(stderr, "dds: the run failed: %s", err.str().c_str());
+  if (app::run_scene(o, out, err, &report) != app::exit_ok) {
+    std::fprintf(stderr, "dds: the %s run failed: %s", remote ? "remote" : "local", err.str().c_str());
+    std::exit(1);
+  }
   std::error_code ec;
   std::filesystem::remove_all(o.out, ec);
   return report.sim_duration_s;

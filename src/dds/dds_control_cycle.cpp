@@ -138,11 +138,13 @@ void DdsControl::Impl::judge(Run& run, double t, long long now_ns, std::vector<s
   bool goal = true, rest = true;
   for (std::size_t k = 0; k < run.robots.size(); ++k) {
     const RemoteRobot& r = robots[run.robots[k]];
-    if (static_cast<double>(now_ns - r.received_ns) * 1e-9 > options.state_timeout)
+    if (static_cast<double>(now_ns - r.received_ns) * 1e-9 > options.state_timeout) {
+      send_stop(run);  // a controller that still hears this side brings its robots to rest
       return finish(run, ExecutionStatus::failed,
                     cat("no joint state from '", r.robot->name(), "' for ") +
                         std::to_string(std::lround(options.state_timeout * 1e3)) + " ms",
                     t, ended);
+    }
     goal = goal && at_goal(r, run.trajectories[k]);
     rest = rest && at_rest(r);
   }
@@ -154,11 +156,12 @@ void DdsControl::Impl::judge(Run& run, double t, long long now_ns, std::vector<s
   }
   run.state->set_progress(run.duration > 0 ? std::min(1.0, elapsed / run.duration) : 1.0);
   if (goal && elapsed >= run.duration) return finish(run, ExecutionStatus::succeeded, "", t, ended);
-  if (elapsed > run.duration + options.end_allowance)
-    finish(run, ExecutionStatus::failed,
-           cat("'", robots[run.robots.front()].robot->name(), "' did not reach the end of its trajectory ") +
-               control_detail::number(options.end_allowance) + " s after its planned end",
-           t, ended);
+  if (elapsed <= run.duration + options.end_allowance) return;
+  send_stop(run);
+  finish(run, ExecutionStatus::failed,
+         cat("'", robots[run.robots.front()].robot->name(), "' did not reach the end of its trajectory ") +
+             control_detail::number(options.end_allowance) + " s after its planned end",
+         t, ended);
 }
 
 void DdsControl::Impl::take_grip_results(std::vector<std::shared_ptr<ExecutionState>>& ended, double t) {

@@ -13,7 +13,8 @@
 //   - it succeeds once its planned duration has passed since it was sent and every robot's
 //     joint state is at the trajectory's end, at rest; it fails when a robot's joint state
 //     stays away for state_timeout ("no joint state from 'left' for 100 ms") or when the end is
-//     not reached within end_allowance of the plan (the controller refused it or lags);
+//     not reached within end_allowance of the plan (the controller refused it or lags); then
+//     it also sends the empty trajectory, for a controller that still hears this side;
 //   - stop()/cancel() send the empty trajectory (the controller stops within limits); the
 //     execution ends once the robots' joint states show them at rest;
 //   - a gripper action is sent on rt/<gripper>/command; when the controller reports success the
