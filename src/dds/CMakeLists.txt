@@ -29,3 +29,5 @@ add_library(centric_dds
 add_library(centric::dds ALIAS centric_dds)
 target_link_libraries(centric_dds PUBLIC centric PRIVATE centric_dds_msgs $<BUILD_INTERFACE:centric_warnings>)
 target_include_directories(centric_dds PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# Linked into the Python module (through centric_app) as well.
+set_target_properties(centric_dds PROPERTIES POSITION_INDEPENDENT_CODE ON)

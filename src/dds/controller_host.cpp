@@ -6,6 +6,7 @@
 #include "centric_msgs.h"
 
 #include <cmath>
+#include <memory>
 #include <iostream>
 
 namespace centric::dds {
@@ -14,6 +15,17 @@ void ControllerHost::Impl::log(const std::string& text) const {
   if (options.log) options.log(text);
   else std::cerr << "centric serve: " << text << '\n';
 }
+
+namespace {
+
+// Heartbeats are taken on Cyclone's thread as they arrive: a reception thread busy with a long
+// trajectory does not make a live commander look silent.
+void on_heartbeat(dds_entity_t reader, void* arg) {
+  auto& last = *static_cast<std::atomic<long long>*>(arg);
+  if (take_all<centric_msgs_msg_dds__Heartbeat_>(reader, [](const auto&) {}) > 0) last.store(steady_ns());
+}
+
+}  // namespace
 
 void ControllerHost::Impl::receive() {
   while (!quit.load()) {
@@ -34,9 +46,6 @@ void ControllerHost::Impl::receive() {
         grip_requests.push_back({g, msg.id, msg.action == 0 ? GripperAction::grip : GripperAction::release, msg.object,
                                  msg.site, msg.onto});
       });
-    take_all<centric_msgs_msg_dds__Heartbeat_>(heartbeats.get(), [&](const auto&) {
-      last_heartbeat_ns.store(steady_ns());
-    });
   }
 }
 
@@ -49,13 +58,18 @@ ControllerHost::ControllerHost(World& world, SimControl& control, std::vector<co
     throw ControlError("joint state rate must be > 0 Hz, got " + std::to_string(im.options.joint_state_rate));
   im.publish_every = std::max(1, static_cast<int>(std::lround(1.0 / (im.options.joint_state_rate * control.cycle()))));
   im.joint_states = p.writer("rt/joint_states", sensor_msgs_msg_dds__JointState__desc, QosProfile::reliable);
-  im.heartbeats = p.reader("rt/centric/commander", centric_msgs_msg_dds__Heartbeat__desc, QosProfile::reliable);
+  {
+    using ListenerPtr = std::unique_ptr<dds_listener_t, decltype(&dds_delete_listener)>;
+    const ListenerPtr listener(dds_create_listener(&im.last_heartbeat_ns), &dds_delete_listener);
+    dds_lset_data_available(listener.get(), &on_heartbeat);
+    im.heartbeats = p.reader("rt/centric/commander", centric_msgs_msg_dds__Heartbeat__desc, QosProfile::reliable,
+                             listener.get());
+  }
   im.waitset = Entity(check(dds_create_waitset(p.get()), "waitset"));
   const auto attach = [&](dds_entity_t reader) {
     check(dds_set_status_mask(reader, DDS_DATA_AVAILABLE_STATUS), "status mask");
     check(dds_waitset_attach(im.waitset.get(), reader, reader), "waitset attach");
   };
-  attach(im.heartbeats.get());
   for (const Robot* r : robots) {
     const std::string prefix = "rt/" + r->name();
     im.robots.push_back({r, wire_joint_names(*r),
@@ -78,6 +92,7 @@ ControllerHost::ControllerHost(World& world, SimControl& control, std::vector<co
 }
 
 ControllerHost::~ControllerHost() {
+  impl_->heartbeats = Entity();  // no heartbeat callback after this
   impl_->control.remove_cycle_observer(impl_->observer);
   impl_->control.cancel(impl_->keep_alive);
   impl_->quit.store(true);

@@ -113,6 +113,7 @@ void DdsControl::Impl::send(std::vector<Run*>& unsent, double t, long long now_n
       check(dds_write(grippers[r->gripper].commands.get(), &c), "sending a gripper command");
     }
     r->sent_ns = now_ns;
+    r->sent_stamp = r->motion ? robots[r->robots.front()].stamp : 0.0;
     r->state->start(t);
   }
 }
@@ -154,9 +155,11 @@ void DdsControl::Impl::judge(Run& run, double t, long long now_ns, std::vector<s
       finish(run, goal ? ExecutionStatus::succeeded : run.stop_status, "", t, ended);
     return;
   }
-  run.state->set_progress(run.duration > 0 ? std::min(1.0, elapsed / run.duration) : 1.0);
-  if (goal && elapsed >= run.duration) return finish(run, ExecutionStatus::succeeded, "", t, ended);
-  if (elapsed <= run.duration + options.end_allowance) return;
+  // On the controller's clock: one that falls behind wall time (overrunning cycles) is not late.
+  const double controller = robots[run.robots.front()].stamp - run.sent_stamp;
+  run.state->set_progress(run.duration > 0 ? std::clamp(controller / run.duration, 0.0, 1.0) : 1.0);
+  if (goal && controller >= run.duration) return finish(run, ExecutionStatus::succeeded, "", t, ended);
+  if (controller <= run.duration + options.end_allowance) return;
   send_stop(run);
   finish(run, ExecutionStatus::failed,
          cat("'", robots[run.robots.front()].robot->name(), "' did not reach the end of its trajectory ") +

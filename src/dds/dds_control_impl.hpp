@@ -50,6 +50,7 @@ struct Run {
   FrameId onto;
   // Progress.
   long long sent_ns = 0;  // 0 while not yet sent
+  double sent_stamp = 0;  // the controller's time [s] when it was sent (its last joint state's)
   long long stop_ns = 0;  // when stop/cancel was asked (0: not)
   ExecutionStatus stop_status = ExecutionStatus::stopped;
 };

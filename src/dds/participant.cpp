@@ -85,9 +85,10 @@ Entity Participant::writer(const std::string& name, const dds_topic_descriptor_t
   return Entity(check(dds_create_writer(get(), topic(name, desc), q.get(), nullptr), "writer of " + name));
 }
 
-Entity Participant::reader(const std::string& name, const dds_topic_descriptor_t& desc, QosProfile profile) const {
+Entity Participant::reader(const std::string& name, const dds_topic_descriptor_t& desc, QosProfile profile,
+                           const dds_listener_t* listener) const {
   const QosPtr q = make_qos(profile);
-  return Entity(check(dds_create_reader(get(), topic(name, desc), q.get(), nullptr), "reader of " + name));
+  return Entity(check(dds_create_reader(get(), topic(name, desc), q.get(), listener), "reader of " + name));
 }
 
 }  // namespace centric::dds

@@ -43,7 +43,9 @@ class Participant {
   dds_entity_t get() const { return participant_.get(); }
   /// A writer / reader of `topic` ("rt/joint_states") of the type `desc`, XCDR1.
   Entity writer(const std::string& topic, const dds_topic_descriptor_t& desc, QosProfile profile) const;
-  Entity reader(const std::string& topic, const dds_topic_descriptor_t& desc, QosProfile profile) const;
+  /// `listener` (copied; may be null) is told on Cyclone's own thread.
+  Entity reader(const std::string& topic, const dds_topic_descriptor_t& desc, QosProfile profile,
+                const dds_listener_t* listener = nullptr) const;
 
  private:
   dds_entity_t topic(const std::string& name, const dds_topic_descriptor_t& desc) const;

@@ -56,7 +56,10 @@ TEST(DdsControl, AKilledControllerFailsTheMotionAfter100MsNamingTheRobot) {
   const JointTrajectory move = turn_first_axis(robot, commander.control().state(robot).q, 1.5);
   ASSERT_GT(move.duration(), 1.0);
   const Execution e = commander.control().execute(robot, move);
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // Until the robot is on its way (a loaded machine may take a while to start it).
+  const auto sent = steady_clock::now();
+  while (commander.control().state(robot).q[0] < move.start()[0] + 0.05 && seconds_since(sent) < 3.0)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   ASSERT_EQ(e.status(), ExecutionStatus::running);
   const auto killed = steady_clock::now();
   controller->host.reset();  // its joint states stop, as when its process dies

@@ -14,8 +14,14 @@ fail() { echo "FAIL: $1"; for f in "$out"/*.txt; do echo "--- $f"; cat "$f"; don
 "$centric" serve "$scene" --domain "$domain" >"$out/serve.txt" 2>&1 &
 serve=$!
 trap 'kill -KILL $serve 2>/dev/null' EXIT
-"$centric" run "$scene" --control dds --domain "$domain" --quiet --out "$out/remote" >"$out/run.txt" 2>&1 &
+"$centric" run "$scene" --control dds --domain "$domain" --out "$out/remote" >"$out/run.txt" 2>&1 &
 run=$!
+# Mid-motion: 2 s after the first step (a 4.8 s line) began (the progress is flushed every 50 ms).
+mid_motion() {
+  i=0
+  while ! grep -q '^\[1/3\]' "$out/run.txt" && [ $i -lt 300 ]; do sleep 0.05; i=$((i + 1)); done
+  sleep 2
+}
 case $mode in
 same)
   wait $run || fail "the remote run failed"
@@ -35,7 +41,7 @@ sys.exit(0 if worst <= 1e-4 and remote["status"] == "succeeded" else 1)
 PY
   ;;
 killed)
-  sleep 1.5
+  mid_motion
   kill -KILL $serve
   wait $run
   code=$?
@@ -45,9 +51,9 @@ killed)
   echo "the run failed: $(grep -o "no joint state from '[a-z0-9]*' for 100 ms" "$out/run.txt")"
   ;;
 silent)
-  sleep 1.5
+  mid_motion
   kill -KILL $run
-  sleep 0.5
+  sleep 1
   kill -TERM $serve
   wait $serve
   grep -q "no heartbeat from the commander for 250 ms: stopping 'ur10e'" "$out/serve.txt" ||

@@ -10,10 +10,12 @@
 //   - a motion is sent whole, as one JointTrajectory per robot sampled at the cycle; a single
 //     robot's starts at once, several submitted together (one execute(), or while a hold lives)
 //     get one start stamp a little ahead of the controller's clock, so they start at one cycle;
-//   - it succeeds once its planned duration has passed since it was sent and every robot's
-//     joint state is at the trajectory's end, at rest; it fails when a robot's joint state
+//   - it succeeds once its planned duration has passed on the controller's clock (the joint
+//     states' stamps) since it was sent and every robot's joint state is at the trajectory's
+//     end, at rest; it fails when a robot's joint state
 //     stays away for state_timeout ("no joint state from 'left' for 100 ms") or when the end is
-//     not reached within end_allowance of the plan (the controller refused it or lags); then
+//     not reached within end_allowance of the plan on the controller's clock (the controller
+//     refused it); then
 //     it also sends the empty trajectory, for a controller that still hears this side;
 //   - stop()/cancel() send the empty trajectory (the controller stops within limits); the
 //     execution ends once the robots' joint states show them at rest;
