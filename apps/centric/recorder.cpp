@@ -301,7 +301,7 @@ void Recorder::read_states() {
   joint_values_.clear();
   for (std::size_t r = 0; r < scene_->robots().size(); ++r) {
     RobotState& s = states_[r];
-    s = scene_->control().state(*scene_->robots()[r]);
+    s = scene_->robot_control().state(*scene_->robots()[r]);
     for (Eigen::Index j = 0; j < s.q.size(); ++j) {
       joint_values_.push_back(s.q[j]);
       joint_values_.push_back(s.qd.size() > j ? s.qd[j] : 0.0);
