@@ -28,6 +28,12 @@ else()
   message(STATUS "bench/ik: centric has no AnalyticIk source yet; centric_analytic is left out")
 endif()
 
+# `dynamics`: centric's InverseDynamics and KDL's ChainIdSolver_RNE on the same 6- and 7-axis
+# chains, and torque_scaling of a 2 s motion (see RESULTS.md); `--summary` prints one JSON object.
+add_executable(dynamics dynamics.cpp)
+target_link_libraries(dynamics PRIVATE centric::centric centric_kdl_peer benchmark::benchmark centric_warnings)
+set_target_properties(dynamics PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")
+
 # `trajectory`: synchronized jerk-limited PTP planning (plan_ptp) on 100k random 7- and 6-axis
 # rest-to-rest moves, timed with steady_clock; `--summary` prints one JSON object,
 # `--durations FILE.csv` the synchronized duration of each row's move.

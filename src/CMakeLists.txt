@@ -23,6 +23,7 @@ add_library(centric
   robot/gripper.cpp
   robot/inverse_kinematics.cpp
   robot/kinematics.cpp
+  robot/inverse_dynamics.cpp
   robot/model_file.cpp
   robot/limit_defaults.cpp
   robot/payload_estimate.cpp
@@ -41,6 +42,7 @@ add_library(centric
   motion/stop_profiles.cpp
   motion/sampled_trajectory.cpp
   motion/trajectory.cpp
+  motion/torque_scaling.cpp
   motion/cartesian_error.cpp
   motion/cartesian_limits.cpp
   motion/cartesian_path.cpp

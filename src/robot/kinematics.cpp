@@ -143,6 +143,22 @@ Pose Kinematics::pose_and_jacobian(const JointVector& q, const Pose& X_FT, Jacob
   return to_pose(R_BF, p_BF) * X_FT;
 }
 
+void Kinematics::joint_axes(const JointVector& q, std::span<Eigen::Vector3d> axes, std::span<Eigen::Vector3d> points,
+                            std::span<Eigen::Matrix3d> link_rotations) const {
+  check_size(q);
+  const auto n = static_cast<std::size_t>(dof_);
+  if (axes.size() != n || points.size() != n || (!link_rotations.empty() && link_rotations.size() != n))
+    throw InvalidArgument("Kinematics::joint_axes: outputs must hold dof = " + std::to_string(dof_) + " entries");
+  Eigen::Matrix3d R;
+  Eigen::Vector3d p;
+  walk(q, dof_, R, p, [&](int i, const Eigen::Matrix3d& R_i, const Eigen::Vector3d& p_i) {
+    const auto k = static_cast<std::size_t>(i);
+    axes[k] = R_i.col(2);
+    points[k] = p_i;
+    if (!link_rotations.empty()) link_rotations[k] = R_i * unalign_[k];
+  });
+}
+
 void Kinematics::jacobian(const JointVector& q, Jacobian& J, const Pose& X_FT) const {
   (void)pose_and_jacobian(q, X_FT, J);
 }

@@ -1,6 +1,7 @@
 #include "kdl_peer.hpp"
 
 #include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/chainiksolverpos_nr_jl.hpp>
 #include <kdl/chainiksolvervel_pinv.hpp>
@@ -164,6 +165,9 @@ struct KdlArm::State {
   std::unique_ptr<DeadlineFkSolver> deadline_fk;
   std::unique_ptr<KDL::ChainIkSolverPos_NR_JL> nr_jl;
   std::unique_ptr<KDL::ChainIkSolverPos_LMA> lma;
+  std::unique_ptr<KDL::ChainIdSolver_RNE> rne;
+  KDL::Vector gravity{0.0, 0.0, -9.81};
+  KDL::Wrenches no_wrenches;
   KDL::Frame scratch;
 
   void add(const KDL::Segment& segment) {
@@ -188,6 +192,8 @@ struct KdlArm::State {
                                                           options.nr_jl_max_iterations, options.nr_jl_eps);
     lma = std::make_unique<KDL::ChainIkSolverPos_LMA>(chain, lma_weights(options), options.lma_eps,
                                                       options.lma_max_iterations, options.lma_eps_joints);
+    rne = std::make_unique<KDL::ChainIdSolver_RNE>(chain, gravity);
+    no_wrenches.assign(chain.getNrOfSegments(), KDL::Wrench::Zero());
   }
 };
 
@@ -236,19 +242,36 @@ KdlArm KdlArm::from_model_file(const std::string& path, const KdlIkOptions& opti
   return KdlArm(std::move(s));
 }
 
-KdlArm KdlArm::from_robot_model(const RobotModel& model, const KdlIkOptions& options) {
+namespace {
+
+KDL::RigidBodyInertia kdl_inertia(const MassProperties& m) {
+  const Eigen::Matrix3d& I = m.I_Com;
+  return KDL::RigidBodyInertia(m.mass, KDL::Vector(m.p_BCom.x(), m.p_BCom.y(), m.p_BCom.z()),
+                               KDL::RotationalInertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)));
+}
+
+}  // namespace
+
+KdlArm KdlArm::from_robot_model(const RobotModel& model, const KdlIkOptions& options, const KdlDynamics& dynamics) {
   auto s = std::make_unique<State>();
   s->options = options;
+  s->gravity = KDL::Vector(dynamics.gravity.x(), dynamics.gravity.y(), dynamics.gravity.z());
   std::vector<double> lo, hi;
   const std::size_t n = model.joints.size();
   s->add(KDL::Segment("base_segment", KDL::Joint("base_fixed", KDL::Joint::Fixed), to_frame(model.joints[0].X_PJ)));
   for (std::size_t i = 0; i < n; ++i) {
     const JointModel& j = model.joints[i];
     const KDL::Vector axis(j.axis.x(), j.axis.y(), j.axis.z());
+    const double armature = dynamics.armature.empty() ? 0.0 : dynamics.armature[i];
     const KDL::Joint kj(j.name, KDL::Vector::Zero(), axis,
-                        j.type == JointType::Prismatic ? KDL::Joint::TransAxis : KDL::Joint::RotAxis);
+                        j.type == JointType::Prismatic ? KDL::Joint::TransAxis : KDL::Joint::RotAxis, 1.0, 0.0, armature);
     const KDL::Frame tip = i + 1 < n ? to_frame(model.joints[i + 1].X_PJ) : to_frame(model.X_LF);
-    s->add(KDL::Segment(j.name + "_segment", kj, tip));
+    // Link i+1's inertia, given in its link frame, in the segment's tip frame.
+    KDL::RigidBodyInertia inertia = KDL::RigidBodyInertia::Zero();
+    if (const auto& m = model.links[i + 1].mass) inertia = tip.Inverse() * kdl_inertia(*m);
+    if (i + 1 == n)
+      for (const CarriedBody& b : dynamics.carried) inertia = inertia + to_frame(b.X_FB) * kdl_inertia(b.mass);
+    s->add(KDL::Segment(j.name + "_segment", kj, tip, inertia));
     lo.push_back(j.limits.lower);
     hi.push_back(j.limits.upper);
   }
@@ -271,6 +294,17 @@ int KdlArm::ik_nr_jl(const KDL::JntArray& seed, const KDL::Frame& X_BF, KDL::Jnt
 
 int KdlArm::ik_lma(const KDL::JntArray& seed, const KDL::Frame& X_BF, KDL::JntArray& q_out) {
   return s_->lma->CartToJnt(seed, X_BF, q_out);
+}
+
+int KdlArm::inverse_dynamics(const KDL::JntArray& q, const KDL::JntArray& qd, const KDL::JntArray& qdd,
+                             KDL::JntArray& tau) {
+  return s_->rne->CartToJnt(q, qd, qdd, s_->no_wrenches, tau);
+}
+
+JointVector KdlArm::inverse_dynamics(const JointVector& q, const JointVector& qd, const JointVector& qdd) {
+  KDL::JntArray tau(static_cast<unsigned int>(dof()));
+  if (inverse_dynamics(to_kdl(q), to_kdl(qd), to_kdl(qdd), tau) < 0) throw std::runtime_error("KDL ChainIdSolver_RNE failed");
+  return from_kdl(tau);
 }
 
 Pose KdlArm::flange_pose(const JointVector& q) {

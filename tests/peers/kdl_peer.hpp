@@ -1,6 +1,7 @@
 // KdlArm: an Orocos KDL (1.5.x) chain of a serial arm, built independently of centric's own
 // kinematics, with KDL's solvers: forward kinematics (ChainFkSolverPos_recursive), Jacobian
-// (ChainJntToJacSolver), inverse kinematics (ChainIkSolverPos_NR_JL, ChainIkSolverPos_LMA).
+// (ChainJntToJacSolver), inverse kinematics (ChainIkSolverPos_NR_JL, ChainIkSolverPos_LMA),
+// and, for chains built from a RobotModel, inverse dynamics (ChainIdSolver_RNE).
 //
 // Two ways to build the chain:
 //  - from_model_file: reads the model file's DH table itself (yaml-cpp) and builds the chain with
@@ -17,7 +18,10 @@
 //    leading fixed segment with f_tip = Craig_1, then Segment(joint i, Craig_(i+1)), the last one's
 //    f_tip being the flange.
 //  - RobotModel: a leading fixed segment with f_tip = X_PJ(1), then Segment(joint i about/along its
-//    axis, X_PJ(i+1)), the last one's f_tip being X_LF.
+//    axis, X_PJ(i+1)), the last one's f_tip being X_LF. KDL expresses a segment's inertia in its
+//    tip frame: link i+1's mass properties are moved there with KDL's own Frame * inertia, and
+//    the carried bodies are added to the last segment's at their pose in its tip, the flange;
+//    a joint's armature is KDL's joint inertia (which ChainIdSolver_RNE adds as inertia * qdd).
 // (Prismatic DH rows add q to d; Rz and Tz commute, so Tz(q) DH_i is the same transform.)
 // In all three the chain's tip is the flange, and the frame right after joint i's motion is
 // centric's link i frame (link_pose).
@@ -25,6 +29,7 @@
 // Not thread-safe: KDL's solvers keep scratch state. One KdlArm per thread.
 #pragma once
 
+#include "centric/robot/inverse_dynamics.hpp"
 #include "centric/robot/kinematics.hpp"
 
 #include <kdl/chain.hpp>
@@ -35,6 +40,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace centric::peers {
 
@@ -55,6 +61,12 @@ struct KdlIkOptions {
   bool lma_default_weights = false;
 };
 
+struct KdlDynamics {
+  std::vector<double> armature;      // per joint, or empty
+  std::vector<CarriedBody> carried;  // on the flange
+  Eigen::Vector3d gravity{0.0, 0.0, -9.81};
+};
+
 class KdlArm {
  public:
   /// Reads the model file (the schema of models/README.md: chain, joints with a, alpha, d, theta,
@@ -63,7 +75,8 @@ class KdlArm {
   /// Throws std::runtime_error on a file it cannot use.
   static KdlArm from_model_file(const std::string& path, const KdlIkOptions& options = {});
   /// From a RobotModel's joints (X_PJ, axis, type, limits) and X_LF.
-  static KdlArm from_robot_model(const RobotModel& model, const KdlIkOptions& options = {});
+  static KdlArm from_robot_model(const RobotModel& model, const KdlIkOptions& options = {},
+                                 const KdlDynamics& dynamics = {});
 
   KdlArm(KdlArm&&) noexcept;
   KdlArm& operator=(KdlArm&&) noexcept;
@@ -83,6 +96,8 @@ class KdlArm {
   int ik_nr_jl(const KDL::JntArray& seed, const KDL::Frame& X_BF, KDL::JntArray& q_out);
   /// ChainIkSolverPos_LMA::CartToJnt (no joint limits: KDL's LMA has none).
   int ik_lma(const KDL::JntArray& seed, const KDL::Frame& X_BF, KDL::JntArray& q_out);
+  /// ChainIdSolver_RNE::CartToJnt without external wrenches (gravity of the KdlDynamics).
+  int inverse_dynamics(const KDL::JntArray& q, const KDL::JntArray& qd, const KDL::JntArray& qdd, KDL::JntArray& tau);
 
   // --- centric types ---------------------------------------------------------------------------
   Pose flange_pose(const JointVector& q);
@@ -90,6 +105,7 @@ class KdlArm {
   Pose link_pose(const JointVector& q, int link);
   /// Rows 0-2 linear, 3-5 angular, at the flange origin, in the base frame (KDL's convention too).
   Jacobian jacobian(const JointVector& q);
+  JointVector inverse_dynamics(const JointVector& q, const JointVector& qd, const JointVector& qdd);
 
   static KDL::JntArray to_kdl(const JointVector& q);
   static JointVector from_kdl(const KDL::JntArray& q);

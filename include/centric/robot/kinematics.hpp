@@ -40,6 +40,13 @@ class Kinematics {
   void jacobian(const JointVector& q, int link, const Pose& X_LT, Jacobian& J) const;
   /// Flange pose and its Jacobian at the point X_FT in one pass (what numeric IK needs).
   Pose pose_and_jacobian(const JointVector& q, const Pose& X_FT, Jacobian& J) const;
+  /// Every joint's axis (unit) and a point on it, both in the base frame, at q: joint i's point
+  /// is the origin of link i + 1 (for a prismatic joint it moves with q_i). If link_rotations is
+  /// not empty it receives R_BL of links 1..dof in the same pass (what dynamics needs to place
+  /// the links' inertias). Non-empty spans must hold dof() entries (InvalidArgument).
+  void joint_axes(const JointVector& q, std::span<Eigen::Vector3d> axes, std::span<Eigen::Vector3d> points,
+                  std::span<Eigen::Matrix3d> link_rotations = {}) const;
+  bool prismatic(int joint) const { return steps_[static_cast<std::size_t>(joint)].prismatic; }
 
   bool within_limits(const JointVector& q, double tolerance = 0.0) const;
   JointVector lower_limits() const;
