@@ -1,7 +1,7 @@
 // Inverse dynamics: one evaluation of centric's InverseDynamics (recursive Newton-Euler, base
 // frame) and of Orocos KDL's ChainIdSolver_RNE on the same chains, built-in UR10e (6 axes) and
 // iiwa14 (7 axes) given seeded random link masses, a rotor inertia on every joint and a carried
-// box, at 1024 seeded random (q, qd, qdd) cycled through; and torque_scaling of a 2 s PTP-like
+// box, at 1024 seeded random (q, qd, qdd) cycled through (medians of 5 repetitions); and torque_scaling of a 2 s PTP-like
 // motion sampled at 1 ms (two evaluations per sample).
 //
 //   dynamics               Google Benchmark's own report
@@ -121,13 +121,13 @@ void print_summary(const SummaryReporter& r) {
   JsonObject json;
   for (const auto& [name, dof] : {std::pair{"ur10e", 6}, std::pair{"iiwa14", 7}}) {
     const std::string arg = std::to_string(dof);
-    const double ours = r.ns("BM_centric/" + arg), theirs = r.ns("BM_kdl/" + arg);
+    const double ours = r.ns("BM_centric/" + arg + "/repeats:5"), theirs = r.ns("BM_kdl/" + arg + "/repeats:5");
     json.object(name, JsonObject()
                           .number("centric_ns", ours, 1)
                           .number("kdl_ns", theirs, 1)
                           .number("kdl_over_centric", ours > 0 ? theirs / ours : -1.0, 2));
   }
-  json.number("torque_scaling_2s_ms", r.ns("BM_torque_scaling") * 1e-6, 3);
+  json.number("torque_scaling_2s_ms", r.ns("BM_torque_scaling/repeats:3") * 1e-6, 3);
   json.print();
 }
 

@@ -35,10 +35,12 @@ double speed_squared_bound(double g, double d, double L) {
 }  // namespace
 
 std::string TorqueOverload::message(const std::string& robot, double margin) const {
+  const std::string unit = prismatic ? " N" : " Nm";
   const double effort = limit / (1.0 - margin);
-  return "robot '" + robot + "' joint '" + joint_name + "' must hold " + fixed(torque, "%.2f") + " at " +
-         fixed(time, "%.3f") + " s, beyond its limit " + fixed(limit, "%.2f") + " (" + fixed(100.0 * (1.0 - margin), "%.0f") +
-         " % of its effort " + fixed(effort, "%.2f") + "): no slower motion can carry this load";
+  return "robot '" + robot + "' joint '" + joint_name + "' must hold " + fixed(torque, "%.2f") + unit + " at " +
+         fixed(time, "%.3f") + " s, beyond its limit " + fixed(limit, "%.2f") + unit + " (" +
+         fixed(100.0 * (1.0 - margin), "%.0f") + " % of its effort " + fixed(effort, "%.2f") + unit +
+         "): no slower motion can carry this load";
 }
 
 TorqueScaling torque_scaling(const InverseDynamics& dynamics, const Trajectory& trajectory,
@@ -71,7 +73,7 @@ TorqueScaling torque_scaling(const InverseDynamics& dynamics, const Trajectory& 
       if (!(std::abs(g[i]) < L)) {
         if (std::abs(g[i]) / L >= worst_static) {
           worst_static = std::abs(g[i]) / L;
-          out.overload = TorqueOverload{i, joint.name, t, g[i], L};
+          out.overload = TorqueOverload{i, joint.name, t, g[i], L, joint.type == JointType::Prismatic};
         }
         continue;
       }

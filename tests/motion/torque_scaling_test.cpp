@@ -93,8 +93,8 @@ TEST(TorqueScaling, StaticOverloadIsRefusedNamingJointTorqueAndLimit) {
   EXPECT_NEAR(r.overload->torque, -9.81, 1e-12);
   EXPECT_NEAR(r.overload->limit, 9.0, 1e-12);
   const std::string m = r.overload->message("arm", 0.1);
-  EXPECT_NE(m.find("joint 'shoulder' must hold -9.81"), std::string::npos) << m;
-  EXPECT_NE(m.find("limit 9.00 (90 % of its effort 10.00)"), std::string::npos) << m;
+  EXPECT_NE(m.find("joint 'shoulder' must hold -9.81 Nm at 0.000 s"), std::string::npos) << m;
+  EXPECT_NE(m.find("limit 9.00 Nm (90 % of its effort 10.00 Nm)"), std::string::npos) << m;
   // With no margin the same load fits (9.81 < 10), slowed.
   const TorqueScaling bare = torque_scaling(pendulum(10.0), constant_acceleration(-1.0, 0.3), {.margin = 0.0});
   ASSERT_TRUE(bare.feasible());

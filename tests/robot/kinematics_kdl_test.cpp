@@ -6,12 +6,14 @@
 // peer parses the YAML itself, so centric's DH conversion is checked too) and from the RobotModel's
 // joints (X_PJ, axis), which also covers models without a DH table.
 #include "../support/urdf_writer.hpp"
+#include "centric/error.hpp"
 #include "centric/robot/kinematics.hpp"
 #include "centric/robot/urdf_import.hpp"
 #include "kdl_peer.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -349,6 +351,33 @@ TEST(KinematicsKdl, PeerDhChainMatchesKnownPose) {
   EXPECT_TRUE(X.is_approx(Pose::from_translation(0.3, 0.5, 0.0), 1e-12, 1e-12)) << X;
   EXPECT_TRUE(kdl.link_pose(q, 2).is_approx(Pose::from_xyz_rpy(0, 0.5, 0, 0, 0, 0), 1e-12, 1e-12))
       << kdl.link_pose(q, 2);
+}
+
+// joint_axes: every joint's axis and point, and the link rotations, against KDL's link frames
+// (the frame after joint i's motion is link i + 1, its origin on the axis).
+TEST(KinematicsKdl, JointAxesAndPointsMatchKdlLinkFrames) {
+  for (const char* name : {"ur10e", "iiwa14", "panda"}) {
+    const RobotModel model = RobotModel::builtin(name);
+    const Kinematics k(model);
+    KdlArm kdl = KdlArm::from_robot_model(model);
+    std::mt19937_64 rng(11);
+    std::vector<Eigen::Vector3d> axes(static_cast<std::size_t>(k.dof())), points(axes.size());
+    std::vector<Eigen::Matrix3d> rotations(axes.size());
+    double worst = 0.0;
+    for (int s = 0; s < 100; ++s) {
+      const JointVector q = random_within_limits(model, rng);
+      k.joint_axes(q, axes, points, rotations);
+      for (int i = 0; i < k.dof(); ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        const Pose X = kdl.link_pose(q, i + 1);
+        const Eigen::Vector3d axis = X.rotation_matrix() * model.joints[u].axis;
+        worst = std::max({worst, (axes[u] - axis).norm(), (points[u] - X.translation()).norm(),
+                          (rotations[u] - X.rotation_matrix()).norm()});
+      }
+    }
+    EXPECT_LE(worst, 1e-9) << name;
+    EXPECT_THROW(k.joint_axes(JointVector::Zero(k.dof()), std::span(axes).first(1), points), InvalidArgument) << name;
+  }
 }
 
 }  // namespace

@@ -29,8 +29,9 @@ struct TorqueOverload {
   double time = 0.0;    // [s] into the trajectory
   double torque = 0.0;  // [Nm or N], signed
   double limit = 0.0;   // [Nm or N]
-  /// "robot 'ur10e' joint 'elbow' must hold -171.3 Nm at 0.42 s, beyond its limit 135 Nm
-  /// (90 % of 150 Nm)": what a refusal says.
+  bool prismatic = false;  // the unit: N, else Nm
+  /// "robot 'ur10e' joint 'elbow' must hold -171.30 Nm at 0.420 s, beyond its limit 135.00 Nm
+  /// (90 % of its effort 150.00 Nm): ...": what a refusal says.
   std::string message(const std::string& robot, double margin) const;
 };
 
