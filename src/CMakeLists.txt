@@ -24,6 +24,7 @@ add_library(centric
   robot/inverse_kinematics.cpp
   robot/kinematics.cpp
   robot/inverse_dynamics.cpp
+  robot/link_mass.cpp
   robot/model_file.cpp
   robot/limit_defaults.cpp
   robot/payload_estimate.cpp
