@@ -118,13 +118,20 @@ void ControllerHost::Impl::watch_commander() {
 void ControllerHost::Impl::publish(double t) {
   for (RobotSlot& r : robots) {
     const RobotState s = control.state(*r.robot);
-    std::vector<double> q(s.q.data(), s.q.data() + s.q.size()), qd(s.qd.data(), s.qd.data() + s.qd.size()),
-        qdd(s.qdd.data(), s.qdd.data() + s.qdd.size()), zero(q.size(), 0.0), none;
-    NameView names(r.joints);
+    std::vector<double>& q = r.q;
+    std::vector<double>& qd = r.qd;
+    std::vector<double>& qdd = r.qdd;
+    std::vector<double>& zero = r.zero;
+    std::vector<double> none;
+    q.assign(s.q.data(), s.q.data() + s.q.size());
+    qd.assign(s.qd.data(), s.qd.data() + s.qd.size());
+    qdd.assign(s.qdd.data(), s.qdd.data() + s.qdd.size());
+    zero.assign(q.size(), 0.0);
+    r.names.point_at(r.joints);  // again each time: the slots may have moved since
     sensor_msgs_msg_dds__JointState_ js{};
     js.header.stamp = to_time(t);
     js.header.frame_id = const_cast<char*>("");
-    js.name = names.get();
+    js.name = r.names.get();
     js.position = view(q);
     js.velocity = view(qd);
     js.effort = view(none);

@@ -20,6 +20,9 @@ struct RobotSlot {
   std::vector<std::string> joints;
   Entity trajectories, states;
   Execution running;
+  // What publish() points the messages at, kept from cycle to cycle (no allocation once warm).
+  std::vector<double> q, qd, qdd, zero;
+  NameView names;
 };
 
 struct GripperSlot {

@@ -16,7 +16,7 @@ void DdsControl::Impl::take_joint_states(long long now_ns) {
   take_all<sensor_msgs_msg_dds__JointState_>(joint_states.get(), [&](const sensor_msgs_msg_dds__JointState_& msg) {
     const double stamp = from_time(msg.header.stamp);
     for (uint32_t k = 0; k < msg.name._length; ++k) {
-      const auto it = joint_index.find(msg.name._buffer[k]);
+      const auto it = joint_index.find(std::string_view(msg.name._buffer[k]));
       if (it == joint_index.end() || k >= msg.position._length) continue;
       RemoteRobot& r = robots[it->second.first];
       if (stamp < r.stamp) continue;  // older than what is known (reordered)
@@ -32,17 +32,17 @@ void DdsControl::Impl::take_joint_states(long long now_ns) {
 
 // One atomic frame-graph edit for all robots, as SimControl makes it.
 void DdsControl::Impl::write_world() {
-  std::vector<FrameId> frames;
-  std::vector<double> values;
+  edit_frames.clear();
+  edit_values.clear();
   for (RemoteRobot& r : robots)
     if (r.changed) {
       for (int i = 0; i < r.robot->dof(); ++i) {
-        frames.push_back(r.robot->link(i + 1));
-        values.push_back(r.q[i]);
+        edit_frames.push_back(r.robot->link(i + 1));
+        edit_values.push_back(r.q[i]);
       }
       r.changed = false;
     }
-  if (!frames.empty()) world.frames().set_joint_values(frames, values);
+  if (!edit_frames.empty()) world.frames().set_joint_values(edit_frames, edit_values);
 }
 
 // Every 20 ms on a thread of its own while the control lives: the clock cycles only while

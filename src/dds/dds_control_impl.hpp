@@ -12,6 +12,7 @@
 
 #include <condition_variable>
 #include <mutex>
+#include <string_view>
 #include <thread>
 #include <unordered_map>
 
@@ -55,6 +56,12 @@ struct Run {
   ExecutionStatus stop_status = ExecutionStatus::stopped;
 };
 
+// Wire names looked up as they arrive (char*), without a std::string made per joint and message.
+struct NameHash {
+  using is_transparent = void;
+  std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+};
+
 struct DdsControl::Impl {
   World& world;
   SimControl& clock;
@@ -62,7 +69,10 @@ struct DdsControl::Impl {
   Participant participant;
   std::vector<RemoteRobot> robots;
   std::vector<RemoteGripper> grippers;
-  std::unordered_map<std::string, std::pair<std::size_t, int>> joint_index;  // wire name -> robot, axis
+  std::unordered_map<std::string, std::pair<std::size_t, int>, NameHash, std::equal_to<>>
+      joint_index;  // wire name -> robot, axis
+  std::vector<FrameId> edit_frames;  // write_world's edit, kept from cycle to cycle
+  std::vector<double> edit_values;
   Entity joint_states, heartbeats;
 
   mutable std::mutex mutex;

@@ -34,8 +34,9 @@ std::vector<std::string> copy(const dds_sequence_string& s) {
   return out;
 }
 
-NameView::NameView(const std::vector<std::string>& names) {
+void NameView::point_at(const std::vector<std::string>& names) {
   // Cyclone's generated types hold char*; it only reads them when writing.
+  pointers_.clear();
   for (const std::string& n : names) pointers_.push_back(const_cast<char*>(n.c_str()));
 }
 

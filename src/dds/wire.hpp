@@ -38,7 +38,10 @@ std::vector<std::string> copy(const dds_sequence_string& s);
 /// Names as a string sequence; the names must outlive the view.
 class NameView {
  public:
-  explicit NameView(const std::vector<std::string>& names);
+  NameView() = default;
+  explicit NameView(const std::vector<std::string>& names) { point_at(names); }
+  /// Points at `names` instead (keeps its storage: no allocation for as many names as before).
+  void point_at(const std::vector<std::string>& names);
   dds_sequence_string get();
 
  private:
