@@ -77,33 +77,19 @@ struct PickCheck {
   }
 };
 
-// Held from the grip on; the others left out once they have moved on (after the lift).
-AssumedState in_the_gripper(const PickPiece& p, const Manipulator& m, bool others_moved_on) {
-  AssumedState s;
-  s.absent_objects = p.elsewhere;
-  s.held.push_back({p.piece, &m.gripper->object(), p.X_TP});
-  if (others_moved_on) {
-    s.absent_robots = p.moving_on;
-    s.placed = p.set_down;
-  }
-  return s;
-}
-
-AssumedState on_its_place(const PickPiece& p) {
-  AssumedState s;
-  s.absent_objects = p.elsewhere;
-  s.placed = p.set_down;
-  s.placed.push_back({p.piece, p.X_WP});
-  s.absent_robots = p.moving_on;
-  return s;
-}
-
 }  // namespace
 
 std::optional<std::string> unplannable_pick(const Manipulator& m, const PickLines& lines, const PickPiece& piece,
                                             const LineFollowing& how, const std::string& what) {
-  PickCheck check{m,  how, in_the_gripper(piece, m, false), in_the_gripper(piece, m, true), on_its_place(piece),
-                  {.absent_objects = piece.elsewhere}, lines.q_start, lines.up_B};
+  const PhysicalObject& tool = m.gripper->object();
+  PickCheck check{m,
+                  how,
+                  piece.before.holding(*piece.piece, tool, piece.X_TP),
+                  piece.after.holding(*piece.piece, tool, piece.X_TP),
+                  piece.after.placing(*piece.piece, piece.X_WP),
+                  piece.before,
+                  lines.q_start,
+                  lines.up_B};
   // The approach's goal as the robot strategy takes it: a closed-form arm's free solution
   // nearest where it is, a numeric arm's near the configuration the selection judged.
   const JointVector& near = m.robot->ik().closed_form() ? lines.q_start : lines.arm_near;

@@ -31,15 +31,13 @@ struct PickLines {
   Eigen::Vector3d up_B = Eigen::Vector3d::UnitZ();  // the world's z in the base (detours come from above)
 };
 
-/// Where the piece is assumed to be for the checks: its base in the tool's base frame once
-/// gripped (X_TP), in the world once placed (X_WP); and the other robots, which move on
-/// meanwhile (left out of the checks from the lift on, as the stops above the place are).
+/// The piece and the cell the checks assume: its base in the tool's base frame once gripped
+/// (X_TP), in the world once placed (X_WP); the cell up to the lift (`before`: as it is now) and
+/// from the transfer on (`after`: the other robots moved on, the other picks' pieces set down).
 struct PickPiece {
   const PhysicalObject* piece = nullptr;
   Pose X_TP, X_WP;
-  std::vector<const Robot*> moving_on;
-  std::vector<const PhysicalObject*> elsewhere;  // pieces left out of every check (a busy robot's own)
-  std::vector<AssumedPlace> set_down;            // from the transfer on: others' pieces at their places
+  AssumedState before, after;
 };
 
 /// How the lines are followed: the robot's Cartesian limits, the issuer's speed fraction (the

@@ -135,18 +135,6 @@ void ServiceDirectory::uncross(const PickRequest& request, std::size_t i, std::s
 
 namespace {
 
-// Whether a body of the pair belongs to another manipulator (its robot's links, its gripper):
-// those move on before the piece gets to its place, so they do not block it now.
-bool with_another_manipulator(const CollisionPair& pair, const Manipulator& m, const std::vector<Manipulator>& all) {
-  for (const Manipulator& o : all) {
-    if (o.robot == m.robot) continue;
-    const std::string link = o.robot->name() + "/";
-    for (const std::string* body : {&pair.a, &pair.b})
-      if (body->starts_with(link) || *body == o.gripper->name()) return true;
-  }
-  return false;
-}
-
 // A pose of the TCP the pick stops at ("the approach to "), in the robot's base frame, and
 // what the check assumes of the piece there (held, placed; null: where it is now).
 struct PickStop {
@@ -156,22 +144,16 @@ struct PickStop {
 };
 
 // Some arm configuration reaches each stop with nothing in the way (a neighbouring box,
-// another robot where it is now; with `moving_on` the other manipulators are left out, they
-// move on meanwhile: a side grip whose wrist would stand in a neighbour is not offered); else
-// the note says what blocks.
+// another robot where the stop's assumption has it: a side grip whose wrist would stand in a
+// neighbour is not offered); else the note says what blocks.
 template <class Note>
 bool free_at(MotionGuard& guard, const Manipulator& m, std::initializer_list<PickStop> stops, const JointVector& seed,
-             const std::vector<Manipulator>* moving_on, const AssumedState& otherwise, const std::string& site,
-             const std::string& piece, const Note& note) {
+             const AssumedState& otherwise, const std::string& site, const std::string& piece, const Note& note) {
   for (const PickStop& stop : stops) {
     const FreeConfiguration found =
         guard.free_configuration(*m.robot, stop.X_B, seed, m.X_FT, stop.assumed ? *stop.assumed : otherwise);
     if (found.q) continue;
     const std::vector<CollisionPair>& hits = found.blocking;
-    if (moving_on && !hits.empty() && std::all_of(hits.begin(), hits.end(), [&](const CollisionPair& h) {
-          return with_another_manipulator(h, m, *moving_on);
-        }))
-      continue;
     note(internal::cat(stop.what, piece, " at ", site, " is blocked", hits.empty() ? "" : ": ",
                        hits.empty() ? "" : hits.front().describe()));
     return false;
@@ -241,6 +223,14 @@ struct SiteQuery {
   std::vector<AssumedPlace> set_down;
   std::string reasons;
 
+  // The other manipulators' robots, each once.
+  std::vector<const Robot*> other_robots() const {
+    std::vector<const Robot*> out;
+    for (const Manipulator& o : all)
+      if (o.robot != m.robot && std::find(out.begin(), out.end(), o.robot) == out.end()) out.push_back(o.robot);
+    return out;
+  }
+  // Up to the lift: the cell as it is now, or, busy, as it will be once free.
   AssumedState as_now() const {
     AssumedState a;
     if (!busy_with) return a;
@@ -248,32 +238,25 @@ struct SiteQuery {
       a.placed.push_back({busy_with, *busy_place});
     else
       a.absent_objects.push_back(busy_with);
-    for (const Manipulator& o : all)
-      if (o.robot != m.robot) a.absent_robots.push_back(o.robot);
+    a.absent_robots = other_robots();
     return a;
   }
-  // From the transfer on: the other picks' pieces set down too.
+  // From the transfer on: the other robots moved on, the other picks' pieces set down.
   AssumedState later() const {
     AssumedState a = as_now();
+    a.absent_robots = other_robots();
     a.placed.insert(a.placed.end(), set_down.begin(), set_down.end());
     return a;
   }
 
   // The piece taken at `site`: its base in the tool's base frame once gripped, in the world once
-  // placed; the other manipulators' robots, which move on meanwhile.
+  // placed, and the cell before and after the lift.
   PickPiece taken_at(const GripSite& site) const {
     const PhysicalObject& piece = *request.object;
-    PickPiece p{&piece,
-                frames.lookup(m.gripper->object().base(), m.gripper->tcp()) *
-                    frames.lookup(piece.frame(site.frame), piece.base()),
-                request.X_W_place,
-                {},
-                as_now().absent_objects,
-                later().placed};
-    for (const Manipulator& o : all)
-      if (o.robot != m.robot && std::find(p.moving_on.begin(), p.moving_on.end(), o.robot) == p.moving_on.end())
-        p.moving_on.push_back(o.robot);
-    return p;
+    return {&piece,
+            frames.lookup(m.gripper->object().base(), m.gripper->tcp()) *
+                frames.lookup(piece.frame(site.frame), piece.base()),
+            request.X_W_place, as_now(), later()};
   }
 
   void note(const std::string& r) {
@@ -318,13 +301,13 @@ std::optional<std::pair<IkResult, IkResult>> judge_pick(SiteQuery& s, const Grip
     return std::nullopt;
   }
   if (s.request.guard) {
-    AssumedState lifted = s.as_now();
-    lifted.held.push_back({s.request.object, &m.gripper->object(), s.taken_at(site).X_TP});
+    const PickPiece taken = s.taken_at(site);
+    const AssumedState lifted = taken.before.holding(*taken.piece, m.gripper->object(), taken.X_TP);
     if (!free_at(*s.request.guard, m,
                  {{s.X_BW * X_W_pick * s.back, "the approach to "},
                   {s.X_BW * X_W_pick, ""},
                   {s.X_BW * s.up * X_W_pick, "the lift of ", &lifted}},
-                 pick.q, nullptr, s.as_now(), site.frame, piece, note))
+                 pick.q, taken.before, site.frame, piece, note))
       return std::nullopt;
   }
   return std::pair{pick, approach};
@@ -351,14 +334,13 @@ std::optional<IkResult> judge_place(SiteQuery& s, const GripSite& site, const Po
   }
   if (s.request.guard && s.share == 1) {
     const PickPiece taken = s.taken_at(site);
-    AssumedState held = s.later(), placed = s.later();
-    held.held.push_back({taken.piece, &m.gripper->object(), taken.X_TP});
-    placed.placed.push_back({taken.piece, taken.X_WP});
+    const AssumedState held = taken.after.holding(*taken.piece, m.gripper->object(), taken.X_TP);
+    const AssumedState placed = taken.after.placing(*taken.piece, taken.X_WP);
     if (!free_at(*s.request.guard, m,
                  {{s.X_BW * s.up * X_W_place, "above the place of ", &held},
                   {s.X_BW * X_W_place, "the place of ", &held},
                   {s.X_BW * X_W_place * s.back, "the retreat from ", &placed}},
-                 place.q, &s.all, s.as_now(), site.frame, piece, note))
+                 place.q, taken.after, site.frame, piece, note))
       return std::nullopt;
   }
   return place;

@@ -57,6 +57,17 @@ TEST(CollisionWorld, PenetrationTouchingAndDistanceOfBoxes) {
   EXPECT_EQ(cw.bodies().size(), 2u);
 }
 
+// Pans the arm from q in steps of 0.01 rad until something collides (with the box held, only
+// the box, the lowest and farthest part, reaches the wall); q is left at that pan.
+std::optional<CollisionPair> pan_to_first_collision(const CollisionWorld& cw, const Robot& robot, JointVector& q) {
+  std::optional<CollisionPair> first;
+  for (double pan = 0.0; pan <= 3.2 && !first; pan += 0.01) {
+    q[0] = pan;
+    first = cw.first_collision(robot, q);
+  }
+  return first;
+}
+
 TEST(CollisionWorld, TheArmItsToolAndTheHeldBoxAgainstAWall) {
   ArmCell c;
   CollisionWorld cw(c.world, {&c.robot});
@@ -81,13 +92,8 @@ TEST(CollisionWorld, TheArmItsToolAndTheHeldBoxAgainstAWall) {
 TEST(CollisionWorld, AHeldBoxMovesWithTheArmAndAReleasedOneStays) {
   ArmCell c;
   CollisionWorld cw(c.world, {&c.robot});
-  // Pan until only the box (the lowest, farthest part) reaches the wall.
   JointVector q = c.robot.joint_positions();
-  std::optional<CollisionPair> first;
-  for (double pan = 0.0; pan <= 3.2 && !first; pan += 0.01) {
-    q[0] = pan;
-    first = cw.first_collision(c.robot, q);
-  }
+  const std::optional<CollisionPair> first = pan_to_first_collision(cw, c.robot, q);
   ASSERT_TRUE(first);
   EXPECT_EQ(first->a, "box");
   EXPECT_EQ(first->b, "wall");
@@ -276,11 +282,7 @@ TEST(CollisionWorld, APieceAssumedHeldCollidesAsAGrippedOneAndUpdateForgetsIt) {
   const FrameGraph& frames = c.world.frames();
   const Pose X_TP = frames.lookup(c.cup->object().base(), c.box->base());
   JointVector q = c.robot.joint_positions();
-  std::optional<CollisionPair> gripped;
-  for (double pan = 0.0; pan <= 3.2 && !gripped; pan += 0.01) {
-    q[0] = pan;
-    gripped = cw.first_collision(c.robot, q);
-  }
+  const std::optional<CollisionPair> gripped = pan_to_first_collision(cw, c.robot, q);
   ASSERT_TRUE(gripped);
   ASSERT_EQ(gripped->a, "box");
 

@@ -35,6 +35,17 @@ struct AssumedState {
   std::vector<const PhysicalObject*> absent_objects;  // left out (pieces that will be elsewhere)
 
   bool empty() const { return held.empty() && placed.empty() && absent_robots.empty() && absent_objects.empty(); }
+  /// This state with `piece` held by `tool` too, or placed too.
+  AssumedState holding(const PhysicalObject& piece, const PhysicalObject& tool, const Pose& X_TP) const {
+    AssumedState s = *this;
+    s.held.push_back({&piece, &tool, X_TP});
+    return s;
+  }
+  AssumedState placing(const PhysicalObject& piece, const Pose& X_WP) const {
+    AssumedState s = *this;
+    s.placed.push_back({&piece, X_WP});
+    return s;
+  }
 };
 
 }  // namespace centric
