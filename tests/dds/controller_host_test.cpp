@@ -64,7 +64,7 @@ TEST(ControllerHost, AnEmptyTrajectoryStopsTheRobotWithinItsLimits) {
   Node node(kEmptyDomain);
   const Robot& robot = controller.robot();
   const Trajectory move = turn_first_axis(robot, controller.cell.control().state(robot).q, 3.0);
-  const auto sent = std::chrono::steady_clock::now();
+  const double sent = controller.cell.control().now();
   node.send(robot, &move);
   std::this_thread::sleep_for(milliseconds(400));
   // No heartbeat was ever sent: the controller keeps moving for a plain ROS 2 node.
@@ -72,8 +72,9 @@ TEST(ControllerHost, AnEmptyTrajectoryStopsTheRobotWithinItsLimits) {
       << controller.cell.control().state(robot).q.transpose() << " log: " << ::testing::PrintToString(controller.logged());
   node.send(robot, nullptr);
   wait_for_rest(controller.cell.control(), robot, 3.0);
-  // At rest before the planned end, short of the goal.
-  EXPECT_LT(seconds_since(sent), move.duration() - 0.05);
+  // At rest before the planned end on the control's clock (a loaded machine's late cycles do not
+  // advance it), short of the goal.
+  EXPECT_LT(controller.cell.control().now() - sent, move.duration() - 0.05);
   const RobotState s = controller.cell.control().state(robot);
   EXPECT_LT(s.q[0], move.goal()[0] - 0.01);
   EXPECT_LE(s.qd.cwiseAbs().maxCoeff(), 1e-12);
@@ -101,7 +102,7 @@ TEST(ControllerHost, ASilentCommanderGetsItsRobotsStopped) {
   const Robot& robot = controller.robot();
   const Trajectory move = turn_first_axis(robot, controller.cell.control().state(robot).q, 3.0);
   node.heartbeat();
-  const auto sent = std::chrono::steady_clock::now();
+  const double sent = controller.cell.control().now();
   node.send(robot, &move);
   for (int i = 0; i < 20; ++i) {  // 400 ms of a live commander
     node.heartbeat();
@@ -112,7 +113,8 @@ TEST(ControllerHost, ASilentCommanderGetsItsRobotsStopped) {
   // Its stop begins after 250 ms of silence: at rest before the planned end, short of the goal.
   wait_for_rest(controller.cell.control(), robot, 3.0);
   EXPECT_GT(seconds_since(silent), 0.25);
-  EXPECT_LT(seconds_since(sent), move.duration() - 0.05);
+  // On the control's clock, which a loaded machine's late cycles do not advance: short of the end.
+  EXPECT_LT(controller.cell.control().now() - sent, move.duration() - 0.05);
   EXPECT_LT(controller.cell.control().state(robot).q[0], move.goal()[0] - 0.01);
   const std::vector<std::string> log = controller.logged();
   ASSERT_EQ(log.size(), 1u);

@@ -61,12 +61,15 @@ TEST(FastDdsInterop, DecodesJointStatesAndSendsATrajectoryTheHostExecutes) {
   const Trajectory move = turn_first_axis(robot, q0, 0.3);
   peer.send(names, points_every_cycle(move, controller.cell.control().cycle()));
   const auto sent = std::chrono::steady_clock::now();
+  const double sent_control = controller.cell.control().now();
   const JointVector goal = move.goal();
   while ((controller.cell.control().state(robot).q - goal).cwiseAbs().maxCoeff() > 1e-12 &&
          seconds_since(sent) < move.duration() + 2.0)
     std::this_thread::sleep_for(milliseconds(5));
   EXPECT_LE((controller.cell.control().state(robot).q - goal).cwiseAbs().maxCoeff(), 1e-12);
-  EXPECT_NEAR(seconds_since(sent), move.duration(), 0.5);  // sanitizers: slower
+  // On the control's clock (late cycles of a loaded machine do not advance it): the motion took
+  // its duration, after the trajectory's way to the controller.
+  EXPECT_NEAR(controller.cell.control().now() - sent_control, move.duration(), 0.5);
   // And Fast DDS saw the motion on the way.
   int between = 0;
   for (const PeerJointState& s : peer.take()) between += s.position[0] > q0[0] + 1e-3 && s.position[0] < goal[0] - 1e-3;
