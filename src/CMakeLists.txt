@@ -72,6 +72,7 @@ add_library(centric
   command/device_commands.cpp
   command/gripper_strategy.cpp
   command/load_sharing_strategy.cpp
+  command/drive_limits.cpp
   command/guarded_submit.cpp
   command/line_detour.cpp
   command/motion_guard.cpp
@@ -145,6 +146,7 @@ add_library(centric_physics
   control/physics/resting_mesh.cpp
   control/physics/physics_plant.cpp
   control/physics/physics_control.cpp
+  control/physics/physics_drives.cpp
   scene/physics_factory.cpp
 )
 add_library(centric::physics ALIAS centric_physics)

@@ -2,6 +2,7 @@
 
 #include "centric/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace centric {
@@ -33,6 +34,24 @@ SampledTrajectory delayed(const Trajectory& trajectory, double delay, double cyc
   if (!(cycle > 0.0) || !(delay >= 0.0) || !std::isfinite(delay))
     throw InvalidArgument("delayed: the cycle must be > 0, the delay >= 0 and finite");
   return knots_from(trajectory, std::llround(delay / cycle), cycle, 0.0);
+}
+
+SampledTrajectory slowed(const Trajectory& trajectory, double speed_fraction, double cycle) {
+  const double s = speed_fraction;
+  if (!(cycle > 0.0) || !(s > 0.0 && s <= 1.0))
+    throw InvalidArgument("slowed: the cycle must be > 0 and the speed fraction in (0, 1]");
+  const int n = trajectory.dof();
+  SampledTrajectory out(n, cycle);
+  JointVector q(n), qd(n), qdd(n);
+  const double end = trajectory.duration() / s;
+  const auto last = static_cast<long long>(std::ceil(end / cycle - 1e-9));
+  for (long long k = 0; k <= std::max(last, 0LL); ++k) {
+    trajectory.sample(s * static_cast<double>(k) * cycle, q, qd, qdd);
+    qd *= s;
+    qdd *= s * s;
+    out.append(q, qd, qdd);
+  }
+  return out;
 }
 
 }  // namespace centric

@@ -8,11 +8,6 @@
 namespace centric {
 namespace {
 
-// The inertia a point mass m at offset d adds about the origin: m (|d|^2 1 - d d^T).
-Eigen::Matrix3d offset_inertia(double m, const Eigen::Vector3d& d) {
-  return m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
-}
-
 void check_motion_size(const Kinematics& k, const JointVector& v, const char* what) {
   if (v.size() != k.dof())
     throw InvalidArgument("robot '" + k.model().name + "': " + std::to_string(v.size()) + " joint " + what +
@@ -20,18 +15,6 @@ void check_motion_size(const Kinematics& k, const JointVector& v, const char* wh
 }
 
 }  // namespace
-
-MassProperties merged(const MassProperties& a, const MassProperties& b, const Pose& X_AB) {
-  const Eigen::Matrix3d R = X_AB.rotation_matrix();
-  const Eigen::Vector3d cb = X_AB * b.p_BCom;
-  MassProperties out;
-  out.mass = a.mass + b.mass;
-  if (!(out.mass > 0.0)) return out;
-  out.p_BCom = (a.mass * a.p_BCom + b.mass * cb) / out.mass;
-  out.I_Com = a.I_Com + offset_inertia(a.mass, a.p_BCom - out.p_BCom) + R * b.I_Com * R.transpose() +
-              offset_inertia(b.mass, cb - out.p_BCom);
-  return out;
-}
 
 InverseDynamics::InverseDynamics(Kinematics kinematics, std::span<const double> armature,
                                  std::span<const CarriedBody> carried)

@@ -1,7 +1,7 @@
 #include "centric/robot/link_mass.hpp"
 
 #include "centric/error.hpp"
-#include "centric/robot/inverse_dynamics.hpp"
+#include "centric/math/pose.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -37,10 +37,14 @@ MassProperties solid(const Shape& shape, double density) {
 }  // namespace
 
 MassProperties mass_from_collision(const LinkModel& link, double density) {
+  return mass_from_geometry(link.collision, density, "link '" + link.name + "'");
+}
+
+MassProperties mass_from_geometry(std::span<const Geometry> geometry, double density, const std::string& what) {
   if (!(std::isfinite(density) && density >= 0.0))
-    throw InvalidArgument("link '" + link.name + "': density must be finite and >= 0, is " + std::to_string(density));
+    throw InvalidArgument(what + ": density must be finite and >= 0, is " + std::to_string(density));
   MassProperties out;
-  for (const Geometry& g : link.collision) {
+  for (const Geometry& g : geometry) {
     const MassProperties part = solid(g.shape, density);
     if (part.mass > 0.0) out = merged(out, part, g.X_BG);
   }

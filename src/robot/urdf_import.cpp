@@ -133,25 +133,7 @@ std::optional<MassProperties> mass_of(const urdf::Link& link) {
 // fixed to it (a hand, a flange) or a branch frozen onto it moves with it and weighs on its joints.
 void add_mass(std::optional<MassProperties>& to, const MassProperties& part, const Pose& X_LP) {
   if (!(part.mass > 0.0)) return;
-  MassProperties b;
-  b.mass = part.mass;
-  b.p_BCom = X_LP * part.p_BCom;
-  const Eigen::Matrix3d R = X_LP.rotation_matrix();
-  b.I_Com = R * part.I_Com * R.transpose();
-  if (!to || !(to->mass > 0.0)) {
-    to = b;
-    return;
-  }
-  const MassProperties& a = *to;
-  MassProperties sum;
-  sum.mass = a.mass + b.mass;
-  sum.p_BCom = (a.mass * a.p_BCom + b.mass * b.p_BCom) / sum.mass;
-  const auto shifted = [&](const MassProperties& m) {  // about the common centre (parallel axes)
-    const Eigen::Vector3d d = m.p_BCom - sum.p_BCom;
-    return Eigen::Matrix3d(m.I_Com + m.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
-  };
-  sum.I_Com = shifted(a) + shifted(b);
-  to = sum;
+  to = merged(to && to->mass > 0.0 ? *to : MassProperties{}, part, X_LP);
 }
 
 // Builds the chain's RobotModel link by link: every URDF link on the chain, and every branch off

@@ -1,6 +1,7 @@
 #include "centric/world/mass_properties.hpp"
 
 #include "centric/error.hpp"
+#include "centric/math/pose.hpp"
 
 #include <Eigen/Eigenvalues>
 
@@ -10,7 +11,12 @@
 namespace centric {
 namespace {
 constexpr double kTolerance = 1e-9;
+
+// The inertia a point mass m at offset d adds about the origin: m (|d|^2 1 - d d^T).
+Eigen::Matrix3d offset_inertia(double m, const Eigen::Vector3d& d) {
+  return m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
 }
+}  // namespace
 
 MassProperties MassProperties::solid_box(double mass, const Eigen::Vector3d& size) {
   const Eigen::Vector3d s2 = size.cwiseAbs2();
@@ -58,6 +64,18 @@ void MassProperties::validate(const std::string& what) const {
        << ") kg m^2 is not physical (negative, or violates the triangle inequality)";
     throw InvalidArgument(os.str());
   }
+}
+
+MassProperties merged(const MassProperties& a, const MassProperties& b, const Pose& X_AB) {
+  const Eigen::Matrix3d R = X_AB.rotation_matrix();
+  const Eigen::Vector3d cb = X_AB * b.p_BCom;
+  MassProperties out;
+  out.mass = a.mass + b.mass;
+  if (!(out.mass > 0.0)) return out;
+  out.p_BCom = (a.mass * a.p_BCom + b.mass * cb) / out.mass;
+  out.I_Com = a.I_Com + offset_inertia(a.mass, a.p_BCom - out.p_BCom) + R * b.I_Com * R.transpose() +
+              offset_inertia(b.mass, cb - out.p_BCom);
+  return out;
 }
 
 }  // namespace centric

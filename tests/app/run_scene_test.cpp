@@ -281,9 +281,98 @@ TEST(CentricRun, TheCollisionCheckFindsAPlateInTheWayAndPassesTheShippedScene) {
   EXPECT_LT(s.at("min_clearance_m").get<double>(), 0.0);
 }
 
+// scenes/obstacle.yaml's wall with the trajectories unchecked, under --physics: the check counts
+// up to 1 mm as physics' own contact, and a real interpenetration is still found, deeper than
+// that: the arm's upper link runs through the wall, which physics does not see at all (robots
+// have no contacts there), and later box1 is carried into it.
+TEST(CentricRun, UnderPhysicsABoxDrivenIntoAWallIsStillACollision) {
+  const fs::path out = fresh_dir("collisions_wall_physics");
+  fs::create_directories(out);
+  std::ifstream shipped(kSource + "/scenes/obstacle.yaml");
+  std::stringstream shipped_text;
+  shipped_text << shipped.rdbuf();
+  const fs::path scene = out / "wall.yaml";
+  std::string text = with_task_file_from_the_source_tree(shipped_text.str());
+  const std::string guarded = "collisions:\n  policy: plan";
+  ASSERT_NE(text.find(guarded), std::string::npos);
+  text.replace(text.find(guarded), guarded.size(), "collisions:\n  policy: off");
+  std::ofstream(scene) << text;
+  RunOptions options;
+  options.scene = scene.string();
+  options.out = (out / "run").string();
+  options.quiet = true;
+  options.physics = true;
+  options.collisions_every = 1;
+  std::ostringstream progress, errors;
+  ASSERT_EQ(run_scene(options, progress, errors), exit_task_failed);
+  std::ifstream in(out / "run" / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_EQ(s.at("collision_check").at("contact_tolerance_m").get<double>(), 1e-3);
+  bool link_in_wall = false, box_in_wall = false;
+  for (const auto& c : s.at("collision_check").at("collisions")) {
+    EXPECT_GT(c.at("deepest_m").get<double>(), 1e-3) << c.dump();
+    const std::string a = c.at("a"), b = c.at("b");
+    if (a != "wall" && b != "wall") continue;
+    const std::string other = a == "wall" ? b : a;
+    link_in_wall = link_in_wall || other.starts_with("ur10e/link");
+    box_in_wall = box_in_wall || other == "box1";
+  }
+  EXPECT_TRUE(link_in_wall) << s.at("collision_check").dump();
+  EXPECT_TRUE(box_in_wall) << s.at("collision_check").dump() << errors.str();
+}
+
 // A heavy box set on a small light one under physics: MuJoCo's soft contact lets it sink about
 // 0.1 mm into the small one while the arm still holds it; that is contact, not a collision,
 // and the pick succeeds with the collision check on every cycle.
+// bench/picks cell 5 (seed 24): an 8 kg box picked 1 m out from a UR10e on a pedestal. At the
+// planned speed the transfer needs more than the drives give (it saturated: "r1 joint 'elbow'
+// saturates"); planned against the drives' dynamics with the box (RobotControl::drives) it is
+// slowed until every drive keeps its 10 % margin, and finishes.
+TEST(CentricRun, AHeavyBoxFarOutIsCarriedSlowerWithinTheDrivesUnderPhysics) {
+  const fs::path dir = fresh_dir("heavy_far_out");
+  fs::create_directories(dir);
+  std::ofstream(dir / "heavy.yaml") << R"(
+scene: picks-5
+collisions: {policy: plan}
+robots:
+  - name: r1
+    model: ur10e
+    base: {xyz: [0.0000, 0.0000, 0.3584], rpy: [0, 0, 0.000000]}
+    joints: [0.0, -1.9, 1.9, -1.5707963267948966, -1.5707963267948966, 0.0]
+grippers:
+  - {name: r1_cup, kind: vacuum, mount: r1, tcp: {xyz: [0, 0, 0.12]}, mass: 0.8, size: [0.1, 0.1, 0.12], max_payload: 12, grip_force: 300}
+fixtures:
+  - name: pedestal1
+    pose: {xyz: [0.0000, 0.0000, 0.1792], rpy: [0, 0, 0.000000]}
+    shapes: [{box: [0.3, 0.3, 0.3584]}]
+workpieces:
+  - {name: box1, size: [0.2929, 0.3312, 0.1465], mass: 8.044, pose: {xyz: [-0.2712, -0.9938, 0.0732], rpy: [0, 0, 0.854916]}}
+  - {name: box2, size: [0.3762, 0.3256, 0.2956], mass: 9.268, pose: {xyz: [0.0865, 0.8978, 0.1478], rpy: [0, 0, 0.502340]}}
+task:
+  - move: {frame: box1/bottom, onto: box2/top}
+)";
+  const auto run = [&](bool physics, const std::string& out) {
+    RunOptions options;
+    options.scene = (dir / "heavy.yaml").string();
+    options.out = (dir / out).string();
+    options.quiet = true;
+    options.physics = physics;
+    std::ostringstream progress, errors;
+    EXPECT_EQ(run_scene(options, progress, errors), exit_ok) << errors.str();
+    std::ifstream in(dir / out / "summary.json");
+    return nlohmann::json::parse(in);
+  };
+  const nlohmann::json kinematic = run(false, "kinematic");
+  const nlohmann::json s = run(true, "physics");
+  ASSERT_EQ(s.at("status"), "succeeded") << s.dump();
+  EXPECT_EQ(s.at("physics").at("failures").size(), 0u);
+  const double ratio = s.at("physics").at("max_torque_ratio").get<double>();
+  EXPECT_LT(ratio, 1.0);
+  EXPECT_GT(ratio, 0.85);  // slowed to the margin, not far below it
+  // The kinematic control models no drives: there it runs at the planned speed.
+  EXPECT_GT(s.at("sim_duration_s").get<double>(), kinematic.at("sim_duration_s").get<double>() + 0.5);
+}
+
 TEST(CentricRun, AHeavyBoxSetOnASmallOneUnderPhysicsIsContactNotCollision) {
   const fs::path dir = fresh_dir("heavy_on_small");
   fs::create_directories(dir);

@@ -107,6 +107,9 @@ class PhysicsControl final : public RobotControl {
   void stop(const Execution& execution) override;
   void cancel(const Execution& execution) override;
   RobotState state(const Robot& robot) const override;
+  /// The drives as the plant models them (links with mass data or filled at link_density, the
+  /// rotor inertia, the tools and held pieces on the flange), with a margin of 10 %.
+  std::shared_ptr<const DriveModel> drives(const Robot& robot) const override;
   double now() const override;
   double cycle() const override;
 

@@ -14,10 +14,13 @@
 #include "centric/robot/robot.hpp"
 
 #include <functional>
+#include <memory>
 #include <span>
 #include <string>
 
 namespace centric {
+
+struct DriveModel;
 
 /// One robot's part of a motion.
 struct RobotMotion {
@@ -105,6 +108,10 @@ class RobotControl {
   virtual void cancel(const Execution& execution) = 0;
 
   virtual RobotState state(const Robot& robot) const = 0;
+  /// The dynamics of `robot`'s drives with what it carries now (drive_model.hpp): motions are
+  /// slowed to keep within them before they are executed. nullptr (the default): this control
+  /// models no drive limits (a kinematic simulation), or its controller keeps them itself.
+  virtual std::shared_ptr<const DriveModel> drives(const Robot& /*robot*/) const { return nullptr; }
   /// Control time [s] and the control cycle [s].
   virtual double now() const = 0;
   virtual double cycle() const = 0;

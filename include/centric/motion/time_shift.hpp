@@ -16,4 +16,10 @@ SampledTrajectory remaining(const Trajectory& trajectory, double from, double cy
 /// InvalidArgument for a cycle that is not > 0 or a delay that is negative or not finite.
 SampledTrajectory delayed(const Trajectory& trajectory, double delay, double cycle);
 
+/// `trajectory` at a fraction s in (0, 1] of its speed: the state at t is the original's at s t,
+/// with velocities times s and accelerations times s^2 (every limit the original keeps, this one
+/// keeps too). For a motion from rest to rest; InvalidArgument for a cycle that is not > 0 or an
+/// s outside (0, 1].
+SampledTrajectory slowed(const Trajectory& trajectory, double speed_fraction, double cycle);
+
 }  // namespace centric

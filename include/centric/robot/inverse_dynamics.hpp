@@ -50,8 +50,4 @@ class InverseDynamics {
   std::vector<MassProperties> links_;  // links 1..dof, in their link frames; the last with the load
 };
 
-/// b expressed in a's frame at X_AB, merged into a: masses add, the centre of mass is their
-/// weighted mean, inertias move there by the parallel-axis theorem.
-MassProperties merged(const MassProperties& a, const MassProperties& b, const Pose& X_AB);
-
 }  // namespace centric

@@ -25,4 +25,10 @@ struct MassProperties {
   bool operator==(const MassProperties&) const = default;
 };
 
+class Pose;
+
+/// b expressed in a's frame at X_AB, merged into a: masses add, the centre of mass is their
+/// weighted mean, inertias move there by the parallel-axis theorem.
+MassProperties merged(const MassProperties& a, const MassProperties& b, const Pose& X_AB);
+
 }  // namespace centric

@@ -164,9 +164,8 @@ struct ModelWriter {
     body << "</body>\n";
   }
 
-  // A robot: a chain of bodies at q = 0, each joint's frame placed in its parent link. chosen:
-  // armature 0.1 kg m^2 on every joint, the order of a geared drive's rotor inertia seen at the
-  // joint (rotor 1e-5 kg m^2 through a 100:1 gear); it also keeps the light wrists stiff.
+  // A robot: a chain of bodies at q = 0, each joint's frame placed in its parent link, kArmature
+  // on every joint.
   void robot_chain(std::size_t r) {
     const Robot& robot = *robots[r];
     const RobotModel& model = robot.model();
@@ -188,7 +187,7 @@ struct ModelWriter {
       const std::string joint = cat(prefix, "joint", std::to_string(i + 1));
       body << "<body name=\"" << link_body(i + 1) << "\"" << placement(j.X_PJ) << ">\n";
       body << "<joint name=\"" << joint << "\" type=\"" << (j.type == JointType::Revolute ? "hinge" : "slide")
-           << "\" axis=\"" << vec(j.axis) << "\" armature=\"0.1\"/>\n";
+           << "\" axis=\"" << vec(j.axis) << "\" armature=\"" << kArmature << "\"/>\n";
       link_content(i + 1);
       names.joints.push_back(joint);
       names.actuators.push_back(cat(prefix, "drive", std::to_string(i + 1)));
@@ -209,7 +208,7 @@ struct ModelWriter {
     body << "<body name=\"" << p.body << "\"" << placement(world.pose(o)) << ">\n<freejoint/>\n";
     if (o.mass().mass > 0.0) body << inertial(o.mass());
     int k = 0;
-    const double density = o.mass().mass > 0.0 ? -1.0 : 500.0;
+    const double density = o.mass().mass > 0.0 ? -1.0 : kPieceDensity;
     for (const Geometry& geo : o.geometry()) {
       const std::string name = cat(o.name(), "#", std::to_string(k++));
       if (std::holds_alternative<Cylinder>(geo.shape)) {
@@ -254,7 +253,7 @@ struct ModelWriter {
         << (multiccd ? "<flag multiccd=\"enable\"/>" : "") << "</option>\n"
         << "<size nconmax=\"" << contacts << "\" njmax=\"" << 4 * contacts + 12 * grippers.size() << "\"/>\n"
         << "<default><geom friction=\"" << num(kFriction) << " 0.005 0.0001\" solref=\"0.004 1\"/>"
-        << "<equality solref=\"0.02 1\"/></default>\n"
+        << "<equality solref=\"" << num(kWeldTimeSteps * options.timestep) << " 1\"/></default>\n"
         << meshes.xml()
         << "<worldbody>\n<geom name=\"the floor#0\" type=\"plane\" size=\"0 0 1\" pos=\"0 0 " << num(floor) << "\"/>\n"
         << statics.str() << body.str() << "</worldbody>\n";

@@ -12,6 +12,16 @@ namespace centric::physics_detail {
 /// Coulomb friction of every contact (MuJoCo's default is 1; 0.8 is closer to cardboard and
 /// painted steel) and of parallel jaws on a piece.
 constexpr double kFriction = 0.8;
+/// Rotor inertia on every joint [kg m^2]. chosen: 0.1, the order of a geared drive's rotor
+/// inertia seen at the joint (rotor 1e-5 kg m^2 through a 100:1 gear); it also keeps the light
+/// wrists stiff.
+constexpr double kArmature = 0.1;
+/// A grip's weld as stiff as MuJoCo integrates stably: its time constant this many timesteps
+/// (MuJoCo's rule: at least two). Its default, 20 ms, let a 4.7 kg box swing 5 mm in a vacuum
+/// cup through a transfer, which the slip check then took for a slip; at 4 ms it moves 0.2 mm.
+constexpr double kWeldTimeSteps = 2.0;
+/// [kg/m^3] fills the shapes of a workpiece without mass data.
+constexpr double kPieceDensity = 500.0;
 
 struct RobotNames {
   const Robot* robot = nullptr;
