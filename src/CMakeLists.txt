@@ -83,6 +83,7 @@ add_library(centric
   command/processing_strategy.cpp
   command/resting_strategy.cpp
   command/shared_hold.cpp
+  command/robot_in_the_way.cpp
   command/robot_strategy.cpp
   command/transformation.cpp
   scene/robot_model_loader.cpp

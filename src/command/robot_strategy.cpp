@@ -12,6 +12,7 @@
 #include "command_reporter.hpp"
 #include "delegation.hpp"
 #include "guarded_submit.hpp"
+#include "robot_in_the_way.hpp"
 
 #include <algorithm>
 #include <array>
@@ -79,14 +80,22 @@ Trajectory counted_detour(const Cell& cell, const Robot& robot, const MotionComm
 // in its way: give up with the last block).
 constexpr int max_replans = 8;
 
+// What a command has been through: replans after the guard stopped its motion, and the control
+// time it waited for another robot to move out of its way.
+struct Tries {
+  int replans = 0;
+  double waited = 0.0;
+};
+
 void run_motion(const CommandableObject& object, Command& command, MotionCommand& motion_command, Robot& robot_ref,
-                int replans);
+                Tries tries);
 
 // A motion the guard stopped because the world changed in its way plans again from where it
 // stopped (true); a stop it could not keep clear, a cancel, or too many replans end it (false or
 // the error).
 bool replan_after_stop(const CommandableObject& object, const std::shared_ptr<Command>& command, MotionCommand& motion,
-                       Robot& robot, const MotionBlock& block, int replans) {
+                       Robot& robot, const MotionBlock& block, Tries tries) {
+  const int replans = tries.replans;
   if (CommandReporter::cancel_requested(*command)) return false;
   char buf[128];
   std::snprintf(buf, sizeof buf, " at %.3f s, %.3f s into its motion", block.control_time, block.time);
@@ -99,7 +108,41 @@ bool replan_after_stop(const CommandableObject& object, const std::shared_ptr<Co
   command->shared_trace()->add({object.name(), "RobotMotion",
                                 internal::cat("stopped: the path became blocked (", blocked, "); plans again from there"),
                                 command->text()});
-  CommandReporter::process_timed(*command, [&] { run_motion(object, *command, motion, robot, replans + 1); });
+  ++tries.replans;
+  CommandReporter::process_timed(*command, [&] { run_motion(object, *command, motion, robot, tries); });
+  return true;
+}
+
+// A goal or line blocked by another robot at work (robot_in_the_way.hpp): the command waits a
+// moment of control time and plans again (true); false when nothing like that blocks it, or it
+// has waited long enough (the caller then fails with the block).
+bool wait_for_robot_in_the_way(const CommandableObject& object, Command& command, MotionCommand& motion, Robot& robot,
+                               const CollisionPair& pair, Tries tries) {
+  Cell& cell = object.cell();
+  const Robot* other = robot_at_work_in_the_way(cell, robot, pair);
+  if (other == nullptr || tries.waited >= kInTheWayPatience) return false;
+  if (tries.waited == 0.0)
+    command.shared_trace()->add({object.name(), "RobotMotion",
+                                 internal::cat("waits for ", other->name(), " to move out of the way (", pair.describe(), ")"),
+                                 command.text()});
+  CommandReporter::running(command);
+  RobotControl& control = cell.control();
+  const Execution pause = control.wait(kInTheWayRetry);
+  CommandReporter::set_canceller(command, [&control, pause] { control.cancel(pause); });
+  tries.waited += kInTheWayRetry;
+  pause.on_done([object, self = command.shared_from_this(), &motion, &robot, tries](const Execution& e) {
+    if (e.status() != ExecutionStatus::succeeded) {
+      CommandReporter::cancelled(*self, internal::cat("cancelled while waiting for another robot (", e.reason(), ")"));
+      return;
+    }
+    CommandReporter::process_timed(*self, [&] {
+      try {
+        run_motion(object, *self, motion, robot, tries);
+      } catch (...) {
+        CommandReporter::fail(*self, std::current_exception());
+      }
+    });
+  });
   return true;
 }
 
@@ -168,7 +211,7 @@ std::string motion_action(const Robot& robot, const std::string& how, const Traj
 }
 
 void run_motion(const CommandableObject& object, Command& command, MotionCommand& motion_command, Robot& robot_ref,
-                int replans) {
+                Tries tries) {
   MotionCommand* motion = &motion_command;
   Robot* robot = &robot_ref;
   Cell& cell = object.cell();
@@ -178,9 +221,17 @@ void run_motion(const CommandableObject& object, Command& command, MotionCommand
   const Pose X_BG = frames.lookup(robot->base(), motion->goal().target.frame_id()) * motion->goal().offset;
   const MotionGoal& goal = motion->goal();
   const auto limits = joint_limits(robot->model(), goal.speed);
-  std::optional<PlannedMotion> planned = goal.kind == MotionKind::ptp
-                                             ? plan_ptp_motion(cell, *robot, *motion, q0, X_FP, X_BG, limits)
-                                             : plan_path_motion(cell, *robot, *motion, q0, X_FP, X_BG, limits);
+  std::optional<PlannedMotion> planned;
+  try {
+    planned = goal.kind == MotionKind::ptp ? plan_ptp_motion(cell, *robot, *motion, q0, X_FP, X_BG, limits)
+                                           : plan_path_motion(cell, *robot, *motion, q0, X_FP, X_BG, limits);
+  } catch (const PathPlanningError& e) {
+    if (e.blocking() && wait_for_robot_in_the_way(object, command, *motion, *robot, *e.blocking(), tries)) return;
+    throw;
+  } catch (const CollisionError& e) {
+    if (wait_for_robot_in_the_way(object, command, *motion, *robot, e.pair(), tries)) return;
+    throw;
+  }
   if (!planned) {
     command.shared_trace()->add({object.name(), "RobotMotion", "already there: nothing to move", command.text()});
     CommandReporter::running(command);
@@ -194,8 +245,8 @@ void run_motion(const CommandableObject& object, Command& command, MotionCommand
       [&](const std::vector<Trajectory>& admitted, double waited) {
         return motion_action(*robot, planned->how, admitted.front(), waited, X_FP, X_BG);
       },
-      [object, self = command.shared_from_this(), motion, robot, replans](const MotionBlock& block) {
-        return replan_after_stop(object, self, *motion, *robot, block, replans);
+      [object, self = command.shared_from_this(), motion, robot, tries](const MotionBlock& block) {
+        return replan_after_stop(object, self, *motion, *robot, block, tries);
       });
 }
 
@@ -213,7 +264,7 @@ void RobotMotionStrategy::process(const CommandableObject& object, Command& comm
     refuse(object, *this, command,
            internal::cat("moves frames on its flange; ", frames.name(motion->moved_frame()), " is not rigidly attached to it"));
   }
-  run_motion(object, command, *motion, *robot, 0);
+  run_motion(object, command, *motion, *robot, {});
 }
 
 }  // namespace centric

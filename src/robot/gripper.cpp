@@ -76,7 +76,7 @@ bool Gripper::fits(const PhysicalObject& object, const GripSite& site, std::stri
 }
 
 void Gripper::grip(const PhysicalObject& object, const std::string& site) {
-  if (held_) throw InvalidState("gripper '" + name() + "' already holds '" + held_->name() + "'");
+  if (const PhysicalObject* h = held()) throw InvalidState("gripper '" + name() + "' already holds '" + h->name() + "'");
   const GripSite* found = nullptr;
   for (const GripSite& g : object.grip_sites())
     if (g.frame == site) found = &g;
@@ -98,19 +98,23 @@ void Gripper::grip(const PhysicalObject& object, const std::string& site) {
   const bool shared =
       parent && parent != object_ && (parent->kind() == ObjectKind::Tool || parent->kind() == ObjectKind::Robot);
   if (!shared) world_->attach(object, tcp_);
-  held_ = &object;
   held_site_ = site;
+  held_.store(&object, std::memory_order_release);
   grasp_ = world_->frames().lookup(tcp_, object.base());
 }
 
 void Gripper::release(FrameId frame) {
-  if (!held_) throw InvalidState("gripper '" + name() + "' holds nothing to release");
-  if (!constrained()) world_->attach(*held_, frame.valid() ? frame : world_->frames().world());
-  held_ = nullptr;
+  const PhysicalObject* held_object = held();
+  if (!held_object) throw InvalidState("gripper '" + name() + "' holds nothing to release");
+  if (!constrained()) world_->attach(*held_object, frame.valid() ? frame : world_->frames().world());
+  held_.store(nullptr, std::memory_order_release);
   held_site_.clear();
   grasp_ = Pose::identity();
 }
 
-bool Gripper::constrained() const { return held_ && world_->frames().parent(held_->base()) != tcp_; }
+bool Gripper::constrained() const {
+  const PhysicalObject* h = held();
+  return h && world_->frames().parent(h->base()) != tcp_;
+}
 
 }  // namespace centric

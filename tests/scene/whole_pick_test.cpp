@@ -5,7 +5,8 @@
 // arm's upper link), cell 219 (the retreat ran the arm into the box it had just set down) now
 // finish; cell 181 (with the approach and lift asked for, the line down onto the place is
 // blocked by the arm's upper link at every site that reaches it, and no detour gets in) was
-// refused, and now finishes with a shorter approach and lift, checked whole as well.
+// refused, and now finishes with a shorter approach and lift, checked whole as well; cell 409 (a
+// goal blocked for the moment by another robot at work) waits for it.
 #include "centric/command/cell.hpp"
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_parser.hpp"
@@ -97,6 +98,41 @@ task:
 TEST(WholePick, APlaceLineBlockedAtTheLiftAskedForFinishesWithAShorterOne) {
   SceneCell scene(parse_scene(kBlockedPlaceLine, "cell181.yaml"));
   test::run_and_expect_stacked(scene, {{"box2/top", "box1/bottom"}});
+}
+
+// Cell 409: r2 takes box1 from beside r1 over to box2 while r1 carries box3 to box4. r1's
+// transfer was judged with r2 moved on (as it will have), but when it starts r2 still holds box1
+// in the air where r1's upper arm must pass: its goal collides with box1 for the moment only. It
+// waits for r2 to move out of the way and plans again (it failed there, after r1 had moved).
+const std::string kGoalBlockedForAMoment = R"(
+scene: picks-409
+collisions: {policy: plan}
+robots:
+  - name: r1
+    model: ur10e
+    base: {xyz: [0.0000, 0.0000, 0.0000], rpy: [0, 0, 0.000000]}
+    joints: [0.0, -1.9, 1.9, -1.5707963267948966, -1.5707963267948966, 0.0]
+  - name: r2
+    model: ur10e
+    base: {xyz: [1.8203, -0.1545, 0.0000], rpy: [0, 0, 3.141593]}
+    joints: [0.0, -1.9, 1.9, -1.5707963267948966, -1.5707963267948966, 0.0]
+grippers:
+  - {name: r1_cup, kind: vacuum, mount: r1, tcp: {xyz: [0, 0, 0.12]}, mass: 0.8, size: [0.1, 0.1, 0.12], max_payload: 12, grip_force: 300}
+  - {name: r2_cup, kind: vacuum, mount: r2, tcp: {xyz: [0, 0, 0.12]}, mass: 0.8, size: [0.1, 0.1, 0.12], max_payload: 12, grip_force: 300}
+workpieces:
+  - {name: box1, size: [0.2612, 0.2027, 0.2098], mass: 5.088, pose: {xyz: [0.7220, 0.1789, 0.1049], rpy: [0, 0, 0.896281]}}
+  - {name: box2, size: [0.3794, 0.2064, 0.3656], mass: 3.617, pose: {xyz: [2.0150, -0.7247, 0.1828], rpy: [0, 0, 3.004709]}}
+  - {name: box3, size: [0.2266, 0.3123, 0.1785], mass: 2.190, pose: {xyz: [0.5071, -0.6164, 0.0893], rpy: [0, 0, -1.113477]}}
+  - {name: box4, size: [0.1496, 0.1668, 0.2373], mass: 2.670, pose: {xyz: [1.4580, 0.3313, 0.1186], rpy: [0, 0, 1.661923]}}
+task:
+  - parallel:
+      - move: {frame: box1/bottom, onto: box2/top}
+      - move: {frame: box3/bottom, onto: box4/top}
+)";
+
+TEST(WholePick, AGoalBlockedByAnotherRobotAtWorkWaitsForItToMoveOn) {
+  SceneCell scene(parse_scene(kGoalBlockedForAMoment, "cell409.yaml"));
+  test::run_and_expect_stacked(scene, {{"box2/top", "box1/bottom"}, {"box4/top", "box3/bottom"}});
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include "centric/world/world.hpp"
 
+#include <atomic>
 #include <optional>
 #include <string>
 
@@ -76,8 +77,9 @@ class Gripper {
   /// used). Throws InvalidState if nothing is held.
   void release(FrameId frame = {});
 
-  bool holding() const { return held_ != nullptr; }
-  const PhysicalObject* held() const { return held_; }
+  /// From any thread (another robot's planning asks what this one holds while its grip runs).
+  bool holding() const { return held() != nullptr; }
+  const PhysicalObject* held() const { return held_.load(std::memory_order_acquire); }
   /// Grip site of the held object, empty if none.
   const std::string& held_site() const { return held_site_; }
   /// Whether the held object hangs from something other than this TCP: the gripper holds it as
@@ -92,7 +94,7 @@ class Gripper {
   GripperSpec spec_;
   const PhysicalObject* object_;
   FrameId tcp_;
-  const PhysicalObject* held_ = nullptr;
+  std::atomic<const PhysicalObject*> held_{nullptr};
   std::string held_site_;
   Pose grasp_;
 };
