@@ -37,6 +37,14 @@ Pose pose_of(const nlohmann::json& p) {
                          Eigen::Vector3d(x[0].get<double>(), x[1].get<double>(), x[2].get<double>()));
 }
 
+// The text of a shipped scene, scenes/<name>.
+std::string shipped_scene_text(const std::string& name) {
+  std::ifstream in(kSource + "/scenes/" + name);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 // A copy of a shipped scene elsewhere: its task file named where it is in the source tree.
 std::string with_task_file_from_the_source_tree(std::string yaml) {
   const std::string key = "task_file: tasks/";
@@ -128,10 +136,7 @@ TEST(CentricRun, StackingUnderPhysicsSucceedsAndReportsWhatPhysicsFound) {
 TEST(CentricRun, UnderPhysicsTheTraceShowsAPieceFallingWhereTheWorldModelHasItHanging) {
   const fs::path dir = fresh_dir("physics_drop");
   fs::create_directories(dir);
-  std::ifstream in(kSource + "/scenes/stacking.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
+  std::string yaml = shipped_scene_text("stacking.yaml");
   const std::string task_line = "task_file: tasks/stacking.yaml";
   yaml.replace(yaml.find(task_line), task_line.size(),
                "task:\n  - move: {frame: box1/bottom, onto: box2/top, offset: {xyz: [0, 0, 0.1]}}\n"
@@ -180,10 +185,7 @@ TEST(CentricRun, FailingTaskExitsNonZeroAndSaysWhichStepAndWhy) {
   const fs::path dir = fresh_dir("unreachable");
   fs::create_directories(dir);
   const fs::path scene = dir / "far.yaml";
-  std::ifstream stacking(kSource + "/scenes/stacking.yaml");
-  std::stringstream text;
-  text << stacking.rdbuf();
-  std::string yaml = with_task_file_from_the_source_tree(text.str());
+  std::string yaml = with_task_file_from_the_source_tree(shipped_scene_text("stacking.yaml"));
   // box2 out of reach: 5 m away.
   yaml.replace(yaml.find("[0.7, -0.35, 0.15]"), 18, "[5.0, -0.35, 0.15]");
   std::ofstream(scene) << yaml;
@@ -248,11 +250,8 @@ TEST(CentricRun, TheCollisionCheckFindsAPlateInTheWayAndPassesTheShippedScene) {
   // trajectories unchecked, so that the independent check is what finds it).
   const fs::path out = fresh_dir("collisions_plate");
   fs::create_directories(out);
-  std::ifstream shipped(kSource + "/scenes/stacking.yaml");
-  std::stringstream shipped_text;
-  shipped_text << shipped.rdbuf();
   std::stringstream text;
-  text << with_task_file_from_the_source_tree(shipped_text.str()) << "\ncollisions: {policy: off}\n"
+  text << with_task_file_from_the_source_tree(shipped_scene_text("stacking.yaml")) << "\ncollisions: {policy: off}\n"
        << "\nobstacles:\n  - name: plate\n    pose: {xyz: [0.7, -0.35, 0.4], rpy: [0, 0, 0.4]}\n"
           "    shapes:\n      - box: [0.5, 0.5, 0.02]\n";
   const fs::path scene = out / "plate.yaml";
@@ -288,11 +287,8 @@ TEST(CentricRun, TheCollisionCheckFindsAPlateInTheWayAndPassesTheShippedScene) {
 TEST(CentricRun, UnderPhysicsABoxDrivenIntoAWallIsStillACollision) {
   const fs::path out = fresh_dir("collisions_wall_physics");
   fs::create_directories(out);
-  std::ifstream shipped(kSource + "/scenes/obstacle.yaml");
-  std::stringstream shipped_text;
-  shipped_text << shipped.rdbuf();
   const fs::path scene = out / "wall.yaml";
-  std::string text = with_task_file_from_the_source_tree(shipped_text.str());
+  std::string text = with_task_file_from_the_source_tree(shipped_scene_text("obstacle.yaml"));
   const std::string guarded = "collisions:\n  policy: plan";
   ASSERT_NE(text.find(guarded), std::string::npos);
   text.replace(text.find(guarded), guarded.size(), "collisions:\n  policy: off");
