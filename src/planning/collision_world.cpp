@@ -59,6 +59,7 @@ struct Body {
   const Robot* carrier = nullptr;
   int carrier_link = -1;  // link index (dof + 1: the flange)
   bool obstacle = false;  // named by set_obstacles()
+  bool floor = false;     // the cell's floor (add_floor)
   std::vector<double> signature;  // of the object's geometry when its shapes were made
   // Per shape of a body a robot carries, per joint of that robot: how far a point of its core
   // moves per unit of that joint, for any configuration (shape_joint_radii).
@@ -111,7 +112,11 @@ struct CollisionWorld::Impl {
   std::vector<const Gripper*> grippers;
 
   std::size_t n() const { return bodies.size(); }
-  bool may_touch(std::size_t i, std::size_t j) const { return allowed[i * n() + j] || held[i * n() + j]; }
+  // Allowed, held, or the floor under what no robot moves (a piece resting there, a fixture).
+  bool may_touch(std::size_t i, std::size_t j) const {
+    return allowed[i * n() + j] || held[i * n() + j] || (bodies[i].floor && !bodies[j].carrier) ||
+           (bodies[j].floor && !bodies[i].carrier);
+  }
   void allow_pair(std::size_t i, std::size_t j) {
     allowed[i * n() + j] = allowed[j * n() + i] = 1;
   }
@@ -142,6 +147,7 @@ struct CollisionWorld::Impl {
     const Body& a = bodies[i];
     const Body& b = bodies[j];
     if ((!a.carrier && !b.carrier) || a.carrier == b.carrier) return false;  // not moved, or as one
+    if (a.floor || b.floor) return false;  // a robot stands on it, a tool reaches down to it
     if (a.robot || b.robot) return true;        // a link near anything it does not carry
     if (a.obstacle || b.obstacle) return true;  // a tool or held piece near an obstacle
     if (!a.carrier || !b.carrier) return false; // ... near a workpiece or fixture: may touch
@@ -183,6 +189,31 @@ struct CollisionWorld::Impl {
       if (b.shapes.empty()) continue;  // shapeless frames are not bodies
       bodies.push_back(std::move(b));
     }
+  }
+
+  // The floor the cell stands on, as physics has one: its top at the lowest of z = 0 and every
+  // body's lowest point as built (a robot's base, a fixture's feet), so that nothing stands in it;
+  // as wide as the cell with 10 m to spare, no robot reaches beyond. Needs read_poses() first.
+  void add_floor() {
+    Bounds cell;
+    cell.lo = cell.hi = Eigen::Vector3d::Zero();
+    for (const Bounds& b : bounds)
+      if (b.lo.allFinite() && b.hi.allFinite()) {
+        cell.lo = cell.lo.cwiseMin(b.lo);
+        cell.hi = cell.hi.cwiseMax(b.hi);
+      }
+    const double top = std::min(0.0, cell.lo.z());
+    const Eigen::Vector3d margin(10.0, 10.0, 0.0);
+    const Eigen::Vector3d lo = cell.lo - margin, hi = cell.hi + margin;
+    const double thickness = 1.0;
+    Body b;
+    b.name = "the floor";
+    b.frame = world->frames().world();
+    b.floor = true;
+    const Geometry slab{Box{{hi.x() - lo.x(), hi.y() - lo.y(), thickness}},
+                        Pose::from_translation(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), top - 0.5 * thickness)};
+    add_shapes(b.shapes, {slab}, b.name);
+    bodies.push_back(std::move(b));
   }
 
   // New shapes for objects whose geometry changed (a box measured again: World::resize_box).
@@ -666,6 +697,9 @@ CollisionWorld::CollisionWorld(const World& world, std::vector<const Robot*> rob
   impl_->robots = std::move(robots);
   impl_->options = options;
   impl_->add_bodies();
+  impl_->allowed.assign(impl_->n() * impl_->n(), 0);
+  impl_->read_poses();
+  impl_->add_floor();
   impl_->allowed.assign(impl_->n() * impl_->n(), 0);
   impl_->read_poses();
   impl_->build_allowed();

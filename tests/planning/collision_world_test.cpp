@@ -15,10 +15,12 @@
 
 #include "arm_cell.hpp"
 #include "support/test_support.hpp"
+#include "support/ur_holding_box.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <random>
 
 namespace centric {
@@ -54,7 +56,7 @@ TEST(CollisionWorld, PenetrationTouchingAndDistanceOfBoxes) {
   world.remove_object("c");
   cw.update();
   EXPECT_TRUE(cw.collisions().empty());
-  EXPECT_EQ(cw.bodies().size(), 2u);
+  EXPECT_EQ(cw.bodies(), (std::vector<std::string>{"a", "b", "the floor"}));
 }
 
 // Pans the arm from q in steps of 0.01 rad until something collides (with the box held, only
@@ -102,6 +104,73 @@ TEST(CollisionWorld, AHeldBoxMovesWithTheArmAndAReleasedOneStays) {
   cw.update();
   const auto after = cw.first_collision(c.robot, q);
   EXPECT_TRUE(!after || after->a != "box") << after->describe();
+}
+
+// The lowest point of a body's shapes in the world.
+double lowest_point(const World& world, const PhysicalObject& o) {
+  double z = std::numeric_limits<double>::infinity();
+  const Pose X_WB = world.frames().world_pose(o.base());
+  for (const Geometry& g : o.geometry()) {
+    const Eigen::Vector3d h = 0.5 * std::get<Box>(g.shape).size;
+    for (int c = 0; c < 8; ++c)
+      z = std::min(z, (X_WB * g.X_BG * Eigen::Vector3d(c & 1 ? h.x() : -h.x(), c & 2 ? h.y() : -h.y(),
+                                                       c & 4 ? h.z() : -h.z())).z());
+  }
+  return z;
+}
+
+// Lowers the held box by joint `joint` in steps of 1 mrad until something collides: the pair, and
+// the box's lowest point at the last free step and at the collision.
+struct Lowered {
+  std::optional<CollisionPair> hit;
+  double z_free = 0.0, z_hit = 0.0;
+};
+Lowered lower_until_collision(test_support::UrHoldingBox& c, const CollisionWorld& cw, int joint) {
+  const JointVector home = c.robot.joint_positions();
+  JointVector q = home;
+  Lowered out;
+  out.z_free = lowest_point(c.world, *c.box);
+  for (int k = 0; k < 3000 && !out.hit; ++k) {
+    q[joint] += 0.001;
+    out.hit = cw.first_collision(c.robot, q);
+    c.robot.set_joint_positions(q);
+    (out.hit ? out.z_hit : out.z_free) = lowest_point(c.world, *c.box);
+  }
+  c.robot.set_joint_positions(home);
+  return out;
+}
+
+// A cell stands on a floor, as physics has one: a held box lowered into it collides once it is a
+// contact tolerance deep; a box resting on it does not. A fixture whose feet stand lower sets the
+// floor there. The floor is a body (listed).
+TEST(CollisionWorld, TheFloorStopsAHeldBoxButNotOneRestingOnIt) {
+  test_support::UrHoldingBox c("box", {0.2, 0.2, 0.2}, 2.0);
+  CollisionWorld cw(c.world, {&c.robot});
+  const auto names = cw.bodies();
+  EXPECT_NE(std::find(names.begin(), names.end(), "the floor"), names.end());
+  EXPECT_TRUE(cw.collisions().empty());
+  const Lowered at_zero = lower_until_collision(c, cw, 2);  // by the elbow
+  ASSERT_TRUE(at_zero.hit);
+  EXPECT_EQ(at_zero.hit->a + " | " + at_zero.hit->b, "box | the floor") << at_zero.hit->describe();
+  EXPECT_GE(at_zero.z_free, -1e-4 - 1e-9);  // free: at most the tolerance deep
+  EXPECT_LT(at_zero.z_hit, -1e-4 + 1e-9);   // collides: deeper than that
+  EXPECT_LT(at_zero.z_free - at_zero.z_hit, 0.002);
+  // Released on the floor: it rests there, touching, not colliding.
+  c.cup->release();
+  const Pose X_bottom_base = c.world.frames().lookup(c.box->frame("bottom"), c.box->base());
+  c.world.place(*c.box, c.world.frames().world(), Pose::from_translation(0.6, 0.3, 0) * X_bottom_base);
+  cw.update();
+  EXPECT_TRUE(cw.collisions().empty());
+
+  // A stand whose feet are 0.3 m down, away from the arm: the box goes down to there.
+  test_support::UrHoldingBox deep("box", {0.2, 0.2, 0.2}, 2.0);
+  deep.world.add_object(block("stand", {0.4, 0.4, 0.3}), Pose::from_translation(-2.0, 0, -0.15));
+  CollisionWorld lower(deep.world, {&deep.robot});
+  const Lowered at_feet = lower_until_collision(deep, lower, 1);  // by the shoulder
+  ASSERT_TRUE(at_feet.hit);
+  EXPECT_EQ(at_feet.hit->a + " | " + at_feet.hit->b, "box | the floor") << at_feet.hit->describe();
+  EXPECT_GE(at_feet.z_free, -0.3 - 1e-4 - 1e-9);
+  EXPECT_LT(at_feet.z_hit, -0.3 - 1e-4 + 1e-9);
 }
 
 TEST(CollisionWorld, ACylinderStandingOnABlockTouchesItAndOnePushedIntoAnotherCollides) {

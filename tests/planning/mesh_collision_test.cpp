@@ -250,7 +250,7 @@ TEST(MeshBodies, AFileManyBodiesShareIsReadOnce) {
   CollisionWorld first(world, {});
   CollisionWorld second(world, {});
   EXPECT_EQ(MeshCache::shared().reads() - before, 1u);
-  EXPECT_EQ(first.bodies().size(), 5u);
+  EXPECT_EQ(first.bodies().size(), 5u + 1u);  // and the floor, which fixtures may touch
   // Each with its own scale: crate i is 0.5 (1 + i) m long, 3 m from the next; crates 3 and 4
   // (2 and 2.5 m long) are the closest, 0.75 m apart.
   const auto closest = first.min_distance();

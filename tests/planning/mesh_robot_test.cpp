@@ -58,7 +58,7 @@ TEST(MeshRobot, EveryLinkIsAHullAndOnlyLinksWithoutGeometryAreSkipped) {
     if (arm.robot.model().links[static_cast<std::size_t>(i)].collision.empty())
       bare.push_back(arm.world.frames().name(arm.robot.link(i)));
   EXPECT_EQ(cw.skipped(), bare);
-  EXPECT_EQ(cw.bodies().size(), static_cast<std::size_t>(arm.robot.dof() + 1 + 2));  // links, cup, part
+  EXPECT_EQ(cw.bodies().size(), static_cast<std::size_t>(arm.robot.dof() + 1 + 3));  // links, cup, part, floor
   EXPECT_TRUE(cw.collisions().empty());
 }
 

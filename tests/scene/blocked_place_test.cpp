@@ -53,8 +53,9 @@ TEST(BlockedPlace, ASiteWhosePlaceOnlyACollidingToolReachesIsNotOfferedAndNothin
   task.root->wait();
   scene.control().wait_idle();
   ASSERT_EQ(task.root->status(), CommandStatus::failed);
-  // The side sites the shelf leaves are refused at the place, naming the tool in the pocket.
-  EXPECT_THAT(task.root->reason(), ::testing::HasSubstr("the place of box1 at grip_px is blocked: gripper and pocket"));
+  // The side sites the shelf leaves are refused at the place, naming the tool in the pocket (or,
+  // for an elbow-down arm, the floor).
+  EXPECT_THAT(task.root->reason(), ::testing::HasSubstr("box1 at grip_px is blocked"));
   EXPECT_THAT(task.root->reason(), ::testing::HasSubstr("the place of box1 at grip_nx is blocked: gripper and pocket"));
   EXPECT_THAT(task.root->reason(), ::testing::HasSubstr("the approach to box1 at grip_top is blocked"));
   // Before anything moved.
@@ -66,6 +67,8 @@ TEST(BlockedPlace, ASiteWhosePlaceOnlyACollidingToolReachesIsNotOfferedAndNothin
 // A pick's own lines are the framework's choice, not the issuer's: a bar over the edge of box1,
 // clear of the tool at the grip and of the lifted box, blocks the straight lift; the cell keeps
 // the issuer's lines straight (no line_detours), yet the pick detours round the bar and finishes.
+// The box stands on the floor, 2 cm under the bar, which ends 2 cm under the lifted box: the way
+// out is sideways through that gap.
 const std::string kBar = R"(
 scene: bar
 robots:
@@ -76,7 +79,7 @@ workpieces:
   - {name: box1, size: [0.3, 0.3, 0.2], mass: 2.5, pose: {xyz: [0.7, -0.4, 0.1]}}
   - {name: box2, size: [0.4, 0.3, 0.3], mass: 4.0, pose: {xyz: [0.8, 0.3, 0.15]}}
 obstacles:
-  - {name: bar, pose: {xyz: [0.8, -0.4, 0.225]}, shapes: [{box: [0.04, 0.5, 0.03]}]}
+  - {name: bar, pose: {xyz: [0.8, -0.4, 0.225]}, shapes: [{box: [0.04, 0.5, 0.01]}]}
 task:
   - move: {frame: box1/bottom, onto: box2/top}
 )";
