@@ -240,14 +240,21 @@ void run_motion(const CommandableObject& object, Command& command, MotionCommand
   }
   GuardedMotion submitted{{robot}, {}, internal::cat(planned->how, " to ", goal.target.name()), "RobotMotion"};
   submitted.trajectories.push_back(std::move(planned->trajectory));
-  guarded_submit(
-      object, command, std::move(submitted),
-      [&](const std::vector<Trajectory>& admitted, double waited) {
-        return motion_action(*robot, planned->how, admitted.front(), waited, X_FP, X_BG);
-      },
-      [object, self = command.shared_from_this(), motion, robot, tries](const MotionBlock& block) {
-        return replan_after_stop(object, self, *motion, *robot, block, tries);
-      });
+  try {
+    guarded_submit(
+        object, command, std::move(submitted),
+        [&](const std::vector<Trajectory>& admitted, double waited) {
+          return motion_action(*robot, planned->how, admitted.front(), waited, X_FP, X_BG);
+        },
+        [object, self = command.shared_from_this(), motion, robot, tries](const MotionBlock& block) {
+          return replan_after_stop(object, self, *motion, *robot, block, tries);
+        });
+  } catch (const CollisionError& e) {
+    // A robot that moves meanwhile crosses the motion, and stands in its way where its motion
+    // ends: it is at work, and will move on (refused by the monitor before anything moved).
+    if (wait_for_robot_in_the_way(object, command, *motion, *robot, e.pair(), tries)) return;
+    throw;
+  }
 }
 
 }  // namespace

@@ -51,8 +51,10 @@ struct PickCheck {
   }
 
   // The joint move to `to` from q, where the robot strategy takes it: the goal the guard
-  // chooses from `seed`; blocked on the way, a path around what blocks it.
-  std::optional<std::string> joint_move(const Pose& to, const JointVector& seed, const AssumedState& assumed) {
+  // chooses from `seed`; blocked on the way, a path around what blocks it (from a start not
+  // known yet, only the goal).
+  std::optional<std::string> joint_move(const Pose& to, const JointVector& seed, const AssumedState& assumed,
+                                        bool from_known_start = true) {
     const Robot& robot = *m.robot;
     const FreeConfiguration found = guard().free_configuration(robot, to, seed, m.X_FT, assumed);
     if (!found.goal()) return "cannot reach it";
@@ -60,7 +62,7 @@ struct PickCheck {
       return internal::cat("the arm collides there in every configuration", found.blocking.empty() ? "" : ": ",
                            found.blocking.empty() ? "" : found.blocking.front().describe());
     const JointVector goal = *found.q;
-    if (how.guard) {
+    if (how.guard && from_known_start) {
       const std::vector<JointLimits> limits = joint_limits(robot.model(), how.speed);
       const Trajectory direct(plan_ptp(q, goal, limits, joint_names(robot.model())));
       if (const auto hit = how.guard->find_collision(robot, direct, "the joint move", assumed)) {
@@ -95,7 +97,7 @@ std::optional<std::string> unplannable_pick(const Manipulator& m, const PickLine
   const JointVector& near = m.robot->ik().closed_form() ? lines.q_start : lines.arm_near;
   const char* motion = "the move to the approach to ";
   try {
-    std::optional<std::string> why = check.joint_move(lines.approach, near, check.now);
+    std::optional<std::string> why = check.joint_move(lines.approach, near, check.now, lines.start_known);
     if (!why) {
       motion = "the line onto ";
       why = check.line(lines.pick, 1.0, check.now);

@@ -24,11 +24,14 @@ class PhysicalObject;
 
 /// The pick's poses of the TCP in the robot's base frame (where each motion ends), where the
 /// robot starts (its joints now) and the configuration a numeric arm's approach is sought near
-/// (the one the selection judged; its steps ask for it).
+/// (the one the selection judged; its steps ask for it). A robot busy with another pick starts
+/// where that one leaves it, not known yet (`start_known` false): its move to the approach then
+/// needs only a free goal, and is planned once the robot is free.
 struct PickLines {
   Pose approach, pick, lift, above_place, place, retreat;
   JointVector q_start, arm_near;
   Eigen::Vector3d up_B = Eigen::Vector3d::UnitZ();  // the world's z in the base (detours come from above)
+  bool start_known = true;
 };
 
 /// The piece and the cell the checks assume: its base in the tool's base frame once gripped

@@ -370,7 +370,8 @@ std::optional<Candidate> judge_site(SiteQuery& s, const GripSite& site) {
                           .retreat = s.X_BW * X_W_place * s.back,
                           .q_start = s.q_now,
                           .arm_near = pick->second.q,
-                          .up_B = s.X_BW.rotation() * Eigen::Vector3d::UnitZ()};
+                          .up_B = s.X_BW.rotation() * Eigen::Vector3d::UnitZ(),
+                          .start_known = !s.busy_with};
     const Cell& cell = *s.request.cell;
     const LineFollowing how{cell.cartesian_limits(*s.m.robot), s.request.speed, cell.control().cycle(), s.request.guard};
     if (auto why = unplannable_pick(s.m, lines, s.taken_at(site), how, internal::cat(piece.name(), " at ", site.frame))) {
@@ -397,12 +398,14 @@ std::optional<Candidate> judge_site(SiteQuery& s, const GripSite& site) {
 }
 
 // The site with the approach and lift asked for, else with shorter ones (halved, for a piece
-// carried alone): the pick's own stand-off motions must not rule out a site another length
-// makes work (every variant is checked whole, as the first).
+// carried alone; the lift down to a quarter, for a tall piece near the edge of the reach): the
+// pick's own stand-off motions must not rule out a site another length makes work (every
+// variant is checked whole, as the first).
 std::optional<Candidate> judge_site_shortened(SiteQuery& s, const GripSite& site) {
   const double approach = s.request.approach, lift = s.request.lift;
-  const std::pair<double, double> variants[] = {
-      {approach, lift}, {0.5 * approach, lift}, {approach, 0.5 * lift}, {0.5 * approach, 0.5 * lift}};
+  const std::pair<double, double> variants[] = {{approach, lift},           {0.5 * approach, lift},
+                                                {approach, 0.5 * lift},     {0.5 * approach, 0.5 * lift},
+                                                {approach, 0.25 * lift},    {0.5 * approach, 0.25 * lift}};
   for (const auto& [a, l] : variants) {
     s.back = Pose::from_translation(0, 0, -a);
     s.up = Pose::from_translation(0, 0, l);

@@ -369,6 +369,48 @@ task:
   EXPECT_GT(s.at("sim_duration_s").get<double>(), kinematic.at("sim_duration_s").get<double>() + 0.5);
 }
 
+// bench/picks cell 63 (seed 2027): two tall boxes carried in turn by one UR10e under physics.
+// The planner had no floor where physics has one: a transfer swung box1's bottom 1 mm into it,
+// the box caught there, and the drives saturated tearing it free (failed after motion). The
+// collision world stands on the same floor, and the run finishes with nothing saturated.
+TEST(CentricRun, UnderPhysicsNoTransferCarriesABoxIntoTheFloor) {
+  const fs::path dir = fresh_dir("into_the_floor");
+  fs::create_directories(dir);
+  std::ofstream(dir / "cell63.yaml") << R"(
+scene: picks-63
+collisions: {policy: plan}
+robots:
+  - name: r1
+    model: ur10e
+    joints: [0.0, -1.9, 1.9, -1.5707963267948966, -1.5707963267948966, 0.0]
+grippers:
+  - {name: r1_cup, kind: vacuum, mount: r1, tcp: {xyz: [0, 0, 0.12]}, mass: 0.8, size: [0.1, 0.1, 0.12], max_payload: 12, grip_force: 300}
+workpieces:
+  - {name: box1, size: [0.2520, 0.1668, 0.3664], mass: 8.248, pose: {xyz: [0.6562, 0.3818, 0.1832], rpy: [0, 0, 3.069711]}}
+  - {name: box2, size: [0.1296, 0.3958, 0.1845], mass: 1.263, pose: {xyz: [-0.8951, 0.2942, 0.0923], rpy: [0, 0, 2.785565]}}
+  - {name: box3, size: [0.1487, 0.2629, 0.3778], mass: 6.187, pose: {xyz: [0.6039, 0.7696, 0.1889], rpy: [0, 0, -2.042307]}}
+  - {name: box4, size: [0.2974, 0.2788, 0.3703], mass: 3.748, pose: {xyz: [0.3953, -0.5598, 0.1851], rpy: [0, 0, 1.482245]}}
+task:
+  - parallel:
+      - move: {frame: box1/bottom, onto: box2/top}
+      - move: {frame: box3/bottom, onto: box4/top}
+)";
+  RunOptions options;
+  options.scene = (dir / "cell63.yaml").string();
+  options.out = (dir / "out").string();
+  options.quiet = true;
+  options.physics = true;
+  options.collisions_every = 1;
+  std::ostringstream progress, errors;
+  EXPECT_EQ(run_scene(options, progress, errors), exit_ok) << errors.str();
+  std::ifstream in(dir / "out" / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  ASSERT_EQ(s.at("status"), "succeeded") << s.dump();
+  EXPECT_EQ(s.at("physics").at("failures").size(), 0u) << s.at("physics").dump();
+  EXPECT_LT(s.at("physics").at("max_torque_ratio").get<double>(), 1.0);
+  EXPECT_EQ(s.at("collision_check").at("collisions").size(), 0u);
+}
+
 TEST(CentricRun, AHeavyBoxSetOnASmallOneUnderPhysicsIsContactNotCollision) {
   const fs::path dir = fresh_dir("heavy_on_small");
   fs::create_directories(dir);

@@ -6,7 +6,10 @@
 // finish; cell 181 (with the approach and lift asked for, the line down onto the place is
 // blocked by the arm's upper link at every site that reaches it, and no detour gets in) was
 // refused, and now finishes with a shorter approach and lift, checked whole as well; cell 409 (a
-// goal blocked for the moment by another robot at work) waits for it.
+// goal blocked for the moment by another robot at work) waits for it. Of seed 2027: cell 23 (the
+// one robot's second pick judged from where it stands now, inside the first pick's placed box)
+// and cell 88 (a tall box near the edge of the reach, no lift height asked for reachable) were
+// refused and now finish.
 #include "centric/command/cell.hpp"
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_parser.hpp"
@@ -133,6 +136,59 @@ task:
 TEST(WholePick, AGoalBlockedByAnotherRobotAtWorkWaitsForItToMoveOn) {
   SceneCell scene(parse_scene(kGoalBlockedForAMoment, "cell409.yaml"));
   test::run_and_expect_stacked(scene, {{"box2/top", "box1/bottom"}, {"box4/top", "box3/bottom"}});
+}
+
+// Cell 23 (seed 2027): one robot, two picks in parallel. The second waits for the robot; judged
+// from the joints it has now, its cup would stand in box1 once box1 is on box2, so the move to
+// its approach had no start. It starts where the first pick leaves it: only a free approach
+// configuration is asked for now, the move is planned once the robot is free.
+const std::string kOneRobotTwoPicks = R"(
+scene: picks-23
+collisions: {policy: plan}
+robots:
+  - name: r1
+    model: ur10e
+    joints: [0.0, -1.9, 1.9, -1.5707963267948966, -1.5707963267948966, 0.0]
+grippers:
+  - {name: r1_cup, kind: vacuum, mount: r1, tcp: {xyz: [0, 0, 0.12]}, mass: 0.8, size: [0.1, 0.1, 0.12], max_payload: 12, grip_force: 300}
+workpieces:
+  - {name: box1, size: [0.2626, 0.2173, 0.1796], mass: 5.097, pose: {xyz: [-0.5663, -0.6499, 0.0898], rpy: [0, 0, -2.349365]}}
+  - {name: box2, size: [0.2140, 0.3504, 0.3655], mass: 9.711, pose: {xyz: [-0.6085, -0.2307, 0.1827], rpy: [0, 0, 1.932195]}}
+  - {name: box3, size: [0.3790, 0.1860, 0.1883], mass: 3.398, pose: {xyz: [-0.1195, 0.6131, 0.0941], rpy: [0, 0, -2.885126]}}
+  - {name: box4, size: [0.3949, 0.1458, 0.2304], mass: 4.250, pose: {xyz: [0.1582, -0.7959, 0.1152], rpy: [0, 0, 2.947717]}}
+task:
+  - parallel:
+      - move: {frame: box1/bottom, onto: box2/top}
+      - move: {frame: box3/bottom, onto: box4/top}
+)";
+
+TEST(WholePick, TheSecondPickOfABusyRobotIsJudgedFromWhereTheFirstLeavesIt) {
+  SceneCell scene(parse_scene(kOneRobotTwoPicks, "cell23.yaml"));
+  test::run_and_expect_stacked(scene, {{"box2/top", "box1/bottom"}, {"box4/top", "box3/bottom"}});
+}
+
+// Cell 88 (seed 2027): a 0.38 m tall box 0.97 m out, onto a box as tall. Lifted by its height
+// plus the clearance, or by half that, it is out of reach at every site that reaches both ends;
+// a quarter of it still clears the floor, and the pick finishes.
+const std::string kTallBoxFarOut = R"(
+scene: picks-88
+collisions: {policy: plan}
+robots:
+  - name: r1
+    model: ur10e
+    joints: [0.0, -1.9, 1.9, -1.5707963267948966, -1.5707963267948966, 0.0]
+grippers:
+  - {name: r1_cup, kind: vacuum, mount: r1, tcp: {xyz: [0, 0, 0.12]}, mass: 0.8, size: [0.1, 0.1, 0.12], max_payload: 12, grip_force: 300}
+workpieces:
+  - {name: box1, size: [0.1756, 0.2148, 0.3802], mass: 8.330, pose: {xyz: [0.2487, 0.9356, 0.1901], rpy: [0, 0, -1.058835]}}
+  - {name: box2, size: [0.1733, 0.2524, 0.3894], mass: 6.307, pose: {xyz: [0.3620, -0.9267, 0.1947], rpy: [0, 0, -1.006713]}}
+task:
+  - move: {frame: box1/bottom, onto: box2/top}
+)";
+
+TEST(WholePick, ATallBoxNearTheEdgeOfTheReachIsLiftedLess) {
+  SceneCell scene(parse_scene(kTallBoxFarOut, "cell88.yaml"));
+  test::run_and_expect_stacked(scene, {{"box2/top", "box1/bottom"}});
 }
 
 }  // namespace
