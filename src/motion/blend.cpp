@@ -2,6 +2,9 @@
 
 #include "centric/error.hpp"
 #include "centric/motion/cartesian_error.hpp"
+#include "centric/motion/joint_trajectory.hpp"
+#include "centric/motion/sampled_trajectory.hpp"
+#include "centric/motion/waypoint_motion.hpp"
 #include "centric/robot/model_limits.hpp"
 
 #include <Eigen/LU>
@@ -248,7 +251,90 @@ BlendedMotion blend_by(const Trajectory& first, const Trajectory& second, std::s
   return out;
 }
 
+// The first motion until t_leave, then the PTP from its state there to the goal.
+struct IntoPtp {
+  const Trajectory& first;
+  JointTrajectory tail;
+  double t_leave;
+  double duration() const { return t_leave + tail.duration(); }
+  void operator()(double t, JointVector& q, JointVector& qd, JointVector& qdd) const {
+    if (t <= t_leave) return first.sample(t, q, qd, qdd);
+    tail.sample(t - t_leave, q, qd, qdd);
+  }
+};
+
+BlendedMotion blend_into_ptp_by(const Trajectory& first, const JointVector& goal, std::span<const JointLimits> limits,
+                                double radius, const BlendOptions& o, const Distance& distance) {
+  const int dof = first.dof();
+  const double c = o.cycle;
+  const Trajectory second(plan_ptp(first.goal(), goal, limits, o.names));
+  const double stop_and_go = first.duration() + second.duration();
+  const double entry = leave_time(first, radius, c, distance);
+  constexpr double kCloser[] = {0.0, 0.25, 0.5, 0.75, 0.9};
+  int tries = 0;
+  JointVector q, qd, qdd;
+  for (double closer : kCloser) {
+    const double t_leave = std::round((entry + closer * (first.duration() - entry)) / c) * c;
+    if (t_leave >= first.duration() - 0.5 * c) continue;
+    ++tries;
+    first.sample(t_leave, q, qd, qdd);
+    const IntoPtp p{first, plan_ptp(q, qd, qdd, goal, limits, o.names), t_leave};
+    const double total = std::ceil(p.duration() / c - 1e-9) * c;
+    Trajectory candidate = SampledTrajectory::from_function(dof, total, c, std::cref(p));
+    if (total >= stop_and_go || !validate(candidate, limits, c).ok()) continue;
+    BlendedMotion out;
+    out.trajectory = std::move(candidate);
+    out.leave_time = t_leave;
+    out.transition = p.tail.duration();
+    out.saved = stop_and_go - total;
+    out.tries = tries;
+    return out;
+  }
+  // Stop and go: the first motion, then the PTP from rest (each at rest to a whole cycle).
+  const Trajectory parts[] = {first, second};
+  BlendedMotion out;
+  out.trajectory = concatenate(parts, c);
+  out.leave_time = first.duration();
+  out.saved = stop_and_go - out.trajectory.duration();
+  out.tries = tries;
+  return out;
+}
+
+void check_goal(const Trajectory& first, const JointVector& goal) {
+  if (goal.size() != first.dof()) {
+    std::string msg = "the goal has ";
+    msg += std::to_string(goal.size());
+    msg += " axes, the first motion ";
+    msg += std::to_string(first.dof());
+    bad(msg);
+  }
+  if (!goal.allFinite()) bad("the goal must be finite");
+}
+
 }  // namespace
+
+BlendedMotion blend_into_ptp(const Trajectory& first, const JointVector& goal, double radius,
+                             std::span<const JointLimits> limits, const BlendOptions& options) {
+  check_goal(first, goal);
+  const Trajectory second(plan_ptp(first.goal(), goal, limits, options.names));
+  check(first, second, radius, limits, options);
+  const JointVector via = first.goal();
+  return blend_into_ptp_by(first, goal, limits, radius, options, [&](const JointVector& q) { return (q - via).norm(); });
+}
+
+BlendedMotion blend_into_ptp(const Trajectory& first, const JointVector& goal, const Kinematics& kinematics,
+                             const Pose& X_FT, double radius, const BlendOptions& options) {
+  const std::vector<JointLimits> limits = joint_limits(kinematics.model());
+  const std::vector<std::string> names = joint_names(kinematics.model());
+  BlendOptions named = options;
+  if (named.names.empty()) named.names = names;
+  check_goal(first, goal);
+  check(first, Trajectory(plan_ptp(first.goal(), goal, limits, named.names)), radius, limits, named);
+  const Eigen::Vector3d p_via = (kinematics.flange_pose(first.goal()) * X_FT).translation();
+  return blend_into_ptp_by(first, goal, limits, radius, named, [&](const JointVector& q) {
+    return ((kinematics.flange_pose(q) * X_FT).translation() - p_via).norm();
+  });
+}
 
 BlendedMotion blend(const Trajectory& first, const Trajectory& second, double radius,
                     std::span<const JointLimits> limits, const BlendOptions& options) {

@@ -13,7 +13,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
+#include <utility>
 
 namespace centric {
 namespace {
@@ -66,11 +68,16 @@ std::vector<JointLimits> reduced(std::vector<JointLimits> l) {
   return l;
 }
 
+// A UR10e's PTPs a -> b -> c, b the corner, and the arm's limits.
+struct PtpCorner {
+  std::vector<JointLimits> limits = model_limits(Kinematics(RobotModel::builtin("ur10e")));
+  JointVector a = q6(0.0, -1.6, 1.7, -1.4, -1.5, 0.4), b = q6(0.8, -1.2, 1.2, -1.6, -1.4, 0.9),
+              c = q6(1.4, -1.7, 1.9, -1.2, -1.6, 0.2);
+};
+
 TEST(Blend, PtpToPtpByJointDistance) {
-  const Kinematics kin(RobotModel::builtin("ur10e"));
-  const auto limits = model_limits(kin);
-  const JointVector a = q6(0.0, -1.6, 1.7, -1.4, -1.5, 0.4), b = q6(0.8, -1.2, 1.2, -1.6, -1.4, 0.9),
-                    c = q6(1.4, -1.7, 1.9, -1.2, -1.6, 0.2);
+  const PtpCorner corner;
+  const auto& [limits, a, b, c] = corner;
   const Trajectory first = plan_ptp(a, b, reduced(limits)), second = plan_ptp(b, c, reduced(limits));
   const BlendedMotion m = blend(first, second, 0.3, limits);
   expect_good_blend(m, first, second, limits);
@@ -81,16 +88,96 @@ TEST(Blend, PtpToPtpByJointDistance) {
 TEST(Blend, TimeOptimalPtpsAtTheJerkLimitFallBackToStopAndGo) {
   // Both moves end and start with a jerk phase at the limit: no transition keeps the limits, so
   // the blend stops at the via point rather than exceed them.
-  const Kinematics kin(RobotModel::builtin("ur10e"));
-  const auto limits = model_limits(kin);
-  const JointVector a = q6(0.0, -1.6, 1.7, -1.4, -1.5, 0.4), b = q6(0.8, -1.2, 1.2, -1.6, -1.4, 0.9),
-                    c = q6(1.4, -1.7, 1.9, -1.2, -1.6, 0.2);
+  const PtpCorner corner;
+  const auto& [limits, a, b, c] = corner;
   const Trajectory first = plan_ptp(a, b, limits), second = plan_ptp(b, c, limits);
   const BlendedMotion m = blend(first, second, 0.3, limits);
   EXPECT_TRUE(validate(m.trajectory, limits).ok());
   EXPECT_EQ(m.transition, 0.0);
   EXPECT_LT((m.trajectory.goal() - c).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LE(m.trajectory.duration(), first.duration() + second.duration() + 3e-3);  // held to whole cycles
+}
+
+// The largest change of velocity and acceleration [per s, per s^2] across t (C1, C2 continuity).
+std::pair<double, double> jump_at(const Trajectory& t, double at) {
+  JointVector q0, qd0, qdd0, q1, qd1, qdd1;
+  t.sample(at - 1e-7, q0, qd0, qdd0);
+  t.sample(at + 1e-7, q1, qd1, qdd1);
+  return {(qd1 - qd0).cwiseAbs().maxCoeff(), (qdd1 - qdd0).cwiseAbs().maxCoeff()};
+}
+
+TEST(Blend, TimeOptimalPtpsBlendIntoTheSecondFromTheMovingState) {
+  // The same two time-optimal PTPs: blended into the second as a PTP from the moving state where
+  // the first enters the radius, they do not stop, keep every limit at every cycle and are
+  // shorter than stop-and-go.
+  const PtpCorner corner;
+  const auto& [limits, a, b, c] = corner;
+  const Trajectory first = plan_ptp(a, b, limits), second = plan_ptp(b, c, limits);
+  const double radius = 0.3;
+  const BlendedMotion m = blend_into_ptp(first, c, radius, limits);
+  ASSERT_GT(m.transition, 0.0);
+  const double stop_and_go = first.duration() + second.duration();
+  EXPECT_GT(m.saved, 0.1) << m.trajectory.duration() << " s vs " << stop_and_go << " s";
+  EXPECT_NEAR(m.trajectory.duration(), std::ceil((m.leave_time + m.transition) / 1e-3 - 1e-9) * 1e-3, 1e-9);
+  const TrajectoryViolation v = validate(m.trajectory, limits);
+  EXPECT_TRUE(v.ok()) << to_string(v.kind) << " axis " << v.axis << " " << v.value << " > " << v.limit;
+  EXPECT_LT((m.trajectory.start() - a).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((m.trajectory.goal() - c).cwiseAbs().maxCoeff(), 1e-12);
+  // Up to the leave point it is the first motion; it leaves inside the radius, moving.
+  JointVector q, qd, qdd, q1, qd1, qdd1;
+  for (double t = 0.0; t <= m.leave_time; t += 0.01) {
+    m.trajectory.sample(t, q, qd, qdd);
+    first.sample(t, q1, qd1, qdd1);
+    EXPECT_LT((q - q1).cwiseAbs().maxCoeff(), 1e-12) << t;
+  }
+  m.trajectory.sample(m.leave_time, q, qd, qdd);
+  EXPECT_LE((q - b).norm(), radius + 1e-9);
+  EXPECT_GT((q - b).norm(), 0.5 * radius);  // not near the via point: at the radius
+  EXPECT_GT(qd.norm(), 0.1);
+  // Position, velocity and acceleration continuous where it leaves; no stop until the goal.
+  const auto [dv, da] = jump_at(m.trajectory, m.leave_time);
+  EXPECT_LT(dv, 1e-4);
+  EXPECT_LT(da, 1e-3);
+  double slowest = std::numeric_limits<double>::infinity();
+  for (double t = m.leave_time; t < m.trajectory.duration() - 0.2; t += 1e-3) {
+    m.trajectory.sample(t, q, qd, qdd);
+    slowest = std::min(slowest, qd.norm());
+  }
+  EXPECT_GT(slowest, 0.05);
+  // The polynomial transition cannot do this: it stops at the via point.
+  EXPECT_GT(m.saved, blend(first, second, radius, limits).saved + 0.1);
+  std::printf("time-optimal PTP-PTP: %.3f s blended from the moving state vs %.3f s stop-and-go (leaves at %.3f s)\n",
+              m.trajectory.duration(), stop_and_go, m.leave_time);
+  EXPECT_TRUE(throws<InvalidArgument>([&] { blend_into_ptp(first, q6(0, 0, 0, 0, 0, 0).head(5), radius, limits); }));
+}
+
+TEST(Blend, LinIntoPtpByCartesianDistance) {
+  const Kinematics kin(RobotModel::builtin("ur10e"));
+  const auto limits = model_limits(kin);
+  const JointVector q0 = q6(0.3, -1.6, 1.7, -1.4, -1.5, 0.4);
+  const Pose X_FT = Pose::from_translation(0, 0, 0.12);
+  const Pose X1 = Pose::from_translation(0.0, 0.2, 0.1) * kin.flange_pose(q0) * X_FT;
+  const CartesianMotion l1 = plan_lin(kin, q0, X1, X_FT);
+  const JointVector goal = q6(1.0, -1.2, 1.5, -1.7, -1.3, 0.0);
+  const double radius = 0.04;
+  const BlendedMotion m = blend_into_ptp(l1.trajectory, goal, kin, X_FT, radius);
+  ASSERT_GT(m.transition, 0.0);
+  EXPECT_GT(m.saved, 0.05);
+  EXPECT_TRUE(validate(m.trajectory, limits).ok());
+  EXPECT_LT((m.trajectory.goal() - goal).cwiseAbs().maxCoeff(), 1e-12);
+  // On the line until it leaves, 4 cm or less before the via point.
+  JointVector q, qd, qdd;
+  const Eigen::Vector3d p0 = (kin.flange_pose(q0) * X_FT).translation(), u = (X1.translation() - p0).normalized();
+  for (double t = 0.0; t <= m.leave_time; t += 0.01) {
+    m.trajectory.sample(t, q, qd, qdd);
+    const Eigen::Vector3d r = (kin.flange_pose(q) * X_FT).translation() - p0;
+    EXPECT_LT((r - r.dot(u) * u).norm(), 1e-6) << t;
+  }
+  m.trajectory.sample(m.leave_time, q, qd, qdd);
+  EXPECT_LE(((kin.flange_pose(q) * X_FT).translation() - X1.translation()).norm(), radius + 1e-9);
+  const auto [dv, da] = jump_at(m.trajectory, m.leave_time);
+  EXPECT_LT(dv, 1e-4);
+  EXPECT_LT(da, 1e-3);
 }
 
 TEST(Blend, LinToLinByCartesianDistance) {

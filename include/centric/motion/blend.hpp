@@ -51,4 +51,20 @@ BlendedMotion blend(const Trajectory& first, const Trajectory& second, double ra
 BlendedMotion blend(const Trajectory& first, const Trajectory& second, const Kinematics& kinematics, const Pose& X_FT,
                     double radius, const BlendOptions& options = {});
 
+/// Blending into a PTP: the second motion a joint move to `goal`, whose path a PTP does not
+/// prescribe. Where the first motion enters the radius (joint distance [rad] from its goal, the
+/// via point), the PTP to `goal` is planned from the moving state there (plan_ptp's moving
+/// start: every joint's jerk-limited to-rest profile, synchronized), so two time-optimal PTPs,
+/// each at its limits to the end, blend without a polynomial transition that would exceed
+/// them. Still outside the limits from there (a position limit on the way), the leave point
+/// moves closer to the via point, and last it is stop-and-go (first, then the PTP from rest).
+/// `transition` is the new PTP's duration. Errors as blend().
+BlendedMotion blend_into_ptp(const Trajectory& first, const JointVector& goal, double radius,
+                             std::span<const JointLimits> limits, const BlendOptions& options = {});
+
+/// The same with the radius the Cartesian distance [m] of the frame X_FT on the flange from its
+/// position at the via point; limits are the model's joint limits.
+BlendedMotion blend_into_ptp(const Trajectory& first, const JointVector& goal, const Kinematics& kinematics,
+                             const Pose& X_FT, double radius, const BlendOptions& options = {});
+
 }  // namespace centric
