@@ -23,9 +23,9 @@ std::optional<MeshFileDescription> read_mesh_keys(ElementContext& c, const MapRe
   out.resolved = resolve_relative_to(c.scene_directory, out.file);
   if (const YAML::Node* scale = k.find("scale")) {
     if (scale->IsScalar()) {
-      if (auto f = k.number("scale", Range::positive)) out.scale = Eigen::Vector3d::Constant(*f);
+      if (auto f = k.number("scale", Range::scale)) out.scale = Eigen::Vector3d::Constant(*f);
     } else {
-      out.scale = k.vector3("scale", Range::positive).value_or(out.scale);
+      out.scale = k.vector3("scale", Range::scale).value_or(out.scale);
     }
   }
   return out;

@@ -34,7 +34,7 @@ void read_control(const MapReader& top, ControlDescription& control) {
                     {"cycle", "following_error_limit"});
   control.cycle = m.number("cycle", Range::cycle).value_or(control.cycle);
   control.following_error_limit =
-      m.number("following_error_limit", Range::positive).value_or(control.following_error_limit);
+      m.number("following_error_limit", Range::following_error).value_or(control.following_error_limit);
 }
 
 void read_collisions(const MapReader& top, CollisionsDescription& collisions) {

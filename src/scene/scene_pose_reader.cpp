@@ -13,8 +13,8 @@ Pose read_pose_keys(const MapReader& m) {
   const Eigen::Vector3d xyz = m.vector3("xyz", Range::position).value_or(Eigen::Vector3d::Zero());
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
   if (m.exclusive("rpy", "rpy_deg")) {
-    if (const auto rad = m.vector3("rpy", Range::any)) rpy = *rad;
-    if (const auto deg = m.vector3("rpy_deg", Range::any)) rpy = *deg * (std::numbers::pi / 180.0);
+    if (const auto rad = m.vector3("rpy", Range::angle)) rpy = *rad;
+    if (const auto deg = m.vector3("rpy_deg", Range::angle_deg)) rpy = *deg * (std::numbers::pi / 180.0);
   }
   try {
     return Pose::from_xyz_rpy(xyz.x(), xyz.y(), xyz.z(), rpy.x(), rpy.y(), rpy.z());

@@ -48,23 +48,16 @@ std::optional<UrdfDescription> read_urdf(ElementContext& c, const MapReader& rob
   return u;
 }
 
-// One positive number for every joint, or a list of them (one per joint; the count is checked
+// One number in `range` for every joint, or a list of them (one per joint; the count is checked
 // against the model when the cell is built).
-std::vector<double> read_per_joint(const MapReader& m, std::string_view key) {
+std::vector<double> read_per_joint(const MapReader& m, std::string_view key, Range range) {
   const YAML::Node* node = m.find(key);
   if (!node) return {};
   if (node->IsScalar()) {
-    const auto v = m.number(key, Range::positive);
+    const auto v = m.number(key, range);
     return v ? std::vector<double>{*v} : std::vector<double>{};
   }
-  const auto values = m.numbers(key);
-  if (!values || values->empty()) return {};
-  for (double v : *values)
-    if (!(v > 0.0)) {
-      m.diagnostics().error(m.value_where(key), cat("every value of '", key, "' of ", m.what(), " must be > 0"));
-      return {};
-    }
-  return *values;
+  return m.numbers(key, range).value_or(std::vector<double>{});
 }
 
 LimitOverrides read_limits(ElementContext& c, const MapReader& robot) {
@@ -74,9 +67,9 @@ LimitOverrides read_limits(ElementContext& c, const MapReader& robot) {
   const MapReader m(c.diagnostics, *node, robot.value_where("limits"), cat("'limits' of ", robot.what()),
                     {"velocity", "acceleration", "jerk"});
   if (!m.is_map()) return l;
-  l.velocity = read_per_joint(m, "velocity");
-  l.acceleration = read_per_joint(m, "acceleration");
-  l.jerk = read_per_joint(m, "jerk");
+  l.velocity = read_per_joint(m, "velocity", Range::joint_velocity);
+  l.acceleration = read_per_joint(m, "acceleration", Range::joint_acceleration);
+  l.jerk = read_per_joint(m, "jerk", Range::joint_jerk);
   return l;
 }
 
@@ -138,8 +131,8 @@ GripperDescription read_gripper(ElementContext& c, const YAML::Node& node, std::
     }
   }
   g.max_payload = m.number("max_payload", Range::load).value_or(g.max_payload);
-  g.grip_force = m.number("grip_force", Range::non_negative).value_or(g.grip_force);
-  g.stroke = m.number("stroke", Range::non_negative).value_or(g.stroke);
+  g.grip_force = m.number("grip_force", Range::force).value_or(g.grip_force);
+  g.stroke = m.number("stroke", Range::distance).value_or(g.stroke);
   g.actuation_time = m.number("actuation_time", Range::duration).value_or(g.actuation_time);
   return g;
 }

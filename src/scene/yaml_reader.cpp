@@ -57,6 +57,27 @@ std::string range_text(Range range) {
     case Range::planning_time:
       std::snprintf(buf, sizeof buf, "in (0, %g] s", kMaxPlanningTime);
       return buf;
+    case Range::angle:
+      return "within [-4 pi, 4 pi] rad (two turns either way)";
+    case Range::angle_deg:
+      return "within [-720, 720] deg (two turns either way)";
+    case Range::scale:
+      std::snprintf(buf, sizeof buf, "in (0, %g]", kMaxScale);
+      return buf;
+    case Range::following_error:
+      return "in (0, pi] (rad or m)";
+    case Range::force:
+      std::snprintf(buf, sizeof buf, "in [0, %g] N", kMaxForce);
+      return buf;
+    case Range::joint_velocity:
+      std::snprintf(buf, sizeof buf, "in (0, %.0f] (rad or m per s)", kMaxJointVelocity);
+      return buf;
+    case Range::joint_acceleration:
+      std::snprintf(buf, sizeof buf, "in (0, %.0f] (rad or m per s^2)", kMaxJointAcceleration);
+      return buf;
+    case Range::joint_jerk:
+      std::snprintf(buf, sizeof buf, "in (0, %.0f] (rad or m per s^3)", kMaxJointJerk);
+      return buf;
   }
   return "?";
 }
@@ -89,6 +110,22 @@ bool in_range(double v, Range range) {
       return v >= kMinMaxMove && v <= kMaxMaxMove;
     case Range::planning_time:
       return v > 0 && v <= kMaxPlanningTime;
+    case Range::angle:
+      return std::abs(v) <= kMaxAngle;
+    case Range::angle_deg:
+      return std::abs(v) <= kMaxAngleDeg;
+    case Range::scale:
+      return v > 0 && v <= kMaxScale;
+    case Range::following_error:
+      return v > 0 && v <= kMaxFollowingError;
+    case Range::force:
+      return v >= 0 && v <= kMaxForce;
+    case Range::joint_velocity:
+      return v > 0 && v <= kMaxJointVelocity;
+    case Range::joint_acceleration:
+      return v > 0 && v <= kMaxJointAcceleration;
+    case Range::joint_jerk:
+      return v > 0 && v <= kMaxJointJerk;
   }
   return false;
 }
@@ -262,7 +299,7 @@ std::optional<double> MapReader::number(std::string_view key, Range range) const
   return read_number(*diagnostics_, *value, value_where(key), subject(key), range);
 }
 
-std::optional<std::vector<double>> MapReader::numbers(std::string_view key) const {
+std::optional<std::vector<double>> MapReader::numbers(std::string_view key, Range range) const {
   const YAML::Node* value = find(key);
   if (!value) return std::nullopt;
   if (!value->IsSequence()) {
@@ -274,7 +311,7 @@ std::optional<std::vector<double>> MapReader::numbers(std::string_view key) cons
   std::size_t i = 0;
   for (const YAML::Node& item : *value) {
     const std::string item_subject = cat(quoted(cat(key, "[", std::to_string(i++), "]")), " of ", what_);
-    const std::optional<double> v = read_number(*diagnostics_, item, diagnostics_->at(item), item_subject, Range::any);
+    const std::optional<double> v = read_number(*diagnostics_, item, diagnostics_->at(item), item_subject, range);
     if (v) out.push_back(*v);
     ok = ok && v.has_value();
   }

@@ -56,7 +56,7 @@ std::string join(const std::vector<std::string_view>& words);
 /// that may be 0, `max_move` and `planning_time` those keys of `collisions`.
 enum class Range {
   any, positive, non_negative, unit_interval, position, length, duration, cycle, mass, load, distance, max_move,
-  planning_time
+  planning_time, angle, angle_deg, scale, following_error, force, joint_velocity, joint_acceleration, joint_jerk
 };
 
 /// A number in `range`; else reports "<subject> must be ..." at `where` and returns nullopt.
@@ -96,7 +96,8 @@ class MapReader {
   std::optional<std::string> string(std::string_view key) const;
   std::optional<double> number(std::string_view key, Range range) const;
   std::optional<Eigen::Vector3d> vector3(std::string_view key, Range range) const;
-  std::optional<std::vector<double>> numbers(std::string_view key) const;
+  /// A list of numbers, each in `range` (each one outside it reported).
+  std::optional<std::vector<double>> numbers(std::string_view key, Range range = Range::any) const;
   /// The items of a list value; an empty value is an empty list.
   std::optional<std::vector<YAML::Node>> list(std::string_view key) const;
 

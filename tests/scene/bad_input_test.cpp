@@ -188,6 +188,41 @@ task:
   EXPECT_NO_THROW(parse_scene("frames:\n  - {name: far, xyz: [1000, -1000, 0]}\n", "t.yaml"));
 }
 
+TEST(SceneRanges, AnglesScalesForcesAndJointLimitsBeyondAnyCellAreRefused) {
+  const std::string e = errors_of(R"(control: {following_error_limit: 7}
+robots:
+  - {name: r, model: ur5e, limits: {velocity: 1e300, acceleration: [1, 2, 3, 4, 5, 1e6], jerk: 0}}
+grippers:
+  - {name: g, kind: parallel_jaw, mount: r, grip_force: 1e9, stroke: 1e4}
+workpieces:
+  - {name: w, mesh: {file: w.stl, scale: 1e5}, mass: 1, pose: {rpy: [0, 1e300, 0]}}
+frames:
+  - {name: f, rpy_deg: [0, 0, 721]}
+)");
+  EXPECT_THAT(e, HasSubstr("t.yaml:1:34: error: 'following_error_limit' of 'control' must be in (0, pi] (rad or m), got 7"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:3:47: error: 'velocity' of 'limits' of robot 'r' must be in (0, 1000] (rad or m "
+                           "per s), got 1e300"));
+  EXPECT_THAT(e, HasSubstr("error: 'acceleration[5]' of 'limits' of robot 'r' must be in (0, 100000] (rad or m per "
+                           "s^2), got 1e6"));
+  EXPECT_THAT(e, HasSubstr("error: 'jerk' of 'limits' of robot 'r' must be in (0, 100000000] (rad or m per s^3), got 0"));
+  EXPECT_THAT(e, HasSubstr("error: 'grip_force' of gripper 'g' must be in [0, 100000] N, got 1e9"));
+  EXPECT_THAT(e, HasSubstr("error: 'stroke' of gripper 'g' must be in [0, 1000] m (a cell's plausible size), got 1e4"));
+  EXPECT_THAT(e, HasSubstr("error: 'scale' of 'mesh' of workpiece 'w' must be in (0, 1000], got 1e5"));
+  EXPECT_THAT(e, HasSubstr("error: 'rpy[1]' of 'pose' of workpiece 'w' must be within [-4 pi, 4 pi] rad (two turns "
+                           "either way), got 1e300"));
+  EXPECT_THAT(e, HasSubstr("error: 'rpy_deg[2]' of frame 'f' must be within [-720, 720] deg (two turns either way), "
+                           "got 721"));
+  // At the bounds: accepted.
+  EXPECT_NO_THROW(parse_scene(R"(control: {following_error_limit: 3.14159}
+robots:
+  - {name: r, model: ur5e, limits: {velocity: 1000, acceleration: 1e5, jerk: 1e8}}
+frames:
+  - {name: f, rpy_deg: [-720, 0, 720], xyz: [0, 0, 0]}
+  - {name: h, rpy: [12.566, 0, -12.566]}
+)",
+                              "t.yaml"));
+}
+
 TEST(SceneRanges, AJointValueOutsideItsRangeNamesTheRobotOnce) {
   try {
     SceneCell cell(parse_scene("robots:\n  - {name: r, model: ur5e, joints: [9, 0, 0, 0, 0, 0]}\n", "t.yaml"));

@@ -59,7 +59,7 @@ TEST(MeshPartScene, MeshKeysAreCheckedWithTheirPositions) {
   EXPECT_THAT(errors_of("workpieces:\n  - {name: p, mesh: {scale: 2}, mass: 1, pose: {}}\n"),
               HasSubstr("t.yaml:2:21: error: 'mesh' of workpiece 'p' has no 'file'"));
   EXPECT_THAT(errors_of("workpieces:\n  - {name: p, mesh: {file: p.obj, scale: -1}, mass: 1, pose: {}}\n"),
-              HasSubstr("t.yaml:2:42: error: 'scale' of 'mesh' of workpiece 'p' must be > 0, got -1"));
+              HasSubstr("t.yaml:2:42: error: 'scale' of 'mesh' of workpiece 'p' must be in (0, 1000], got -1"));
   EXPECT_THAT(errors_of("workpieces:\n  - {name: p, mesh: {file: p.obj, scale: [1, 1]}, mass: 1, pose: {}}\n"),
               HasSubstr("t.yaml:2:42: error: 'scale' of 'mesh' of workpiece 'p' must be a list of 3 numbers, got a list of 2"));
   EXPECT_THAT(errors_of("workpieces:\n  - {name: p, mesh: {file: p.obj, units: mm}, mass: 1, pose: {}}\n"),

@@ -554,8 +554,8 @@ TEST(SceneParserErrors, GripperValuesOutOfRange) {
   EXPECT_THAT(e, HasSubstr("t.yaml:4:11: error: 'mass' of gripper 'g' must be in (0, 100000] kg, got 0"));
   EXPECT_THAT(e, HasSubstr("t.yaml:5:17: error: 'size[1]' of gripper 'g' must be in (0, 1000] m (a cell's plausible size), got 0"));
   EXPECT_THAT(e, HasSubstr("t.yaml:6:18: error: 'max_payload' of gripper 'g' must be in [0, 100000] kg, got -1"));
-  EXPECT_THAT(e, HasSubstr("t.yaml:7:17: error: 'grip_force' of gripper 'g' must be >= 0, got -2"));
-  EXPECT_THAT(e, HasSubstr("t.yaml:8:13: error: 'stroke' of gripper 'g' must be >= 0, got -0.1"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:7:17: error: 'grip_force' of gripper 'g' must be in [0, 100000] N, got -2"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:8:13: error: 'stroke' of gripper 'g' must be in [0, 1000] m (a cell's plausible size), got -0.1"));
   EXPECT_THAT(e, HasSubstr("t.yaml:9:21: error: 'actuation_time' of gripper 'g' must be in [0, 86400] s (a day of control time), got -0.5"));
   EXPECT_NO_THROW(
       parse_scene("grippers:\n  - {name: g, mount: r, max_payload: 0, stroke: 0, actuation_time: 0}\n", "t.yaml"));
@@ -572,7 +572,7 @@ TEST(SceneParserErrors, SpeedOutsideZeroToOne) {
 TEST(SceneParserErrors, CycleAndFollowingErrorLimitMustBePositive) {
   const std::string e = errors_of("control:\n  cycle: 0\n  following_error_limit: -1\n");
   EXPECT_THAT(e, HasSubstr("t.yaml:2:10: error: 'cycle' of 'control' must be in [0.0001, 0.1] s (10 kHz to 10 Hz), got 0"));
-  EXPECT_THAT(e, HasSubstr("t.yaml:3:26: error: 'following_error_limit' of 'control' must be > 0, got -1"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:3:26: error: 'following_error_limit' of 'control' must be in (0, pi] (rad or m), got -1"));
 }
 
 TEST(SceneParserErrors, NegativeWait) {
@@ -834,7 +834,7 @@ TEST(SceneParserErrors, AGripperHasASizeOrAMeshNotBoth) {
   EXPECT_THAT(errors_of("grippers:\n  - {name: g, mount: world, size: [1, 1, 1], mesh: {file: g.stl}}\n"),
               HasSubstr("error: gripper 'g' has both 'size' and 'mesh' (give one)"));
   EXPECT_THAT(errors_of("grippers:\n  - {name: g, mount: world, mesh: {file: g.stl, scale: -2}}\n"),
-              HasSubstr("t.yaml:2:56: error: 'scale' of 'mesh' of gripper 'g' must be > 0, got -2"));
+              HasSubstr("t.yaml:2:56: error: 'scale' of 'mesh' of gripper 'g' must be in (0, 1000], got -2"));
   const SceneDescription d =
       parse_scene("grippers:\n  - {name: g, mount: world, mesh: {file: tools/g.stl, scale: 0.001}}\n", "c/t.yaml");
   EXPECT_EQ(d.grippers.at(0).mesh.resolved, "c/tools/g.stl");
@@ -849,7 +849,7 @@ TEST(SceneParserErrors, AMeshShapesKeysAreCheckedWithTheirPositions) {
   EXPECT_THAT(errors_of(head + "      - {mesh: {file: ''}}\n"),
               HasSubstr("t.yaml:4:23: error: 'file' of 'mesh' of shape at index 0 of fixture 't' must not be empty"));
   EXPECT_THAT(errors_of(head + "      - {mesh: {file: s.stl, scale: 0}}\n"),
-              HasSubstr("t.yaml:4:37: error: 'scale' of 'mesh' of shape at index 0 of fixture 't' must be > 0, got 0"));
+              HasSubstr("t.yaml:4:37: error: 'scale' of 'mesh' of shape at index 0 of fixture 't' must be in (0, 1000], got 0"));
   EXPECT_THAT(errors_of(head + "      - {mesh: {file: s.stl, scale: [1, 2]}}\n"),
               HasSubstr("t.yaml:4:37: error: 'scale' of 'mesh' of shape at index 0 of fixture 't' must be a list of 3 "
                         "numbers, got a list of 2"));

@@ -126,7 +126,7 @@ TEST_F(UrdfCell, WrongLimitsAreReportedAtTheirLine) {
                                                      "    limits: {velocity: 4}\n")));
   EXPECT_THAT(faster, HasSubstr("limits.velocity 4 rad/s of joint 'shoulder_pan_joint' is above the model's own velocity limit 3.15"));
   const std::string negative = problems_of((scene(urdf_.string(), "    limits: {jerk: -1}\n")));
-  EXPECT_THAT(negative, HasSubstr("'jerk' of 'limits' of robot 'arm' must be > 0"));
+  EXPECT_THAT(negative, HasSubstr("'jerk' of 'limits' of robot 'arm' must be in (0, 100000000] (rad or m per s^3), got -1"));
 }
 
 TEST_F(UrdfCell, AMissingMeshNamesTheUrdfLineAndThePathsTried) {

@@ -24,6 +24,20 @@ inline constexpr double kMaxMass = 1e5;
 inline constexpr double kMinMaxMove = 1e-4;
 inline constexpr double kMaxMaxMove = 1.0;
 inline constexpr double kMaxPlanningTime = 600.0;
+/// Angles (`rpy`, `rpy_deg`) within +-kMaxAngle rad (+-kMaxAngleDeg deg): two turns either way.
+inline constexpr double kMaxAngle = 4.0 * 3.14159265358979323846;
+inline constexpr double kMaxAngleDeg = 720.0;
+/// A mesh's `scale` (per axis) is > 0 and at most kMaxScale (a part drawn in km, say).
+inline constexpr double kMaxScale = 1000.0;
+/// `following_error_limit` is > 0 and at most kMaxFollowingError rad or m (half a turn).
+inline constexpr double kMaxFollowingError = 3.14159265358979323846;
+/// A gripper's `grip_force` is 0 to kMaxForce N.
+inline constexpr double kMaxForce = 1e5;
+/// A robot's `limits:` per joint: velocity, acceleration and jerk > 0 and at most these (rad or m
+/// per s, s^2, s^3): far beyond any drive, so that only a mistake in the file is refused.
+inline constexpr double kMaxJointVelocity = 1e3;
+inline constexpr double kMaxJointAcceleration = 1e5;
+inline constexpr double kMaxJointJerk = 1e8;
 /// The control cycle: from kMinCycle (10 kHz) to kMaxCycle (10 Hz) seconds.
 inline constexpr double kMinCycle = 1e-4;
 inline constexpr double kMaxCycle = 0.1;
