@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace centric::scene::detail {
 
@@ -19,115 +20,78 @@ std::string shortened(const std::string& text) {
   return cat(std::string_view(text).substr(0, kShownScalarLength), "...");
 }
 
-std::string range_text(Range range) {
-  char buf[96];
+// A bounded range: [lo, hi] (lo excluded when open_lo), its unit and why it is bounded so;
+// lo_text and hi_text say the bounds where a number would not ("4 pi").
+struct Bounded {
+  double lo, hi;
+  bool open_lo;
+  const char* unit;
+  const char* note;
+  const char* lo_text = nullptr;
+  const char* hi_text = nullptr;
+};
+
+Bounded bounds_of(Range range) {
+  constexpr const char* cell = "a cell's plausible size";
   switch (range) {
+    case Range::position: return {-kMaxCoordinate, kMaxCoordinate, false, "m", cell};
+    case Range::length: return {0, kMaxLength, true, "m", cell};
+    case Range::duration: return {0, kMaxTime, false, "s", "a day of control time"};
+    case Range::cycle: return {kMinCycle, kMaxCycle, false, "s", "10 kHz to 10 Hz"};
+    case Range::mass: return {0, kMaxMass, true, "kg", nullptr};
+    case Range::load: return {0, kMaxMass, false, "kg", nullptr};
+    case Range::distance: return {0, kMaxLength, false, "m", cell};
+    case Range::max_move: return {kMinMaxMove, kMaxMaxMove, false, "m", nullptr};
+    case Range::planning_time: return {0, kMaxPlanningTime, true, "s", nullptr};
+    case Range::angle: return {-kMaxAngle, kMaxAngle, false, "rad", "two turns either way", "-4 pi", "4 pi"};
+    case Range::angle_deg: return {-kMaxAngleDeg, kMaxAngleDeg, false, "deg", "two turns either way"};
+    case Range::scale: return {0, kMaxScale, true, nullptr, nullptr};
+    case Range::following_error: return {0, kMaxFollowingError, true, nullptr, "rad or m", nullptr, "pi"};
+    case Range::force: return {0, kMaxForce, false, "N", nullptr};
+    case Range::joint_velocity: return {0, kMaxJointVelocity, true, nullptr, "rad or m per s"};
+    case Range::joint_acceleration: return {0, kMaxJointAcceleration, true, nullptr, "rad or m per s^2"};
+    case Range::joint_jerk: return {0, kMaxJointJerk, true, nullptr, "rad or m per s^3"};
     case Range::any:
-      return "finite";
     case Range::positive:
-      return "> 0";
     case Range::non_negative:
-      return ">= 0";
     case Range::unit_interval:
-      return "in (0, 1]";
-    case Range::position:
-      std::snprintf(buf, sizeof buf, "within [-%g, %g] m (a cell's plausible size)", kMaxCoordinate, kMaxCoordinate);
-      return buf;
-    case Range::length:
-      std::snprintf(buf, sizeof buf, "in (0, %g] m (a cell's plausible size)", kMaxLength);
-      return buf;
-    case Range::duration:
-      std::snprintf(buf, sizeof buf, "in [0, %g] s (a day of control time)", kMaxTime);
-      return buf;
-    case Range::cycle:
-      std::snprintf(buf, sizeof buf, "in [%g, %g] s (10 kHz to 10 Hz)", kMinCycle, kMaxCycle);
-      return buf;
-    case Range::mass:
-      std::snprintf(buf, sizeof buf, "in (0, %g] kg", kMaxMass);
-      return buf;
-    case Range::load:
-      std::snprintf(buf, sizeof buf, "in [0, %g] kg", kMaxMass);
-      return buf;
-    case Range::distance:
-      std::snprintf(buf, sizeof buf, "in [0, %g] m (a cell's plausible size)", kMaxLength);
-      return buf;
-    case Range::max_move:
-      std::snprintf(buf, sizeof buf, "in [%g, %g] m", kMinMaxMove, kMaxMaxMove);
-      return buf;
-    case Range::planning_time:
-      std::snprintf(buf, sizeof buf, "in (0, %g] s", kMaxPlanningTime);
-      return buf;
-    case Range::angle:
-      return "within [-4 pi, 4 pi] rad (two turns either way)";
-    case Range::angle_deg:
-      return "within [-720, 720] deg (two turns either way)";
-    case Range::scale:
-      std::snprintf(buf, sizeof buf, "in (0, %g]", kMaxScale);
-      return buf;
-    case Range::following_error:
-      return "in (0, pi] (rad or m)";
-    case Range::force:
-      std::snprintf(buf, sizeof buf, "in [0, %g] N", kMaxForce);
-      return buf;
-    case Range::joint_velocity:
-      std::snprintf(buf, sizeof buf, "in (0, %.0f] (rad or m per s)", kMaxJointVelocity);
-      return buf;
-    case Range::joint_acceleration:
-      std::snprintf(buf, sizeof buf, "in (0, %.0f] (rad or m per s^2)", kMaxJointAcceleration);
-      return buf;
-    case Range::joint_jerk:
-      std::snprintf(buf, sizeof buf, "in (0, %.0f] (rad or m per s^3)", kMaxJointJerk);
-      return buf;
+      break;  // said and checked by range_text and in_range themselves
   }
-  return "?";
+  return {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), false, nullptr, nullptr};
+}
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, v == std::floor(v) && std::abs(v) < 1e15 ? "%.0f" : "%g", v);
+  return buf;
+}
+
+std::string range_text(Range range) {
+  switch (range) {
+    case Range::any: return "finite";
+    case Range::positive: return "> 0";
+    case Range::non_negative: return ">= 0";
+    case Range::unit_interval: return "in (0, 1]";
+    default: break;
+  }
+  const Bounded b = bounds_of(range);
+  std::string text = cat(b.lo == -b.hi ? "within " : "in ", b.open_lo ? "(" : "[",
+                         b.lo_text ? b.lo_text : number_text(b.lo), ", ", b.hi_text ? b.hi_text : number_text(b.hi), "]");
+  if (b.unit) text = cat(text, " ", b.unit);
+  if (b.note) text = cat(text, " (", b.note, ")");
+  return text;
 }
 
 bool in_range(double v, Range range) {
   switch (range) {
-    case Range::any:
-      return true;
-    case Range::positive:
-      return v > 0;
-    case Range::non_negative:
-      return v >= 0;
-    case Range::unit_interval:
-      return v > 0 && v <= 1;
-    case Range::position:
-      return std::abs(v) <= kMaxCoordinate;
-    case Range::length:
-      return v > 0 && v <= kMaxLength;
-    case Range::duration:
-      return v >= 0 && v <= kMaxTime;
-    case Range::cycle:
-      return v >= kMinCycle && v <= kMaxCycle;
-    case Range::mass:
-      return v > 0 && v <= kMaxMass;
-    case Range::load:
-      return v >= 0 && v <= kMaxMass;
-    case Range::distance:
-      return v >= 0 && v <= kMaxLength;
-    case Range::max_move:
-      return v >= kMinMaxMove && v <= kMaxMaxMove;
-    case Range::planning_time:
-      return v > 0 && v <= kMaxPlanningTime;
-    case Range::angle:
-      return std::abs(v) <= kMaxAngle;
-    case Range::angle_deg:
-      return std::abs(v) <= kMaxAngleDeg;
-    case Range::scale:
-      return v > 0 && v <= kMaxScale;
-    case Range::following_error:
-      return v > 0 && v <= kMaxFollowingError;
-    case Range::force:
-      return v >= 0 && v <= kMaxForce;
-    case Range::joint_velocity:
-      return v > 0 && v <= kMaxJointVelocity;
-    case Range::joint_acceleration:
-      return v > 0 && v <= kMaxJointAcceleration;
-    case Range::joint_jerk:
-      return v > 0 && v <= kMaxJointJerk;
+    case Range::any: return true;
+    case Range::positive: return v > 0;
+    case Range::non_negative: return v >= 0;
+    case Range::unit_interval: return v > 0 && v <= 1;
+    default: break;
   }
-  return false;
+  const Bounded b = bounds_of(range);
+  return (b.open_lo ? v > b.lo : v >= b.lo) && v <= b.hi;
 }
 
 }  // namespace
