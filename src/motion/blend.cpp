@@ -263,11 +263,12 @@ struct IntoPtp {
   }
 };
 
-BlendedMotion blend_into_ptp_by(const Trajectory& first, const JointVector& goal, std::span<const JointLimits> limits,
+// `second`: the PTP to the goal from rest at the via point (stop-and-go's second part).
+BlendedMotion blend_into_ptp_by(const Trajectory& first, const Trajectory& second, std::span<const JointLimits> limits,
                                 double radius, const BlendOptions& o, const Distance& distance) {
   const int dof = first.dof();
   const double c = o.cycle;
-  const Trajectory second(plan_ptp(first.goal(), goal, limits, o.names));
+  const JointVector goal = second.goal();
   const double stop_and_go = first.duration() + second.duration();
   const double entry = leave_time(first, radius, c, distance);
   constexpr double kCloser[] = {0.0, 0.25, 0.5, 0.75, 0.9};
@@ -319,7 +320,7 @@ BlendedMotion blend_into_ptp(const Trajectory& first, const JointVector& goal, d
   const Trajectory second(plan_ptp(first.goal(), goal, limits, options.names));
   check(first, second, radius, limits, options);
   const JointVector via = first.goal();
-  return blend_into_ptp_by(first, goal, limits, radius, options, [&](const JointVector& q) { return (q - via).norm(); });
+  return blend_into_ptp_by(first, second, limits, radius, options, [&](const JointVector& q) { return (q - via).norm(); });
 }
 
 BlendedMotion blend_into_ptp(const Trajectory& first, const JointVector& goal, const Kinematics& kinematics,
@@ -329,9 +330,10 @@ BlendedMotion blend_into_ptp(const Trajectory& first, const JointVector& goal, c
   BlendOptions named = options;
   if (named.names.empty()) named.names = names;
   check_goal(first, goal);
-  check(first, Trajectory(plan_ptp(first.goal(), goal, limits, named.names)), radius, limits, named);
+  const Trajectory second(plan_ptp(first.goal(), goal, limits, named.names));
+  check(first, second, radius, limits, named);
   const Eigen::Vector3d p_via = (kinematics.flange_pose(first.goal()) * X_FT).translation();
-  return blend_into_ptp_by(first, goal, limits, radius, named, [&](const JointVector& q) {
+  return blend_into_ptp_by(first, second, limits, radius, named, [&](const JointVector& q) {
     return ((kinematics.flange_pose(q) * X_FT).translation() - p_via).norm();
   });
 }

@@ -369,6 +369,21 @@ task:
   EXPECT_GT(s.at("sim_duration_s").get<double>(), kinematic.at("sim_duration_s").get<double>() + 0.5);
 }
 
+// Runs `scene` under physics with the collision check every cycle, expecting it to succeed
+// (exit_ok); its summary.json.
+nlohmann::json run_under_physics_checked(const fs::path& scene, const fs::path& out) {
+  RunOptions options;
+  options.scene = scene.string();
+  options.out = out.string();
+  options.quiet = true;
+  options.physics = true;
+  options.collisions_every = 1;
+  std::ostringstream progress, errors;
+  EXPECT_EQ(run_scene(options, progress, errors), exit_ok) << errors.str();
+  std::ifstream in(out / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
 // bench/picks cell 63 (seed 2027): two tall boxes carried in turn by one UR10e under physics.
 // The planner had no floor where physics has one: a transfer swung box1's bottom 1 mm into it,
 // the box caught there, and the drives saturated tearing it free (failed after motion). The
@@ -395,16 +410,7 @@ task:
       - move: {frame: box1/bottom, onto: box2/top}
       - move: {frame: box3/bottom, onto: box4/top}
 )";
-  RunOptions options;
-  options.scene = (dir / "cell63.yaml").string();
-  options.out = (dir / "out").string();
-  options.quiet = true;
-  options.physics = true;
-  options.collisions_every = 1;
-  std::ostringstream progress, errors;
-  EXPECT_EQ(run_scene(options, progress, errors), exit_ok) << errors.str();
-  std::ifstream in(dir / "out" / "summary.json");
-  const nlohmann::json s = nlohmann::json::parse(in);
+  const nlohmann::json s = run_under_physics_checked(dir / "cell63.yaml", dir / "out");
   ASSERT_EQ(s.at("status"), "succeeded") << s.dump();
   EXPECT_EQ(s.at("physics").at("failures").size(), 0u) << s.at("physics").dump();
   EXPECT_LT(s.at("physics").at("max_torque_ratio").get<double>(), 1.0);
@@ -429,16 +435,7 @@ workpieces:
 task:
   - move: {frame: big/bottom, onto: small/top}
 )";
-  RunOptions options;
-  options.scene = (dir / "heavy.yaml").string();
-  options.out = (dir / "out").string();
-  options.quiet = true;
-  options.physics = true;
-  options.collisions_every = 1;
-  std::ostringstream progress, errors;
-  ASSERT_EQ(run_scene(options, progress, errors), exit_ok) << errors.str();
-  std::ifstream in(dir / "out" / "summary.json");
-  const nlohmann::json s = nlohmann::json::parse(in);
+  const nlohmann::json s = run_under_physics_checked(dir / "heavy.yaml", dir / "out");
   const nlohmann::json& check = s.at("collision_check");
   EXPECT_EQ(check.at("collisions").size(), 0u) << check.dump();
   EXPECT_EQ(check.at("contact_tolerance_m").get<double>(), 1e-3);
