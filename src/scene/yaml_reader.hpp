@@ -53,7 +53,9 @@ std::string join(const std::vector<std::string_view>& words);
 /// What a number may be; all must be finite. The bounded ones are scene_limits.hpp's:
 /// `position` a coordinate within a cell, `length` a size, `duration` a wait or a time of the
 /// run, `cycle` the control cycle, `mass` and `load` masses > 0 and >= 0, `distance` a length
-/// that may be 0, `max_move` and `planning_time` those keys of `collisions`.
+/// that may be 0, `max_move` and `planning_time` those keys of `collisions`, `angle` and
+/// `angle_deg` an rpy angle, `scale` a mesh's, `following_error` the control's limit, `force` a
+/// grip force, `joint_*` a robot's `limits:`.
 enum class Range {
   any, positive, non_negative, unit_interval, position, length, duration, cycle, mass, load, distance, max_move,
   planning_time, angle, angle_deg, scale, following_error, force, joint_velocity, joint_acceleration, joint_jerk
