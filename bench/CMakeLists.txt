@@ -51,6 +51,13 @@ set_target_properties(control PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BIN
 # `palletizing`: scenes/palletizing.yaml run as fast as possible: planning wall time per box,
 # simulated and wall duration, and the same task with all robots against one (see the file's
 # header); `--summary` prints one JSON object.
+# `cycle`: stacking and palletizing stop-and-go against blended, every cycle's limits checked, a
+# lower bound of each robot's moving time through the same via points; one JSON object.
+add_executable(cycle cycle.cpp)
+target_link_libraries(cycle PRIVATE centric::centric centric_warnings)
+target_compile_definitions(cycle PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(cycle PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")
+
 add_executable(palletizing palletizing.cpp)
 target_link_libraries(palletizing PRIVATE centric::centric centric_warnings)
 target_compile_definitions(palletizing PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -27,8 +27,12 @@
 #   other's way: a robot standing at a place blocks the other's goal, and waiting does not help).
 # - Lines may detour (`line_detours`): a pick's own approach, place or retreat that is blocked
 #   becomes a planned path that ends on the line.
+# - The picks flow (`blend`): above the grip, at the top of the lift and above the place the
+#   robot passes the corner without stopping, within 0.1 m of it (at most half the approach or
+#   lift); where a blend would collide it is made smaller, or the robot stops exactly.
 scene: palletizing
 
+control: {blend: 0.1}
 collisions: {policy: plan, line_detours: true}
 
 robots:

@@ -60,6 +60,8 @@ add_library(centric
   control/execution.cpp
   control/sim_control.cpp
   control/sim_control_cycle.cpp
+  control/sim_control_splice.cpp
+  control/robot_control.cpp
   control/stop_ramp.cpp
   command/cell.cpp
   command/command.cpp
@@ -71,6 +73,7 @@ add_library(centric
   command/delegation_trace.cpp
   command/device_commands.cpp
   command/gripper_strategy.cpp
+  command/hand_over.cpp
   command/load_sharing_strategy.cpp
   command/drive_limits.cpp
   command/guarded_submit.cpp
@@ -85,6 +88,8 @@ add_library(centric
   command/shared_hold.cpp
   command/robot_in_the_way.cpp
   command/robot_strategy.cpp
+  command/robot_motion_plan.cpp
+  command/robot_hand_over.cpp
   command/transformation.cpp
   scene/robot_model_loader.cpp
   scene/build_order.cpp

@@ -44,6 +44,7 @@ struct RunReport {
   double sim_duration_s = 0;
   double wall_s = 0;
   double planning_wall_s = 0;  // of it, processing commands: selection, IK, trajectory planning
+  BlendTotals blends;          // corners passed without a stop, exact stops where a blend was asked
   std::map<std::string, Pose> final_poses;  // every object but the robots
   std::size_t limit_violations = 0;
   std::string first_violation;  // described, if any

@@ -185,6 +185,7 @@ RunReport make_report(scene::SceneCell& scene, const scene::Task& task, const St
       }
   report.sim_duration_s = scene.control().now() - t0;
   report.planning_wall_s = scene.cell().planning().wall_s;
+  report.blends = scene.cell().blends();
   report.collision_policy = to_string(d.collisions.policy);
   if (const MotionGuard& guard = scene.cell().motion_guard(); guard.checks()) report.guard = guard.totals();
   report.timeline = scene.timeline_log();

@@ -39,6 +39,10 @@ nlohmann::json summary_json(const RunReport& r) {
   j["sim_duration_s"] = r.sim_duration_s;
   j["wall_s"] = r.wall_s;
   j["planning_wall_s"] = r.planning_wall_s;
+  j["blends"] = {{"blended", r.blends.blended},
+                 {"exact_stops", r.blends.exact_stops},
+                 {"saved_s", r.blends.saved_s},
+                 {"max_deviation_over_radius", r.blends.max_deviation_share}};
   nlohmann::json guard;
   guard["policy"] = r.collision_policy;
   if (r.guard) {

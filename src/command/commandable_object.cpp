@@ -2,8 +2,10 @@
 
 #include "centric/command/cell.hpp"
 #include "centric/command/device_commands.hpp"
+#include "centric/command/hand_over.hpp"
 #include "centric/command/motion_command.hpp"
 #include "centric/world/frame_errors.hpp"
+#include "command_reporter.hpp"
 
 namespace centric {
 
@@ -45,6 +47,26 @@ void CommandableObject::set_strategy(std::shared_ptr<ProcessingStrategy> strateg
 void CommandableObject::process(Command& command) const {
   // Keep the strategy alive while it processes, even if it is swapped meanwhile.
   const std::shared_ptr<ProcessingStrategy> s = strategy();
+  auto* motion = dynamic_cast<MotionCommand*>(&command);
+  const std::shared_ptr<HandOver> before = motion ? motion->takes_over_from() : nullptr;
+  if (before && !s->takes_early_motions() && !before->first_has_ended()) {
+    // Started early, but not by a robot that can take over: it waits for the motion before.
+    CommandReporter::running(command);
+    before->after_first([handle = *this, self = command.shared_from_this()](bool ok) {
+      if (!ok) {
+        CommandReporter::cancelled(*self, "the motion before it did not end at its goal");
+        return;
+      }
+      CommandReporter::process_timed(*self, [&] {
+        try {
+          handle.process(*self);
+        } catch (...) {
+          CommandReporter::fail(*self, std::current_exception());
+        }
+      });
+    });
+    return;
+  }
   s->process(*this, command);
 }
 

@@ -27,13 +27,13 @@ std::string DriveSlowing::note() const {
 }
 
 DriveSlowing keep_within_drives(const RobotControl& control, std::span<const Robot* const> robots,
-                                std::vector<Trajectory>& trajectories, const std::string& what) {
+                                std::vector<Trajectory>& trajectories, const std::string& what, bool may_slow) {
   DriveSlowing out;
   for (std::size_t r = 0; r < robots.size(); ++r) {
     const std::shared_ptr<const DriveModel> drives = control.drives(*robots[r]);
     const Trajectory& trajectory = trajectories[r];
     // A motion that starts moving continues one the control runs: slowing it would jump its speed.
-    if (!drives || !at_rest(trajectory, 0.0) || !at_rest(trajectory, trajectory.duration())) continue;
+    if (!drives || (may_slow && (!at_rest(trajectory, 0.0) || !at_rest(trajectory, trajectory.duration())))) continue;
     const TorqueScaling scaling = torque_scaling(drives->dynamics, trajectory, {drives->gravity_B, control.cycle(), drives->margin});
     if (scaling.overload)
       throw ControlError(internal::cat(what, ": ", scaling.overload->message(robots[r]->name(), drives->margin)));
@@ -45,6 +45,8 @@ DriveSlowing keep_within_drives(const RobotControl& control, std::span<const Rob
                                    "' at ", at, " s");
     }
   }
+  if (out.speed_fraction < 1.0 && !may_slow)
+    throw ControlError(internal::cat(what, ": the drives cannot follow it at its speed", out.note()));
   if (out.speed_fraction < 1.0)
     for (Trajectory& trajectory : trajectories) trajectory = slowed(trajectory, out.speed_fraction, control.cycle());
   return out;

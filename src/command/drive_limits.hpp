@@ -21,8 +21,10 @@ struct DriveSlowing {
 
 /// Slows `trajectories` (robots[r] along trajectories[r]) in place. ControlError naming the
 /// motion, robot, joint, torque and limit where the static load alone is more than a drive
-/// holds. A trajectory that does not start and end at rest is left as it is.
+/// holds. A trajectory that does not start and end at rest is left as it is; with `may_slow`
+/// false (a motion that continues a running one: slowing it would jump its speed) every
+/// trajectory is checked and one the drives cannot follow at its speed is a ControlError.
 DriveSlowing keep_within_drives(const RobotControl& control, std::span<const Robot* const> robots,
-                                std::vector<Trajectory>& trajectories, const std::string& what);
+                                std::vector<Trajectory>& trajectories, const std::string& what, bool may_slow = true);
 
 }  // namespace centric

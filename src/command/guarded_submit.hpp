@@ -9,6 +9,7 @@
 #include "centric/command/motion_monitor.hpp"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,16 @@ struct GuardedMotion {
   std::vector<Trajectory> trajectories;
   std::string what;                      // names the motion in a refusal ("lin to box2/top")
   std::string strategy;                  // the strategy's name, for the trace
+  /// A motion that continues a running one (a hand-over, RobotControl::continue_with at control
+  /// time `at`): it may neither wait for others nor be slowed for the drives; where it would
+  /// have to, ControlError and nothing moves or is traced.
+  struct Continues {
+    Execution running;
+    double at = 0.0;
+  };
+  std::optional<Continues> continues;
+  /// Called under the hold the motion starts in: its execution and trajectories as they run.
+  std::function<void(const Execution&, const std::vector<Trajectory>&)> started;
 };
 
 /// The trace's line, from the trajectories as admitted and the wait before them [s].

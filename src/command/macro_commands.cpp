@@ -1,6 +1,8 @@
 #include "centric/command/macro_commands.hpp"
 
 #include "centric/command/cell.hpp"
+#include "centric/command/hand_over.hpp"
+#include "centric/command/motion_command.hpp"
 #include "command_reporter.hpp"
 #include "internal/concat.hpp"
 
@@ -92,13 +94,19 @@ std::shared_ptr<Command> Sequence::make_undo(std::string* why) const {
 
 void Sequence::start() {
   if (!children_ready()) return;
+  hand_overs_.assign(children_.size(), nullptr);
   CommandReporter::running(*this);
   run(0);
 }
 
+// Child i - 1 has succeeded (or i is 0): child i runs, unless a hand-over started it already.
 void Sequence::run(std::size_t i) {
   if (i == children_.size()) {
     CommandReporter::succeed(*this);
+    return;
+  }
+  if (children_[i]->started() && !cancel_requested()) {
+    if (is_final(children_[i]->status())) child_done(i);
     return;
   }
   if (cancel_requested()) {
@@ -106,25 +114,21 @@ void Sequence::run(std::size_t i) {
     CommandReporter::cancelled(*this, "cancelled");
     return;
   }
+  start_child(i);
+}
+
+void Sequence::start_child(std::size_t i) {
   auto self = std::static_pointer_cast<Sequence>(shared_from_this());
   const CommandPtr& child = children_[i];
+  link_hand_over(i);
   child->observe([self, i](const Command& c) {
-    if (!is_final(c.status())) return;
-    if (c.status() == CommandStatus::succeeded) {
-      self->report_progress(static_cast<double>(i + 1) / static_cast<double>(self->children_.size()));
-      self->run(i + 1);
-      return;
-    }
-    for (std::size_t k = i + 1; k < self->children_.size(); ++k) self->children_[k]->cancel();
-    if (c.status() == CommandStatus::cancelled && self->cancel_requested()) {
-      CommandReporter::cancelled(*self, "cancelled");
-    } else {
-      self->fail_with_child(i, c);
-    }
+    if (is_final(c.status())) self->child_done(i);
   });
-  std::weak_ptr<Command> weak = child;
+  std::weak_ptr<Sequence> weak = self;
   set_canceller([weak] {
-    if (auto c = weak.lock()) c->cancel();
+    if (auto s = weak.lock())
+      for (const CommandPtr& c : s->children_)
+        if (c->started() && !is_final(c->status())) c->cancel();
   });
   try {
     if (!child->started()) child->execute();  // not if cancelled meanwhile
@@ -132,6 +136,47 @@ void Sequence::run(std::size_t i) {
     // A child that cannot start (already executed) fails the sequence like a failed child.
     for (std::size_t k = i + 1; k < children_.size(); ++k) children_[k]->cancel();
     CommandReporter::fail(*this, std::current_exception());
+  }
+}
+
+// A motion with a blend followed by a motion: the first may hand its robot over to the second,
+// which then starts early (hand_over.hpp).
+void Sequence::link_hand_over(std::size_t i) {
+  if (i + 1 >= children_.size()) return;
+  auto* first = dynamic_cast<MotionCommand*>(children_[i].get());
+  auto next = std::dynamic_pointer_cast<MotionCommand>(children_[i + 1]);
+  if (!first || !next || !(first->goal().blend > 0.0)) return;
+  auto link = std::make_shared<HandOver>();
+  std::weak_ptr<Sequence> weak = std::static_pointer_cast<Sequence>(shared_from_this());
+  link->set_start_next([weak, i] {
+    auto s = weak.lock();
+    if (!s || s->cancel_requested() || s->children_[i + 1]->started()) return;
+    s->start_child(i + 1);
+  });
+  link->set_next_start([weak_next = std::weak_ptr<MotionCommand>(next)](const Pose& X_W_point) {
+    if (auto n = weak_next.lock()) n->set_start_pose(X_W_point);
+  });
+  first->hand_over_to(link);
+  next->take_over_from(link);
+  hand_overs_[i] = std::move(link);
+}
+
+// Child i ended. A child started early by a hand-over that ends before the one before it is
+// judged when that one has ended (the sequence's order of outcomes stays).
+void Sequence::child_done(std::size_t i) {
+  const Command& c = *children_[i];
+  if (hand_overs_[i]) hand_overs_[i]->first_ended(c.status() == CommandStatus::succeeded);
+  if (i > 0 && !is_final(children_[i - 1]->status())) return;
+  if (c.status() == CommandStatus::succeeded) {
+    report_progress(static_cast<double>(i + 1) / static_cast<double>(children_.size()));
+    run(i + 1);
+    return;
+  }
+  for (std::size_t k = i + 1; k < children_.size(); ++k) children_[k]->cancel();
+  if (c.status() == CommandStatus::cancelled && cancel_requested()) {
+    CommandReporter::cancelled(*this, "cancelled");
+  } else {
+    fail_with_child(i, c);
   }
 }
 

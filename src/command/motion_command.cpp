@@ -4,6 +4,7 @@
 #include "centric/world/world.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include "internal/concat.hpp"
 
 namespace centric {
@@ -25,6 +26,17 @@ MotionGoal MotionGoal::with_speed(double fraction) const {
   }
   MotionGoal g = *this;
   g.speed = fraction;
+  return g;
+}
+
+MotionGoal MotionGoal::with_blend(double radius) const {
+  if (!(radius >= 0.0) || !std::isfinite(radius)) {
+    std::string msg = "MotionGoal::with_blend: the radius [m] must be finite and >= 0, got ";
+    msg += std::to_string(radius);
+    throw InvalidArgument(msg);
+  }
+  MotionGoal g = *this;
+  g.blend = radius;
   return g;
 }
 
@@ -106,6 +118,11 @@ std::string MotionCommand::text() const {
   out += " -> ";
   out += goal_.target.name();
   if (!goal_.offset.is_approx(Pose::identity(), 0.0, 0.0)) out += " * offset";
+  if (goal_.blend > 0.0) {
+    char radius[32];
+    std::snprintf(radius, sizeof radius, " blend %.3g m", goal_.blend);
+    out += radius;
+  }
   if (goal_.speed != 1.0) {
     out += " at ";
     out += std::to_string(static_cast<int>(std::lround(goal_.speed * 100)));
@@ -144,6 +161,8 @@ std::shared_ptr<ObjectCommand> MotionCommand::transformed_for(const CommandableO
   const Pose X_P_point = frames.lookup(parent_frame, moved_) * X_MP_;
   auto out = std::shared_ptr<MotionCommand>(new MotionCommand(parent, parent_frame, goal_, X_P_point, point_name_));
   out->start_pose_ = start_pose_;
+  out->hands_over_to_ = hands_over_to_;
+  out->takes_over_from_ = takes_over_from_;
   return out;
 }
 

@@ -1,80 +1,27 @@
 #include "centric/command/robot_strategy.hpp"
 
-#include "centric/command/line_detour.hpp"
-
 #include "centric/command/cell.hpp"
-#include "centric/command/motion_guard.hpp"
+#include "centric/command/hand_over.hpp"
 #include "centric/command/motion_command.hpp"
-#include "centric/motion/cartesian_error.hpp"
-#include "centric/motion/cartesian_motion.hpp"
-#include "centric/motion/waypoint_motion.hpp"
+#include "centric/command/motion_guard.hpp"
 #include "centric/robot/model_limits.hpp"
 #include "command_reporter.hpp"
 #include "delegation.hpp"
 #include "guarded_submit.hpp"
+#include "internal/concat.hpp"
+#include "robot_hand_over.hpp"
 #include "robot_in_the_way.hpp"
+#include "robot_motion_plan.hpp"
 
-#include <algorithm>
-#include <array>
-#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
-#include "internal/concat.hpp"
 
 namespace centric {
 
 namespace {
-
-[[noreturn]] void unreachable(const Robot& robot, const MotionCommand& m, const IkResult& r) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, " (IK %s, %.3g m / %.3g rad from it)", to_string(r.status), r.position_error,
-                r.orientation_error);
-  std::string msg = to_string(m.goal().kind);
-  msg += " for ";
-  msg += robot.name();
-  msg += ": no joint configuration within the limits puts ";
-  msg += m.point_name();
-  msg += " at ";
-  msg += m.goal().target.name();
-  msg += buf;
-  MotionFailure f;
-  f.reason = MotionFailure::Reason::unreachable;
-  f.robot = robot.name();
-  throw MotionError(msg, f);
-}
-
-// The joints that put the point X_FP (on the flange) at X_BG, nearest to q_seed; of the
-// closed-form solutions the nearest where the robot collides with nothing, when the guard checks
-// (an arm reaching over a box with its elbow down hits it; elbow up it does not).
-JointVector goal_joints(const Cell& cell, const Robot& robot, const MotionCommand& m, const JointVector& q_seed,
-                        const Pose& X_FP, const Pose& X_BG) {
-  const FreeConfiguration found = cell.motion_guard().free_configuration(robot, X_BG, q_seed, X_FP);
-  if (!found.goal()) unreachable(robot, m, robot.ik().nearest(X_BG, q_seed, X_FP, IkSolver::exact()));
-  return *found.goal();
-}
-
-PathFollowing following(const Cell& cell, const Robot& robot, const Pose& X_FP, const MotionGoal& goal) {
-  return {&robot, X_FP, cell.cartesian_limits(robot), goal.speed, cell.control().cycle()};
-}
-
-// A blocked line as a detour (line_detour.hpp), counted.
-Trajectory counted_detour(const Cell& cell, const Robot& robot, const MotionCommand& m, const JointVector& q0,
-                          const Pose& X_FP, const Pose& X_BG, std::span<const JointLimits> limits, const std::string& what) {
-  MotionGuard& guard = cell.motion_guard();
-  const Eigen::Vector3d up =
-      cell.world().frames().world_pose(robot.base()).rotation().inverse() * Eigen::Vector3d::UnitZ();
-  try {
-    Trajectory detour = line_detour(guard, following(cell, robot, X_FP, m.goal()), q0, X_BG, up, limits, what);
-    guard.count_detour();
-    return detour;
-  } catch (const Error&) {
-    guard.count_refusal();
-    throw;
-  }
-}
 
 // How often a command plans again after the guard stopped its motion (the world keeps changing
 // in its way: give up with the last block).
@@ -85,6 +32,7 @@ constexpr int max_replans = 8;
 struct Tries {
   int replans = 0;
   double waited = 0.0;
+  bool took_over = false;  // a hand-over from the motion before was tried (once, at the start)
 };
 
 void run_motion(const CommandableObject& object, Command& command, MotionCommand& motion_command, Robot& robot_ref,
@@ -146,68 +94,73 @@ bool wait_for_robot_in_the_way(const CommandableObject& object, Command& command
   return true;
 }
 
-// A motion made for the guard's check: its trajectory and how it came about ("lin", "ptp
-// planned around obstacles"); none: the point is already there.
-struct PlannedMotion {
-  Trajectory trajectory;
-  std::string how;
-};
-
-PlannedMotion plan_ptp_motion(const Cell& cell, const Robot& robot, const MotionCommand& motion, const JointVector& q0,
-                              const Pose& X_FP, const Pose& X_BG, std::span<const JointLimits> limits) {
-  const MotionGoal& goal = motion.goal();
-  const JointVector& near = goal.arm_near && goal.arm_near->size() == q0.size() ? *goal.arm_near : q0;
-  const std::vector<std::string> names = joint_names(robot.model());
-  Trajectory direct(plan_ptp(q0, goal_joints(cell, robot, motion, near, X_FP, X_BG), limits, names));
-  MotionGuard::Ptp ptp = cell.motion_guard().ptp(robot, std::move(direct), limits, internal::cat("ptp to ", goal.target.name()));
-  return {std::move(ptp.trajectory), ptp.planned ? "ptp planned around obstacles" : "ptp"};
+// Hands the planned motion to the control through the guard; with `continues`, as the
+// continuation of the motion before (a hand-over: ControlError or CollisionError where it
+// cannot be, and nothing moved).
+void submit_motion(const CommandableObject& object, Command& command, MotionCommand* motion, Robot* robot,
+                   PlannedMotion planned, const Pose& X_FP, const Pose& X_BG, Tries tries,
+                   std::optional<GuardedMotion::Continues> continues) {
+  Cell& cell = object.cell();
+  const MotionGoal& goal = motion->goal();
+  GuardedMotion submitted{{robot}, {}, internal::cat(planned.how, " to ", goal.target.name()), "RobotMotion"};
+  submitted.trajectories.push_back(std::move(planned.trajectory));
+  submitted.continues = std::move(continues);
+  submitted.started = [&cell, motion, robot, X_FP](const Execution& e, const std::vector<Trajectory>& run) {
+    offer_running_motion(cell, *motion, *robot, X_FP, e, run.front());
+  };
+  guarded_submit(
+      object, command, std::move(submitted),
+      [&](const std::vector<Trajectory>& admitted, double waited) {
+        return motion_action(*robot, planned.how, admitted.front(), waited, X_FP, X_BG);
+      },
+      [object, self = command.shared_from_this(), motion, robot, tries](const MotionBlock& block) {
+        return replan_after_stop(object, self, *motion, *robot, block, tries);
+      });
 }
 
-// A LIN or CIRC along its path; a blocked line a detour where the guard allows it.
-std::optional<PlannedMotion> plan_path_motion(const Cell& cell, const Robot& robot, const MotionCommand& motion,
-                                              const JointVector& q0, const Pose& X_FP, const Pose& X_BG,
-                                              std::span<const JointLimits> limits) {
-  const MotionGoal& goal = motion.goal();
-  const Pose X_BP0 = robot.kinematics().flange_pose(q0) * X_FP;
-  CartesianPath path;
-  PlannedMotion out;
-  if (goal.kind == MotionKind::lin) {
-    path = CartesianPath::line(X_BP0, X_BG);
-    out.how = "lin";
-  } else {
-    const Eigen::Vector3d via = cell.world().frames().lookup(robot.base(), goal.via->frame_id()).translation();
-    path = CartesianPath::arc(X_BP0, via, X_BG);
-    out.how = "circ";
-  }
-  if (path.length() <= 1e-12 && path.angle() <= 1e-12) return std::nullopt;
-  out.trajectory = follow_path(following(cell, robot, X_FP, goal), q0, path, goal.kind == MotionKind::lin ? "LIN" : "CIRC");
-  MotionGuard& guard = cell.motion_guard();
-  const std::string what = internal::cat(out.how, " to ", goal.target.name());
-  if (auto blocked = guard.find_collision(robot, out.trajectory, what)) {
-    const bool detour = goal.kind == MotionKind::lin && (guard.options().line_detours || goal.may_detour) &&
-                        guard.options().policy == CollisionPolicy::plan;
-    if (!detour) {
-      guard.count_refusal();
-      throw *blocked;
+// A motion that may take its robot over from the one before (a Sequence's hand-over): blended
+// and handed over (true); else, traced why, it starts from rest once the one before has ended
+// (true, deferred) or now if it has (false).
+bool take_over(const CommandableObject& object, Command& command, MotionCommand* motion, Robot* robot,
+               const Pose& X_FP, const Pose& X_BG, std::span<const JointLimits> limits, Tries tries) {
+  const std::shared_ptr<HandOver> before = motion->takes_over_from();
+  Cell& cell = object.cell();
+  if (std::optional<HandOver::Offer> offer = before->take(*robot)) {
+    std::string why;
+    // Held while planning: on simulated time no cycle passes, so the hand-over cycle is the next.
+    ControlHold hold = cell.control().hold();
+    if (std::optional<BlendedStart> start = blend_from_offer(cell, *robot, *motion, *offer, X_FP, X_BG, limits, why)) {
+      try {
+        submit_motion(object, command, motion, robot, std::move(start->planned), X_FP, X_BG, tries,
+                      GuardedMotion::Continues{offer->execution, start->at});
+        const Pose X_WB = cell.world().frames().world_pose(robot->base());
+        before->taken_at(X_WB * robot->kinematics().flange_pose(start->corner) * X_FP);
+        cell.blend_tally().add_blend(start->saved, start->deviation_share);
+        return true;
+      } catch (const Error& e) {
+        why = e.what();
+      }
     }
-    out.trajectory = counted_detour(cell, robot, motion, q0, X_FP, X_BG, limits, what);
-    out.how = "lin with a planned detour (" + blocked->pair().describe() + " on the line)";
+    command.shared_trace()->add(
+        {object.name(), "RobotMotion", internal::cat("stops exactly at the corner: ", why), command.text()});
+    cell.blend_tally().add_exact_stop();
   }
-  return out;
-}
-
-// "executes lin of 6 joints, 1.234 s: flange point ... to ... in the base (waits ...)".
-std::string motion_action(const Robot& robot, const std::string& how, const Trajectory& trajectory, double waited,
-                          const Pose& X_FP, const Pose& X_BG) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, " of %d joints, %.3f s", robot.dof(), trajectory.duration());
-  std::string action = internal::cat("executes ", how, buf, ": flange point ", describe_pose(X_FP), " to ",
-                                     describe_pose(X_BG), " in the base");
-  if (waited > 0.0) {
-    std::snprintf(buf, sizeof buf, " (waits %.1f s at its start for another robot to pass)", waited);
-    action += buf;
-  }
-  return action;
+  if (before->first_has_ended()) return false;
+  CommandReporter::running(command);
+  before->after_first([object, self = command.shared_from_this(), motion, robot, tries](bool ok) {
+    if (!ok) {
+      CommandReporter::cancelled(*self, "the motion before it did not end at its goal");
+      return;
+    }
+    CommandReporter::process_timed(*self, [&] {
+      try {
+        run_motion(object, *self, *motion, *robot, tries);
+      } catch (...) {
+        CommandReporter::fail(*self, std::current_exception());
+      }
+    });
+  });
+  return true;
 }
 
 void run_motion(const CommandableObject& object, Command& command, MotionCommand& motion_command, Robot& robot_ref,
@@ -216,11 +169,15 @@ void run_motion(const CommandableObject& object, Command& command, MotionCommand
   Robot* robot = &robot_ref;
   Cell& cell = object.cell();
   const FrameGraph& frames = cell.world().frames();
-  const JointVector q0 = cell.control().state(*robot).q;
   const Pose X_FP = frames.lookup(robot->flange(), motion->moved_frame()) * motion->X_moved_point();
   const Pose X_BG = frames.lookup(robot->base(), motion->goal().target.frame_id()) * motion->goal().offset;
   const MotionGoal& goal = motion->goal();
   const auto limits = joint_limits(robot->model(), goal.speed);
+  if (motion->takes_over_from() && !tries.took_over) {
+    tries.took_over = true;
+    if (take_over(object, command, motion, robot, X_FP, X_BG, limits, tries)) return;
+  }
+  const JointVector q0 = cell.control().state(*robot).q;
   std::optional<PlannedMotion> planned;
   try {
     planned = goal.kind == MotionKind::ptp ? plan_ptp_motion(cell, *robot, *motion, q0, X_FP, X_BG, limits)
@@ -238,17 +195,8 @@ void run_motion(const CommandableObject& object, Command& command, MotionCommand
     CommandReporter::succeed(command);
     return;
   }
-  GuardedMotion submitted{{robot}, {}, internal::cat(planned->how, " to ", goal.target.name()), "RobotMotion"};
-  submitted.trajectories.push_back(std::move(planned->trajectory));
   try {
-    guarded_submit(
-        object, command, std::move(submitted),
-        [&](const std::vector<Trajectory>& admitted, double waited) {
-          return motion_action(*robot, planned->how, admitted.front(), waited, X_FP, X_BG);
-        },
-        [object, self = command.shared_from_this(), motion, robot, tries](const MotionBlock& block) {
-          return replan_after_stop(object, self, *motion, *robot, block, tries);
-        });
+    submit_motion(object, command, motion, robot, std::move(*planned), X_FP, X_BG, tries, std::nullopt);
   } catch (const CollisionError& e) {
     // A robot that moves meanwhile crosses the motion, and stands in its way where its motion
     // ends: it is at work, and will move on (refused by the monitor before anything moved).

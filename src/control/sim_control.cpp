@@ -206,43 +206,48 @@ void check_ready(const control_detail::RobotEntry& e) {
 
 }  // namespace
 
-Execution SimControl::execute(std::span<const RobotMotion> motions) {
-  Impl& im = *impl_;
-  if (motions.empty()) throw ControlError("execute: no motions given");
-  std::vector<Impl::RobotEntry*> entries(motions.size());
+std::unique_ptr<SimControl::Impl::Job> SimControl::Impl::motion_job(std::span<const RobotMotion> motions,
+                                                                    std::vector<RobotEntry*>& entries, const char* what) {
+  if (motions.empty()) throw ControlError(cat(what, ": no motions given"));
+  entries.assign(motions.size(), nullptr);
   {
-    std::lock_guard lock(im.mutex);
-    if (im.shutdown) return Impl::refused_at_shutdown();
+    std::lock_guard lock(mutex);
     for (std::size_t i = 0; i < motions.size(); ++i) {
-      if (!motions[i].robot) throw ControlError(cat("execute: motion ", std::to_string(i), " names no robot"));
-      entries[i] = &im.entry(*motions[i].robot, "execute");
+      if (!motions[i].robot) throw ControlError(cat(what, ": motion ", std::to_string(i), " names no robot"));
+      entries[i] = &entry(*motions[i].robot, what);
       for (std::size_t j = 0; j < i; ++j)
         if (entries[j] == entries[i])
-          throw ControlError(cat("execute: robot '", motions[i].robot->name(), "' appears twice in one execution"));
+          throw ControlError(cat(what, ": robot '", motions[i].robot->name(), "' appears twice in one execution"));
     }
   }
   // Validation is the expensive part: on the caller's thread, without the lock (limits and
   // models do not change after add()).
-  auto job = std::make_unique<Impl::Job>();
-  job->kind = Impl::Job::Kind::motion;
+  auto job = std::make_unique<Job>();
+  job->kind = Job::Kind::motion;
   for (std::size_t i = 0; i < motions.size(); ++i) {
     const Robot& robot = *motions[i].robot;
     const Trajectory& tr = motions[i].trajectory;
     if (tr.dof() != robot.dof()) {
-      std::string msg = "execute: the trajectory for robot ";
-      msg += cat("'", robot.name(), "'");
-      msg += " has ";
-      msg += std::to_string(tr.dof());
-      msg += " axes, the robot ";
-      msg += std::to_string(robot.dof());
-      throw ControlError(msg);
+      throw ControlError(cat(what, ": the trajectory for robot '", robot.name(), "' has ", std::to_string(tr.dof()),
+                             " axes, the robot ", std::to_string(robot.dof())));
     }
-    const TrajectoryViolation v = validate(tr, entries[i]->limits, im.dt);
-    if (!v.ok()) throw ControlError(control_detail::violation_message(robot, v, im.dt));
-    job->parts.push_back({entries[i], tr, cycles_for(tr.duration(), im.dt)});
+    const TrajectoryViolation v = validate(tr, entries[i]->limits, dt);
+    if (!v.ok()) throw ControlError(control_detail::violation_message(robot, v, dt));
+    job->parts.push_back({entries[i], tr, cycles_for(tr.duration(), dt)});
     job->planned = std::max(job->planned, tr.duration());
     job->cycles = std::max(job->cycles, job->parts.back().cycles);
   }
+  return job;
+}
+
+Execution SimControl::execute(std::span<const RobotMotion> motions) {
+  Impl& im = *impl_;
+  {
+    std::lock_guard lock(im.mutex);
+    if (im.shutdown) return Impl::refused_at_shutdown();
+  }
+  std::vector<Impl::RobotEntry*> entries;
+  std::unique_ptr<Impl::Job> job = im.motion_job(motions, entries, "execute");
   Execution handle;
   {
     std::lock_guard lock(im.mutex);

@@ -106,8 +106,15 @@ void SimControl::Impl::run_cycle(long long k) {
 void SimControl::Impl::finish(Job& job, ExecutionStatus status, std::string reason, double t) {
   if (job.done) return;
   job.done = true;
+  if (job.continues != nullptr) job.continues->continued_by = nullptr;
+  if (Job* next = job.continued_by) {  // ended otherwise than by the hand-over
+    job.continued_by = nullptr;
+    next->continues = nullptr;
+    finish(*next, ExecutionStatus::cancelled, cat("the motion it was to continue ended ", to_string(status)), t);
+  }
   for (Job::Part& p : job.parts) {
-    if (p.robot->job == &job) p.robot->job = nullptr;
+    if (p.robot->job != &job) continue;  // a hand-over that never took its robots over
+    p.robot->job = nullptr;
     p.robot->moving = false;
   }
   if (job.gripper && job.gripper->job == &job) job.gripper->job = nullptr;
@@ -116,7 +123,9 @@ void SimControl::Impl::finish(Job& job, ExecutionStatus status, std::string reas
 }
 
 void SimControl::Impl::fail(Job& job, const std::string& reason, double t) {
+  const bool owns_robots = job.continues == nullptr;  // a pending hand-over's robots are another's
   for (Job::Part& p : job.parts) {
+    if (!owns_robots) break;
     p.robot->qd.setZero();
     p.robot->qdd.setZero();
     p.robot->dirty = false;  // the frame graph keeps the last cycle
@@ -137,8 +146,14 @@ void SimControl::Impl::remove_done() {
 // --- the steps of a cycle ----------------------------------------------------------------------
 
 void SimControl::Impl::accept(long long k, double t) {
+  accept_splices(k, t);
   if (holds > 0) return;  // what is submitted under a hold starts together after it
+  std::vector<std::unique_ptr<Job>> waiting;  // hand-overs due at a later cycle
   for (auto& job : inbox) {
+    if (job->continues != nullptr) {
+      waiting.push_back(std::move(job));
+      continue;
+    }
     if (job->request != Job::Request::none) {
       const bool cancel = job->request == Job::Request::cancel;
       finish(*job, cancel ? ExecutionStatus::cancelled : ExecutionStatus::stopped,
@@ -157,7 +172,7 @@ void SimControl::Impl::accept(long long k, double t) {
     job->state->start(t);
     active.push_back(std::move(job));
   }
-  inbox.clear();
+  inbox = std::move(waiting);
 }
 
 void SimControl::Impl::trigger_faults(double t) {
@@ -202,6 +217,11 @@ void SimControl::Impl::apply_requests(long long k, double t) {
   for (auto& job : active) {
     if (job->done || job->request == Job::Request::none || job->stopping) continue;
     const bool cancel = job->request == Job::Request::cancel;
+    if (Job* next = job->continued_by) {  // a stopped motion is not handed over
+      job->continued_by = nullptr;
+      next->continues = nullptr;
+      finish(*next, ExecutionStatus::cancelled, "the motion it was to continue was stopped", t);
+    }
     const double elapsed = static_cast<double>(k - job->start) * dt;
     if (job->kind != Job::Kind::motion) {
       finish(*job, cancel ? ExecutionStatus::cancelled : ExecutionStatus::stopped,

@@ -61,6 +61,11 @@ struct Job {
   bool stopping = false;
   bool stop_reaches_end = false;
   std::vector<double> path;
+  // A hand-over (continue_with): this job starts at cycle `splice_cycle` from where `continues`
+  // is then, which ends there as succeeded; until then its robots stay `continues`'s.
+  Job* continues = nullptr;
+  Job* continued_by = nullptr;
+  long long splice_cycle = -1;
   // Gripper action.
   GripperEntry* gripper = nullptr;
   GripperAction action = GripperAction::grip;
@@ -132,6 +137,10 @@ struct SimControl::Impl {
   bool may_cycle() const { return has_work() && (holds == 0 || options.pacing == Pacing::wall_time); }
   double time_of(long long k) const { return t0 + static_cast<double>(k) * dt; }
   Execution submit(std::unique_ptr<Job> job);
+  /// A motion job of `motions` (checked: robots known and distinct, axes, limits), its robots'
+  /// entries in `entries`; validation runs without the lock.
+  std::unique_ptr<Job> motion_job(std::span<const RobotMotion> motions, std::vector<RobotEntry*>& entries,
+                                  const char* what);
   /// The execution given out after shutdown: already cancelled.
   static Execution refused_at_shutdown();
   Job* find_job(const ExecutionState* state) const;
@@ -141,6 +150,9 @@ struct SimControl::Impl {
   void run();
   void run_cycle(long long k);
   void accept(long long k, double t);
+  /// Starts the hand-overs due at cycle k (sim_control_splice.cpp); a splice keeps its cycle
+  /// under a hold too.
+  void accept_splices(long long k, double t);
   void trigger_faults(double t);
   void apply_requests(long long k, double t);
   void advance_motions(long long k, double t);

@@ -70,7 +70,7 @@ void check(const Trajectory& first, const Trajectory& second, double radius, std
 
 // Where the first motion enters the radius for good (a whole cycle, stepping back from its end)
 // and where the second leaves it (a whole cycle from its start).
-double leave_time(const Trajectory& first, double radius, double cycle, const Distance& distance) {
+double entry_time(const Trajectory& first, double radius, double cycle, const Distance& distance) {
   JointVector q, qd, qdd;
   const double T = first.duration();
   int m = static_cast<int>(std::floor(T / cycle));
@@ -79,6 +79,11 @@ double leave_time(const Trajectory& first, double radius, double cycle, const Di
     if (!(distance(q) < radius)) break;
   }
   return std::min(T, (m + 1) * cycle);
+}
+// The entry, but no earlier than the caller allows (a whole cycle at or after earliest_leave).
+double leave_time(const Trajectory& first, double radius, const BlendOptions& o, const Distance& distance) {
+  const double earliest = std::ceil(o.earliest_leave / o.cycle - 1e-9) * o.cycle;
+  return std::max(entry_time(first, radius, o.cycle, distance), earliest);
 }
 double join_time(const Trajectory& second, double radius, double cycle, const Distance& distance) {
   JointVector q, qd, qdd;
@@ -172,13 +177,26 @@ void state(const Trajectory& m, double t, double side, Ends& ends, int row) {
 
 namespace {
 
+// Whether the transition of `p` keeps `distance` within the radius at every cycle.
+bool stays_inside(const Piecewise& p, double radius, double cycle, const Distance& distance) {
+  JointVector q, qd, qdd;
+  const int n = static_cast<int>(std::round(p.transition.T / cycle));
+  for (int m = 0; m <= n; ++m) {
+    p(p.t_leave + m * cycle, q, qd, qdd);
+    if (distance(q) > radius * (1.0 + 1e-9)) return false;
+  }
+  return true;
+}
+
+// keep_inside: the transition must keep within the radius (a Cartesian one: the moved point may
+// not stray farther from the programmed corner than the radius).
 BlendedMotion blend_by(const Trajectory& first, const Trajectory& second, std::span<const JointLimits> limits,
-                       double radius, const BlendOptions& o, const Distance& distance) {
+                       double radius, const BlendOptions& o, const Distance& distance, bool keep_inside) {
   const int dof = first.dof();
   const double c = o.cycle;
   const double stop_and_go = first.duration() + second.duration();
   JointVector q, qd, qdd;
-  const double entry = leave_time(first, radius, c, distance), exit = join_time(second, radius, c, distance);
+  const double entry = leave_time(first, radius, o, distance), exit = join_time(second, radius, c, distance);
   // Leave and join at the radius first, then ever closer to the via point (where the motions are
   // slower and no longer at their acceleration limits).
   constexpr double kCloser[] = {0.0, 0.25, 0.5, 0.7, 0.85, 0.93};
@@ -200,6 +218,7 @@ BlendedMotion blend_by(const Trajectory& first, const Trajectory& second, std::s
       const SampledTrajectory window = SampledTrajectory::from_function(
           dof, n * c, c, [&](double t, JointVector& a, JointVector& b, JointVector& d) { p(t0 + t, a, b, d); });
       if (!validate(Trajectory(window), limits, c).ok()) continue;
+      if (keep_inside && !stays_inside(p, radius, c, distance)) continue;
       // Knots on the control cycles, the end held at rest to a whole cycle.
       const double total = std::ceil(p.duration() / c - 1e-9) * c;
       BlendedMotion out;
@@ -270,7 +289,7 @@ BlendedMotion blend_into_ptp_by(const Trajectory& first, const Trajectory& secon
   const double c = o.cycle;
   const JointVector goal = second.goal();
   const double stop_and_go = first.duration() + second.duration();
-  const double entry = leave_time(first, radius, c, distance);
+  const double entry = leave_time(first, radius, o, distance);
   constexpr double kCloser[] = {0.0, 0.25, 0.5, 0.75, 0.9};
   int tries = 0;
   JointVector q, qd, qdd;
@@ -342,7 +361,8 @@ BlendedMotion blend(const Trajectory& first, const Trajectory& second, double ra
                     std::span<const JointLimits> limits, const BlendOptions& options) {
   check(first, second, radius, limits, options);
   const JointVector via = first.goal();
-  return blend_by(first, second, limits, radius, options, [&](const JointVector& q) { return (q - via).norm(); });
+  return blend_by(first, second, limits, radius, options, [&](const JointVector& q) { return (q - via).norm(); },
+                  false);
 }
 
 BlendedMotion blend(const Trajectory& first, const Trajectory& second, const Kinematics& kinematics, const Pose& X_FT,
@@ -353,8 +373,17 @@ BlendedMotion blend(const Trajectory& first, const Trajectory& second, const Kin
   if (named.names.empty()) named.names = names;
   check(first, second, radius, limits, named);
   const Eigen::Vector3d p_via = (kinematics.flange_pose(first.goal()) * X_FT).translation();
-  return blend_by(first, second, limits, radius, named, [&](const JointVector& q) {
-    return ((kinematics.flange_pose(q) * X_FT).translation() - p_via).norm();
+  return blend_by(
+      first, second, limits, radius, named,
+      [&](const JointVector& q) { return ((kinematics.flange_pose(q) * X_FT).translation() - p_via).norm(); }, true);
+}
+
+double radius_entry_time(const Trajectory& trajectory, const Kinematics& kinematics, const Pose& X_FT, double radius,
+                         double cycle) {
+  if (!(cycle > 0.0) || !std::isfinite(cycle)) bad("the cycle must be finite and > 0");
+  const Eigen::Vector3d p_end = (kinematics.flange_pose(trajectory.goal()) * X_FT).translation();
+  return entry_time(trajectory, radius, cycle, [&](const JointVector& q) {
+    return ((kinematics.flange_pose(q) * X_FT).translation() - p_end).norm();
   });
 }
 

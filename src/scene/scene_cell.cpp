@@ -274,7 +274,9 @@ void SceneCell::Builder::make_control_and_cell() {
   for (const auto& g : cell.grippers_)
     for (const auto& r : cell.robots_)
       if (cell.world_.parent_object(g->object()) == &r->object()) cell.directory_->add(*r, *g);
-  cell.cell_->set_resting_strategy(std::make_shared<PickStrategy>(cell.directory_));
+  PickOptions picks;
+  picks.blend = cell.description_.control.blend;
+  cell.cell_->set_resting_strategy(std::make_shared<PickStrategy>(cell.directory_, picks));
 }
 
 // The scene's collision settings as the cell's motion guard (policy off: the cell's own, which

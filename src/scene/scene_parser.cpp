@@ -31,10 +31,11 @@ void read_control(const MapReader& top, ControlDescription& control) {
   const YAML::Node* node = top.find("control");
   if (!node || node->IsNull()) return;
   const MapReader m(top.diagnostics(), *node, top.value_where("control"), "'control'",
-                    {"cycle", "following_error_limit"});
+                    {"cycle", "following_error_limit", "blend"});
   control.cycle = m.number("cycle", Range::cycle).value_or(control.cycle);
   control.following_error_limit =
       m.number("following_error_limit", Range::following_error).value_or(control.following_error_limit);
+  control.blend = m.number("blend", Range::distance).value_or(control.blend);
 }
 
 void read_collisions(const MapReader& top, CollisionsDescription& collisions) {

@@ -111,7 +111,8 @@ class TaskBuilder {
     MotionGoal goal = m.motion == MotionKindName::lin   ? lin(*target, m.offset)
                       : m.motion == MotionKindName::ptp ? ptp(*target, m.offset)
                                                         : circ(*via, *target, m.offset);
-    return MotionCommand::make(*point, goal.with_speed(m.speed).with_robot(m.with));
+    const double blend = m.blend.value_or(scene_.description().control.blend);
+    return MotionCommand::make(*point, goal.with_speed(m.speed).with_blend(blend).with_robot(m.with));
   }
 
   CommandPtr make(const GripStep& g, std::vector<TaskEntry>& entries, std::size_t me) {

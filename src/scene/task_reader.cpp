@@ -53,7 +53,7 @@ class TaskReader {
     t.where = where;
     if (kind == "move") {
       t.step = move(MapReader(d_, value, value_where, cat("move at ", path),
-                              {"frame", "onto", "to", "motion", "via", "offset", "speed", "with"}));
+                              {"frame", "onto", "to", "motion", "via", "offset", "speed", "blend", "with"}));
     } else if (kind == "grip") {
       t.step = grip(value, value_where, path);
     } else if (kind == "release") {
@@ -125,6 +125,7 @@ class TaskReader {
     s.via_where = m.value_where("via");
     s.offset = read_pose(m, "offset").value_or(s.offset);
     s.speed = m.number("speed", Range::unit_interval).value_or(s.speed);
+    s.blend = m.number("blend", Range::distance);
     s.with = m.string("with").value_or("");
     s.with_where = m.value_where("with");
     return s;

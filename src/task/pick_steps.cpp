@@ -3,6 +3,7 @@
 #include "centric/command/cell.hpp"
 #include "centric/command/device_commands.hpp"
 
+#include <algorithm>
 #include <vector>
 
 namespace centric {
@@ -26,7 +27,7 @@ CommandableObject moved_point(Cell& cell, const MotionCommand& motion, const Phy
 }  // namespace
 
 std::shared_ptr<Sequence> make_pick_steps(Cell& cell, const MotionCommand& motion, const PhysicalObject& piece,
-                                          const Candidate& chosen) {
+                                          const Candidate& chosen, double blend) {
   const Manipulator& m = chosen.manipulator;
   const std::string& site = chosen.site;
   const FrameGraph& frames = cell.world().frames();
@@ -62,6 +63,10 @@ std::shared_ptr<Sequence> make_pick_steps(Cell& cell, const MotionCommand& motio
     if (const PhysicalObject* o = cell.world().owner(goal.target.frame_id())) onto = o->base();
   }
 
+  // The corners the robot passes without a stop: above the grip, the top of the lift, above the place.
+  const double at_approach = std::min(blend, 0.5 * chosen.approach), at_lift = std::min(blend, 0.5 * chosen.lift);
+  above_place = above_place.with_blend(at_lift);
+
   std::vector<CommandPtr> steps;
   // A numeric IK solved from the current joints may land on an arm configuration the selection
   // never checked (restarts find any): the approach goes to the one it checked. A closed-form
@@ -69,11 +74,11 @@ std::shared_ptr<Sequence> make_pick_steps(Cell& cell, const MotionCommand& motio
   MotionGoal to_approach = ptp(grip_frame, back_off);
   if (chosen.q_approach.size() > 0 && !m.robot->ik().closed_form())
     to_approach = to_approach.with_arm_near(chosen.q_approach);
-  steps.push_back(MotionCommand::make(tcp, to_approach));                     // approach
+  steps.push_back(MotionCommand::make(tcp, to_approach.with_blend(at_approach)));  // approach
   // The pick's own lines are the framework's choice: blocked, they may detour.
   steps.push_back(MotionCommand::make(tcp, lin(grip_frame).with_detour()));   // onto the grip frame
   steps.push_back(GripCommand::make(gripper, piece.name(), site_name));       // grip
-  steps.push_back(MotionCommand::make(tcp, lin(world, up * grip_frame.pose()).with_detour()));  // lift
+  steps.push_back(MotionCommand::make(tcp, lin(world, up * grip_frame.pose()).with_detour().with_blend(at_lift)));  // lift
   steps.push_back(MotionCommand::make(point, above_place));                   // move (held: delegated)
   steps.push_back(MotionCommand::make(point, place));                         // place
   steps.push_back(ReleaseCommand::make(gripper, onto));                       // release

@@ -16,9 +16,10 @@ namespace centric {
 /// `motion` is the command as it reached `piece` (moving the piece's base or one of its
 /// frames); `chosen` the manipulator, the grip frame it takes it at, the arm configuration the
 /// selection checked at the approach (the approach goes there, not to another solution) and the
-/// approach and lift lengths it was judged with.
+/// approach and lift lengths it was judged with; `blend` the radius of its corners
+/// (PickOptions::blend).
 std::shared_ptr<Sequence> make_pick_steps(Cell& cell, const MotionCommand& motion, const PhysicalObject& piece,
-                                          const Candidate& chosen);
+                                          const Candidate& chosen, double blend);
 
 /// The same for a team sharing the load: approaches and grips by every member, then the piece's
 /// own lines (lift, transfer, place) that its load-sharing strategy plans for all robots at

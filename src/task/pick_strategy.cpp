@@ -25,8 +25,9 @@ namespace centric {
 PickStrategy::PickStrategy(std::shared_ptr<ServiceDirectory> directory, PickOptions options)
     : directory_(std::move(directory)), options_(options) {
   if (!directory_) throw InvalidArgument("PickStrategy: null service directory");
-  if (!(options_.approach >= 0.0) || !(options_.lift >= 0.0) || !(options_.clearance >= 0.0))
-    throw InvalidArgument("PickStrategy: approach, lift and clearance must be distances >= 0 m");
+  if (!(options_.approach >= 0.0) || !(options_.lift >= 0.0) || !(options_.clearance >= 0.0) ||
+      !(options_.blend >= 0.0) || !std::isfinite(options_.blend))
+    throw InvalidArgument("PickStrategy: approach, lift, clearance and blend must be finite distances >= 0 m");
 }
 
 namespace {
@@ -138,7 +139,7 @@ void PickStrategy::pick(const CommandableObject& object, MotionCommand& command)
 
   std::shared_ptr<Sequence> steps;
   try {
-    steps = make_pick_steps(cell, *motion, piece, *chosen);
+    steps = make_pick_steps(cell, *motion, piece, *chosen, options_.blend);
   } catch (...) {
     directory_->release(m);
     throw;

@@ -1,5 +1,6 @@
 centric_test(control_tests execution_test.cpp stop_ramp_test.cpp sim_control_test.cpp sim_control_stop_test.cpp
-             sim_control_device_test.cpp sim_control_fault_test.cpp sim_control_timing_test.cpp)
+             sim_control_device_test.cpp sim_control_fault_test.cpp sim_control_timing_test.cpp
+             sim_control_splice_test.cpp)
 
 # PhysicsControl: MuJoCo behind the control, on the scenes of scenes/.
 centric_test(physics_tests physics_control_test.cpp)

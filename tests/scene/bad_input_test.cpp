@@ -223,6 +223,18 @@ frames:
                               "t.yaml"));
 }
 
+TEST(SceneRanges, ABlendRadiusIsADistance) {
+  const std::string e = errors_of(R"(control: {blend: -0.01}
+task:
+  - move: {frame: a, onto: b, blend: 2000}
+  - move: {frame: a, onto: b, blend: .nan}
+)");
+  EXPECT_THAT(e, HasSubstr("t.yaml:1:18: error: 'blend' of 'control' must be in [0, 1000] m (a cell's plausible size), got -0.01"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:3:38: error: 'blend' of move at task[0] must be in [0, 1000] m"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:4:38: error: 'blend' of move at task[1] must be a finite number, got .nan"));
+  EXPECT_NO_THROW(parse_scene("control: {blend: 0.05}\ntask:\n  - move: {frame: a, onto: b, blend: 0}\n", "t.yaml"));
+}
+
 TEST(SceneRanges, AJointValueOutsideItsRangeNamesTheRobotOnce) {
   try {
     SceneCell cell(parse_scene("robots:\n  - {name: r, model: ur5e, joints: [9, 0, 0, 0, 0, 0]}\n", "t.yaml"));

@@ -425,10 +425,10 @@ TEST(SceneParserErrors, UnknownKeysAtTheTopAndInNestedMappings) {
                         "(expected one of: parent, xyz, rpy, rpy_deg)"));
   EXPECT_THAT(errors_of("control:\n  cycel: 0.001\n"),
               HasSubstr("t.yaml:2:3: error: unknown key 'cycel' in 'control' (expected one of: cycle, "
-                        "following_error_limit)"));
+                        "following_error_limit, blend)"));
   EXPECT_THAT(errors_of("task:\n  - move: {frame: a, onto: b, sped: 1}\n"),
               HasSubstr("t.yaml:2:31: error: unknown key 'sped' in move at task[0] (expected one of: frame, onto, to, "
-                        "motion, via, offset, speed, with)"));
+                        "motion, via, offset, speed, blend, with)"));
   EXPECT_THAT(errors_of("fixtures:\n  - name: t\n    shapes:\n      - {box: [1, 1, 1], xyz: [0, 0, 0], colour: red}\n"),
               HasSubstr("t.yaml:4:42: error: unknown key 'colour' in shape at index 0 of fixture 't' "
                         "(expected one of: box, cylinder, sphere, mesh, xyz, rpy, rpy_deg)"));

@@ -291,7 +291,7 @@ TEST(PickStrategy, RejectsANullDirectoryAndNegativeDistances) {
   c.start();
   PickOptions bad;
   bad.lift = -0.1;
-  EXPECT_TRUE(throws<InvalidArgument>([&] { PickStrategy s(c.directory, bad); }, {"approach, lift and clearance"}));
+  EXPECT_TRUE(throws<InvalidArgument>([&] { PickStrategy s(c.directory, bad); }, {"approach, lift, clearance and blend"}));
   PickOptions no_clearance;
   no_clearance.clearance = -0.01;
   EXPECT_TRUE(throws<InvalidArgument>([&] { PickStrategy s(c.directory, no_clearance); }, {"clearance", ">= 0 m"}));

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "centric/command/commandable_object.hpp"
+#include "centric/command/blend_tally.hpp"
 #include "centric/command/planning_tally.hpp"
 #include "centric/command/processing_strategy.hpp"
 #include "centric/command/transformation.hpp"
@@ -66,6 +67,9 @@ class Cell {
   PlanningTotals planning() const { return planning_->totals(); }
   /// The tally the commands add to (see planning_tally.hpp).
   std::shared_ptr<PlanningTally> planning_tally() const { return planning_; }
+  /// The corners its robots passed without a stop and those where they stopped (blend_tally.hpp).
+  BlendTotals blends() const { return blends_->totals(); }
+  BlendTally& blend_tally() const { return *blends_; }
 
   /// The collision check every robot trajectory passes before it is executed (see
   /// motion_guard.hpp); a new cell's checks nothing (policy off). Set before commands run;
@@ -92,6 +96,7 @@ class Cell {
   std::shared_ptr<Transformation> geometric_;
   CartesianLimits cartesian_limits_;
   std::shared_ptr<PlanningTally> planning_ = std::make_shared<PlanningTally>();
+  std::shared_ptr<BlendTally> blends_ = std::make_shared<BlendTally>();
   std::shared_ptr<MotionGuard> guard_;
 };
 

@@ -16,6 +16,7 @@ namespace centric {
 class DelegationStrategy final : public ProcessingStrategy {
  public:
   std::string name() const override { return "Delegation"; }
+  bool takes_early_motions() const override { return true; }
   std::string accepts() const override { return "any command its parent accepts"; }
   void process(const CommandableObject& object, Command& command) override;
 };

@@ -9,6 +9,7 @@ namespace centric {
 class GripperStrategy final : public ProcessingStrategy {
  public:
   std::string name() const override { return "Gripper"; }
+  bool takes_early_motions() const override { return true; }
   std::string accepts() const override { return "Grip, Release; motions go to its robot"; }
   void process(const CommandableObject& object, Command& command) override;
 };

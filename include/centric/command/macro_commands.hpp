@@ -2,15 +2,20 @@
 // executed as one atomic step. A child that fails cancels what has not finished (running
 // motions stop within limits, the rest never starts) and the macro fails with CommandFailed
 // naming that child and its reason (the child's own error is its cause()). Macros nest; their
-// progress is the share of finished children. A Parallel holds its cell's control while it
+// progress is the share of finished children. In a Sequence a motion with a blend followed by
+// a motion starts that one early, when it enters its radius (hand_over.hpp); the outcomes are
+// still judged in order. A Parallel holds its cell's control while it
 // starts its children, so on simulated time they all start at the same control cycle.
 #pragma once
 
 #include "centric/command/command.hpp"
 
+#include <memory>
 #include <vector>
 
 namespace centric {
+
+class HandOver;
 
 class MacroCommand : public Command {
  public:
@@ -43,6 +48,10 @@ class Sequence : public MacroCommand {
 
  private:
   void run(std::size_t i);
+  void start_child(std::size_t i);
+  void link_hand_over(std::size_t i);
+  void child_done(std::size_t i);
+  std::vector<std::shared_ptr<HandOver>> hand_overs_;  // [i]: child i's to child i + 1
 };
 
 class Parallel : public MacroCommand {

@@ -12,10 +12,13 @@
 #include "centric/command/object_command.hpp"
 #include "centric/robot/kinematics.hpp"
 
+#include <memory>
 #include <optional>
 #include <string>
 
 namespace centric {
+
+class HandOver;
 
 enum class MotionKind { lin, ptp, circ };
 const char* to_string(MotionKind kind);
@@ -38,8 +41,15 @@ struct MotionGoal {
   /// retreat): where it is blocked it becomes a planned detour under the `plan` policy even when
   /// the cell keeps the issuer's lines straight (MotionGuardOptions::line_detours off).
   bool may_detour = false;
+  /// Approximate positioning [m]: within this radius of the goal the moved point leaves the
+  /// path for the next motion of the same robot, without stopping (a Sequence hands the robot
+  /// over early, hand_over.hpp); outside it the path is the one programmed. 0: an exact stop.
+  /// The transition keeps within the radius of the goal for a line or an arc next; a PTP next
+  /// goes its own way from where it leaves. No next motion of the robot: an exact stop.
+  double blend = 0.0;
 
   MotionGoal with_speed(double fraction) const;
+  MotionGoal with_blend(double radius) const;
   MotionGoal with_offset(const Pose& X_target_goal) const;
   MotionGoal with_robot(std::string robot) const;
   MotionGoal with_arm_near(const JointVector& q) const;
@@ -65,8 +75,18 @@ class MotionCommand : public ObjectCommand {
   const std::string& point_name() const { return point_name_; }
   /// X_W,goal now.
   Pose goal_pose() const;
-  /// World pose of the point when the command started (for undo); identity before.
+  /// World pose of the point when the command started (for undo); identity before. A motion
+  /// that took its robot over from the one before starts, for its undo, at that one's goal.
   const Pose& start_pose() const { return start_pose_; }
+
+  /// A Sequence's link to the next motion (this command offers its robot, given a blend) and
+  /// to the one before (this command may take that one's robot over); carried along delegation.
+  void hand_over_to(std::shared_ptr<HandOver> next) { hands_over_to_ = std::move(next); }
+  void take_over_from(std::shared_ptr<HandOver> before) { takes_over_from_ = std::move(before); }
+  const std::shared_ptr<HandOver>& hands_over_to() const { return hands_over_to_; }
+  const std::shared_ptr<HandOver>& takes_over_from() const { return takes_over_from_; }
+  /// The robot strategy, having taken over: the point starts (for undo) at `X_W_start`.
+  void set_start_pose(const Pose& X_W_start) { start_pose_ = X_W_start; }
 
   std::string text() const override;
   std::shared_ptr<Command> clone() const override;
@@ -88,6 +108,7 @@ class MotionCommand : public ObjectCommand {
   Pose X_MP_;
   std::string point_name_;
   Pose start_pose_;
+  std::shared_ptr<HandOver> hands_over_to_, takes_over_from_;
 };
 
 }  // namespace centric

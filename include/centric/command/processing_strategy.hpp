@@ -23,6 +23,11 @@ class ProcessingStrategy {
   /// command that `command` follows), or refuses by throwing NoHandlerError (use refuse()).
   /// Called from Command::execute(); what it throws fails the command.
   virtual void process(const CommandableObject& object, Command& command) = 0;
+  /// Whether a motion a Sequence started early (a hand-over, hand_over.hpp) may reach it while
+  /// the motion before still runs: one that only passes motions on, or a robot's, which takes
+  /// its robot over. Any other (a pick, load sharing, a program's own) gets it once the motion
+  /// before has ended, as without a blend.
+  virtual bool takes_early_motions() const { return false; }
 };
 
 /// Records "refused: why" for `object` in the command's trace and throws NoHandlerError listing

@@ -12,6 +12,7 @@ namespace centric {
 class RobotMotionStrategy final : public ProcessingStrategy {
  public:
   std::string name() const override { return "RobotMotion"; }
+  bool takes_early_motions() const override { return true; }
   std::string accepts() const override { return "Lin, Ptp, Circ of a frame on its flange"; }
   void process(const CommandableObject& object, Command& command) override;
 };

@@ -97,6 +97,8 @@ class PhysicsControl final : public RobotControl {
 
   using RobotControl::execute;
   Execution execute(std::span<const RobotMotion> motions) override;
+  /// The hand-over is the controller's: the drives follow the commanded trajectory through it.
+  Execution continue_with(const Execution& running, double at, std::span<const RobotMotion> motions) override;
   /// A grip welds the piece to the gripper as it lies in physics (failing if that is farther
   /// than the tolerances from the grip site); a release ends the weld, lets the piece settle and
   /// judges where it lies (see above).

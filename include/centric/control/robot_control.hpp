@@ -84,6 +84,17 @@ class RobotControl {
     const RobotMotion m{&robot, std::move(trajectory)};
     return execute(std::span<const RobotMotion>(&m, 1));
   }
+  /// Hands the robots of the running motion `running` over to `motions` at control time `at`
+  /// (a cycle still to come, on or before the cycle `running` ends in): from that cycle on each
+  /// robot follows its new trajectory, whose time 0 is `at` and whose state there must be the
+  /// running trajectory's (q, qd, qdd within 1e-9); the robots must be exactly `running`'s and
+  /// the trajectories pass validate(). `running` then ends as succeeded and the returned
+  /// execution goes on (a blend into the next motion without a stop). Should `running` end
+  /// otherwise before `at` (stopped, failed, cancelled), the returned one is cancelled and
+  /// nothing moves on. ControlError if `at` has passed, `running` is not a running motion or is
+  /// being stopped, or a state differs; the default: this control cannot hand over (the caller
+  /// lets the motion end and starts the next from rest).
+  virtual Execution continue_with(const Execution& running, double at, std::span<const RobotMotion> motions);
   /// Grips `object` at its grip site `site` (action grip) or releases onto `onto` (action
   /// release; the world if invalid) after the gripper's actuation time; a gripper that refuses
   /// (Gripper::grip's checks) fails the execution with its reason.

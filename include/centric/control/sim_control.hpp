@@ -71,6 +71,7 @@ class SimControl final : public RobotControl {
 
   using RobotControl::execute;
   Execution execute(std::span<const RobotMotion> motions) override;
+  Execution continue_with(const Execution& running, double at, std::span<const RobotMotion> motions) override;
   Execution actuate(Gripper& gripper, GripperAction action, const PhysicalObject* object = nullptr,
                     const std::string& site = {}, FrameId onto = {}) override;
   Execution wait(double seconds) override;

@@ -29,6 +29,8 @@ struct BlendOptions {
   double cycle = 1e-3;  // [s] knot spacing and validate()'s control cycle
   AxisNames names;      // the joints' names for messages (must outlive the call); empty: axis
                         // indices (the Cartesian overload takes the model's)
+  double earliest_leave = 0.0;  // [s] leave the first motion no earlier (a running motion is
+                                // handed over at a cycle still to come); rounded up to a cycle
 };
 
 struct BlendedMotion {
@@ -40,6 +42,12 @@ struct BlendedMotion {
   int tries = 0;            // transitions tried before one kept the limits
 };
 
+/// When the frame X_FT on the flange enters the ball of `radius` [m] around where it is at the
+/// end of `trajectory`, for good: the first control cycle from which on it stays inside
+/// (0 if it starts inside, the duration if it never enters before the end).
+double radius_entry_time(const Trajectory& trajectory, const Kinematics& kinematics, const Pose& X_FT, double radius,
+                         double cycle);
+
 /// Blend by joint-space distance `radius` [rad] (> 0). InvalidArgument: axis counts or limits
 /// that differ, a second motion that does not start where the first ends (within 1e-9) or
 /// motions not at rest there. MotionError if even stop-and-go exceeds the limits (the inputs do).
@@ -47,7 +55,8 @@ BlendedMotion blend(const Trajectory& first, const Trajectory& second, double ra
                     std::span<const JointLimits> limits, const BlendOptions& options = {});
 
 /// Blend by the Cartesian distance `radius` [m] of the frame X_FT on the flange; limits are the
-/// model's joint limits.
+/// model's joint limits. The frame stays within the radius of the via point throughout the
+/// transition (a transition that would leave the ball is not taken).
 BlendedMotion blend(const Trajectory& first, const Trajectory& second, const Kinematics& kinematics, const Pose& X_FT,
                     double radius, const BlendOptions& options = {});
 

@@ -167,6 +167,7 @@ struct MoveStep {
   MotionKindName motion = MotionKindName::lin;
   Pose offset;         // goal = target * offset
   double speed = 1.0;  // (0, 1]
+  std::optional<double> blend;  // [m] approximate positioning at the goal; none: control's
   std::string with;    // optional robot hint (empty: none)
   SourceLocation frame_where, target_where, via_where, with_where;
 };
@@ -205,6 +206,7 @@ struct TaskStep {
 struct ControlDescription {
   double cycle = 1e-3;                   // [s]
   double following_error_limit = 0.01;   // [rad or m]
+  double blend = 0.0;                    // [m] the blend radius of move steps that give none
 };
 
 /// `collisions:` how robot trajectories are checked before they run (see motion_guard.hpp).

@@ -43,6 +43,11 @@ struct PickOptions {
   /// The lift is at least the piece's own height plus this [m], so that the transfer clears
   /// neighbours as tall as the piece (boxes side by side on a table).
   double clearance = 0.05;
+  /// The blend radius [m] of the pick's own corners (above the grip, at the top of the lift,
+  /// above the place): the robot passes them without stopping (hand_over.hpp), by at most half
+  /// the approach or lift, so that it leaves and joins those lines on the lines themselves.
+  /// 0: exact stops. Grip and release are exact stops whatever it is.
+  double blend = 0.0;
 };
 
 class PickStrategy final : public ProcessingStrategy {

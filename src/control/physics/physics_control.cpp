@@ -24,10 +24,10 @@ PhysicsControl::PhysicsControl(World& world, SimControl& controller, std::vector
 
 PhysicsControl::~PhysicsControl() { impl_->controller.remove_cycle_observer(impl_->observer); }
 
-Execution PhysicsControl::execute(std::span<const RobotMotion> motions) {
-  Execution e = impl_->controller.execute(motions);
-  // Registered before the caller's observers: the world model is synced before the next command.
-  std::weak_ptr<Impl> weak = impl_;
+namespace {
+// Registered before the caller's observers: the world model is synced before the next command.
+Execution synced_at_end(Execution e, const std::shared_ptr<PhysicsControl::Impl>& impl) {
+  std::weak_ptr<PhysicsControl::Impl> weak = impl;
   e.on_done([weak](const Execution& done) {
     if (auto im = weak.lock()) {
       std::lock_guard lock(im->mutex);
@@ -35,6 +35,15 @@ Execution PhysicsControl::execute(std::span<const RobotMotion> motions) {
     }
   });
   return e;
+}
+}  // namespace
+
+Execution PhysicsControl::execute(std::span<const RobotMotion> motions) {
+  return synced_at_end(impl_->controller.execute(motions), impl_);
+}
+
+Execution PhysicsControl::continue_with(const Execution& running, double at, std::span<const RobotMotion> motions) {
+  return synced_at_end(impl_->controller.continue_with(running, at, motions), impl_);
 }
 
 Execution PhysicsControl::wait(double seconds) { return impl_->controller.wait(seconds); }
