@@ -19,6 +19,10 @@
 // limits (it ignores the Cartesian limits of lines and the joints' synchronization, so it is
 // not reachable), against which the blended run's moving time is set as a ratio.
 //
+// Each run is made in a process of its own, as `centric run` makes it: the searches around
+// obstacles draw from one process-wide random sequence (path_planning_process.hpp), so a run
+// after another in the same process may plan other detours.
+//
 // Usage: cycle [--summary] [--scene NAME=FILE]...  (default: stacking and palletizing)
 #include "centric/control/sim_control.hpp"
 #include "centric/motion/axis_profile.hpp"
@@ -31,10 +35,14 @@
 #include <cstdio>
 #include <cstring>
 #include <mutex>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <variant>
 #include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 #ifndef CENTRIC_SOURCE_DIR
 #define CENTRIC_SOURCE_DIR "."
@@ -179,11 +187,65 @@ double lower_bound(const Recording& rec, std::size_t robot) {
   return total;
 }
 
+// What one run's process reports to the bench.
+struct RunFigures {
+  double sim_s = 0.0;
+  centric::BlendTotals blends;
+  long violations = 0;
+  std::vector<double> moving_s, bound_s;  // per robot
+};
+
+// The run in a child process: its figures through a pipe (exit 1 with the reason if it failed).
+RunFigures run_in_child(const SceneDescription& d, bool blends, const std::string& name) {
+  int fds[2];
+  if (pipe(fds) != 0) {
+    std::perror("cycle: pipe");
+    std::exit(2);
+  }
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    const RunResult r = run(d, blends);
+    if (!r.succeeded) {
+      std::fprintf(stderr, "cycle: %s (%s) failed: %s\n", name.c_str(), blends ? "blended" : "stop and go",
+                   r.reason.c_str());
+      _exit(1);
+    }
+    std::ostringstream text;
+    text.precision(17);
+    text << r.sim_s << ' ' << r.blends.blended << ' ' << r.blends.exact_stops << ' ' << r.blends.saved_s << ' '
+         << r.blends.max_deviation_share << ' ' << violations(r.recording);
+    for (std::size_t i = 0; i < r.recording.states.size(); ++i)
+      text << ' ' << moving_time(r.recording, i) << ' ' << lower_bound(r.recording, i);
+    const std::string out = text.str();
+    const ssize_t written = write(fds[1], out.data(), out.size());
+    _exit(written == static_cast<ssize_t>(out.size()) ? 0 : 2);
+  }
+  close(fds[1]);
+  std::string text;
+  char buf[4096];
+  for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;) text.append(buf, static_cast<std::size_t>(n));
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) std::exit(1);
+  std::istringstream in(text);
+  RunFigures f;
+  unsigned long long blended = 0, exact = 0;
+  in >> f.sim_s >> blended >> exact >> f.blends.saved_s >> f.blends.max_deviation_share >> f.violations;
+  f.blends.blended = blended;
+  f.blends.exact_stops = exact;
+  for (double moving, bound; in >> moving >> bound;) {
+    f.moving_s.push_back(moving);
+    f.bound_s.push_back(bound);
+  }
+  return f;
+}
+
 struct SceneFigures {
   std::string name;
   double blend_m = 0.0;
-  RunResult stop_go, blended;
-  std::vector<double> bound_s, stop_go_moving_s, blended_moving_s;  // per robot
+  RunFigures stop_go, blended;
 };
 
 SceneFigures measure(const std::string& name, const std::string& file) {
@@ -191,18 +253,8 @@ SceneFigures measure(const std::string& name, const std::string& file) {
   SceneFigures f;
   f.name = name;
   f.blend_m = d.control.blend;
-  f.stop_go = run(d, false);
-  f.blended = run(d, true);
-  for (const RunResult* r : {&f.stop_go, &f.blended})
-    if (!r->succeeded) {
-      std::fprintf(stderr, "cycle: %s failed: %s\n", name.c_str(), r->reason.c_str());
-      std::exit(1);
-    }
-  for (std::size_t i = 0; i < f.stop_go.recording.states.size(); ++i) {
-    f.bound_s.push_back(lower_bound(f.stop_go.recording, i));
-    f.stop_go_moving_s.push_back(moving_time(f.stop_go.recording, i));
-    f.blended_moving_s.push_back(moving_time(f.blended.recording, i));
-  }
+  f.stop_go = run_in_child(d, false, name);
+  f.blended = run_in_child(d, true, name);
   return f;
 }
 
@@ -242,14 +294,14 @@ int main(int argc, char** argv) {
   long limit_violations = 0;
   for (const SceneFigures& f : figures) {
     deviation = std::max(deviation, f.blended.blends.max_deviation_share);
-    limit_violations += violations(f.stop_go.recording) + violations(f.blended.recording);
+    limit_violations += f.stop_go.violations + f.blended.violations;
   }
   std::printf("{");
   for (const SceneFigures& f : figures) {
-    const double bound = *std::max_element(f.bound_s.begin(), f.bound_s.end());
+    // The lower bound from the stop-and-go run's via points; the blended run's moving time against it.
     double ratio = 0.0;
-    for (std::size_t i = 0; i < f.bound_s.size(); ++i)
-      if (f.bound_s[i] > 0.0) ratio = std::max(ratio, f.blended_moving_s[i] / f.bound_s[i]);
+    for (std::size_t i = 0; i < f.stop_go.bound_s.size() && i < f.blended.moving_s.size(); ++i)
+      if (f.stop_go.bound_s[i] > 0.0) ratio = std::max(ratio, f.blended.moving_s[i] / f.stop_go.bound_s[i]);
     std::printf("\"%s_stop_go_s\": %.3f, \"%s_blended_s\": %.3f, \"%s_speedup\": %.3f, \"%s_blend_m\": %g, ",
                 f.name.c_str(), f.stop_go.sim_s, f.name.c_str(), f.blended.sim_s, f.name.c_str(),
                 f.stop_go.sim_s / f.blended.sim_s, f.name.c_str(), f.blend_m);
@@ -257,12 +309,12 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(f.blended.blends.blended),
                 static_cast<unsigned long long>(f.blended.blends.exact_stops), f.blended.blends.saved_s);
     std::printf("\"%s_moving\": {", f.name.c_str());
-    print_list("lower_bound_s", f.bound_s);
+    print_list("lower_bound_s", f.stop_go.bound_s);
     std::printf(", ");
-    print_list("stop_go_s", f.stop_go_moving_s);
+    print_list("stop_go_s", f.stop_go.moving_s);
     std::printf(", ");
-    print_list("blended_s", f.blended_moving_s);
-    std::printf(", \"blended_over_bound\": %.3f, \"largest_bound_s\": %.3f}, ", ratio, bound);
+    print_list("blended_s", f.blended.moving_s);
+    std::printf(", \"blended_over_bound\": %.3f}, ", ratio);
   }
   std::printf("\"max_deviation_over_radius\": %.6f, \"limit_violations\": %ld}\n", deviation, limit_violations);
   (void)summary;  // one JSON object either way: the figures are the output

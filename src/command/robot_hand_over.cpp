@@ -94,14 +94,16 @@ std::optional<BlendedStart> blend_from_offer(const Cell& cell, const Robot& robo
     }
     Trajectory from_here = remaining(b.trajectory, tau, c);
     if (auto blocked = cell.motion_guard().find_collision(robot, from_here, what)) {
-      why = internal::cat("the blend would collide (", blocked->pair().describe(), ")");
+      char within[48];
+      std::snprintf(within, sizeof within, "within %.3g m", radius);
+      if (why.empty()) why = internal::cat("the blend would collide (", within, ": ", blocked->pair().describe(), ")");
       continue;
     }
     char note[112];
-    std::snprintf(note, sizeof note, " blended from the motion before (within %.3g m of the corner, %.3f s saved)",
-                  radius, b.saved);
+    std::snprintf(note, sizeof note, " blended from the motion before (within %.3g m of the corner, %.3f s saved", radius,
+                  b.saved);
     out.deviation_share = deviation_share(from_here, b, tau, second->direct_ptp, offer, robot.kinematics(), radius, c);
-    out.planned = {std::move(from_here), second->how + note, false};
+    out.planned = {std::move(from_here), internal::cat(second->how, note, why.empty() ? "" : "; ", why, ")"), false};
     out.saved = b.saved;
     why.clear();
     return out;

@@ -7,8 +7,10 @@
 #include "centric/command/device_commands.hpp"
 #include "centric/command/macro_commands.hpp"
 #include "centric/command/motion_command.hpp"
+#include "centric/command/motion_guard.hpp"
 #include "centric/command/processing_strategy.hpp"
 #include "centric/robot/model_limits.hpp"
+#include "centric/world/workpiece.hpp"
 
 #include "command/stacking_cell.hpp"
 #include "support/test_support.hpp"
@@ -239,6 +241,33 @@ TEST(Blends, AMotionForAnotherStrategyWaitsForTheOneBefore) {
   EXPECT_FALSE(noting->robot_moved.load());
   EXPECT_TRUE(poses_near(c.world.frames().world_pose(c.box1->frame("bottom")), k.p1, 1e-6));  // an exact stop
   EXPECT_TRUE(test_support::throws<CommandFailed>([&] { seq->get(); }, {"child 2 of 2", "noted, not moved"}));
+}
+
+// With the guard checking, a blend whose cut corner would take box1 into a post below the
+// first line is refused at its radius; a smaller one keeps clear, or the robot stops exactly.
+// The exact path keeps 3 cm above the post and 2 cm beside it; nothing collides.
+TEST(Blends, ABlendThatWouldCollideIsRefusedAndTheRunKeepsClear) {
+  StackingCell c;
+  const Corner k(c);
+  const Eigen::Vector3d p1 = k.p1.translation();
+  const double e = 0.15 * std::sqrt(2.0);  // box1's half footprint, whatever its yaw
+  const Eigen::Vector3d post_size(0.1, 0.3, 0.2);
+  c.world.add_object(Workpiece::box("post", post_size, 5.0),
+                     Pose::from_translation(p1.x() - e - 0.02 - 0.05, p1.y(), p1.z() - 0.03 - 0.1));
+  MotionGuardOptions options;
+  options.collision.clearance = 0.0;
+  c.cell->set_motion_guard(std::make_shared<MotionGuard>(c.world, std::vector<const Robot*>{&c.robot},
+                                                         std::vector<const Gripper*>{&c.gripper}, options));
+  auto seq = corner_sequence(c, k, MotionKind::lin, MotionKind::lin, 0.15);
+  seq->execute();
+  ASSERT_EQ(seq->wait(), CommandStatus::succeeded) << seq->reason();
+  c.control->wait_idle();
+  const std::string trace = seq->children()[1]->trace().to_text();
+  EXPECT_NE(trace.find("the blend would collide (within 0.15 m: box1 and post"), std::string::npos) << trace;
+  EXPECT_EQ(trace.find("blended from the motion before (within 0.15 m"), std::string::npos) << trace;
+  EXPECT_TRUE(poses_near(c.world.frames().world_pose(c.box1->frame("bottom")), k.p2, 1e-6));
+  const GuardTotals totals = c.cell->motion_guard().totals();
+  EXPECT_EQ(totals.refused, 0);  // a refused blend is not a refused motion
 }
 
 // Cancelled during the blend, the robot stops within its limits and the sequence says so.
