@@ -8,6 +8,7 @@
 #include "centric/command/macro_commands.hpp"
 #include "centric/command/motion_command.hpp"
 #include "centric/command/motion_guard.hpp"
+#include "centric/command/motion_monitor.hpp"
 #include "centric/command/processing_strategy.hpp"
 #include "centric/robot/model_limits.hpp"
 #include "centric/world/workpiece.hpp"
@@ -104,6 +105,10 @@ double sequence_time(MotionKind a, MotionKind b, double radius) {
   return c.control->now();
 }
 
+std::string kind_name(const ::testing::TestParamInfo<std::tuple<MotionKind, MotionKind>>& kinds) {
+  return std::string(to_string(std::get<0>(kinds.param))) + "_into_" + to_string(std::get<1>(kinds.param));
+}
+
 class EveryTransition : public ::testing::TestWithParam<std::tuple<MotionKind, MotionKind>> {};
 
 TEST_P(EveryTransition, PassesTheCornerWithinTheRadiusAndTheLimitsWithoutStopping) {
@@ -149,7 +154,8 @@ INSTANTIATE_TEST_SUITE_P(Kinds, EveryTransition,
                          ::testing::Values(std::tuple{MotionKind::lin, MotionKind::lin},
                                            std::tuple{MotionKind::lin, MotionKind::ptp},
                                            std::tuple{MotionKind::ptp, MotionKind::lin},
-                                           std::tuple{MotionKind::ptp, MotionKind::ptp}));
+                                           std::tuple{MotionKind::ptp, MotionKind::ptp}),
+                         kind_name);
 
 // A line lies within the radius of the corner wherever the transition is: the moved point
 // never strays farther from the programmed corner than the radius.
@@ -268,6 +274,51 @@ TEST(Blends, ABlendThatWouldCollideIsRefusedAndTheRunKeepsClear) {
   EXPECT_TRUE(poses_near(c.world.frames().world_pose(c.box1->frame("bottom")), k.p2, 1e-6));
   const GuardTotals totals = c.cell->motion_guard().totals();
   EXPECT_EQ(totals.refused, 0);  // a refused blend is not a refused motion
+}
+
+// An obstacle that appears in the blended motion's way (where box1 is to end) has the monitor
+// stop it within the limits; taken away again while it brakes, the motion plans again from
+// where it stopped and ends at its goal.
+TEST(Blends, ABlendedMotionStoppedByTheMonitorPlansAgainFromWhereItStopped) {
+  StackingCell c;
+  const Corner k(c);
+  MotionGuardOptions options;
+  options.collision.clearance = 0.0;
+  c.cell->set_motion_guard(std::make_shared<MotionGuard>(c.world, std::vector<const Robot*>{&c.robot},
+                                                         std::vector<const Gripper*>{&c.gripper}, options,
+                                                         std::vector<std::string>{"blocker"}));
+  Recording run(c);
+  auto seq = corner_sequence(c, k, MotionKind::lin, MotionKind::lin, kRadius);
+  std::atomic<int> phase{0};  // 0 before the hand-over, 1 blocked, 2 cleared
+  std::atomic<double> blocked_at{-1.0};
+  c.control->on_cycle([&](double t) {
+    if (phase == 0 && seq->children()[0]->status() == CommandStatus::succeeded) {
+      c.world.add_object(Workpiece::box("blocker", {0.1, 0.1, 0.1}, 1.0),
+                         Pose::from_translation(0, 0, 0.1) * k.p2);
+      blocked_at = t;
+      phase = 1;
+      c.cell->motion_guard().monitor().world_changed();
+    } else if (phase == 1 && t >= blocked_at + 0.02) {
+      c.world.remove_object("blocker");
+      phase = 2;
+      c.cell->motion_guard().monitor().world_changed();
+    }
+  });
+  seq->execute();
+  ASSERT_EQ(seq->wait(), CommandStatus::succeeded) << seq->reason();
+  c.control->wait_idle();
+  const std::string trace = seq->children()[1]->trace().to_text();
+  EXPECT_NE(trace.find("blended from the motion before"), std::string::npos) << trace;
+  EXPECT_NE(trace.find("stopped: the path became blocked"), std::string::npos) << trace;
+  EXPECT_TRUE(poses_near(c.world.frames().world_pose(c.box1->frame("bottom")), k.p2, 1e-6));
+  EXPECT_EQ(c.cell->motion_guard().totals().stops, 1);
+  std::lock_guard lock(run.mutex);
+  EXPECT_LE(worst_limit_ratio(run.samples, joint_limits(c.robot.model())), 1.0 + 1e-9);
+  // It came to rest where it stopped, off the goal, before it went on.
+  bool rested_short = false;
+  for (const Recording::Sample& x : run.samples)
+    rested_short = rested_short || (x.t > blocked_at && x.state.qd.norm() <= 1e-9 && (x.point - k.p2.translation()).norm() > 1e-3);
+  EXPECT_TRUE(rested_short);
 }
 
 // Cancelled during the blend, the robot stops within its limits and the sequence says so.

@@ -180,6 +180,42 @@ TEST(Blend, LinIntoPtpByCartesianDistance) {
   EXPECT_LT(da, 1e-3);
 }
 
+// A running motion is handed over at a cycle still to come: the blend leaves no earlier than
+// asked, follows the first motion exactly until then, and radius_entry_time says where the point
+// enters the radius for good.
+TEST(Blend, LeavesNoEarlierThanAskedAndFollowsTheFirstUntilThen) {
+  const Kinematics kin(RobotModel::builtin("ur10e"));
+  const auto limits = model_limits(kin);
+  const JointVector q0 = q6(0.3, -1.6, 1.7, -1.4, -1.5, 0.4);
+  const Pose X_FT = Pose::from_translation(0, 0, 0.12);
+  const Pose X1 = Pose::from_translation(0.0, 0.2, 0.1) * kin.flange_pose(q0) * X_FT;
+  const CartesianMotion l1 = plan_lin(kin, q0, X1, X_FT);
+  const JointVector goal = q6(1.0, -1.2, 1.5, -1.7, -1.3, 0.0);
+  const double radius = 0.04;
+  const double entry = radius_entry_time(l1.trajectory, kin, X_FT, radius, 1e-3);
+  JointVector q, qd, qdd;
+  l1.trajectory.sample(entry, q, qd, qdd);
+  EXPECT_LT(((kin.flange_pose(q) * X_FT).translation() - X1.translation()).norm(), radius);
+  l1.trajectory.sample(entry - 1e-3, q, qd, qdd);
+  EXPECT_GE(((kin.flange_pose(q) * X_FT).translation() - X1.translation()).norm(), radius);
+  BlendOptions later;
+  later.earliest_leave = entry + 0.0305;  // not on a cycle: rounded up to 0.031 s after the entry
+  const BlendedMotion m = blend_into_ptp(l1.trajectory, goal, kin, X_FT, radius, later);
+  ASSERT_GT(m.transition, 0.0);
+  EXPECT_NEAR(m.leave_time, entry + 0.031, 1e-9);
+  EXPECT_TRUE(validate(m.trajectory, limits).ok());
+  JointVector p, pd, pdd;
+  for (double t = 0.0; t <= m.leave_time + 1e-12; t += 1e-3) {
+    m.trajectory.sample(t, q, qd, qdd);
+    l1.trajectory.sample(t, p, pd, pdd);
+    ASSERT_LT((q - p).cwiseAbs().maxCoeff(), 1e-9) << t;
+    ASSERT_LT((qd - pd).cwiseAbs().maxCoeff(), 1e-9) << t;
+  }
+  // Past the first motion's end there is nothing to leave: stop-and-go.
+  later.earliest_leave = l1.trajectory.duration() + 0.01;
+  EXPECT_EQ(blend_into_ptp(l1.trajectory, goal, kin, X_FT, radius, later).transition, 0.0);
+}
+
 TEST(Blend, LinToLinByCartesianDistance) {
   const Kinematics kin(RobotModel::builtin("ur10e"));
   const JointVector q0 = q6(0.3, -1.6, 1.7, -1.4, -1.5, 0.4);
