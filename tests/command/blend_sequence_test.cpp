@@ -211,6 +211,16 @@ TEST(Blends, AcrossFramesTheyBlendAndAWaitBetweenIsAnExactStop) {
   EXPECT_GE(longest, 199);
 }
 
+// The cell's guard checks every motion (no clearance asked); `appearing`: obstacles that may
+// appear while motions run.
+void guard(StackingCell& c, std::vector<std::string> appearing = {}) {
+  MotionGuardOptions options;
+  options.collision.clearance = 0.0;
+  c.cell->set_motion_guard(std::make_shared<MotionGuard>(c.world, std::vector<const Robot*>{&c.robot},
+                                                         std::vector<const Gripper*>{&c.gripper}, options,
+                                                         std::move(appearing)));
+}
+
 // A strategy of the program's own (as a pick is) that notes whether the robot still moved when
 // the motion reached it.
 class Noting final : public ProcessingStrategy {
@@ -260,10 +270,7 @@ TEST(Blends, ABlendThatWouldCollideIsRefusedAndTheRunKeepsClear) {
   const Eigen::Vector3d post_size(0.1, 0.3, 0.2);
   c.world.add_object(Workpiece::box("post", post_size, 5.0),
                      Pose::from_translation(p1.x() - e - 0.02 - 0.05, p1.y(), p1.z() - 0.03 - 0.1));
-  MotionGuardOptions options;
-  options.collision.clearance = 0.0;
-  c.cell->set_motion_guard(std::make_shared<MotionGuard>(c.world, std::vector<const Robot*>{&c.robot},
-                                                         std::vector<const Gripper*>{&c.gripper}, options));
+  guard(c);
   auto seq = corner_sequence(c, k, MotionKind::lin, MotionKind::lin, 0.15);
   seq->execute();
   ASSERT_EQ(seq->wait(), CommandStatus::succeeded) << seq->reason();
@@ -282,11 +289,7 @@ TEST(Blends, ABlendThatWouldCollideIsRefusedAndTheRunKeepsClear) {
 TEST(Blends, ABlendedMotionStoppedByTheMonitorPlansAgainFromWhereItStopped) {
   StackingCell c;
   const Corner k(c);
-  MotionGuardOptions options;
-  options.collision.clearance = 0.0;
-  c.cell->set_motion_guard(std::make_shared<MotionGuard>(c.world, std::vector<const Robot*>{&c.robot},
-                                                         std::vector<const Gripper*>{&c.gripper}, options,
-                                                         std::vector<std::string>{"blocker"}));
+  guard(c, {"blocker"});
   Recording run(c);
   auto seq = corner_sequence(c, k, MotionKind::lin, MotionKind::lin, kRadius);
   std::atomic<int> phase{0};  // 0 before the hand-over, 1 blocked, 2 cleared

@@ -151,15 +151,21 @@ TEST(Blend, TimeOptimalPtpsBlendIntoTheSecondFromTheMovingState) {
   EXPECT_TRUE(throws<InvalidArgument>([&] { blend_into_ptp(first, q6(0, 0, 0, 0, 0, 0).head(5), radius, limits); }));
 }
 
-TEST(Blend, LinIntoPtpByCartesianDistance) {
-  const Kinematics kin(RobotModel::builtin("ur10e"));
-  const auto limits = model_limits(kin);
+// A UR10e's line of 0.22 m (its TCP 0.12 m from the flange), then a PTP to `goal`.
+struct LineIntoPtp {
+  const Kinematics kin{RobotModel::builtin("ur10e")};
+  const std::vector<JointLimits> limits = model_limits(kin);
   const JointVector q0 = q6(0.3, -1.6, 1.7, -1.4, -1.5, 0.4);
   const Pose X_FT = Pose::from_translation(0, 0, 0.12);
   const Pose X1 = Pose::from_translation(0.0, 0.2, 0.1) * kin.flange_pose(q0) * X_FT;
   const CartesianMotion l1 = plan_lin(kin, q0, X1, X_FT);
   const JointVector goal = q6(1.0, -1.2, 1.5, -1.7, -1.3, 0.0);
   const double radius = 0.04;
+};
+
+TEST(Blend, LinIntoPtpByCartesianDistance) {
+  const LineIntoPtp c;
+  const auto& [kin, limits, q0, X_FT, X1, l1, goal, radius] = c;
   const BlendedMotion m = blend_into_ptp(l1.trajectory, goal, kin, X_FT, radius);
   ASSERT_GT(m.transition, 0.0);
   EXPECT_GT(m.saved, 0.05);
@@ -184,14 +190,8 @@ TEST(Blend, LinIntoPtpByCartesianDistance) {
 // asked, follows the first motion exactly until then, and radius_entry_time says where the point
 // enters the radius for good.
 TEST(Blend, LeavesNoEarlierThanAskedAndFollowsTheFirstUntilThen) {
-  const Kinematics kin(RobotModel::builtin("ur10e"));
-  const auto limits = model_limits(kin);
-  const JointVector q0 = q6(0.3, -1.6, 1.7, -1.4, -1.5, 0.4);
-  const Pose X_FT = Pose::from_translation(0, 0, 0.12);
-  const Pose X1 = Pose::from_translation(0.0, 0.2, 0.1) * kin.flange_pose(q0) * X_FT;
-  const CartesianMotion l1 = plan_lin(kin, q0, X1, X_FT);
-  const JointVector goal = q6(1.0, -1.2, 1.5, -1.7, -1.3, 0.0);
-  const double radius = 0.04;
+  const LineIntoPtp c;
+  const auto& [kin, limits, q0, X_FT, X1, l1, goal, radius] = c;
   const double entry = radius_entry_time(l1.trajectory, kin, X_FT, radius, 1e-3);
   JointVector q, qd, qdd;
   l1.trajectory.sample(entry, q, qd, qdd);
