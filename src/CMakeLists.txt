@@ -90,6 +90,7 @@ add_library(centric
   command/robot_strategy.cpp
   command/robot_motion_plan.cpp
   command/robot_hand_over.cpp
+  command/wait_for_motion_before.cpp
   command/transformation.cpp
   scene/robot_model_loader.cpp
   scene/build_order.cpp

@@ -5,7 +5,7 @@
 #include "centric/command/hand_over.hpp"
 #include "centric/command/motion_command.hpp"
 #include "centric/world/frame_errors.hpp"
-#include "command_reporter.hpp"
+#include "wait_for_motion_before.hpp"
 
 namespace centric {
 
@@ -51,20 +51,7 @@ void CommandableObject::process(Command& command) const {
   const std::shared_ptr<HandOver> before = motion ? motion->takes_over_from() : nullptr;
   if (before && !s->takes_early_motions() && !before->first_has_ended()) {
     // Started early, but not by a robot that can take over: it waits for the motion before.
-    CommandReporter::running(command);
-    before->after_first([handle = *this, self = command.shared_from_this()](bool ok) {
-      if (!ok) {
-        CommandReporter::cancelled(*self, "the motion before it did not end at its goal");
-        return;
-      }
-      CommandReporter::process_timed(*self, [&] {
-        try {
-          handle.process(*self);
-        } catch (...) {
-          CommandReporter::fail(*self, std::current_exception());
-        }
-      });
-    });
+    wait_for_motion_before(command, *before, [handle = *this, &command] { handle.process(command); });
     return;
   }
   s->process(*this, command);

@@ -12,6 +12,7 @@
 #include "robot_hand_over.hpp"
 #include "robot_in_the_way.hpp"
 #include "robot_motion_plan.hpp"
+#include "wait_for_motion_before.hpp"
 
 #include <cstdio>
 #include <optional>
@@ -146,19 +147,8 @@ bool take_over(const CommandableObject& object, Command& command, MotionCommand*
     cell.blend_tally().add_exact_stop();
   }
   if (before->first_has_ended()) return false;
-  CommandReporter::running(command);
-  before->after_first([object, self = command.shared_from_this(), motion, robot, tries](bool ok) {
-    if (!ok) {
-      CommandReporter::cancelled(*self, "the motion before it did not end at its goal");
-      return;
-    }
-    CommandReporter::process_timed(*self, [&] {
-      try {
-        run_motion(object, *self, *motion, *robot, tries);
-      } catch (...) {
-        CommandReporter::fail(*self, std::current_exception());
-      }
-    });
+  wait_for_motion_before(command, *before, [object, &command, motion, robot, tries] {
+    run_motion(object, command, *motion, *robot, tries);
   });
   return true;
 }

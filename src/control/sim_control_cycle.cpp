@@ -150,6 +150,7 @@ void SimControl::Impl::accept(long long k, double t) {
   if (holds > 0) return;  // what is submitted under a hold starts together after it
   std::vector<std::unique_ptr<Job>> waiting;  // hand-overs due at a later cycle
   for (auto& job : inbox) {
+    if (job->done) continue;  // a hand-over cancelled before its cycle: dropped
     if (job->continues != nullptr) {
       waiting.push_back(std::move(job));
       continue;

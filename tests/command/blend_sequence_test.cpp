@@ -259,6 +259,28 @@ TEST(Blends, AMotionForAnotherStrategyWaitsForTheOneBefore) {
   EXPECT_TRUE(test_support::throws<CommandFailed>([&] { seq->get(); }, {"child 2 of 2", "noted, not moved"}));
 }
 
+// Cancelled while it waits for the motion before, a motion never reaches its strategy.
+TEST(Blends, AWaitingMotionCancelledNeverRuns) {
+  StackingCell c;
+  const Corner k(c);
+  auto noting = std::make_shared<Noting>(c);
+  c.cell->object("box2").set_strategy(noting);
+  auto first = MotionCommand::make(c.cell->object("box1").frame("bottom"), goal(MotionKind::lin, c, k.p1).with_blend(kRadius));
+  auto second = MotionCommand::make(c.cell->object("box2"), goal(MotionKind::lin, c, k.p2));
+  second->observe([&](const Command& s) {
+    if (s.status() == CommandStatus::running) second->cancel();  // started early, waiting
+  });
+  auto seq = Sequence::make({first, second});
+  seq->execute();
+  EXPECT_EQ(seq->wait(), CommandStatus::failed);
+  EXPECT_EQ(first->status(), CommandStatus::succeeded);
+  EXPECT_EQ(second->status(), CommandStatus::cancelled);
+  EXPECT_NE(second->reason().find("waiting for the motion before it"), std::string::npos) << second->reason();
+  c.control->wait_idle();
+  EXPECT_EQ(noting->count.load(), 0);
+  EXPECT_TRUE(poses_near(c.world.frames().world_pose(c.box1->frame("bottom")), k.p1, 1e-6));
+}
+
 // With the guard checking, a blend whose cut corner would take box1 into a post below the
 // first line is refused at its radius; a smaller one keeps clear, or the robot stops exactly.
 // The exact path keeps 3 cm above the post and 2 cm beside it; nothing collides.
