@@ -240,15 +240,24 @@ class Noting final : public ProcessingStrategy {
   StackingCell& c_;
 };
 
+// box1 to the corner with a blend, then box2 (handled by Noting) somewhere.
+struct ToANotingStrategy {
+  StackingCell c;
+  const Corner k{c};
+  std::shared_ptr<Noting> noting = std::make_shared<Noting>(c);
+  std::shared_ptr<MotionCommand> first, second;
+  ToANotingStrategy() {
+    c.cell->object("box2").set_strategy(noting);
+    first = MotionCommand::make(c.cell->object("box1").frame("bottom"), goal(MotionKind::lin, c, k.p1).with_blend(kRadius));
+    second = MotionCommand::make(c.cell->object("box2"), goal(MotionKind::lin, c, k.p2));
+  }
+};
+
 // A motion started early whose addressee does not hand it to a robot that takes over reaches
 // its strategy only once the motion before has ended: a blend never starts a pick early.
 TEST(Blends, AMotionForAnotherStrategyWaitsForTheOneBefore) {
-  StackingCell c;
-  const Corner k(c);
-  auto noting = std::make_shared<Noting>(c);
-  c.cell->object("box2").set_strategy(noting);
-  auto first = MotionCommand::make(c.cell->object("box1").frame("bottom"), goal(MotionKind::lin, c, k.p1).with_blend(kRadius));
-  auto second = MotionCommand::make(c.cell->object("box2"), goal(MotionKind::lin, c, k.p2));
+  ToANotingStrategy t;
+  auto& [c, k, noting, first, second] = t;
   auto seq = Sequence::make({first, second});
   seq->execute();
   EXPECT_EQ(seq->wait(), CommandStatus::failed);
@@ -261,12 +270,8 @@ TEST(Blends, AMotionForAnotherStrategyWaitsForTheOneBefore) {
 
 // Cancelled while it waits for the motion before, a motion never reaches its strategy.
 TEST(Blends, AWaitingMotionCancelledNeverRuns) {
-  StackingCell c;
-  const Corner k(c);
-  auto noting = std::make_shared<Noting>(c);
-  c.cell->object("box2").set_strategy(noting);
-  auto first = MotionCommand::make(c.cell->object("box1").frame("bottom"), goal(MotionKind::lin, c, k.p1).with_blend(kRadius));
-  auto second = MotionCommand::make(c.cell->object("box2"), goal(MotionKind::lin, c, k.p2));
+  ToANotingStrategy t;
+  auto& [c, k, noting, first, second] = t;
   second->observe([&](const Command& s) {
     if (s.status() == CommandStatus::running) second->cancel();  // started early, waiting
   });
