@@ -43,8 +43,11 @@ void bind_goal(py::module_& m) {
       .def_readonly("offset", &MotionGoal::offset)
       .def_readonly("speed", &MotionGoal::speed)
       .def_readonly("robot_hint", &MotionGoal::robot_hint)
+      .def_readonly("blend", &MotionGoal::blend)
       .def_property_readonly("target", [](const MotionGoal& g) { return g.target; }, py::keep_alive<0, 1>())
       .def("with_speed", &MotionGoal::with_speed, py::arg("fraction"), py::keep_alive<0, 1>())
+      .def("with_blend", &MotionGoal::with_blend, py::arg("radius"), py::keep_alive<0, 1>(),
+           "Approximate positioning: within radius [m] of the goal the robot passes on to its next motion.")
       .def("with_offset", &MotionGoal::with_offset, py::arg("X_target_goal"), py::keep_alive<0, 1>())
       .def("with_robot", &MotionGoal::with_robot, py::arg("robot"), py::keep_alive<0, 1>())
       .def("with_arm_near", &MotionGoal::with_arm_near, py::arg("q"), py::keep_alive<0, 1>());
