@@ -101,6 +101,7 @@ void Sequence::start() {
 
 // Child i - 1 has succeeded (or i is 0): child i runs, unless a hand-over started it already.
 void Sequence::run(std::size_t i) {
+  if (is_final(status())) return;
   if (i == children_.size()) {
     CommandReporter::succeed(*this);
     return;
@@ -161,11 +162,19 @@ void Sequence::link_hand_over(std::size_t i) {
   hand_overs_[i] = std::move(link);
 }
 
-// Child i ended. A child started early by a hand-over that ends before the one before it is
-// judged when that one has ended (the sequence's order of outcomes stays).
+// Child i ended. Judged first; only then is what waited for it told (the next motion, started
+// early, may then end and with it this sequence, after which nothing here may touch the cell).
 void Sequence::child_done(std::size_t i) {
+  const bool succeeded = children_[i]->status() == CommandStatus::succeeded;
+  judge_child(i);
+  if (hand_overs_[i]) hand_overs_[i]->first_ended(succeeded);
+}
+
+// A child started early by a hand-over that ends before the one before it is judged when that
+// one has ended (the sequence's order of outcomes stays); a sequence that has ended judges none.
+void Sequence::judge_child(std::size_t i) {
+  if (is_final(status())) return;
   const Command& c = *children_[i];
-  if (hand_overs_[i]) hand_overs_[i]->first_ended(c.status() == CommandStatus::succeeded);
   if (i > 0 && !is_final(children_[i - 1]->status())) return;
   if (c.status() == CommandStatus::succeeded) {
     report_progress(static_cast<double>(i + 1) / static_cast<double>(children_.size()));

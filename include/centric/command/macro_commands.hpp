@@ -51,6 +51,7 @@ class Sequence : public MacroCommand {
   void start_child(std::size_t i);
   void link_hand_over(std::size_t i);
   void child_done(std::size_t i);
+  void judge_child(std::size_t i);
   std::vector<std::shared_ptr<HandOver>> hand_overs_;  // [i]: child i's to child i + 1
 };
 
