@@ -35,6 +35,7 @@ add_library(centric
   robot/robot.cpp
   robot/robot_model.cpp
   robot/urdf_import.cpp
+  robot/urdf_joint_tree.cpp
   motion/axis_profile.cpp
   motion/joint_trajectory.cpp
   motion/moving_profile.cpp
@@ -135,7 +136,7 @@ target_include_directories(centric PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(centric PUBLIC cxx_std_20)
 target_link_libraries(centric PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE yaml-cpp ${urdfdom_LIBRARIES} fcl ${OMPL_LIBRARY} assimp::assimp Qhull::qhull_r
+  PRIVATE yaml-cpp ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 fcl ${OMPL_LIBRARY} assimp::assimp Qhull::qhull_r
   $<BUILD_INTERFACE:centric_warnings>)
 target_include_directories(centric SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS} ${OMPL_INCLUDE_DIR})
 # Private headers shared by several modules ("internal/concat.hpp").

@@ -4,6 +4,7 @@
 #include "centric/robot/resource_path.hpp"
 #include "centric/robot/robot_errors.hpp"
 #include "centric/world/mesh_cache.hpp"
+#include "robot/urdf_joint_tree.hpp"
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
@@ -33,6 +34,7 @@ std::mutex& console_mutex() {
 }
 
 urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& source) {
+  detail::check_joint_tree(xml, source);
   CollectErrors errors;
   urdf::ModelInterfaceSharedPtr model;
   {

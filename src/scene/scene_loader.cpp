@@ -73,11 +73,8 @@ std::vector<TaskStep> load_task_file(const SceneDescription& scene, const Chain&
   return tasks.task;
 }
 
-SceneDescription load_file(const std::string& path, const Chain& chain) {
-  std::string why;
-  const std::optional<std::string> text = detail::read_bounded_file(path, kMaxSceneFileBytes, why);
-  if (!text) throw error_at(SourceLocation{path, 0, 0}, cat("cannot read scene file: ", why));
-  SceneDescription scene = parse_scene(*text, path);
+SceneDescription load_text(std::string_view text, const std::string& path, const Chain& chain) {
+  SceneDescription scene = parse_scene(text, path);
   Problems problems;
   detail::check_named_files(scene, problems);
   problems.throw_if_any();
@@ -85,8 +82,22 @@ SceneDescription load_file(const std::string& path, const Chain& chain) {
   return scene;
 }
 
+SceneDescription load_file(const std::string& path, const Chain& chain) {
+  std::string why;
+  const std::optional<std::string> text = detail::read_bounded_file(path, kMaxSceneFileBytes, why);
+  if (!text) throw error_at(SourceLocation{path, 0, 0}, cat("cannot read scene file: ", why));
+  return load_text(*text, path, chain);
+}
+
 }  // namespace
 
 SceneDescription load_scene(const std::string& path) { return load_file(path, Chain{identity(path)}); }
+
+SceneDescription load_scene_text(std::string_view text, const std::string& file) {
+  if (text.size() > kMaxSceneFileBytes)
+    throw error_at(SourceLocation{file, 0, 0}, cat("scene text larger than the limit of ",
+                                                   std::to_string(kMaxSceneFileBytes), " bytes"));
+  return load_text(text, file, Chain{identity(file)});
+}
 
 }  // namespace centric::scene

@@ -202,6 +202,29 @@ TEST(UrdfImport, ErrorsNameTheElement) {
   EXPECT_TRUE(throws<ModelError>([&] { (void)import_urdf_file(small_arm_file().string(), typo); }, {"'j9'", "not a moving joint"}));
 }
 
+// Joints whose links do not form a tree are refused at the joint's line, before urdfdom reads
+// them (it calls a second parent "two root links" and keeps a loop's links allocated for ever).
+TEST(UrdfImport, JointsThatDoNotFormATreeAreRefusedAtTheirLine) {
+  const auto robot = [](const std::string& joints) {
+    return "<robot name='t'>\n<link name='a'/><link name='b'/><link name='c'/>\n" + joints + "</robot>";
+  };
+  const auto joint = [](const std::string& name, const std::string& parent, const std::string& child) {
+    return "<joint name='" + name + "' type='fixed'><parent link='" + parent + "'/><child link='" + child + "'/></joint>\n";
+  };
+  EXPECT_TRUE(throws<ModelError>([&] { (void)import_urdf(robot(joint("j1", "a", "b") + joint("self", "c", "c")), {}, "t.urdf"); },
+                                 {"t.urdf:4: joint 'self'", "link 'c' as both its parent and its child"}));
+  EXPECT_TRUE(throws<ModelError>([&] { (void)import_urdf(robot(joint("j1", "a", "b") + joint("j2", "c", "b")), {}, "t.urdf"); },
+                                 {"t.urdf:4: joint 'j2'", "link 'b' is already the child of joint 'j1' (line 3)"}));
+  EXPECT_TRUE(throws<ModelError>(
+      [&] { (void)import_urdf(robot(joint("j1", "a", "b") + joint("j2", "b", "c") + joint("j3", "c", "a")), {}, "t.urdf"); },
+      {"t.urdf:3: joint 'j1'", "closes a loop of links (b -> c -> a -> b)"}));
+  // A tree with the same links is read.
+  const std::string tree = "<robot name='t'>\n<link name='a'/><link name='b'/><link name='c'/>\n" + joint("j1", "a", "b") +
+                           "<joint name='j2' type='revolute'><parent link='b'/><child link='c'/><axis xyz='0 0 1'/>"
+                           "<limit lower='-1' upper='1' velocity='1' effort='1'/></joint>\n</robot>";
+  EXPECT_EQ(import_urdf(tree, {}, "t.urdf").joints.at(0).name, "j2");
+}
+
 // A hand below the tip: its fixed frame and two prismatic fingers (one mimics the other) are
 // frozen at the fingers' zero and move with the last link.
 TEST(UrdfImport, BranchesOffTheChainMoveWithTheLinkTheyHangFrom) {

@@ -147,6 +147,24 @@ TEST(SceneFiles, FilesOverTheSizeLimitAreRefusedUnread) {
                                                              "than the limit of 16777216 bytes (16 MiB): 16777217 bytes"));
 }
 
+// Scene text from memory (what the cell fuzzer reads) is read as the file it names: its task
+// files from that file's folder, a task file naming it a cycle, the same size bound.
+TEST(SceneFiles, SceneTextFromMemoryIsReadAsTheFileItNames) {
+  const fs::path dir = test_dir();
+  write(dir, "t.yaml", "task:\n  - wait: 1.5\n  - wait: 2\n");
+  const SceneDescription d = load_scene_text("scene: a\ntask_file: t.yaml\n", (dir / "a.yaml").string());
+  ASSERT_EQ(d.task.size(), 2u);
+  EXPECT_EQ(d.task[0].where.file, (dir / "t.yaml").string());
+  const std::string self = (dir / "self.yaml").string();
+  try {
+    (void)load_scene_text("scene: s\ntask_file: self.yaml\n", self);
+    ADD_FAILURE() << "a task file naming the scene text's own file was read";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(std::string(e.what()), cat(self, ":2:12: error: task_file 'self.yaml' makes a cycle: self.yaml -> self.yaml"));
+  }
+  EXPECT_THROW((void)load_scene_text(std::string(kMaxSceneFileBytes + 1, ' '), self), SceneError);
+}
+
 }  // namespace
 }  // namespace centric::scene
 

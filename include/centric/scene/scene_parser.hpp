@@ -21,4 +21,9 @@ SceneDescription parse_scene(std::string_view text, const std::string& file);
 /// that its URDF and mesh files are such files. SceneError also when a file cannot be read.
 SceneDescription load_scene(const std::string& path);
 
+/// load_scene for scene text already in memory, as if read from `file` (which names it in
+/// diagnostics and is where its relative paths start): the same size bound, checks of its
+/// URDF and mesh files, and its task files read.
+SceneDescription load_scene_text(std::string_view text, const std::string& file);
+
 }  // namespace centric::scene

@@ -1,0 +1,16 @@
+// The links' tree as a URDF's joints make it, read before urdfdom builds the model: a joint whose
+// parent is its own child, a link with two parent joints, or joints that close a loop are
+// refused naming the joint and its line. (urdfdom builds a loop's graph of shared pointers and
+// never frees it, and calls a second parent "two root links".)
+#pragma once
+
+#include <string>
+
+namespace centric::detail {
+
+/// ModelError "source:line: ..." for a joint that is its own parent, gives a link a second
+/// parent or closes a loop of links.
+/// Text that is not well-formed XML is left to urdfdom, which says why.
+void check_joint_tree(const std::string& xml, const std::string& source);
+
+}  // namespace centric::detail
