@@ -6,6 +6,7 @@
 //   centric serve scenes/stacking.yaml [--robots NAMES] [--domain N]   (built with Cyclone DDS)
 //   centric run scenes/stacking.yaml --control dds [--domain N]
 #include "centric/check_scene.hpp"
+#include "centric/option_checks.hpp"
 #include "centric/run_scene.hpp"
 #include "centric/planning/path_planning_process.hpp"
 #include "centric/scene/scene_limits.hpp"
@@ -52,17 +53,17 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--rate", run.rate, "control rate [Hz] (default: the scene's, 1000)");
   run_cmd->add_flag("--quiet", run.quiet, "no progress output");
   run_cmd->add_option("--trace-every", run.trace_every, "trace.csv: a row every N control cycles (default: every 5 ms of control time)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1'000'000'000, "1 to 10^9"));
   // Bounded, so that the decimation of the replay's samples stays a countable number.
   run_cmd->add_option("--replay-hz", run.replay_hz, "replay.html: samples per second, 0.1 to 1000 (default 50)")
-      ->check(CLI::Range(0.1, 1000.0));
+      ->check(finite_in(0.1, 1000.0, "from 0.1 to 1000"));
   bool collisions = false;
   int collision_every = 10;
   run_cmd->add_flag("--collisions", collisions,
                     "check the run for collisions (robot links, tools, held pieces, everything else); a "
                     "collision fails the run; summary.json gets min_clearance_m");
   run_cmd->add_option("--collision-every", collision_every, "with --collisions: check every N control cycles (default 10)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1'000'000'000, "1 to 10^9"));
   run_cmd->add_flag("--physics", run.physics,
                     "run the robots and workpieces in a MuJoCo physics simulation behind the control; what physics "
                     "finds (a piece that does not stay where it was placed, a slip, a saturated drive) fails the "
@@ -70,11 +71,11 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--max-sim-time", run.max_sim_time,
                       "stop a task still running after this many seconds of control time, as a failure with its "
                       "outputs written (default 86400: a day)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_up_to(1e12, "> 0 s, at most 10^12"));
   run_cmd->add_option("--physics-settle", run.physics_settle,
                       "with --physics: seconds physics runs on after the task before the pieces are judged, "
                       "at most 86400 (default 1)")
-      ->check(CLI::Range(0.0, centric::scene::kMaxTime));
+      ->check(finite_in(0.0, centric::scene::kMaxTime, "from 0 to 86400 s"));
 
   std::string control = "sim";
   int domain = 0;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <memory>
+#include <set>
 
 namespace centric::app {
 namespace {
@@ -169,8 +170,26 @@ Recorder::Recorder(scene::SceneCell& scene, int trace_every, int replay_every)
     track.chain.push_back(add_body(robot->flange(), "link", {}, false));
     recording_.robots.push_back(std::move(track));
   }
+  // Obstacles of the scene that the timeline removes: drawn, like the ones it puts down, only
+  // while they are there (their frames go with them).
+  std::set<std::string> removed;
+  for (const scene::TimelineEvent& e : scene.description().timeline)
+    if (e.kind == scene::TimelineEvent::Kind::remove_obstacle) removed.insert(e.name);
   for (const auto& e : scene.objects()) {
     if (e.role == scene::SceneObjectRole::robot) continue;
+    if (e.role == scene::SceneObjectRole::obstacle && removed.count(e.object->name())) {
+      BodyTrack b;
+      b.name = e.object->name();
+      b.kind = "obstacle";
+      b.comes_and_goes = true;
+      b.shapes = shapes_of(e.object->description().geometry, recording_.meshes);
+      b.poses.push_back(sample_of(world.frames().world_pose(e.object->base())));
+      passing_.emplace_back(recording_.bodies.size(), b.name);
+      recording_.bodies.push_back(std::move(b));
+      body_frames_.push_back(FrameId{});
+      workpieces_.push_back(nullptr);
+      continue;
+    }
     const bool on_world = world.parent_object(*e.object) == nullptr &&
                           world.frames().parent(e.object->base()) == world.frames().world();
     const bool fixed = on_world && (e.role == scene::SceneObjectRole::fixture ||

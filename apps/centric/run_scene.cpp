@@ -190,8 +190,10 @@ RunReport make_report(scene::SceneCell& scene, const scene::Task& task, const St
   if (const MotionGuard& guard = scene.cell().motion_guard(); guard.checks()) report.guard = guard.totals();
   report.timeline = scene.timeline_log();
   if (physics) judge_physics(report, *physics);
-  for (const auto& e : scene.objects())
-    if (e.role != scene::SceneObjectRole::robot) report.final_poses[e.object->name()] = scene.world().pose(*e.object);
+  for (const auto& e : scene.objects()) {
+    const PhysicalObject* o = scene.world().find_object(e.name);  // the timeline may have removed it
+    if (e.role != scene::SceneObjectRole::robot && o) report.final_poses[e.name] = scene.world().pose(*o);
+  }
   return report;
 }
 

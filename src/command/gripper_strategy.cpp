@@ -88,10 +88,11 @@ void GripperStrategy::process(const CommandableObject& object, Command& command)
   // Carried alone (a shared piece moves by its own strategy): within what the tool and the arm
   // may carry.
   if (dynamic_cast<MotionCommand*>(&command) && g->holding() && !shared_hold(cell, *g->held()).shared()) {
-    const double mass = g->held()->mass().mass;
+    const double mass = cell.world().carried_mass(*g->held());  // with what rests on it
     if (const Robot* robot = robot_of(cell, *g); robot && mass > carrying_capacity(robot->model(), g->spec()))
       refuse(object, *this, command,
-             internal::cat(g->held()->name(), " weighs ", internal::kg(mass), "; ", g->name(), " on ", robot->name(),
+             internal::cat(g->held()->name(), mass > g->held()->mass().mass ? " with what rests on it" : "",
+                           " weighs ", internal::kg(mass), "; ", g->name(), " on ", robot->name(),
                            " can carry ", internal::kg(carrying_capacity(robot->model(), g->spec()))));
   }
   delegate_to_parent(object, command, *this);

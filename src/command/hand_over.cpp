@@ -32,6 +32,12 @@ std::optional<HandOver::Offer> HandOver::take(const Robot& robot) {
   return out;
 }
 
+std::optional<HandOver::Offered> HandOver::offered() {
+  std::lock_guard lock(mutex_);
+  if (!offer_ || offer_->execution.done()) return std::nullopt;
+  return Offered{offer_->robot, offer_->trajectory.goal()};
+}
+
 void HandOver::set_next_start(std::function<void(const Pose&)> record) {
   std::lock_guard lock(mutex_);
   next_start_ = std::move(record);

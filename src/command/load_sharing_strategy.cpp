@@ -84,7 +84,8 @@ HolderArms holder_arms(const CommandableObject& object, MotionCommand& motion, c
   Cell& cell = object.cell();
   const PhysicalObject& piece = object.object();
   const FrameGraph& frames = cell.world().frames();
-  const double share = piece.mass().mass / static_cast<double>(hold.holders.size());
+  const double carried = cell.world().carried_mass(piece);  // with what rests on it
+  const double share = carried / static_cast<double>(hold.holders.size());
   HolderArms out;
   for (const Gripper* g : hold.holders) {
     const Robot* robot = robot_of(cell, *g);
@@ -93,7 +94,7 @@ HolderArms holder_arms(const CommandableObject& object, MotionCommand& motion, c
     if (share > carrying_capacity(robot->model(), g->spec()))
       refuse(object, by, motion,
              internal::cat(g->name(), " on ", robot->name(), " would carry ", kg(share), " of ", piece.name(), "'s ",
-                           kg(piece.mass().mass), " but can carry ", kg(carrying_capacity(robot->model(), g->spec()))));
+                           kg(carried), " but can carry ", kg(carrying_capacity(robot->model(), g->spec()))));
     if (std::find(out.robots.begin(), out.robots.end(), robot) != out.robots.end()) continue;
     HeldObjectArm arm;
     arm.kinematics = &robot->kinematics();
@@ -173,6 +174,26 @@ void move_together(const CommandableObject& object, MotionCommand& motion, const
 
 }  // namespace
 
+namespace {
+
+// A motion asked of a robot (`with:`) that is not one of the holders' is not made by them instead.
+void refuse_other_robot(const CommandableObject& object, MotionCommand& motion, const SharedHold& hold,
+                        const ProcessingStrategy& by) {
+  const std::string& asked = motion.goal().robot_hint;
+  if (asked.empty()) return;
+  std::string robots;
+  for (const Gripper* g : hold.holders) {
+    const Robot* robot = robot_of(object.cell(), *g);
+    if (!robot) continue;
+    if (robot->name() == asked) return;
+    if (robots.find(robot->name()) == std::string::npos) robots += (robots.empty() ? "" : " and ") + robot->name();
+  }
+  refuse(object, by, motion,
+         internal::cat("asked of robot '", asked, "' (with:), but ", object.object().name(), " is held by ", robots));
+}
+
+}  // namespace
+
 void LoadSharingStrategy::process(const CommandableObject& object, Command& command) {
   Cell& cell = object.cell();
   // A frame (set explicitly): its piece moves it. Not shared (any more): as Delegation.
@@ -203,6 +224,7 @@ void LoadSharingStrategy::process(const CommandableObject& object, Command& comm
     return;
   }
   if (auto* motion = dynamic_cast<MotionCommand*>(&command)) {
+    refuse_other_robot(object, *motion, hold, *this);
     move_together(object, *motion, hold, *this);
     return;
   }

@@ -72,6 +72,18 @@ PlannedMotion plan_ptp_motion(const Cell& cell, const Robot& robot, const Motion
   const JointVector& near = goal.arm_near && goal.arm_near->size() == q0.size() ? *goal.arm_near : q0;
   const std::vector<std::string> names = joint_names(robot.model());
   Trajectory direct(plan_ptp(q0, goal_joints(cell, robot, motion, near, X_FP, X_BG), limits, names));
+  if (!(direct.duration() <= kLongestMotion)) {
+    MotionFailure failure;
+    failure.reason = MotionFailure::Reason::too_long;
+    failure.robot = robot.model().name;
+    failure.value = direct.duration();
+    failure.limit = kLongestMotion;
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "PTP: it would take %.3g s at speed %.3g, more than the longest motion planned (86400 s, a day)",
+                  direct.duration(), goal.speed);
+    throw MotionError(text, failure);
+  }
   MotionGuard::Ptp ptp = cell.motion_guard().ptp(robot, std::move(direct), limits, internal::cat("ptp to ", goal.target.name()));
   return {std::move(ptp.trajectory), ptp.planned ? "ptp planned around obstacles" : "ptp", !ptp.planned};
 }

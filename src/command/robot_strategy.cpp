@@ -209,6 +209,11 @@ void RobotMotionStrategy::process(const CommandableObject& object, Command& comm
     refuse(object, *this, command,
            internal::cat("moves frames on its flange; ", frames.name(motion->moved_frame()), " is not rigidly attached to it"));
   }
+  // A motion asked of another robot (`with:`) is not made by this one instead.
+  if (const std::string& asked = motion->goal().robot_hint; !asked.empty() && asked != robot->name())
+    refuse(object, *this, command,
+           internal::cat("asked of robot '", asked, "' (with:), but ", motion->point_name(), " is on ", robot->name(),
+                         "'s flange: only ", robot->name(), " can move it"));
   run_motion(object, command, *motion, *robot, {});
 }
 

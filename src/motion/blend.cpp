@@ -6,6 +6,7 @@
 #include "centric/motion/sampled_trajectory.hpp"
 #include "centric/motion/waypoint_motion.hpp"
 #include "centric/robot/model_limits.hpp"
+#include "motion/planned_inside.hpp"
 
 #include <Eigen/LU>
 
@@ -291,6 +292,7 @@ BlendedMotion blend_into_ptp_by(const Trajectory& first, const Trajectory& secon
   const double stop_and_go = first.duration() + second.duration();
   const double entry = leave_time(first, radius, o, distance);
   constexpr double kCloser[] = {0.0, 0.25, 0.5, 0.75, 0.9};
+  const std::vector<JointLimits> inside = detail::planned_inside(limits);  // it runs at them to the end
   int tries = 0;
   JointVector q, qd, qdd;
   for (double closer : kCloser) {
@@ -298,7 +300,7 @@ BlendedMotion blend_into_ptp_by(const Trajectory& first, const Trajectory& secon
     if (t_leave >= first.duration() - 0.5 * c) continue;
     ++tries;
     first.sample(t_leave, q, qd, qdd);
-    const IntoPtp p{first, plan_ptp(q, qd, qdd, goal, limits, o.names), t_leave};
+    const IntoPtp p{first, plan_ptp(q, qd, qdd, goal, inside, o.names), t_leave};
     const double total = std::ceil(p.duration() / c - 1e-9) * c;
     Trajectory candidate = SampledTrajectory::from_function(dof, total, c, std::cref(p));
     if (total >= stop_and_go || !validate(candidate, limits, c).ok()) continue;

@@ -23,6 +23,8 @@ const char* to_string(MotionFailure::Reason reason) {
       return "degenerate";
     case R::inconsistent:
       return "inconsistent";
+    case R::too_long:
+      return "too long";
   }
   return "unknown";
 }

@@ -502,6 +502,15 @@ SynchronizedCartesianMotion follow_paths(std::span<const CartesianTask> tasks, c
     return out;
   }
   out.optimal_duration = time_optimal_duration(0.0, 1.0, s_limits);
+  if (!(out.optimal_duration <= kLongestMotion)) {
+    MotionFailure failure;
+    failure.reason = MotionFailure::Reason::too_long;
+    failure.value = out.optimal_duration;
+    failure.limit = kLongestMotion;
+    throw MotionError(std::string(motion) + ": it would take " + fmt("%.3g", out.optimal_duration) +
+                          " s at its speed, more than the longest motion planned (86400 s, a day)",
+                      failure);
+  }
   double f = 1.0;
   for (int attempt = 0;; ++attempt) {
     const JointLimits sl = scaled(s_limits, f);

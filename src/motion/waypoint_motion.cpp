@@ -1,5 +1,7 @@
 #include "centric/motion/waypoint_motion.hpp"
 
+#include "motion/planned_inside.hpp"
+
 #include "centric/error.hpp"
 #include "centric/motion/axis_profile.hpp"
 
@@ -12,10 +14,8 @@ namespace centric {
 
 namespace {
 
-// Planned this much inside the limits: a profile of a given duration reaches its jerk to a few
-// ulps of the bound, and sampled cycle by cycle the joints' jerk could then exceed it by more
-// than validate()'s 1e-12, refusing a motion made within the limits.
-constexpr double kInside = 1.0 - 1e-9;
+// Planned inside the limits (planned_inside.hpp): its phases run at their jerk to the bound.
+constexpr double kInside = detail::kPlannedInside;
 
 // The path parameter's limits along direction u (unit): each joint's limit over its share.
 JointLimits along(const JointVector& u, std::span<const JointLimits> limits) {

@@ -23,8 +23,10 @@ RobotModel read_model(const RobotDescription& r) {
   return import_urdf_file(r.urdf->file_resolved, options);
 }
 
-// The payload the entry gives, else the model's, else an estimate from the joint efforts.
-void settle_payload(const RobotDescription& r, LoadedRobotModel& loaded) {
+// The payload the entry gives, else the model's, else an estimate from the joint efforts. A robot
+// whose payload is neither (no effort limits, or efforts that do not even hold the arm) is
+// refused: a model without a rating would let the tool alone decide what it carries.
+void settle_payload(const RobotDescription& r, LoadedRobotModel& loaded, Problems& problems) {
   RobotModel& m = loaded.model;
   if (r.payload) {
     m.payload = *r.payload;
@@ -32,14 +34,17 @@ void settle_payload(const RobotDescription& r, LoadedRobotModel& loaded) {
   }
   if (m.payload > 0.0) return;
   const std::string who = cat("robot '", r.name, "': ");
-  if (const auto estimate = estimate_payload(m)) {
-    m.payload = *estimate;
-    loaded.defaults.push_back(cat(who, "payload ", internal::kg(*estimate),
-                                  " (not given: estimated as half of what the joint efforts hold statically; give 'payload')"));
-  } else {
-    loaded.defaults.push_back(cat(who, "payload 0 kg (neither given nor estimable: the joints have no effort limits; "
-                                       "give 'payload', or the robot carries nothing)"));
+  const auto estimate = estimate_payload(m);
+  if (!estimate || !(*estimate > 0.0)) {
+    problems.add(r.model_where, cat(who, "its payload is not given and cannot be estimated from its joints' effort ",
+                                    estimate ? "limits (they do not even hold the arm)"
+                                             : "limits (none bounds a load at the flange)",
+                                    ": give 'payload' [kg]"));
+    return;
   }
+  m.payload = *estimate;
+  loaded.defaults.push_back(cat(who, "payload ", internal::kg(*estimate),
+                                " (not given: estimated as half of what the joint efforts hold statically; give 'payload')"));
 }
 
 }  // namespace
@@ -64,7 +69,7 @@ std::optional<LoadedRobotModel> load_robot_model(const RobotDescription& r, Prob
     problems.add(r.model_where, cat("robot '", r.name, "': ", e.what()));
     return std::nullopt;
   }
-  settle_payload(r, loaded);
+  settle_payload(r, loaded, problems);  // refused there, the model is still checked further
   return loaded;
 }
 

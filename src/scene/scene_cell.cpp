@@ -164,7 +164,7 @@ void SceneCell::Builder::add_robot(const RobotDescription& r) {
         }
       }
     }
-    cell.objects_.push_back({&robot->object(), SceneObjectRole::robot});
+    cell.objects_.push_back({&robot->object(), SceneObjectRole::robot, robot->object().name()});
     cell.robots_.push_back(std::move(robot));
   });
 }
@@ -187,7 +187,7 @@ void SceneCell::Builder::add_gripper(const GripperDescription& g) {
     spec.stroke = g.stroke;
     spec.actuation_time = g.actuation_time;
     auto gripper = std::make_unique<Gripper>(cell.world_, spec, *mount, g.mount_pose);
-    cell.objects_.push_back({&gripper->object(), SceneObjectRole::gripper});
+    cell.objects_.push_back({&gripper->object(), SceneObjectRole::gripper, gripper->object().name()});
     cell.grippers_.push_back(std::move(gripper));
   });
 }
@@ -204,11 +204,12 @@ void SceneCell::Builder::add_workpiece(const WorkpieceDescription& w) {
     if (!held) {
       const auto parent = resolve(w.pose->parent, w.pose->where);
       if (!parent) return;
-      cell.objects_.push_back({&cell.world_.add_object(std::move(d), *parent, w.pose->pose), SceneObjectRole::workpiece});
+      const PhysicalObject& added = cell.world_.add_object(std::move(d), *parent, w.pose->pose);
+      cell.objects_.push_back({&added, SceneObjectRole::workpiece, added.name()});
       return;
     }
     auto& object = cell.world_.add_object(std::move(d), Pose::identity());
-    cell.objects_.push_back({&object, SceneObjectRole::workpiece});
+    cell.objects_.push_back({&object, SceneObjectRole::workpiece, object.name()});
     hold(object, w);
   });
 }
@@ -254,7 +255,8 @@ void SceneCell::Builder::add_static(const FixtureDescription& f, SceneObjectRole
     const auto parent = resolve(f.pose.parent, f.pose.where);
     if (!parent || !detail::check_meshes(f, problems)) return;
     ObjectDescription d = detail::static_object(f);
-    cell.objects_.push_back({&cell.world_.add_object(std::move(d), *parent, f.pose.pose), role});
+    const PhysicalObject& added = cell.world_.add_object(std::move(d), *parent, f.pose.pose);
+    cell.objects_.push_back({&added, role, added.name()});
   });
 }
 

@@ -10,6 +10,7 @@
 
 #include <yaml-cpp/depthguard.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -128,7 +129,16 @@ void read_top_level(const MapReader& top, const std::string& file, SceneDescript
   // Sections in file order, so that "first defined at" points up the file.
   for (std::string_view key : top.keys()) {
     if (key == "scene") {
-      if (auto name = top.string("scene")) scene.name = *name;
+      if (auto name = top.string("scene")) {
+        // It names the default output folder (out/<scene>): a name, not a path.
+        const bool control = std::any_of(name->begin(), name->end(), [](char ch) { return static_cast<unsigned char>(ch) < 0x20; });
+        if (name->empty() || *name == "." || *name == ".." || name->find('/') != std::string::npos || control)
+          d.error(top.value_where("scene"),
+                  cat("'scene' must be a name (it names the output folder out/<scene>): not empty, not '.' or '..', "
+                      "without '/' or control characters, got ", detail::quoted(*name)));
+        else
+          scene.name = *name;
+      }
     } else if (key == "description") {
       if (auto text = top.string("description")) scene.description = *text;
     } else if (key == "control") {

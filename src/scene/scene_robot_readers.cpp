@@ -95,7 +95,7 @@ RobotDescription read_robot(ElementContext& c, const YAML::Node& node, std::size
   r.joints_where = m.value_where("joints");
   r.limits = read_limits(c, m);
   r.limits_where = m.value_where("limits");
-  r.payload = m.number("payload", Range::load);
+  r.payload = m.number("payload", Range::mass);  // > 0: a robot that carries nothing picks nothing
   r.payload_where = m.value_where("payload");
   return r;
 }

@@ -78,7 +78,7 @@ class TaskBuilder {
     std::vector<std::string_view> candidates;
     for (const auto& e : scene_.objects())
       if ((e.role == SceneObjectRole::gripper) == gripper && (gripper || e.role == SceneObjectRole::workpiece))
-        candidates.push_back(e.object->name());
+        candidates.push_back(e.name);
     const bool is_gripper = o && scene_.cell().gripper(*o) != nullptr;
     if (!o || is_gripper != gripper || (!gripper && o->kind() != ObjectKind::Workpiece)) {
       problems_.add(where, internal::cat("'", name, "' is not a ", gripper ? "gripper" : "workpiece",

@@ -124,7 +124,7 @@ class TaskReader {
     s.via = m.string("via").value_or("");
     s.via_where = m.value_where("via");
     s.offset = read_pose(m, "offset").value_or(s.offset);
-    s.speed = m.number("speed", Range::unit_interval).value_or(s.speed);
+    s.speed = m.number("speed", Range::speed).value_or(s.speed);
     s.blend = m.number("blend", Range::distance);
     s.with = m.string("with").value_or("");
     s.with_where = m.value_where("with");

@@ -55,10 +55,11 @@ std::string join(const std::vector<std::string_view>& words);
 /// run, `cycle` the control cycle, `mass` and `load` masses > 0 and >= 0, `distance` a length
 /// that may be 0, `max_move` and `planning_time` those keys of `collisions`, `angle` and
 /// `angle_deg` an rpy angle, `scale` a mesh's, `following_error` the control's limit, `force` a
-/// grip force, `joint_*` a robot's `limits:`.
+/// grip force, `joint_*` a robot's `limits:`, `speed` a motion's speed fraction.
 enum class Range {
   any, positive, non_negative, unit_interval, position, length, duration, cycle, mass, load, distance, max_move,
-  planning_time, angle, angle_deg, scale, following_error, force, joint_velocity, joint_acceleration, joint_jerk
+  planning_time, angle, angle_deg, scale, following_error, force, joint_velocity, joint_acceleration, joint_jerk,
+  speed
 };
 
 /// A number in `range`; else reports "<subject> must be ..." at `where` and returns nullopt.

@@ -2,6 +2,7 @@
 
 #include "centric/command/cell.hpp"
 #include "centric/command/device_commands.hpp"
+#include "centric/command/hand_over.hpp"
 
 #include <algorithm>
 #include <vector>
@@ -24,10 +25,31 @@ CommandableObject moved_point(Cell& cell, const MotionCommand& motion, const Phy
   return point.frame_id() == piece.base() ? cell.object(piece) : point;
 }
 
+// The approach of a pick started early: it takes the robot over from the motion before, and the
+// corner it starts from is its own start (for its undo), not the issuer's.
+void take_over(MotionCommand& approach, const std::shared_ptr<HandOver>& before) {
+  approach.take_over_from(before);
+  before->set_next_start([weak = std::weak_ptr<Command>(approach.shared_from_this())](const Pose& X_W_point) {
+    if (auto a = std::static_pointer_cast<MotionCommand>(weak.lock())) a->set_start_pose(X_W_point);
+  });
+}
+
+// The retreat, back along the grip frame's -z: where the issuer hands over to its next motion,
+// the retreat does, within the issuer's radius and half the approach.
+CommandPtr retreat_from(const CommandableObject& tcp, const CommandableObject& grip_frame, const Pose& back_off,
+                        const MotionCommand& motion, double approach) {
+  MotionGoal goal = lin(grip_frame, back_off).with_detour();
+  const std::shared_ptr<HandOver>& next = motion.hands_over_to();
+  if (next) goal = goal.with_blend(std::min(motion.goal().blend, 0.5 * approach));
+  auto retreat = MotionCommand::make(tcp, goal);
+  if (next) retreat->hand_over_to(next);
+  return retreat;
+}
+
 }  // namespace
 
 std::shared_ptr<Sequence> make_pick_steps(Cell& cell, const MotionCommand& motion, const PhysicalObject& piece,
-                                          const Candidate& chosen, double blend) {
+                                          const Candidate& chosen, double blend, bool continues) {
   const Manipulator& m = chosen.manipulator;
   const std::string& site = chosen.site;
   const FrameGraph& frames = cell.world().frames();
@@ -74,7 +96,9 @@ std::shared_ptr<Sequence> make_pick_steps(Cell& cell, const MotionCommand& motio
   MotionGoal to_approach = ptp(grip_frame, back_off);
   if (chosen.q_approach.size() > 0 && !m.robot->ik().closed_form())
     to_approach = to_approach.with_arm_near(chosen.q_approach);
-  steps.push_back(MotionCommand::make(tcp, to_approach.with_blend(at_approach)));  // approach
+  auto approach = MotionCommand::make(tcp, to_approach.with_blend(at_approach));
+  if (continues) take_over(*approach, motion.takes_over_from());
+  steps.push_back(approach);
   // The pick's own lines are the framework's choice: blocked, they may detour.
   steps.push_back(MotionCommand::make(tcp, lin(grip_frame).with_detour()));   // onto the grip frame
   steps.push_back(GripCommand::make(gripper, piece.name(), site_name));       // grip
@@ -82,7 +106,7 @@ std::shared_ptr<Sequence> make_pick_steps(Cell& cell, const MotionCommand& motio
   steps.push_back(MotionCommand::make(point, above_place));                   // move (held: delegated)
   steps.push_back(MotionCommand::make(point, place));                         // place
   steps.push_back(ReleaseCommand::make(gripper, onto));                       // release
-  steps.push_back(MotionCommand::make(tcp, lin(grip_frame, back_off).with_detour()));  // retreat
+  steps.push_back(retreat_from(tcp, grip_frame, back_off, motion, chosen.approach));
   return Sequence::make(std::move(steps));
 }
 

@@ -7,7 +7,9 @@
 #include "centric/error.hpp"
 #include "centric/world/triangle_mesh.hpp"
 #include "centric/world/world.hpp"
+#include "centric/command/hand_over.hpp"
 #include "command/command_reporter.hpp"
+#include "command/wait_for_motion_before.hpp"
 #include "pick_steps.hpp"
 
 #include <algorithm>
@@ -88,6 +90,13 @@ void PickStrategy::pick(const CommandableObject& object, MotionCommand& command)
   Cell& cell = object.cell();
   const PhysicalObject& piece = object.object();
   const FrameGraph& frames = cell.world().frames();
+  // A target on the piece itself, or on something resting on it, would go where the piece goes:
+  // the piece would be put down in the air, onto nothing that stays.
+  for (FrameId f = motion->goal().target.frame_id(); f.valid(); f = frames.parent(f))
+    if (f == piece.base())
+      refuse(object, *this, command,
+             internal::cat("its target ", frames.name(motion->goal().target.frame_id()), " moves with ", piece.name(),
+                           " (it is on ", piece.name(), " or rests on it): a resting piece is put onto something else"));
   // X_W,base at the goal = X_W,goal * X_point,base (the point rigid on the piece).
   const Pose X_base_point = frames.lookup(piece.base(), motion->moved_frame()) * motion->X_moved_point();
   PickRequest request;
@@ -101,6 +110,13 @@ void PickStrategy::pick(const CommandableObject& object, MotionCommand& command)
   request.guard = cell.motion_guard().checks() ? &cell.motion_guard() : nullptr;
   request.cell = &cell;
   request.speed = motion->goal().speed;
+  // Started early by a hand-over: the robot before may be continued; else this waits for its
+  // motion to end and is picked then as without a blend.
+  if (const std::shared_ptr<HandOver> before = motion->takes_over_from(); before && !before->first_has_ended()) {
+    if (!continue_robot(object, command, request, *before))
+      wait_for_motion_before(command, *before, [this, object, &command] { pick(object, command); });
+    return;
+  }
   const std::uint64_t seen = directory_->releases();  // before selecting: no release is missed
   const Selection selection = directory_->select(request);
   const std::string asked = request.hint.empty() ? std::string() : internal::cat(" (asked for ", request.hint, ")");
@@ -135,28 +151,55 @@ void PickStrategy::pick(const CommandableObject& object, MotionCommand& command)
     wait_for_manipulator(object, command, seen, internal::cat("a manipulator: ", selection.describe()));
     return;
   }
-  const Manipulator m = chosen->manipulator;
+  start_steps(object, command, *chosen, selection, false);
+}
 
+// Started early by a Sequence's hand-over, while the robot of the motion before still runs it
+// (the retreat of its pick): the pick continues that robot's motion without a stop if that
+// robot is the best to make it, judged from where its motion ends. Its reservation passes on
+// to this piece, so no waiting pick takes the robot in between. False: it is not.
+bool PickStrategy::continue_robot(const CommandableObject& object, MotionCommand& command, PickRequest request,
+                                  HandOver& before) {
+  const std::optional<HandOver::Offered> offered = before.offered();
+  if (!offered) return false;
+  request.continues = offered->robot;
+  request.q_continued = offered->q_end;
+  const Selection selection = directory_->select(request);
+  if (!selection.ok() || selection.ranked.front().manipulator.robot != offered->robot) return false;
+  const Candidate& chosen = selection.ranked.front();
+  if (!directory_->pass_on(chosen.manipulator, *request.object, request.X_W_place)) return false;
+  start_steps(object, command, chosen, selection, true);
+  return true;
+}
+
+// The reserved manipulator's steps, freed when they end, before the issuer is told. Only a pick
+// that succeeded wakes the picks waiting for a manipulator: after a failure the gripper may still
+// hold the piece, and the issuer (a Parallel) cancels the waiting siblings rather than have them
+// fail on it. A reservation the next pick took over (pass_on) is not this pick's to free.
+void PickStrategy::start_steps(const CommandableObject& object, MotionCommand& command, const Candidate& chosen,
+                               const Selection& selection, bool continues) {
+  const PhysicalObject& piece = object.object();
+  const Manipulator m = chosen.manipulator;
   std::shared_ptr<Sequence> steps;
   try {
-    steps = make_pick_steps(cell, *motion, piece, *chosen, options_.blend);
+    steps = make_pick_steps(object.cell(), command, piece, chosen, options_.blend, continues);
   } catch (...) {
-    directory_->release(m);
+    (void)directory_->release_if_for(m, piece);
     throw;
   }
-  // Freed when the steps end, before the issuer is told. Only a pick that succeeded wakes the
-  // picks waiting for a manipulator: after a failure the gripper may still hold the piece, and
-  // the issuer (a Parallel) cancels the waiting siblings rather than have them fail on it.
   auto directory = directory_;
   auto released = std::make_shared<std::atomic<bool>>(false);  // a running report may see it final too
-  steps->observe([directory, m, released](const Command& c) {
-    if (c.done() && !released->exchange(true)) directory->release(m, c.status() == CommandStatus::succeeded);
+  steps->observe([directory, m, &piece, released](const Command& c) {
+    if (c.done() && !released->exchange(true))
+      (void)directory->release_if_for(m, piece, c.status() == CommandStatus::succeeded);
   });
   command.shared_trace()->add({piece.name(), name(),
-                               internal::cat("selected ", m.name(), " at ", chosen->site, ": ", selection.describe()),
+                               internal::cat("selected ", m.name(), " at ", chosen.site,
+                                             continues ? " (continuing its motion before)" : "", ": ",
+                                             selection.describe()),
                                command.text()});
   command.shared_trace()->add({m.robot->name(), "Selection",
-                               internal::cat("chosen for ", piece.name(), " (est. ", seconds(chosen->estimated_s), ")"),
+                               internal::cat("chosen for ", piece.name(), " (est. ", seconds(chosen.estimated_s), ")"),
                                command.text()});
   command.follow(steps);
   if (!steps->started()) steps->execute();  // not if cancelled meanwhile

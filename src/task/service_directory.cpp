@@ -218,6 +218,9 @@ struct SiteQuery {
   // the reservation says), and so will the other robots: the checks leave them out.
   const PhysicalObject* busy_with;
   std::optional<Pose> busy_place;
+  // Busy, but this pick continues the robot's running motion (PickRequest::continues): q_now is
+  // where that motion ends, and the other robots stay where they are.
+  bool continues;
   // The pieces other picks have reserved, at the places they go to: where they will be when
   // this pick carries its piece across.
   std::vector<AssumedPlace> set_down;
@@ -238,7 +241,7 @@ struct SiteQuery {
       a.placed.push_back({busy_with, *busy_place});
     else
       a.absent_objects.push_back(busy_with);
-    a.absent_robots = other_robots();
+    if (!continues) a.absent_robots = other_robots();
     return a;
   }
   // From the transfer on: the other robots moved on, the other picks' pieces set down.
@@ -371,7 +374,7 @@ std::optional<Candidate> judge_site(SiteQuery& s, const GripSite& site) {
                           .q_start = s.q_now,
                           .arm_near = pick->second.q,
                           .up_B = s.X_BW.rotation() * Eigen::Vector3d::UnitZ(),
-                          .start_known = !s.busy_with};
+                          .start_known = !s.busy_with || s.continues};
     const Cell& cell = *s.request.cell;
     const LineFollowing how{cell.cartesian_limits(*s.m.robot), s.request.speed, cell.control().cycle(), s.request.guard};
     if (auto why = unplannable_pick(s.m, lines, s.taken_at(site), how, internal::cat(piece.name(), " at ", site.frame))) {
@@ -430,9 +433,12 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
     why->reason = internal::cat("not the robot asked for (with: ", request.hint, ")");
     return std::nullopt;
   }
-  const double mass = piece.description().mass.mass / share;
+  // What rests on the piece is lifted with it.
+  const double carried = world_->carried_mass(piece), mass = carried / share;
   if (mass > m.payload()) {
-    why->reason = internal::cat("payload ", kg(m.payload()), " < ", kg(mass));
+    const double own = piece.description().mass.mass;
+    why->reason = internal::cat("payload ", kg(m.payload()), " < ", kg(mass),
+                                carried > own ? internal::cat(" (", piece.name(), " with what rests on it)") : "");
     return std::nullopt;
   }
   const PhysicalObject* busy_with = nullptr;
@@ -461,24 +467,26 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
   const PickRequest& asked = request;
   const FrameGraph& frames = world_->frames();
   const Pose X_WB = frames.world_pose(m.robot->base());
+  const bool continues = busy_with && share == 1 && request.continues == m.robot;
   SiteQuery query{m,
                   asked,
                   frames,
                   manipulators_,
                   share,
                   X_WB.inverse(),
-                  control_->state(*m.robot).q,
+                  continues ? request.q_continued : control_->state(*m.robot).q,
                   Pose::from_translation(0, 0, -request.approach),
                   Pose::from_translation(0, 0, request.lift),
                   busy_with,
                   busy_place,
+                  continues,
                   std::move(set_down),
                   {}};
   for (const GripSite* site : task_detail::grip_order(piece, frames, request.X_W_place, X_WB.translation())) {
     if (site->frame == taken || (!only.empty() && site->frame != only)) continue;
     auto c = judge_site_shortened(query, *site);
     if (!c) continue;
-    if (!busy_with) return c;
+    if (!busy_with || continues) return c;
     why->reason = internal::cat("busy with ", busy_with->name());
     why->busy = true;
     return std::nullopt;
@@ -523,12 +531,35 @@ bool ServiceDirectory::reserve_team(const std::vector<Manipulator>& team, const 
   return true;
 }
 
-void ServiceDirectory::release(const Manipulator& manipulator, bool wake) {
+bool ServiceDirectory::release_if_for(const Manipulator& manipulator, const PhysicalObject& object, bool wake) {
+  return free(manipulator, wake, &object);
+}
+
+bool ServiceDirectory::pass_on(const Manipulator& manipulator, const PhysicalObject& object,
+                               std::optional<Pose> X_W_place) {
+  std::lock_guard lock(mutex_);
+  std::size_t mine = manipulators_.size();
+  for (std::size_t i = 0; i < manipulators_.size(); ++i) {
+    if (reserved_[i] == &object) return false;
+    const bool same_robot = manipulators_[i].robot == manipulator.robot;
+    if (same_robot && manipulators_[i].gripper == manipulator.gripper) mine = i;
+    else if (same_robot && reserved_[i]) return false;
+  }
+  if (mine == manipulators_.size() || !reserved_[mine]) return false;
+  reserved_[mine] = &object;
+  places_[mine] = X_W_place;
+  return true;
+}
+
+void ServiceDirectory::release(const Manipulator& manipulator, bool wake) { (void)free(manipulator, wake, nullptr); }
+
+bool ServiceDirectory::free(const Manipulator& manipulator, bool wake, const PhysicalObject* only_for) {
   std::vector<std::pair<int, std::function<void()>>> waiters;
   {
     std::lock_guard lock(mutex_);
     for (std::size_t i = 0; i < manipulators_.size(); ++i)
       if (manipulators_[i].robot == manipulator.robot && manipulators_[i].gripper == manipulator.gripper) {
+        if (only_for && reserved_[i] != only_for) return false;
         reserved_[i] = nullptr;
         places_[i].reset();
       }
@@ -538,6 +569,7 @@ void ServiceDirectory::release(const Manipulator& manipulator, bool wake) {
     }
   }
   for (auto& [id, waiter] : waiters) waiter();
+  return true;
 }
 
 std::uint64_t ServiceDirectory::releases() const {

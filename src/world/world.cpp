@@ -108,6 +108,12 @@ std::vector<const PhysicalObject*> World::child_objects(const PhysicalObject& ob
   return out;
 }
 
+double World::carried_mass(const PhysicalObject& object) const {
+  double mass = object.mass().mass;
+  for (const PhysicalObject* on : child_objects(object)) mass += carried_mass(*on);
+  return mass;
+}
+
 void World::attach(const PhysicalObject& object, FrameId frame) { frames_.reparent(object.base(), frame); }
 
 void World::place(const PhysicalObject& object, FrameId frame, const Pose& X_FB) {

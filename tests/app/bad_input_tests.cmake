@@ -31,7 +31,7 @@ target_compile_definitions(app_bad_input_tests PRIVATE CENTRIC_SOURCE_DIR="${PRO
 bad_input_test(cli_run_max_sim_time 1
   "centric: task failed: the task ran longer than --max-sim-time 0.5 s of control time: cancelled at 0.501 s"
   run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --max-sim-time 0.5 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_max_sim_time)
-bad_input_test(cli_run_max_sim_time_zero 2 "--max-sim-time: Value 0 not in range"
+bad_input_test(cli_run_max_sim_time_zero 2 "--max-sim-time: must be a number > 0 s, at most 10\\^12, got 0"
   run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --max-sim-time 0 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_max_sim_time_zero)
 
 # Ctrl-C and SIGTERM at a random moment of a run paced at wall time (the stacking task, about
@@ -52,7 +52,20 @@ add_test(NAME app.cli_run_full_disk
 set_tests_properties(app.cli_run_full_disk PROPERTIES TIMEOUT 30)
 # Options whose values would overflow a counter are bounded (a settle of 1e300 s ended the
 # program with an uncaught error).
-bad_input_test(cli_run_physics_settle_too_long 2 "--physics-settle: Value 1e300 not in range"
+bad_input_test(cli_run_physics_settle_too_long 2 "--physics-settle: must be a number from 0 to 86400 s, got 1e300"
   run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --physics --physics-settle 1e300 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_settle)
-bad_input_test(cli_run_replay_hz_too_low 2 "--replay-hz: Value 1e-300 not in range"
+bad_input_test(cli_run_replay_hz_too_low 2 "--replay-hz: must be a number from 0.1 to 1000, got 1e-300"
   run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --replay-hz 1e-300 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_replay_hz)
+# NaN passed every range check (each comparison with it is false): refused like any other value.
+bad_input_test(cli_run_max_sim_time_nan 2 "--max-sim-time: must be a number > 0 s, at most 10\\^12, got nan"
+  run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --max-sim-time nan --out ${CMAKE_CURRENT_BINARY_DIR}/cli_max_sim_time_nan)
+bad_input_test(cli_run_replay_hz_nan 2 "--replay-hz: must be a number from 0.1 to 1000, got nan"
+  run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --replay-hz nan --out ${CMAKE_CURRENT_BINARY_DIR}/cli_replay_hz_nan)
+bad_input_test(cli_run_physics_settle_nan 2 "--physics-settle: must be a number from 0 to 86400 s, got nan"
+  run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --physics --physics-settle nan --out ${CMAKE_CURRENT_BINARY_DIR}/cli_settle_nan)
+bad_input_test(cli_run_trace_every_zero 2 "--trace-every: Value 0 not in range 1 to 1000000000"
+  run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --trace-every 0 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_trace_every_zero)
+# A timeline that removes an obstacle of the scene (before: the recorder read its removed frame
+# and the run aborted).
+bad_input_test(cli_run_timeline_removes_a_scene_obstacle 0 ".*"
+  run ${bad_input_dir}/remove_scene_obstacle.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_remove_scene_obstacle)

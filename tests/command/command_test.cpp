@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <mutex>
 #include <vector>
@@ -160,6 +161,37 @@ TEST(CommandChain, UnknownFramesAndUnreachableTargetsAreTypedErrors) {
   once->execute();
   once->wait();
   EXPECT_THROW(once->execute(), CommandStateError);
+}
+
+// A motion slower than a day (a speed fraction of 1e-6: the PTP alone 2e6 s) is refused before
+// it is sampled or checked, fast, and nothing moves.
+TEST(CommandChain, AMotionLongerThanADayIsRefusedBeforeItIsPlannedFurther) {
+  StackingCell c;
+  const JointVector q = c.robot.joint_positions();
+  const Pose up = above(0.1) * c.world.frames().world_pose(c.box1->frame("bottom"));  // 0.1 m higher
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_TRUE(throws<MotionError>(
+      [&] { c.cell->object("box1").frame("bottom").move(ptp(c.cell->frame("world"), up).with_speed(1e-6)); },
+      {"PTP: it would take", "at speed 1e-06, more than the longest motion planned (86400 s, a day)"}));
+  EXPECT_TRUE(throws<MotionError>(
+      [&] { c.cell->object("box1").frame("bottom").move(lin(c.cell->frame("world"), up).with_speed(1e-6)); },
+      {"LIN: it would take", "s at its speed, more than the longest motion planned (86400 s, a day)"}));
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  EXPECT_EQ(c.robot.joint_positions(), q);
+}
+
+// A motion asked of another robot (a scene's `with:`) is refused, not made by the robot that holds
+// the piece (before: it was, and the run reported success).
+TEST(CommandChain, AMotionAskedOfAnotherRobotIsNotMadeByTheOneThatHoldsThePiece) {
+  StackingCell c;
+  const JointVector q = c.robot.joint_positions();
+  const Pose up = above(0.1) * c.world.frames().world_pose(c.box1->frame("bottom"));
+  EXPECT_TRUE(throws<NoHandlerError>(
+      [&] { c.cell->object("box1").frame("bottom").move(lin(c.cell->frame("world"), up).with_robot("r2")); },
+      {"asked of robot 'r2' (with:), but box1/bottom is on ur10e's flange: only ur10e can move it"}));
+  EXPECT_EQ(c.robot.joint_positions(), q);
+  c.cell->object("box1").frame("bottom").move(lin(c.cell->frame("world"), up).with_robot("ur10e"));
+  EXPECT_TRUE(poses_near(c.world.frames().world_pose(c.box1->frame("bottom")), up, 1e-6));
 }
 
 TEST(Macros, SequenceRunsInOrderAndEndsAtTheLastTarget) {

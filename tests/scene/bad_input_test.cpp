@@ -273,6 +273,41 @@ TEST(SceneRanges, MassesAndTheSearchBoundsOfCollisionsHaveRanges) {
   EXPECT_THAT(e, HasSubstr("t.yaml:1:65: error: 'clearance' of 'collisions' must be in [0, 1000] m"));
 }
 
+// A payload of 0, or none a URDF lets be estimated, would have let the tool alone decide what the
+// robot carries (before: a robot with `payload: 0` carried a 2.5 kg box).
+TEST(SceneRanges, ARobotThatCarriesNothingIsRefusedNotLeftToItsTool) {
+  EXPECT_EQ(errors_of("robots:\n  - {name: r, model: ur5e, payload: 0}\n"),
+            "t.yaml:2:37: error: 'payload' of robot 'r' must be in (0, 100000] kg, got 0");
+  const fs::path dir = fs::temp_directory_path() / "centric_bad_input_test" / "payload";
+  fs::create_directories(dir);
+  const std::string joint = "<limit lower='-1' upper='1' velocity='1' effort='0'/></joint>";
+  std::ofstream(dir / "no_efforts.urdf") << "<robot name='n'><link name='a'><collision><geometry><box size='0.1 0.1 0.1'/>"
+                                            "</geometry></collision></link><link name='b'/><joint name='j' type='revolute'>"
+                                            "<parent link='a'/><child link='b'/><axis xyz='0 0 1'/>"
+                                         << joint << "</robot>";
+  const std::string scene = (dir / "s.yaml").string();
+  try {
+    SceneCell cell(parse_scene("robots:\n  - {name: r, urdf: no_efforts.urdf}\n", scene));
+    ADD_FAILURE() << "built";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              cat(scene, ":2:21: error: robot 'r': its payload is not given and cannot be estimated from its joints' "
+                         "effort limits (none bounds a load at the flange): give 'payload' [kg]"));
+  }
+  EXPECT_NO_THROW(SceneCell(parse_scene("robots:\n  - {name: r, urdf: no_efforts.urdf, payload: 2}\n", scene)));
+  fs::remove_all(dir);
+}
+
+// The scene's name is the default output folder (out/<scene>): `scene: ../../x` wrote outside it.
+TEST(SceneRanges, TheSceneNameIsANameNotAPath) {
+  const std::string rule = "error: 'scene' must be a name (it names the output folder out/<scene>): not empty, not '.' or "
+                           "'..', without '/' or control characters, got ";
+  EXPECT_EQ(errors_of("scene: ../../escaped\n"), cat("t.yaml:1:8: ", rule, "'../../escaped'"));
+  EXPECT_EQ(errors_of("scene: ..\n"), cat("t.yaml:1:8: ", rule, "'..'"));
+  EXPECT_EQ(errors_of("scene: \"\"\n"), cat("t.yaml:1:8: ", rule, "''"));
+  EXPECT_NO_THROW(parse_scene("scene: cell 1 (night shift)\n", "t.yaml"));
+}
+
 TEST(SceneRanges, AnEmptyTaskFileOrUrdfNamesNothingAndIsRefused) {
   // Before, `task_file: ""` ran a task of no steps and reported success.
   EXPECT_EQ(errors_of("task_file: \"\"\n"), "t.yaml:1:12: error: 'task_file' of the scene must not be empty");

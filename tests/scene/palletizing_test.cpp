@@ -65,13 +65,14 @@ test::EveryCycle* Palletizing::check_ = nullptr;
 
 void Palletizing::IsCheckedAndNothingCollidesAtAnyControlCycle() {
   EXPECT_EQ(scene_->description().collisions.policy, CollisionPolicy::plan);
-  // The whole run, one sample a cycle: about 109 s at 1 kHz (119 s stopping at every corner).
+  // The whole run, one sample a cycle: about 108 s at 1 kHz (119 s stopping at every corner).
   EXPECT_GT(check_->cycles(), 105000);
-  // The picks flow: of 72 corners (24 one-robot picks, 3 each) at most a few stop, and those because a blend
-  // would collide even at a quarter of its radius.
+  // The picks flow: of 84 corners (24 one-robot picks, 3 each, and the 12 retreats into the next
+  // pick of the same robot) at most a few stop, where a blend would collide even at a quarter of
+  // its radius.
   const BlendTotals blends = scene_->cell().blends();
-  EXPECT_GE(blends.blended, 60u);
-  EXPECT_LE(blends.exact_stops, 6u);
+  EXPECT_GE(blends.blended, 80u);
+  EXPECT_LE(blends.exact_stops, 4u);
   EXPECT_LE(blends.max_deviation_share, 1.0 + 1e-9);
   EXPECT_EQ(check_->collisions(), 0u) << check_->describe();
   EXPECT_GT(check_->clearance(), 0.005) << check_->describe();  // 6.6 mm: the wrists, over crate_a

@@ -561,11 +561,15 @@ TEST(SceneParserErrors, GripperValuesOutOfRange) {
       parse_scene("grippers:\n  - {name: g, mount: r, max_payload: 0, stroke: 0, actuation_time: 0}\n", "t.yaml"));
 }
 
-TEST(SceneParserErrors, SpeedOutsideZeroToOne) {
+// Below 0.1 % a motion takes hours (1e-6: a line of a metre in 12 days, sampled every cycle).
+TEST(SceneParserErrors, SpeedOutsideAThousandthToOne) {
   EXPECT_THAT(errors_of("task:\n  - move: {frame: a, onto: b, speed: 1.5}\n"),
-              HasSubstr("t.yaml:2:38: error: 'speed' of move at task[0] must be in (0, 1], got 1.5"));
+              HasSubstr("t.yaml:2:38: error: 'speed' of move at task[0] must be in [0.001, 1] (a fraction of the robot's limits, 0.1 % to 100 %), got 1.5"));
   EXPECT_THAT(errors_of("task:\n  - move: {frame: a, onto: b, speed: 0}\n"),
-              HasSubstr("t.yaml:2:38: error: 'speed' of move at task[0] must be in (0, 1], got 0"));
+              HasSubstr("t.yaml:2:38: error: 'speed' of move at task[0] must be in [0.001, 1] (a fraction of the robot's limits, 0.1 % to 100 %), got 0"));
+  EXPECT_THAT(errors_of("task:\n  - move: {frame: a, onto: b, speed: 1e-6}\n"),
+              HasSubstr("t.yaml:2:38: error: 'speed' of move at task[0] must be in [0.001, 1] (a fraction of the robot's limits, 0.1 % to 100 %), got 1e-6"));
+  EXPECT_NO_THROW(parse_scene("task:\n  - move: {frame: a, onto: b, speed: 0.001}\n", "t.yaml"));
   EXPECT_NO_THROW(parse_scene("task:\n  - move: {frame: a, onto: b, speed: 1}\n", "t.yaml"));
 }
 
@@ -959,7 +963,7 @@ task:
   EXPECT_EQ(d[1].to_string(),
             "t.yaml:10:5: error: unknown key 'colour' in robot 'r' (expected one of: name, model, urdf, base, joints, "
             "limits, payload)");
-  EXPECT_EQ(d[2].to_string(), "t.yaml:12:41: error: 'speed' of move at task[0] must be in (0, 1], got 2");
+  EXPECT_EQ(d[2].to_string(), "t.yaml:12:41: error: 'speed' of move at task[0] must be in [0.001, 1] (a fraction of the robot's limits, 0.1 % to 100 %), got 2");
   try {
     parse_scene(text, "t.yaml");
   } catch (const SceneError& e) {  // what() lists them one per line

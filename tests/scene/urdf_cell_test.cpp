@@ -155,7 +155,9 @@ TEST_F(UrdfCell, ARobotWithoutCollisionGeometryIsRefusedWhereMotionsAreChecked) 
     <limit lower="-1" upper="1" velocity="1" effort="10"/></joint></robot>)";
   const std::string text = "robots:\n  - {name: bare, urdf: bare.urdf}\n";
   EXPECT_THAT(problems_of((text)), HasSubstr("robot 'bare' has no collision geometry (none of its links 'a', 'b' has any)"));
-  EXPECT_EQ(problems_of((text + "collisions: {policy: off}\n")), "");
+  // Its efforts do not hold its links' weight (they have none): a payload is to be given.
+  EXPECT_THAT(problems_of((text)), HasSubstr("robot 'bare': its payload is not given and cannot be estimated"));
+  EXPECT_EQ(problems_of(("robots:\n  - {name: bare, urdf: bare.urdf, payload: 1}\ncollisions: {policy: off}\n")), "");
 }
 
 TEST_F(UrdfCell, PiecesThatInterpenetrateAtTheStartAreRefused) {

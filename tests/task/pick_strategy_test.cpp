@@ -168,6 +168,48 @@ TEST(PickStrategy, ABoxTooHeavyForEveryoneFailsBeforeAnyMotion) {
   EXPECT_EQ(refused->action.rfind("refused: ", 0), 0u) << refused->action;
 }
 
+// What rests on a piece is lifted with it: a 4 kg box under a 6 kg one weighs 10 kg to the
+// selection (the cup takes 8 kg). Before, the 6 kg (or 5 t) on top were carried unweighed.
+TEST(PickStrategy, APieceIsWeighedWithWhatRestsOnIt) {
+  OneRobotPickCell c;
+  const PhysicalObject& top = c.world.add_object(Workpiece::box("top", {0.2, 0.2, 0.1}, 6.0), Pose::identity());
+  c.world.place(top, c.box2->frame("top"), Pose::from_translation(0, 0, 0.05));
+  EXPECT_DOUBLE_EQ(c.world.carried_mass(*c.box2), 10.0);
+  c.start();
+  const double t0 = c.control->now();
+  auto cmd = MotionCommand::make(c.cell->object("box2").frame("bottom"), lin(c.cell->frame("world"),
+                                                                              Pose::from_translation(0.6, 0.0, 0.0)));
+  cmd->execute();
+  EXPECT_EQ(cmd->wait(), CommandStatus::failed);
+  EXPECT_TRUE(throws<NoHandlerError>([&] { cmd->get(); },
+                                     {"no manipulator can carry box2", "payload 8 kg < 10 kg (box2 with what rests on it)"}));
+  EXPECT_EQ(c.control->now(), t0);
+}
+
+// A target that moves with the piece (its own frame, or a piece resting on it) is refused before
+// any motion: the piece would have been put down in the air (before: "succeeded").
+TEST(PickStrategy, ATargetThatMovesWithThePieceIsRefused) {
+  OneRobotPickCell c;
+  c.start();
+  const double t0 = c.control->now();
+  auto box1 = c.cell->object("box1");
+  auto self = MotionCommand::make(box1.frame("bottom"), lin(box1.frame("top")));
+  self->execute();
+  EXPECT_EQ(self->wait(), CommandStatus::failed);
+  EXPECT_NE(self->reason().find("its target box1/top moves with box1 (it is on box1 or rests on it)"), std::string::npos)
+      << self->reason();
+  EXPECT_EQ(c.control->now(), t0);
+  // box1 onto box2, then box2 onto box1's top: box1 rests on box2 by then.
+  auto box2 = c.cell->object("box2");
+  auto seq = Sequence::make({MotionCommand::make(box1.frame("bottom"), lin(box2.frame("top"))),
+                             MotionCommand::make(box2.frame("bottom"), lin(box1.frame("top")))});
+  seq->execute();
+  EXPECT_EQ(seq->wait(), CommandStatus::failed);
+  EXPECT_NE(seq->reason().find("its target box1/top moves with box2"), std::string::npos) << seq->reason();
+  EXPECT_EQ(c.world.parent_object(*c.box1), c.box2);
+  EXPECT_EQ(c.world.parent_object(*c.box2), nullptr);
+}
+
 TEST(PickStrategy, APlacePoseOutOfReachFailsBeforeAnyMotion) {
   OneRobotPickCell c(2.5, 2.5);  // box2 2.5 m out, the UR10e reaches 1.3 m
   c.start();
@@ -201,6 +243,60 @@ TEST(PickStrategy, ASequenceOfTwoPicksStacksThreeBoxes) {
   EXPECT_EQ(c.directory->reserved_by(*c.box1), "");
   EXPECT_EQ(c.directory->reserved_by(box3), "");
   for (const auto& child : seq->children()) EXPECT_TRUE(find_step(*child, "ur10e", "Selection").has_value());
+}
+
+// Rest episodes of a robot: runs of cycles with every joint's speed under 1e-9 rad/s after it
+// has moved.
+int rest_episodes(const std::vector<double>& speeds) {
+  int episodes = 0;
+  bool moved = false, resting = false;
+  for (double v : speeds) {
+    const bool rest = v < 1e-9;
+    if (!rest) moved = true;
+    if (rest && !resting && moved) ++episodes;
+    resting = rest;
+  }
+  return episodes;
+}
+
+// Two picks of one robot in a Sequence, the first with a blend: the second pick, started while the
+// first one's retreat runs, continues the robot from there. The retreat blends into the next
+// approach, so the robot stops only where it grips and releases (and at the end), and the
+// reservation passes from piece to piece.
+TEST(PickStrategy, TwoPicksOfOneRobotFlowFromTheRetreatIntoTheNextApproach) {
+  for (const double blend : {0.0, 0.05}) {
+    SCOPED_TRACE(blend);
+    OneRobotPickCell c;
+    const PhysicalObject& box3 = c.add_box("box3", {0.2, 0.2, 0.15}, 1.5, 0.45, 0.65, -0.3);
+    PickOptions options;
+    options.blend = blend;  // the pick's own corners: above the grip, the top of the lift, above the place
+    c.start(options);
+    std::vector<double> speeds;
+    c.control->on_cycle([&](double) { speeds.push_back(c.control->state(*c.ur10e).qd.cwiseAbs().maxCoeff()); });
+    auto box1 = c.cell->object("box1");
+    auto first = MotionCommand::make(box1.frame("bottom"), lin(c.cell->object("box2").frame("top")).with_blend(blend));
+    auto second = MotionCommand::make(c.cell->object("box3").frame("bottom"), lin(box1.frame("top")));
+    auto seq = Sequence::make({first, second});
+    seq->execute();
+    ASSERT_EQ(seq->wait(), CommandStatus::succeeded) << seq->reason();
+    const FrameGraph& frames = c.world.frames();
+    EXPECT_TRUE(poses_near(frames.lookup(c.box2->frame("top"), c.box1->frame("bottom")), Pose::identity(), kTol));
+    EXPECT_TRUE(poses_near(frames.lookup(c.box1->frame("top"), box3.frame("bottom")), Pose::identity(), kTol));
+    EXPECT_EQ(c.directory->reserved_by(*c.box1), "");
+    EXPECT_EQ(c.directory->reserved_by(box3), "");
+    const std::string trace = second->trace().to_text();
+    if (blend == 0.0) {
+      // Stop and go: at rest after each of the 2 x 6 motions.
+      EXPECT_EQ(rest_episodes(speeds), 12);
+      EXPECT_EQ(trace.find("continuing its motion before"), std::string::npos) << trace;
+      continue;
+    }
+    // Grip, release, grip, release, the end: no stop between the first retreat and the next grip.
+    EXPECT_EQ(rest_episodes(speeds), 5);
+    EXPECT_NE(trace.find("selected ur10e+gripper at grip_top (continuing its motion before)"), std::string::npos) << trace;
+    EXPECT_EQ(c.cell->blends().exact_stops, 0u);
+    EXPECT_EQ(c.cell->blends().blended, 7u);  // three corners a pick, and the one between them
+  }
 }
 
 TEST(PickStrategy, ABusyManipulatorMakesThePickWaitUntilItIsFree) {

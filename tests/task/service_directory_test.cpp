@@ -151,6 +151,36 @@ TEST(ServiceDirectory, ReservationsKeepOneRobotPerPieceAndOnePiecePerRobot) {
   EXPECT_TRUE(c.directory->reserve(mb, c.box1));
 }
 
+// A pick that continues a robot's last motion takes its reservation over: the robot is never
+// free in between (no waiter is woken), and the pick that ends frees nothing that is not its own.
+// Judged as continuing, the busy robot is a candidate from where its motion ends.
+TEST(ServiceDirectory, AReservationPassesOnFromPieceToPieceWithoutARelease) {
+  TwoRobotCell c;
+  const auto& [ma, mb] = std::pair(c.directory->manipulators()[0], c.directory->manipulators()[1]);
+  ASSERT_TRUE(c.directory->reserve(ma, c.heavy));
+  int woken = 0;
+  ASSERT_GE(c.directory->when_released(c.directory->releases(), [&] { ++woken; }), 0);
+  EXPECT_FALSE(c.directory->pass_on(mb, c.box1, std::nullopt));  // b holds no reservation
+  PickRequest continuing = c.request(c.box1, Pose::from_translation(1.0, -0.5, 0.1));
+  continuing.hint = "a";
+  EXPECT_FALSE(c.directory->select(continuing).ok());  // a is busy with the heavy box
+  continuing.continues = &c.a;
+  continuing.q_continued = c.control->state(c.a).q;
+  const Selection s = c.directory->select(continuing);
+  ASSERT_TRUE(s.ok()) << s.describe();
+  EXPECT_EQ(s.ranked[0].manipulator.robot, &c.a);
+  EXPECT_TRUE(c.directory->pass_on(ma, c.box1, std::nullopt));
+  EXPECT_EQ(c.directory->reserved_by(c.box1), "a+ga");
+  EXPECT_EQ(c.directory->reserved_by(c.heavy), "");
+  EXPECT_FALSE(c.directory->release_if_for(ma, c.heavy));  // the heavy box's pick ends: not its to free
+  EXPECT_EQ(c.directory->reserved_by(c.box1), "a+ga");
+  EXPECT_EQ(woken, 0);
+  EXPECT_FALSE(c.directory->pass_on(mb, c.box1, std::nullopt));  // box1 is a's
+  EXPECT_TRUE(c.directory->release_if_for(ma, c.box1));
+  EXPECT_EQ(c.directory->reserved_by(c.box1), "");
+  EXPECT_EQ(woken, 1);
+}
+
 TEST(ServiceDirectory, APieceTooHeavyForOneIsSharedByTwoRobotsAtSitesOfTheirOwn) {
   scene::SceneCell cell(scene::load_scene(std::string(CENTRIC_SOURCE_DIR) + "/scenes/load_sharing.yaml"));
   const PhysicalObject& box1 = cell.world().object("box1");

@@ -43,6 +43,13 @@ class HandOver {
   /// The next command's robot strategy: the offer, if it is `robot`'s and still running; taken
   /// once.
   std::optional<Offer> take(const Robot& robot);
+  /// Whose motion is offered and where it ends, without taking it: for a next command that
+  /// chooses its robot first (a pick, which selects the offering robot if it is the best).
+  struct Offered {
+    const Robot* robot = nullptr;
+    JointVector q_end;
+  };
+  std::optional<Offered> offered();
   /// The Sequence: where to record the next command's start (for its undo) once it took over.
   void set_next_start(std::function<void(const Pose& X_W_point)> record);
   /// The next command's robot strategy, having taken over: its point's pose at the corner.

@@ -21,6 +21,7 @@ struct MotionFailure {
     jerk,          // ... jerk limit
     degenerate,    // the path is not defined (CIRC through collinear points, ...)
     inconsistent,  // inputs that contradict each other (robots holding one object differently)
+    too_long,      // the motion would take longer than kLongestMotion (its speed or limits too low)
   };
   Reason reason = Reason::ik_failed;
   std::string robot;            // the model name ("ur10e"), "" when no robot is concerned
@@ -30,6 +31,11 @@ struct MotionFailure {
   double limit = 0.0;           // the bound it breaks
 };
 const char* to_string(MotionFailure::Reason reason);
+
+/// The longest motion planned [s]: a day, as the scene's longest wait. A slower one (a speed
+/// fraction of 1e-6, joint limits of a micro-radian a second) is refused before it is sampled
+/// or checked, which would take memory and time without bound.
+inline constexpr double kLongestMotion = 86400.0;
 
 class MotionError : public Error {
  public:

@@ -97,9 +97,12 @@ class SceneCell {
   const std::vector<std::unique_ptr<Robot>>& robots() const { return robots_; }
   const std::vector<std::unique_ptr<Gripper>>& grippers() const { return grippers_; }
   /// Every object of the scene with its role, in the order they were built.
+  /// `object` is valid while the object is in the world: an obstacle the timeline removes is
+  /// gone (find it by `name`).
   struct Entry {
     const PhysicalObject* object;
     SceneObjectRole role;
+    std::string name;
   };
   const std::vector<Entry>& objects() const { return objects_; }
 

@@ -39,6 +39,8 @@ inline constexpr double kMaxJointVelocity = 1e3;
 inline constexpr double kMaxJointAcceleration = 1e5;
 inline constexpr double kMaxJointJerk = 1e8;
 /// The control cycle: from kMinCycle (10 kHz) to kMaxCycle (10 Hz) seconds.
+// A motion's speed fraction: at 0.1 % a one-metre line takes about an hour.
+inline constexpr double kMinSpeed = 1e-3;
 inline constexpr double kMinCycle = 1e-4;
 inline constexpr double kMaxCycle = 0.1;
 

@@ -19,7 +19,10 @@
 // but two on different robots can together: they share the load — both approach and grip, the
 // piece then moves as one synchronized line of both robots (LoadSharingStrategy), both release
 // and retreat; while a member they need is busy, the command waits for it the same way. The
-// manipulators stay reserved until the expanded sequence is final.
+// manipulators stay reserved until the expanded sequence is final. In a Sequence whose motion
+// before (the last pick's, with a blend) hands over early, the next pick started meanwhile
+// continues the same robot from its retreat without a stop when that robot is the best for it:
+// the retreat blends into the next approach, and the reservation passes on from piece to piece.
 //
 // The lift and the move go to poses computed when the command is processed (the place pose
 // raised along world z, the target being static while the piece is picked); the place itself
@@ -35,6 +38,7 @@
 
 namespace centric {
 
+class HandOver;
 class MotionCommand;
 
 struct PickOptions {
@@ -56,6 +60,9 @@ class PickStrategy final : public ProcessingStrategy {
   std::string name() const override { return "Pick"; }
   std::string accepts() const override { return "Lin, Ptp, Circ (picks the piece first), Grip"; }
   void process(const CommandableObject& object, Command& command) override;
+  /// A pick a Sequence starts early (the motion before, the last pick's retreat, still runs)
+  /// continues that robot without a stop if it is the one to pick (continue_robot).
+  bool takes_early_motions() const override { return true; }
 
   ServiceDirectory& directory() const { return *directory_; }
 
@@ -64,6 +71,9 @@ class PickStrategy final : public ProcessingStrategy {
   void pick(const CommandableObject& object, MotionCommand& command);
   /// No single manipulator can: a team shares the load (see make_team_pick_steps); if a
   /// member was taken since the selection (`seen` releases before it), it waits.
+  bool continue_robot(const CommandableObject& object, MotionCommand& command, PickRequest request, HandOver& before);
+  void start_steps(const CommandableObject& object, MotionCommand& command, const Candidate& chosen,
+                   const Selection& selection, bool continues);
   void pick_together(const CommandableObject& object, MotionCommand& command, const TeamSelection& teams,
                      std::uint64_t seen, const PickOptions& options);
   /// The command runs, waiting for `why` ("a manipulator: ..."): the next release in the

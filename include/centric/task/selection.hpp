@@ -36,6 +36,11 @@ struct PickRequest {
   /// followed in the arm configuration chosen, at `speed` for the place (the issuer's fraction).
   const Cell* cell = nullptr;
   double speed = 1.0;
+  /// A robot whose running motion (the retreat of its current pick) this pick is to continue
+  /// without a stop (hand_over.hpp): it is judged as free, from `q_continued` (where that motion
+  /// ends), with the piece it is busy with on its place and the other robots where they are.
+  const Robot* continues = nullptr;
+  JointVector q_continued;
 };
 
 /// One manipulator that can do it, with the plan it was judged by.

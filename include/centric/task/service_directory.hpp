@@ -53,6 +53,14 @@ class ServiceDirectory {
   bool reserve_team(const std::vector<Manipulator>& team, const PhysicalObject& object);
   /// Frees the manipulator (and its object); `wake`: call the waiters (see when_released).
   void release(const Manipulator& manipulator, bool wake = true);
+  /// release(), if the manipulator is still reserved for `object` (a pick whose reservation the
+  /// next pick took over with pass_on has nothing to free); true if it was.
+  bool release_if_for(const Manipulator& manipulator, const PhysicalObject& object, bool wake = true);
+  /// Moves the manipulator's reservation on to `object` without freeing it in between, so that
+  /// no waiting pick takes the robot meanwhile: a pick that continues the robot's last motion
+  /// (PickRequest::continues). False if the manipulator has no reservation, its robot has one
+  /// for another of its manipulators, or `object` is reserved.
+  bool pass_on(const Manipulator& manipulator, const PhysicalObject& object, std::optional<Pose> X_W_place);
   /// Who has `object` reserved ("" if nobody).
   std::string reserved_by(const PhysicalObject& object) const;
 
@@ -74,6 +82,8 @@ class ServiceDirectory {
   /// reach across each other: they swap sites if both can (the summed horizontal reach from
   /// their bases to their sites is shorter so).
   void uncross(const PickRequest& request, std::size_t i, std::size_t j, Candidate& first, Candidate& second) const;
+  /// Frees the manipulator, only if it is reserved for `only_for` when that is given.
+  bool free(const Manipulator& manipulator, bool wake, const PhysicalObject* only_for);
 
   World* world_;
   RobotControl* control_;

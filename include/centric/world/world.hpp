@@ -53,6 +53,9 @@ class World {
   const PhysicalObject* parent_object(const PhysicalObject& object) const;
   /// Objects hanging directly from this one (their parent_object is it).
   std::vector<const PhysicalObject*> child_objects(const PhysicalObject& object) const;
+  /// [kg] the object's mass and that of everything hanging from it (pieces resting on it, and
+  /// theirs): what lifting it lifts.
+  double carried_mass(const PhysicalObject& object) const;
 
   /// Hangs the object from `frame` keeping its world pose (a gripper grasps it; a release
   /// hangs it from the world or the surface it now rests on).
