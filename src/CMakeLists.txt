@@ -7,6 +7,7 @@ add_library(centric
   world/mesh_cache.cpp
   world/mesh_mass.cpp
   world/triangle_mesh.cpp
+  world/bounded_io_system.cpp
   world/object_description.cpp
   world/physical_object.cpp
   world/workpiece.cpp

@@ -52,7 +52,9 @@ void check_shapes(const std::vector<ShapeDescription>& shapes, const std::string
 std::optional<std::string> file_refusal(const std::string& path, std::uintmax_t max_bytes) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);  // follows symbolic links
-  if (ec || !fs::exists(status)) return std::nullopt;
+  if (ec == std::errc::too_many_symbolic_link_levels) return cat("a loop of symbolic links (", ec.message(), ")");
+  if (ec && ec != std::errc::no_such_file_or_directory) return cat("not readable (", ec.message(), ")");
+  if (!fs::exists(status)) return std::nullopt;
   if (!fs::is_regular_file(status))
     return cat(kind_of(status.type()), "not a regular file (only regular files are read)");
   const std::uintmax_t size = fs::file_size(path, ec);

@@ -13,8 +13,8 @@
 namespace centric::scene::detail {
 
 /// Why `path` must not be read ("a character device, not a regular file (...)", "larger than the
-/// limit of ...: 17000000 bytes"); nullopt when it may be, or when it does not exist (its reader then
-/// says what it tried).
+/// limit of ...: 17000000 bytes", "a loop of symbolic links (...)"); nullopt when it may be, or
+/// when it does not exist (its reader then says what it tried).
 std::optional<std::string> file_refusal(const std::string& path, std::uintmax_t max_bytes);
 
 /// The text of a regular file of at most `max_bytes` (read no further, should it grow), or

@@ -1,6 +1,7 @@
 #include "centric/world/triangle_mesh.hpp"
 
 #include "centric/world/mesh_cache.hpp"
+#include "world/bounded_io_system.hpp"
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
@@ -8,11 +9,14 @@
 
 #include <Eigen/Geometry>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -83,6 +87,26 @@ Eigen::Matrix4d y_up_to_z_up() {
   return T;
 }
 
+// A MeshFileError unless `path` is a regular file within the size bound (the reader checks the
+// files it opens again: this is for the message).
+void check_file(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec == std::errc::too_many_symbolic_link_levels)
+    throw MeshFileError(path, "a loop of symbolic links (" + ec.message() + ")");
+  if (ec && ec != std::errc::no_such_file_or_directory) throw MeshFileError(path, "cannot be read: " + ec.message());
+  if (!std::filesystem::exists(status)) {
+    const bool dangling = std::filesystem::is_symlink(std::filesystem::symlink_status(path, ec));
+    throw MeshFileError(path, dangling ? "no such file (a symbolic link to a file that does not exist)" : "no such file");
+  }
+  if (!std::filesystem::is_regular_file(status))
+    throw MeshFileError(path, "not a regular file (only regular files are read)");
+  if (std::filesystem::file_size(path, ec) > kMaxMeshFileBytes && !ec)
+    throw MeshFileError(path, "larger than the limit of " + std::to_string(kMaxMeshFileBytes) + " bytes");
+  // access(), not an open: the file is opened once, by the reader, which refuses what it must not read.
+  if (::access(path.c_str(), R_OK) != 0) throw MeshFileError(path, std::string("cannot be opened for reading: ") + std::strerror(errno));
+}
+
 }  // namespace
 
 MeshFileError::MeshFileError(std::string path, std::string reason)
@@ -110,19 +134,17 @@ TriangleMesh read_mesh_file(const std::string& path) {
   const std::string ext = lower_extension(path);
   if (ext != ".stl" && ext != ".obj" && ext != ".dae")
     throw MeshFileError(path, "unknown mesh format '" + ext + "' (STL, OBJ or DAE files are read)");
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) throw MeshFileError(path, "no such file");
-  if (!std::filesystem::is_regular_file(status))
-    throw MeshFileError(path, "not a regular file (only regular files are read)");
-  if (std::filesystem::file_size(path, ec) > kMaxMeshFileBytes && !ec)
-    throw MeshFileError(path, "larger than the limit of " + std::to_string(kMaxMeshFileBytes) + " bytes");
-  if (!std::ifstream(path).good()) throw MeshFileError(path, "cannot be opened for reading");
+  check_file(path);
   Assimp::Importer importer;
+  auto* files = new mesh_detail::BoundedIOSystem;  // the importer owns it
+  importer.SetIOHandler(files);
   // Triangles only (quads and polygons split); nothing else changed.
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate);
-  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
-    throw MeshFileError(path, std::string("cannot be read: ") + importer.GetErrorString());
+  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
+    std::string why = std::string("cannot be read: ") + importer.GetErrorString();
+    for (const std::string& r : files->refused()) why += " (not opened: " + r + ")";
+    throw MeshFileError(path, why);
+  }
   TriangleMesh mesh;
   collect(*scene, *scene->mRootNode, ext == ".dae" ? y_up_to_z_up() : Eigen::Matrix4d::Identity(), mesh);
   for (const Eigen::Vector3d& v : mesh.vertices)
@@ -138,7 +160,17 @@ TriangleMesh load_mesh(const Mesh& mesh) {
     os << "mesh '" << mesh.path << "': scale must be finite and non-zero, is " << mesh.scale.transpose();
     throw InvalidArgument(os.str());
   }
-  return MeshCache::shared().get(mesh.path)->scaled(mesh.scale);
+  TriangleMesh out = MeshCache::shared().get(mesh.path)->scaled(mesh.scale);
+  for (std::size_t i = 0; i < out.vertices.size(); ++i)
+    if (out.vertices[i].cwiseAbs().maxCoeff() > kMaxMeshCoordinate) {
+      std::ostringstream os;
+      const Eigen::Vector3d& v = out.vertices[i];
+      os << "vertex " << i << " is at (" << v.x() << ", " << v.y() << ", " << v.z() << ") m";
+      if (mesh.scale != Eigen::Vector3d::Ones()) os << " with the scale applied";
+      os << ", beyond the +-" << kMaxMeshCoordinate << " m a mesh's coordinates may have";
+      throw MeshFileError(mesh.path, os.str());
+    }
+  return out;
 }
 
 }  // namespace centric

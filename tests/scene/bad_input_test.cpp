@@ -7,11 +7,14 @@
 #include "centric/scene/scene_limits.hpp"
 #include "centric/scene/scene_parser.hpp"
 
+#include "support/mesh_files.hpp"
 #include "support/scene_errors.hpp"
 #include "support/test_support.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <sys/stat.h>
 
 #include <chrono>
 #include <cstdio>
@@ -19,6 +22,7 @@
 #include <filesystem>
 #include <fstream>
 #include <future>
+#include <sstream>
 #include <string>
 
 namespace centric::scene {
@@ -145,6 +149,48 @@ TEST(SceneFiles, FilesOverTheSizeLimitAreRefusedUnread) {
   const fs::path urdf_scene = write(dir, "b.yaml", "robots:\n  - {name: r, urdf: big.urdf}\n");
   EXPECT_EQ(load_error(urdf_scene), cat(urdf_scene.string(), ":2:21: error: 'urdf' of robot 'r': 'big.urdf' is larger "
                                                              "than the limit of 16777216 bytes (16 MiB): 16777217 bytes"));
+}
+
+TEST(SceneFiles, ASymbolicLinkLoopAsAUrdfOrAMeshIsNamedAsOne) {
+  const fs::path dir = test_dir();
+  for (const char* ext : {".urdf", ".stl"}) {
+    fs::create_symlink(cat("b", ext), dir / cat("a", ext));
+    fs::create_symlink(cat("a", ext), dir / cat("b", ext));
+  }
+  const fs::path scene = write(dir, "s.yaml", R"(robots:
+  - {name: r, urdf: a.urdf}
+fixtures:
+  - {name: f, pose: {}, shapes: [{mesh: {file: a.stl}}]}
+)");
+  const std::string e = load_error(scene);
+  const std::string at = scene.string();
+  EXPECT_THAT(e, HasSubstr(cat(at, ":2:21: error: 'urdf' of robot 'r': 'a.urdf' is a loop of symbolic links (Too many "
+                                   "levels of symbolic links)")));
+  EXPECT_THAT(e, HasSubstr(cat(at, ":4:48: error: 'file' of 'mesh' of fixture 'f': 'a.stl' is a loop of symbolic links "
+                                   "(Too many levels of symbolic links)")));
+}
+
+// An OBJ's `mtllib` naming a FIFO: the mesh reader opens only regular files, so the cell is
+// built from the geometry (a FIFO opened for reading would block for ever; the watchdog ends
+// the program after 10 s).
+TEST(SceneFiles, AMeshWhoseMaterialLibraryIsAFifoIsBuiltWithoutOpeningIt) {
+  const fs::path dir = test_dir();
+  ASSERT_EQ(::mkfifo((dir / "fifo.mtl").c_str(), 0600), 0);
+  test_support::write_obj((dir / "plain.obj").string(), test_support::box_mesh(Eigen::Vector3d(0.1, 0.2, 0.4)));
+  std::stringstream body;
+  body << std::ifstream(dir / "plain.obj").rdbuf();
+  std::ofstream(dir / "part.obj") << "mtllib fifo.mtl\n" << body.str();
+  const fs::path scene = write(dir, "s.yaml", "workpieces:\n  - {name: part, mesh: {file: part.obj}, mass: 0.5, "
+                                              "pose: {xyz: [0, 0, 0.2]}}\n");
+  auto built = std::async(std::launch::async, [&] {
+    SceneCell cell(load_scene(scene.string()));
+    return cell.world().object("part").geometry().size();
+  });
+  if (built.wait_for(std::chrono::seconds(10)) != std::future_status::ready) {
+    std::fprintf(stderr, "building %s still runs after 10 s\n", scene.c_str());
+    std::_Exit(EXIT_FAILURE);
+  }
+  EXPECT_EQ(built.get(), 1u);
 }
 
 // Scene text from memory (what the cell fuzzer reads) is read as the file it names: its task

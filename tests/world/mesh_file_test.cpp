@@ -8,9 +8,17 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <future>
+#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -140,6 +148,61 @@ TEST(MeshFile, FilesThatCannotBeUsedAreErrorsNamingThePathTried) {
     EXPECT_EQ(e.path(), missing);  // for the caller's "file:line: ..." message
     EXPECT_EQ(e.reason(), "no such file");
   }
+}
+
+// The mesh of read_mesh_file(path) read within 10 s: a read that blocks (a FIFO opened for
+// reading waits for a writer, and cannot be interrupted) ends the program.
+TriangleMesh read_within_10s(const std::string& path) {
+  auto result = std::async(std::launch::async, [&] { return read_mesh_file(path); });
+  if (result.wait_for(std::chrono::seconds(10)) != std::future_status::ready) {
+    std::fprintf(stderr, "read_mesh_file(%s) still runs after 10 s\n", path.c_str());
+    std::_Exit(EXIT_FAILURE);
+  }
+  return result.get();
+}
+
+// An OBJ whose first line names a material library: the box's geometry is read whatever that
+// library is, and a FIFO, a device or a folder named there is never opened (a FIFO would block).
+TEST(MeshFile, AMaterialLibraryThatIsNotARegularFileIsNotOpenedAndTheGeometryIsRead) {
+  test_support::TempDir dir;
+  ASSERT_EQ(::mkfifo(dir.file("fifo.mtl").c_str(), 0600), 0);
+  std::filesystem::create_directories(dir.file("folder.mtl"));
+  test_support::write_obj(dir.file("plain.obj"), test_support::box_mesh(kSize));
+  std::stringstream body;
+  body << std::ifstream(dir.file("plain.obj")).rdbuf();
+  for (const char* library : {"fifo.mtl", "/dev/zero", "folder.mtl", "missing.mtl"}) {
+    SCOPED_TRACE(library);
+    const std::string path = dir.file("box.obj");
+    std::ofstream(path) << "mtllib " << library << "\n" << body.str();
+    expect_box_bounds(read_within_10s(path), -0.5 * kSize, 0.5 * kSize);
+  }
+}
+
+TEST(MeshFile, ASymbolicLinkLoopOrADanglingLinkSaysSo) {
+  test_support::TempDir dir;
+  std::filesystem::create_symlink("b.stl", dir.file("a.stl"));
+  std::filesystem::create_symlink("a.stl", dir.file("b.stl"));
+  std::filesystem::create_symlink("gone.stl", dir.file("dangling.stl"));
+  EXPECT_TRUE(throws<MeshFileError>([&] { read_mesh_file(dir.file("a.stl")); },
+                                    {dir.file("a.stl"), "a loop of symbolic links (Too many levels of symbolic links)"}));
+  EXPECT_TRUE(throws<MeshFileError>([&] { read_mesh_file(dir.file("dangling.stl")); },
+                                    {"no such file (a symbolic link to a file that does not exist)"}));
+}
+
+// A vertex at 1e38 is not a flat mesh but a coordinate beyond any cell: that is what is said,
+// and the same holds for a mesh its scale makes larger than the bound.
+TEST(MeshFile, AVertexBeyondTheCoordinateBoundIsRefusedWithItsPlace) {
+  test_support::TempDir dir;
+  TriangleMesh huge = test_support::box_mesh(kSize);
+  huge.vertices[6] = Eigen::Vector3d(1e38, 1e38, -1e38);
+  test_support::write_obj(dir.file("huge.obj"), huge);
+  EXPECT_TRUE(throws<MeshFileError>([&] { load_mesh(Mesh{dir.file("huge.obj"), Eigen::Vector3d::Ones()}); },
+                                    {dir.file("huge.obj"), "is at (1e+38, 1e+38, -1e+38) m, beyond the +-1000 m a "
+                                                           "mesh's coordinates may have"}));
+  test_support::write_obj(dir.file("box.obj"), test_support::box_mesh(kSize));  // corners at +-0.25 m in x
+  EXPECT_NO_THROW(load_mesh(Mesh{dir.file("box.obj"), Eigen::Vector3d(4000, 1, 1)}));  // exactly 1000 m
+  EXPECT_TRUE(throws<MeshFileError>([&] { load_mesh(Mesh{dir.file("box.obj"), Eigen::Vector3d(4004, 1, 1)}); },
+                                    {"1001, ", ") m with the scale applied, beyond the +-1000 m"}));
 }
 
 }  // namespace

@@ -41,15 +41,22 @@ class MeshFileError : public Error {
 
 /// The file's mesh unscaled, read now (no cache): STL (ASCII or binary), OBJ or Collada (.dae:
 /// its <unit> applied, and its <up_axis> honoured, so a Y_UP file comes out z up). Every mesh in
-/// the file, placed by its node transforms, becomes one TriangleMesh. Throws MeshFileError.
+/// the file, placed by its node transforms, becomes one TriangleMesh. Throws MeshFileError. The
+/// file and every file it names (an OBJ's `mtllib`) are opened only when they are regular files
+/// of at most kMaxMeshFileBytes; a material library that is not is ignored, as a missing one is.
 TriangleMesh read_mesh_file(const std::string& path);
 /// The largest mesh file read_mesh_file reads (MeshFileError beyond it).
 inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{256} << 20;
 
+/// Every coordinate of a mesh's vertices, with its scale applied, is within +-kMaxMeshCoordinate m
+/// of the frame it is placed in (as a scene's positions are): a part kilometres wide is a mistake
+/// in the file or its scale, and a vertex at 1e38 leaves a hull's arithmetic no precision for the rest.
+inline constexpr double kMaxMeshCoordinate = 1000.0;
+
 /// mesh.path's triangles with mesh.scale applied, the file read once per process and shared by
 /// every caller (a file edited since it was read, as its size and modification time tell, is read
-/// again). Thread-safe. Throws MeshFileError, and InvalidArgument for a scale that is not finite
-/// and non-zero.
+/// again). Thread-safe. Throws MeshFileError (also for a vertex beyond kMaxMeshCoordinate), and
+/// InvalidArgument for a scale that is not finite and non-zero.
 TriangleMesh load_mesh(const Mesh& mesh);
 
 }  // namespace centric
