@@ -112,6 +112,7 @@ add_library(centric
   scene/scene_task.cpp
   scene/scene_timeline.cpp
   scene/static_object.cpp
+  scene/mesh_shape_check.cpp
   task/manipulator.cpp
   task/pick_lines.cpp
   task/pick_steps.cpp

@@ -2,6 +2,7 @@
 
 #include "centric/error.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 extern "C" {
@@ -97,17 +98,42 @@ std::optional<ConvexHull> hull_of(const std::vector<Eigen::Vector3d>& points, st
   return hull;
 }
 
+// Why the points bound no volume, in the shape's terms: how many of them there are, and whether
+// they lie at one point, on a line or in a plane (as the spread of the points about their
+// mean tells); qhull's first line only when none of these is the reason.
+std::string no_volume(const std::vector<Eigen::Vector3d>& points, const std::string& qhull_text) {
+  const std::string n = std::to_string(points.size());
+  const std::string intro = "has no volume (a collision shape needs one): its " + n + " vertices ";
+  if (points.size() < 4) return intro + "are fewer than the 4 a solid has";
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& p : points) spread += (p - mean) * (p - mean).transpose();
+  // The variances along the principal axes, smallest first. Only asked once qhull found no
+  // hull, so a loose bound (a spread a millionth of the largest) tells rounding from a shape.
+  const Eigen::Vector3d s = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(spread).eigenvalues().cwiseMax(0.0);
+  const double tiny = 1e-12 * s(2);
+  if (s(2) == 0.0) return intro + "are all at one point";
+  if (s(1) <= tiny) return intro + "lie on a line";
+  if (s(0) <= tiny) return intro + "lie in a plane";
+  const std::string first = qhull_text.substr(0, qhull_text.find('\n', qhull_text.find_first_not_of('\n')));
+  return intro + "span too little volume for a hull (qhull: " + first + ")";
+}
+
 }  // namespace
+
+std::optional<ConvexHull> try_convex_hull(const std::vector<Eigen::Vector3d>& points, std::string& why) {
+  std::string qhull_text;
+  auto hull = hull_of(points, qhull_text);
+  if (!hull) why = no_volume(points, qhull_text);
+  return hull;
+}
 
 ConvexHull convex_hull(const std::vector<Eigen::Vector3d>& points, const std::string& what) {
   std::string why;
-  auto hull = hull_of(points, why);
-  if (!hull) {
-    // qhull's first line says what it found (all points in a plane, ...).
-    const std::string first = why.substr(0, why.find('\n', why.find_first_not_of('\n')));
-    throw InvalidArgument(what + ": no convex hull of its " + std::to_string(points.size()) +
-                          " vertices (a collision shape needs a volume; flat meshes have none): " + first);
-  }
+  auto hull = try_convex_hull(points, why);
+  if (!hull) throw InvalidArgument(what + ": " + why);
   return std::move(*hull);
 }
 

@@ -22,8 +22,11 @@ struct ConvexHull {
   std::vector<double> offsets;                     // per triangle: normal . x <= offset inside
 };
 
-/// The hull of `points`; InvalidArgument naming `what` when they span no volume (fewer than
-/// four, or all in one plane: a flat mesh bounds nothing a collision check could use).
+/// The hull of `points`, or nullopt with `why` set when they span no volume (fewer than four,
+/// or all at a point, on a line or in a plane: a flat mesh bounds nothing a collision check
+/// could use): "has no volume (a collision shape needs one): its 4 vertices lie in a plane".
+std::optional<ConvexHull> try_convex_hull(const std::vector<Eigen::Vector3d>& points, std::string& why);
+/// The hull of `points`; InvalidArgument "`what`: why" when try_convex_hull finds none.
 ConvexHull convex_hull(const std::vector<Eigen::Vector3d>& points, const std::string& what);
 
 /// `hull` with every face's plane moved outwards by `by` [m] (inwards for by < 0): the corners

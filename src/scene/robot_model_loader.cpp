@@ -5,8 +5,10 @@
 #include "centric/robot/urdf_import.hpp"
 #include "internal/concat.hpp"
 #include "internal/quantity_text.hpp"
+#include "scene/mesh_shape_check.hpp"
 
 #include <algorithm>
+#include <variant>
 
 namespace centric::scene::detail {
 namespace {
@@ -76,6 +78,19 @@ void require_collision_geometry(const RobotDescription& r, const RobotModel& mod
   problems.add(r.model_where, cat("robot '", r.name, "' has no collision geometry (none of its links ", links,
                                   " has any), so its motions cannot be checked; add <collision> elements to its "
                                   "description, or set collisions: {policy: off}"));
+}
+
+bool check_link_meshes(const RobotDescription& r, const RobotModel& model, Problems& problems) {
+  bool ok = true;
+  for (const LinkModel& l : model.links)
+    for (const Geometry& g : l.collision)
+      if (const auto* mesh = std::get_if<Mesh>(&g.shape))
+        if (auto why = mesh_solid_problem(*mesh)) {
+          problems.add(r.model_where, cat("robot '", r.name, "': collision mesh '", mesh->path, "' of link '", l.name,
+                                          "': ", *why));
+          ok = false;
+        }
+  return ok;
 }
 
 }  // namespace centric::scene::detail

@@ -26,4 +26,9 @@ std::optional<LoadedRobotModel> load_robot_model(const RobotDescription& r, Prob
 /// naming its links when none of them has any.
 void require_collision_geometry(const RobotDescription& r, const RobotModel& model, Problems& problems);
 
+/// A problem at the robot's model key for each collision mesh of its links that cannot be a
+/// solid shape (mesh_solid_problem: a flat mesh, a vertex beyond the coordinate bound), so that
+/// the cell is not built with a link it cannot check.
+bool check_link_meshes(const RobotDescription& r, const RobotModel& model, Problems& problems);
+
 }  // namespace centric::scene::detail

@@ -11,6 +11,7 @@
 #include "centric/world/workpiece.hpp"
 #include "internal/concat.hpp"
 #include "scene/build_order.hpp"
+#include "scene/mesh_shape_check.hpp"
 #include "scene/robot_model_loader.hpp"
 #include "scene/scene_problems.hpp"
 #include "scene/scene_timeline.hpp"
@@ -52,7 +53,12 @@ std::optional<ObjectDescription> workpiece_of(const WorkpieceDescription& w, Pro
     case WorkpieceDescription::Shape::mesh: break;
   }
   try {
-    return Workpiece::mesh(w.name, Mesh{w.mesh.resolved, w.mesh.scale}, w.mass);
+    ObjectDescription d = Workpiece::mesh(w.name, Mesh{w.mesh.resolved, w.mesh.scale}, w.mass);
+    if (auto why = detail::mesh_shape_problem(w.mesh, internal::cat("workpiece '", w.name, "'"))) {
+      problems.add(w.mesh.where, *why);
+      return std::nullopt;
+    }
+    return d;
   } catch (const MeshFileError& e) {
     problems.add(w.mesh.where, internal::cat("workpiece '", w.name, "': mesh '", w.mesh.file, "' (tried '", e.path(),
                                              "'): ", e.reason()));
@@ -73,15 +79,15 @@ bool tool_body(const GripperDescription& g, GripperSpec& spec, Problems& problem
     return true;
   }
   const Mesh mesh{g.mesh.resolved, g.mesh.scale};
+  if (auto why = detail::mesh_shape_problem(g.mesh, internal::cat("gripper '", g.name, "'"))) {
+    problems.add(g.mesh.where, *why);
+    return false;
+  }
   try {
     const auto [lo, hi] = load_mesh(mesh).bounds();
     spec.mass = MassProperties::solid_box(g.mass, hi - lo);
     spec.mass.p_BCom = 0.5 * (lo + hi);
-  } catch (const MeshFileError& e) {
-    problems.add(g.mesh.where, internal::cat("gripper '", g.name, "': mesh '", g.mesh.file, "' (tried '", e.path(),
-                                             "'): ", e.reason()));
-    return false;
-  } catch (const Error& e) {
+  } catch (const Error& e) {  // the file changed since it was checked
     problems.add(g.mesh.where, internal::cat("gripper '", g.name, "': ", e.what()));
     return false;
   }
@@ -146,7 +152,7 @@ void SceneCell::Builder::add_robot(const RobotDescription& r) {
     const auto parent = resolve(r.base.parent, r.base.where);
     if (!parent) return;
     auto loaded = detail::load_robot_model(r, problems);
-    if (!loaded) return;
+    if (!loaded || !detail::check_link_meshes(r, loaded->model, problems)) return;
     if (cell.description_.collisions.policy != CollisionPolicy::off)
       detail::require_collision_geometry(r, loaded->model, problems);
     cell.defaults_.insert(cell.defaults_.end(), loaded->defaults.begin(), loaded->defaults.end());

@@ -1,7 +1,7 @@
 #include "scene/static_object.hpp"
 
-#include "centric/world/triangle_mesh.hpp"
 #include "internal/concat.hpp"
+#include "scene/mesh_shape_check.hpp"
 
 namespace centric::scene::detail {
 
@@ -30,16 +30,11 @@ ObjectDescription static_object(const FixtureDescription& f) {
 
 bool check_meshes(const FixtureDescription& f, Problems& problems) {
   bool ok = true;
+  const std::string owner = internal::cat(f.obstacle ? "obstacle '" : "fixture '", f.name, "'");
   for (const ShapeDescription& s : f.shapes) {
     if (s.type != ShapeDescription::Type::mesh) continue;
-    try {
-      load_mesh(Mesh{s.mesh.resolved, s.mesh.scale});
-    } catch (const MeshFileError& e) {
-      problems.add(s.mesh.where, internal::cat(f.obstacle ? "obstacle '" : "fixture '", f.name, "': mesh '",
-                                               s.mesh.file, "' (tried '", e.path(), "'): ", e.reason()));
-      ok = false;
-    } catch (const Error& e) {
-      problems.add(s.mesh.where, internal::cat(f.obstacle ? "obstacle '" : "fixture '", f.name, "': ", e.what()));
+    if (auto why = mesh_shape_problem(s.mesh, owner)) {
+      problems.add(s.mesh.where, *why);
       ok = false;
     }
   }

@@ -11,8 +11,9 @@ namespace centric::scene::detail {
 ObjectDescription static_object(const FixtureDescription& f);
 
 /// Reads every mesh file of f's shapes (once per process: load_mesh caches it); false with a
-/// problem at each unusable one's `file`, naming the path tried, so that the cell is not built
-/// with a shape it cannot check.
+/// problem at each one's `file` that cannot be a solid shape (mesh_shape_problem: unusable, or
+/// bounding no volume), naming the path tried, so that the cell is not built with a shape it
+/// cannot check.
 bool check_meshes(const FixtureDescription& f, Problems& problems);
 
 }  // namespace centric::scene::detail

@@ -135,10 +135,19 @@ TEST(ConvexHullOfAMesh, KeepsTheCornersAndMovesItsFaces) {
   // A convex capsule mesh: every vertex is a corner of its hull.
   const TriangleMesh capsule = test_support::capsule_mesh(0.05, 0.3, 16, 4);
   EXPECT_EQ(collision_detail::convex_hull(capsule.vertices, "capsule").vertices.size(), capsule.vertices.size());
-  // A flat mesh bounds nothing.
+  // A flat mesh bounds nothing; the reason is said in the shape's terms, not qhull's.
+  const std::string none = "has no volume (a collision shape needs one): its ";
   EXPECT_TRUE(throws<InvalidArgument>(
       [] { collision_detail::convex_hull({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0.5, 0.5, 0}}, "mesh 'plate.stl'"); },
-      {"mesh 'plate.stl'", "no convex hull"}));
+      {"mesh 'plate.stl': " + none + "5 vertices lie in a plane"}));
+  EXPECT_TRUE(throws<InvalidArgument>(
+      [] { collision_detail::convex_hull({{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {3, 3, 3}}, "rod"); },
+      {"rod: " + none + "4 vertices lie on a line"}));
+  EXPECT_TRUE(throws<InvalidArgument>(
+      [] { collision_detail::convex_hull({{1, 2, 3}, {1, 2, 3}, {1, 2, 3}, {1, 2, 3}}, "dot"); },
+      {"dot: " + none + "4 vertices are all at one point"}));
+  EXPECT_TRUE(throws<InvalidArgument>([] { collision_detail::convex_hull({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, "tri"); },
+                                      {"tri: " + none + "3 vertices are fewer than the 4 a solid has"}));
 }
 
 struct TwoMeshes : ::testing::Test {
@@ -267,7 +276,7 @@ TEST(MeshBodies, AMeshFileThatCannotBeUsedNamesThePathAndTheBody) {
   std::ofstream(dir.file("flat.obj")) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n";
   World flat;
   flat.add_object(fixture("plate", Mesh{dir.file("flat.obj")}), Pose::identity());
-  EXPECT_TRUE(throws<InvalidArgument>([&] { CollisionWorld(flat, {}); }, {dir.file("flat.obj"), "'plate'", "no convex hull"}));
+  EXPECT_TRUE(throws<InvalidArgument>([&] { CollisionWorld(flat, {}); }, {dir.file("flat.obj"), "'plate'", "its 4 vertices lie in a plane"}));
 }
 
 }  // namespace

@@ -11,7 +11,9 @@
 #include "centric/world/workpiece.hpp"
 #include "centric/world/world.hpp"
 #include "support/every_cycle.hpp"
+#include "support/mesh_files.hpp"
 #include "support/scene_build_errors.hpp"
+#include "support/test_support.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -24,6 +26,8 @@ namespace centric::scene {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
+using test_support::cat;
 
 const std::string kScene = std::string(CENTRIC_SOURCE_DIR) + "/scenes/mesh_fixture.yaml";
 const std::string kStand = std::string(CENTRIC_SOURCE_DIR) + "/models/fixtures/stand.stl";
@@ -48,6 +52,63 @@ TEST(MeshFixtureScene, AMeshThatCannotBeUsedIsNamedAtItsLineWithThePathTried) {
   EXPECT_THAT(build_errors_of("timeline:\n  - at: 1\n    add_obstacle:\n      name: o\n"
                               "      shapes: [{mesh: {file: gone.obj}}]\n"),
               HasSubstr("t.yaml:5:30: error: obstacle 'o': mesh 'gone.obj' (tried 'gone.obj'): no such file"));
+}
+
+// A square in z = 0 (two triangles), written as ASCII STL: a flat mesh.
+std::string write_flat(const test_support::TempDir& dir) {
+  TriangleMesh square;
+  square.vertices = {{0, 0, 0}, {0.2, 0, 0}, {0.2, 0.2, 0}, {0, 0.2, 0}};
+  square.triangles = {{0, 1, 2}, {0, 2, 3}};
+  test_support::write_stl_ascii(dir.file("flat.stl"), square);
+  return dir.file("flat.stl");
+}
+
+// A flat mesh bounds nothing a collision check can use: wherever it is a shape, the cell is not
+// built, and the problem is at its `file` key in centric's words (no qhull text).
+TEST(MeshFixtureScene, AFlatMeshIsRefusedAtItsFileKeyAsAFixtureObstacleOrGripper) {
+  test_support::TempDir dir;
+  const std::string flat = write_flat(dir);
+  const std::string e = build_errors_of(cat(
+      "fixtures:\n  - {name: stand, pose: {}, shapes: [{mesh: {file: ", flat, "}}]}\n",
+      "obstacles:\n  - {name: wall, pose: {xyz: [2, 0, 0]}, shapes: [{mesh: {file: ", flat, "}}]}\n"));
+  const std::string no_volume = "'): has no volume (a collision shape needs one): its 4 vertices lie in a plane";
+  EXPECT_THAT(e, HasSubstr(cat("t.yaml:2:52: error: fixture 'stand': mesh '", flat, "' (tried '", flat,
+                                             no_volume)));
+  EXPECT_THAT(e, HasSubstr(cat("t.yaml:4:65: error: obstacle 'wall': mesh '", flat, "' (tried '", flat, no_volume)));
+  EXPECT_THAT(e, Not(HasSubstr("QH")));
+  EXPECT_EQ(build_errors_of(cat("grippers:\n  - {name: g, mount: m, mesh: {file: ", flat, "}}\nframes: [{name: m}]\n")),
+            cat("t.yaml:2:38: error: gripper 'g': mesh '", flat, "' (tried '", flat, no_volume));
+}
+
+// One the timeline puts down is refused when the cell is built (what `centric check` does), so
+// that the run never meets it.
+TEST(MeshFixtureScene, AFlatMeshOfATimelineObstacleIsRefusedBeforeTheRun) {
+  test_support::TempDir dir;
+  const std::string flat = write_flat(dir);
+  EXPECT_EQ(build_errors_of(cat("timeline:\n  - {at: 0.2, add_obstacle: {name: wall, pose: {xyz: [0.7, "
+                                              "-0.4, 0.3]}, shapes: [{mesh: {file: ", flat, "}}]}}\n")),
+            cat("t.yaml:2:96: error: obstacle 'wall': mesh '", flat, "' (tried '", flat,
+                              "'): has no volume (a collision shape needs one): its 4 vertices lie in a plane"));
+}
+
+// A closed cube with one corner moved to 1e38: not flat, but beyond any cell; a workpiece of it is
+// refused at its `file` key, saying so.
+TEST(MeshFixtureScene, AMeshWithACoordinateBeyondTheBoundIsRefusedSayingWhere) {
+  test_support::TempDir dir;
+  TriangleMesh cube = test_support::box_mesh(Eigen::Vector3d(0.1, 0.1, 0.1));
+  cube.vertices[7] = Eigen::Vector3d(1e38, 1e38, 1e38);
+  test_support::write_obj(dir.file("huge.obj"), cube);
+  const std::string huge = dir.file("huge.obj");
+  const std::string e = build_errors_of(cat(
+      "workpieces:\n  - {name: part, mesh: {file: ", huge, "}, mass: 0.5, pose: {}}\n",
+      "fixtures:\n  - {name: stand, pose: {xyz: [2, 0, 0]}, shapes: [{mesh: {file: ", huge, "}}]}\n"));
+  const std::string beyond = "is at (1e+38, 1e+38, 1e+38) m, beyond the +-1000 m a mesh's coordinates may have";
+  EXPECT_THAT(e, HasSubstr(cat("t.yaml:2:31: error: workpiece 'part': mesh '", huge, "' (tried '", huge,
+                                             "'): vertex ")));
+  EXPECT_THAT(e, HasSubstr(cat("t.yaml:4:66: error: fixture 'stand': mesh '", huge, "' (tried '", huge,
+                                             "'): vertex ")));
+  EXPECT_THAT(e, HasSubstr(beyond));
+  EXPECT_THAT(e, Not(HasSubstr("plane")));
 }
 
 // The stand's top at z = 0.1, 240 mm square: a 0.1 m box standing on it touches it, one 5 mm

@@ -9,6 +9,7 @@
 #include "centric/scene/scene_error.hpp"
 #include "centric/scene/scene_parser.hpp"
 #include "support/demo_arm_package.hpp"
+#include "support/mesh_files.hpp"
 #include "support/stacked_run.hpp"
 
 #include <gmock/gmock.h>
@@ -136,6 +137,20 @@ TEST_F(UrdfCell, AMissingMeshNamesTheUrdfLineAndThePathsTried) {
   const auto line = 1 + std::count(urdf.begin(), urdf.begin() + static_cast<std::ptrdiff_t>(urdf.find("<link name=\"hand\">")), '\n');
   EXPECT_THAT(what, HasSubstr("demo_arm.urdf:" + std::to_string(line) + ": mesh 'package://demo_arm_description/meshes/hand.stl' not found"));
   EXPECT_THAT(what, HasSubstr((root_ / "src" / "demo_arm_description" / "meshes" / "hand.stl").string()));
+}
+
+// A link whose collision mesh is flat (a square in z = 0) is refused at the robot's `urdf` key,
+// naming the file and the moving link it is part of (the hand is fixed to wrist_3_link), in the
+// collision checks' terms.
+TEST_F(UrdfCell, AFlatCollisionMeshIsRefusedNamingTheLink) {
+  const fs::path hand = urdf_.parent_path().parent_path() / "meshes" / "hand.stl";
+  TriangleMesh square;
+  square.vertices = {{0, 0, 0}, {0.05, 0, 0}, {0.05, 0.05, 0}, {0, 0.05, 0}};
+  square.triangles = {{0, 1, 2}, {0, 2, 3}};
+  test_support::write_stl_ascii(hand.string(), square);
+  EXPECT_EQ(problems_of((scene("{file: " + urdf_.string() + ", tip_link: tool0}"))),
+            (root_ / "cell.yaml").string() + ":4:11: error: robot 'arm': collision mesh '" + hand.lexically_normal().string() +
+                "' of link 'wrist_3_link': has no volume (a collision shape needs one): its 4 vertices lie in a plane");
 }
 
 TEST_F(UrdfCell, PackagePathsFindAPackageOutsideTheUrdfsFolder) {
