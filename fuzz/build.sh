@@ -47,6 +47,7 @@ sources=(
   "$root/src/world/mesh_cache.cpp"
   "$root/src/world/mesh_mass.cpp"
   "$root/src/world/triangle_mesh.cpp"
+  "$root/src/world/bounded_io_system.cpp"
 )
 
 # fuzz NAME DICT_OR_EMPTY SEEDS LIBS LEAKS ARGS...: build and run one fuzzer. SEEDS: seed folders
@@ -111,7 +112,8 @@ fuzz urdf_import_fuzz "" "$root/fuzz/urdf_corpus" "-lurdfdom_model -lconsole_bri
   "$root/src/world/mass_properties.cpp" \
   "$root/src/world/mesh_cache.cpp" \
   "$root/src/world/mesh_mass.cpp" \
-  "$root/src/world/triangle_mesh.cpp"
+  "$root/src/world/triangle_mesh.cpp" \
+  "$root/src/world/bounded_io_system.cpp"
 
 # Building a cell: the scene sources instrumented, the rest of the library as the Release build
 # compiled it (its scene objects taken out of a copy of the archive, so that only the
