@@ -40,7 +40,7 @@ bool BoundedIOSystem::Exists(const char* file) const {
 }
 
 Assimp::IOStream* BoundedIOSystem::Open(const char* file, const char* mode) {
-  if (std::strpbrk(mode, "wa+") != nullptr) {
+  if (mode != nullptr && std::strpbrk(mode, "wa+") != nullptr) {
     refused_.push_back(std::string(file) + ": opened for writing");
     return nullptr;
   }
@@ -52,8 +52,10 @@ Assimp::IOStream* BoundedIOSystem::Open(const char* file, const char* mode) {
     return nullptr;
   }
   struct stat st {};
-  std::optional<std::string> why = ::fstat(fd, &st) == 0 ? refusal(st) : std::optional<std::string>(std::strerror(errno));
-  if (!why && ::fcntl(fd, F_SETFL, 0) != 0) why = std::strerror(errno);
+  std::optional<std::string> why;
+  if (::fstat(fd, &st) != 0) why = std::strerror(errno);
+  if (!why) why = refusal(st);
+  if (!why && ::fcntl(fd, F_SETFL, 0) != 0) why = std::strerror(errno);  // blocking reads again
   std::FILE* f = why ? nullptr : ::fdopen(fd, "rb");
   if (!f) {
     if (!why) why = std::strerror(errno);

@@ -12,10 +12,10 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -104,7 +104,8 @@ void check_file(const std::string& path) {
   if (std::filesystem::file_size(path, ec) > kMaxMeshFileBytes && !ec)
     throw MeshFileError(path, "larger than the limit of " + std::to_string(kMaxMeshFileBytes) + " bytes");
   // access(), not an open: the file is opened once, by the reader, which refuses what it must not read.
-  if (::access(path.c_str(), R_OK) != 0) throw MeshFileError(path, std::string("cannot be opened for reading: ") + std::strerror(errno));
+  if (::access(path.c_str(), R_OK) != 0)
+    throw MeshFileError(path, std::string("cannot be opened for reading: ") + std::strerror(errno));
 }
 
 }  // namespace
