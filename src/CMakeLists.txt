@@ -7,6 +7,7 @@ add_library(centric
   world/mesh_cache.cpp
   world/mesh_mass.cpp
   world/triangle_mesh.cpp
+  world/bounded_io_system.cpp
   world/object_description.cpp
   world/physical_object.cpp
   world/workpiece.cpp
@@ -111,6 +112,7 @@ add_library(centric
   scene/scene_task.cpp
   scene/scene_timeline.cpp
   scene/static_object.cpp
+  scene/mesh_shape_check.cpp
   task/manipulator.cpp
   task/pick_lines.cpp
   task/pick_steps.cpp
