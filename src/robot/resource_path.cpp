@@ -73,17 +73,41 @@ std::vector<std::string> resource_candidates(const std::string& uri, const Resou
   return {(lookup.description_folder / path).lexically_normal().string()};
 }
 
+std::string why_not_a_regular_file(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec == std::errc::too_many_symbolic_link_levels) return "a symlink loop (its symbolic links lead back to each other)";
+  if (ec == std::errc::no_such_file_or_directory || st.type() == fs::file_type::not_found) return "no such file";
+  if (ec) return ec.message();
+  switch (st.type()) {
+    case fs::file_type::regular: return {};
+    case fs::file_type::directory: return "a folder, not a regular file";
+    case fs::file_type::fifo: return "a FIFO, not a regular file";
+    case fs::file_type::block: return "a block device, not a regular file";
+    case fs::file_type::character: return "a character device, not a regular file";
+    case fs::file_type::socket: return "a socket, not a regular file";
+    default: return "not a regular file";
+  }
+}
+
 std::string resolve_resource(const std::string& uri, const ResourceLookup& lookup) {
   if (uri.empty()) throw ModelError("a mesh has an empty file name");
+  if (uri == kFile) throw ModelError("mesh 'file://' has an empty path (nothing after file://)");
+  if (uri.rfind(kPackage, 0) == 0 && (uri.size() == kPackage.size() || uri[kPackage.size()] == '/'))
+    throw ModelError("mesh '" + uri + "' names no package (package://<package>/<path>)");
   const std::vector<std::string> candidates = resource_candidates(uri, lookup);
+  // Found: the first regular file. Else the first candidate there but unusable is named.
+  std::string unusable;
   for (const std::string& c : candidates) {
-    std::error_code ec;
-    if (fs::is_regular_file(c, ec)) return c;
+    const std::string why = why_not_a_regular_file(c);
+    if (why.empty()) return c;
+    if (unusable.empty() && why != "no such file") unusable = c + ": " + why;
   }
-  std::string msg = "mesh '" + uri + "' not found";
+  std::string msg = "mesh '" + uri + "' " + (unusable.empty() ? "not found" : "cannot be read: " + unusable);
   if (uri.rfind(kPackage, 0) == 0 && candidates.empty())
     msg += " (no folder of its package is known: give the package's folder in package_paths)";
-  for (std::size_t i = 0; i < candidates.size(); ++i) msg += (i == 0 ? "; tried " : ", ") + candidates[i];
+  if (unusable.empty() || candidates.size() > 1)
+    for (std::size_t i = 0; i < candidates.size(); ++i) msg += (i == 0 ? "; tried " : ", ") + candidates[i];
   throw ModelError(msg);
 }
 

@@ -4,12 +4,14 @@
 #include "centric/robot/resource_path.hpp"
 #include "centric/robot/robot_errors.hpp"
 #include "centric/world/mesh_cache.hpp"
-#include "robot/urdf_joint_tree.hpp"
+#include "robot/urdf_xml_check.hpp"
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -20,12 +22,16 @@ namespace centric {
 namespace {
 
 // urdfdom reports parse errors through console_bridge; collect them for the exception message.
+// It returns a model even after some errors (an element it could not read is left out), so an
+// error refuses the text too.
 class CollectErrors : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages += (messages.empty() ? "" : "; ") + text;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) failed = true;
   }
   std::string messages;
+  bool failed = false;
 };
 
 std::mutex& console_mutex() {
@@ -34,7 +40,7 @@ std::mutex& console_mutex() {
 }
 
 urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& source) {
-  detail::check_joint_tree(xml, source);
+  detail::check_urdf_xml(xml, source);
   CollectErrors errors;
   urdf::ModelInterfaceSharedPtr model;
   {
@@ -44,7 +50,7 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& s
     model = urdf::parseURDF(xml);
     console_bridge::useOutputHandler(previous);
   }
-  if (!model) throw ModelError(source + ": not a valid URDF: " + (errors.messages.empty() ? "parse failed" : errors.messages));
+  if (!model || errors.failed) throw ModelError(source + ": not a valid URDF: " + (errors.messages.empty() ? "parse failed" : errors.messages));
   return model;
 }
 
@@ -312,14 +318,14 @@ RobotModel import_urdf(const std::string& xml, const UrdfImportOptions& options,
 }
 
 RobotModel import_urdf_file(const std::string& path, const UrdfImportOptions& options) {
+  const std::string why = why_not_a_regular_file(path);
+  if (!why.empty()) throw ModelError(path + ": cannot read the file: " + why + " (only regular files are read)");
   std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
-    throw ModelError(path + ": not a regular file (only regular files are read)");
-  if (std::filesystem::is_regular_file(status) && std::filesystem::file_size(path, ec) > kMaxUrdfFileBytes && !ec)
+  if (std::filesystem::file_size(path, ec) > kMaxUrdfFileBytes && !ec)
     throw ModelError(path + ": larger than the limit of " + std::to_string(kMaxUrdfFileBytes) + " bytes");
+  errno = 0;
   std::ifstream in(path);
-  if (!in) throw ModelError(path + ": cannot read the file");
+  if (!in) throw ModelError(path + ": cannot read the file: " + (errno ? std::strerror(errno) : "it cannot be opened"));
   std::stringstream text;
   text << in.rdbuf();
   return import_urdf(text.str(), options, path);

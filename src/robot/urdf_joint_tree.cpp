@@ -53,12 +53,8 @@ std::vector<std::string> links_above(const JointLinks& j, const std::map<std::st
 
 }  // namespace
 
-void check_joint_tree(const std::string& xml, const std::string& source) {
-  tinyxml2::XMLDocument doc;
-  if (doc.Parse(xml.data(), xml.size()) != tinyxml2::XML_SUCCESS) return;
-  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
-  if (!robot) return;
-  const std::vector<JointLinks> joints = joints_of(*robot);
+void check_joint_tree(const tinyxml2::XMLElement& robot, const std::string& source) {
+  const std::vector<JointLinks> joints = joints_of(robot);
   std::map<std::string, const JointLinks*> parent_joint;  // link -> the joint it is the child of
   for (const JointLinks& j : joints) {
     const auto [first, added] = parent_joint.emplace(j.child, &j);

@@ -6,11 +6,15 @@
 
 #include <string>
 
+namespace tinyxml2 {
+class XMLElement;
+}
+
 namespace centric::detail {
 
 /// ModelError "source:line: ..." for a joint that is its own parent, gives a link a second
 /// parent or closes a loop of links.
-/// Text that is not well-formed XML is left to urdfdom, which says why.
-void check_joint_tree(const std::string& xml, const std::string& source);
+/// `robot` is the URDF's <robot> element (urdf_xml_check.hpp reads the text).
+void check_joint_tree(const tinyxml2::XMLElement& robot, const std::string& source);
 
 }  // namespace centric::detail

@@ -36,6 +36,11 @@ std::optional<UrdfDescription> read_urdf(ElementContext& c, const MapReader& rob
       c.diagnostics.error(m.value_where("file"), cat("'file' of ", m.what(), " must not be empty"));
     u.base_link = m.string("base_link").value_or("");
     u.tip_link = m.string("tip_link").value_or("");
+    // Left out means the root or the only leaf; an empty name given is a mistake, said at its key.
+    for (const char* key : {"base_link", "tip_link"})
+      if (m.has(key) && m.find(key)->IsScalar() && m.find(key)->Scalar().empty())
+        c.diagnostics.error(m.value_where(key), cat("'", key, "' of ", m.what(), " must not be empty (leave it out for the ",
+                                                    std::string_view(key) == "base_link" ? "URDF's root link" : "only leaf", ")"));
     if (const YAML::Node* packages = m.find("package_paths")) {
       const MapReader p(c.diagnostics, *packages, m.value_where("package_paths"), cat("'package_paths' of ", robot.what()),
                           MapReader::AnyKeys{});

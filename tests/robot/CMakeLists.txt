@@ -1,4 +1,4 @@
-centric_test(robot_tests robot_test.cpp inverse_kinematics_test.cpp ik_solver_test.cpp carrying_capacity_test.cpp reach_test.cpp urdf_import_test.cpp)
+centric_test(robot_tests robot_test.cpp inverse_kinematics_test.cpp ik_solver_test.cpp carrying_capacity_test.cpp reach_test.cpp urdf_import_test.cpp urdf_bad_input_test.cpp)
 target_compile_definitions(robot_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 centric_test(kinematics_kdl_tests kinematics_kdl_test.cpp)
 target_link_libraries(kinematics_kdl_tests PRIVATE centric_kdl_peer)

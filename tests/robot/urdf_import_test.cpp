@@ -159,7 +159,7 @@ TEST(UrdfImport, ErrorsNameTheElement) {
   EXPECT_TRUE(throws<ModelError>([] { (void)import_urdf("<robot name='x'><link name='a'/>", {}, "broken.urdf"); }, {"broken.urdf", "not a valid URDF"}));
   EXPECT_TRUE(throws<ModelError>([] { (void)import_urdf_file("/nonexistent/arm.urdf"); }, {"/nonexistent/arm.urdf", "cannot read"}));
   // A device is refused unread (it would be read for ever), and so is a file over the limit.
-  EXPECT_TRUE(throws<ModelError>([] { (void)import_urdf_file("/dev/zero"); }, {"/dev/zero: not a regular file"}));
+  EXPECT_TRUE(throws<ModelError>([] { (void)import_urdf_file("/dev/zero"); }, {"/dev/zero: cannot read the file: a character device, not a regular file"}));
   const auto big = std::filesystem::temp_directory_path() / "centric_urdf_import_test_big.urdf";
   std::ofstream(big) << "<robot/>";
   std::filesystem::resize_file(big, kMaxUrdfFileBytes + 1);  // sparse: nothing written

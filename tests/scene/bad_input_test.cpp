@@ -279,6 +279,12 @@ TEST(SceneRanges, AnEmptyTaskFileOrUrdfNamesNothingAndIsRefused) {
   EXPECT_EQ(errors_of("robots:\n  - {name: r, urdf: \"\"}\n"), "t.yaml:2:21: error: 'urdf' of robot 'r' must not be empty");
   EXPECT_EQ(errors_of("robots:\n  - {name: r, urdf: {file: \"\"}}\n"),
             "t.yaml:2:28: error: 'file' of 'urdf' of robot 'r' must not be empty");
+  // An empty base_link was taken as "the root", an empty tip_link as "the only leaf" (then
+  // reported as a tree of several leaves): given, a link name must name a link.
+  EXPECT_EQ(errors_of("robots:\n  - {name: r, urdf: {file: a.urdf, base_link: \"\"}}\n"),
+            "t.yaml:2:47: error: 'base_link' of 'urdf' of robot 'r' must not be empty (leave it out for the URDF's root link)");
+  EXPECT_EQ(errors_of("robots:\n  - {name: r, urdf: {file: a.urdf, tip_link: ''}}\n"),
+            "t.yaml:2:46: error: 'tip_link' of 'urdf' of robot 'r' must not be empty (leave it out for the only leaf)");
 }
 
 }  // namespace

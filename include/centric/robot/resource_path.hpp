@@ -20,9 +20,14 @@ struct ResourceLookup {
   std::map<std::string, std::string> package_paths;       // package name -> its folder
 };
 
-/// The resource's path, resolved and found on disk. ModelError when it is found nowhere: the
-/// message lists every path tried.
+/// The resource's path, resolved and found on disk as a regular file. ModelError when it is
+/// found nowhere (the message lists every path tried), when what is there is not a regular file
+/// (a folder, a FIFO, a symlink loop: said so), or when the name has an empty path or package.
 std::string resolve_resource(const std::string& uri, const ResourceLookup& lookup);
+
+/// Why `path` is not a regular file that can be read ("no such file", "a folder, not a regular
+/// file", "a FIFO, ...", "a symlink loop ...", the system's reason), or empty when it is one.
+std::string why_not_a_regular_file(const std::string& path);
 
 /// Every path resolve_resource() would try for `uri`, in order (for messages).
 std::vector<std::string> resource_candidates(const std::string& uri, const ResourceLookup& lookup);
