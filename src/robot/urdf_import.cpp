@@ -319,7 +319,7 @@ RobotModel import_urdf(const std::string& xml, const UrdfImportOptions& options,
 
 RobotModel import_urdf_file(const std::string& path, const UrdfImportOptions& options) {
   const std::string why = why_not_a_regular_file(path);
-  if (!why.empty()) throw ModelError(path + ": cannot read the file: " + why + " (only regular files are read)");
+  if (!why.empty()) throw ModelError(path + ": cannot read the file: " + why);
   std::error_code ec;
   if (std::filesystem::file_size(path, ec) > kMaxUrdfFileBytes && !ec)
     throw ModelError(path + ": larger than the limit of " + std::to_string(kMaxUrdfFileBytes) + " bytes");

@@ -26,7 +26,7 @@ std::string reason(tinyxml2::XMLError e) {
     case XML_ERROR_PARSING_TEXT: return "text outside the root element, or malformed text";
     case XML_ERROR_PARSING_COMMENT: return "a comment is not closed";
     case XML_ERROR_PARSING_CDATA: return "a CDATA section is not closed";
-    case XML_ERROR_PARSING_DECLARATION: return "a declaration (<?...?>) is malformed";
+    case XML_ERROR_PARSING_DECLARATION: return "a declaration (<?...?>) is malformed or not at the start of the file";
     case XML_ERROR_PARSING_UNKNOWN: return "a <!...> section is malformed";
     default: return "the text is not well-formed (" + std::string(XMLDocument::ErrorIDToName(e)) + ")";
   }

@@ -149,6 +149,10 @@ TEST(UrdfBadInput, MalformedXmlIsRefusedAtItsLine) {
                                  {"m.urdf:2: not a valid URDF: text outside the root element"}));
   EXPECT_TRUE(throws<ModelError>([] { (void)import_urdf("<robot name='x'><link name='a'/></robot>\n\n<robot name='y'/>", {}, "two.urdf"); },
                                  {"two.urdf:3: not a valid URDF: a second top-level element <robot> after the <robot> of line 1"}));
+  // Two URDF files pasted into one: the second's declaration is where it goes wrong.
+  EXPECT_TRUE(throws<ModelError>(
+      [] { (void)import_urdf("<?xml version='1.0'?>\n<robot name='x'/>\n<?xml version='1.0'?>\n<robot name='y'/>", {}, "m.urdf"); },
+      {"m.urdf:3: not a valid URDF: a declaration (<?...?>) is malformed or not at the start of the file"}));
   EXPECT_TRUE(throws<ModelError>([] { (void)import_urdf("<?xml version='1.0'?>\n<model name='x'/>", {}, "m.urdf"); },
                                  {"m.urdf:2: not a valid URDF: the top-level element is <model>, not <robot>"}));
   EXPECT_TRUE(throws<ModelError>([] { (void)import_urdf("", {}, "empty.urdf"); },
