@@ -102,6 +102,8 @@ fuzz urdf_import_fuzz "" "$root/fuzz/urdf_corpus" "-lurdfdom_model -lconsole_bri
   "$root/fuzz/urdf_import_fuzz.cpp" \
   "$root/src/robot/urdf_import.cpp" \
   "$root/src/robot/urdf_joint_tree.cpp" \
+  "$root/src/robot/urdf_values.cpp" \
+  "$root/src/robot/urdf_xml_check.cpp" \
   "$root/src/robot/robot_model.cpp" \
   "$root/src/robot/limit_defaults.cpp" \
   "$root/src/robot/resource_path.cpp" \

@@ -33,8 +33,9 @@ struct UrdfImportOptions {
 inline constexpr std::uintmax_t kMaxUrdfFileBytes = std::uintmax_t{16} << 20;
 
 /// Throws ModelError naming the file, the element (joint, link) and, where it can be found,
-/// the line; also for a file that is not a regular one (a device would be read for ever) or is
-/// larger than kMaxUrdfFileBytes.
+/// the line: for text that is not well-formed XML or nested deeper than kMaxUrdfElementDepth, a
+/// number outside its range (urdf_limits.hpp), a file that is not a regular one (a device would
+/// be read for ever, a symlink loop) or is larger than kMaxUrdfFileBytes.
 RobotModel import_urdf_file(const std::string& path, const UrdfImportOptions& options = {});
 /// From URDF text; `source` names it in messages.
 RobotModel import_urdf(const std::string& xml, const UrdfImportOptions& options = {},
