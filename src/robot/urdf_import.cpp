@@ -1,5 +1,6 @@
 #include "centric/robot/urdf_import.hpp"
 
+#include "centric/error.hpp"
 #include "centric/robot/limit_defaults.hpp"
 #include "centric/robot/resource_path.hpp"
 #include "centric/robot/robot_errors.hpp"
@@ -123,7 +124,8 @@ Pose frozen_motion(const urdf::Joint& j, const std::string& at) {
   return Pose::identity();
 }
 
-std::optional<MassProperties> mass_of(const urdf::Link& link) {
+// The link's mass properties; ModelError at `at` (its line) for an inertia that is not physical.
+std::optional<MassProperties> mass_of(const urdf::Link& link, const std::string& at) {
   if (!link.inertial) return std::nullopt;
   const auto& in = *link.inertial;
   MassProperties mp;
@@ -134,6 +136,11 @@ std::optional<MassProperties> mass_of(const urdf::Link& link) {
   I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
   const Eigen::Matrix3d R = X_LI.rotation_matrix();
   mp.I_Com = R * I * R.transpose();
+  try {
+    mp.validate(at + ": link '" + link.name + "' <inertial>");
+  } catch (const InvalidArgument& e) {
+    throw ModelError(e.what());
+  }
   return mp;
 }
 
@@ -175,7 +182,7 @@ class ChainBuilder {
       if (!below) continue;
       const Pose X_LinkBelow = X_LinkFrom * to_pose(child->parent_to_joint_origin_transform) *
                                frozen_motion(*child, where(xml_, source_, "joint", child->name));
-      if (const auto mass = mass_of(*below); mass && weigh) add_mass(to.mass, *mass, X_LinkBelow);
+      if (const auto mass = mass_of(*below, where(xml_, source_, "link", below->name)); mass && weigh) add_mass(to.mass, *mass, X_LinkBelow);
       add(to, *below, X_LinkBelow, weigh);
     }
   }
@@ -294,12 +301,12 @@ RobotModel import_urdf(const std::string& xml, const UrdfImportOptions& options,
     if (j->type == urdf::Joint::FIXED) {
       pending = pending * X_origin;
       const bool moves = !m.joints.empty();  // below the first moving joint: not the base
-      if (const auto mass = mass_of(*child); mass && moves) add_mass(m.links.back().mass, *mass, pending);
+      if (const auto mass = mass_of(*child, where(xml, source, "link", child->name)); mass && moves) add_mass(m.links.back().mass, *mass, pending);
       links.add(m.links.back(), *child, pending, moves);
       continue;
     }
     m.joints.push_back(moving_joint(*j, pending * X_origin, where(xml, source, "joint", j->name)));
-    m.links.push_back({child->name, {}, mass_of(*child), {}});
+    m.links.push_back({child->name, {}, mass_of(*child, where(xml, source, "link", child->name)), {}});
     links.add(m.links.back(), *child, Pose::identity());
     pending = Pose::identity();
   }

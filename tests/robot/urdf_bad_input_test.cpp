@@ -118,6 +118,13 @@ TEST(UrdfBadInput, NumbersOutOfTheirRangeAreRefusedAtTheirLine) {
   EXPECT_DOUBLE_EQ(import_urdf(a.text(), options, "arm.urdf").joints.at(0).limits.velocity, 1000.0);
 }
 
+// An inertia that no body has was refused without the URDF's line.
+TEST(UrdfBadInput, AnInertiaThatIsNotPhysicalIsRefusedAtItsLink) {
+  Arm a;
+  a.ixx = "1";  // 1 > 0.01 + 0.01: violates the triangle inequality
+  EXPECT_TRUE(refused(a, {"arm.urdf:3: link 'l' <inertial>: inertia with principal moments", "is not physical"}));
+}
+
 // On the chain, lower > upper was refused (without a line); off it (a finger) it was accepted.
 TEST(UrdfBadInput, ALowerLimitAboveTheUpperIsRefusedOnAndOffTheChain) {
   Arm a;
