@@ -1,15 +1,18 @@
 #include "centric/robot/urdf_import.hpp"
 
+#include "centric/error.hpp"
 #include "centric/robot/limit_defaults.hpp"
 #include "centric/robot/resource_path.hpp"
 #include "centric/robot/robot_errors.hpp"
 #include "centric/world/mesh_cache.hpp"
-#include "robot/urdf_joint_tree.hpp"
+#include "robot/urdf_xml_check.hpp"
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -20,12 +23,16 @@ namespace centric {
 namespace {
 
 // urdfdom reports parse errors through console_bridge; collect them for the exception message.
+// It returns a model even after some errors (an element it could not read is left out), so an
+// error refuses the text too.
 class CollectErrors : public console_bridge::OutputHandler {
  public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages += (messages.empty() ? "" : "; ") + text;
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) failed = true;
   }
   std::string messages;
+  bool failed = false;
 };
 
 std::mutex& console_mutex() {
@@ -34,7 +41,7 @@ std::mutex& console_mutex() {
 }
 
 urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& source) {
-  detail::check_joint_tree(xml, source);
+  detail::check_urdf_xml(xml, source);
   CollectErrors errors;
   urdf::ModelInterfaceSharedPtr model;
   {
@@ -44,7 +51,7 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& s
     model = urdf::parseURDF(xml);
     console_bridge::useOutputHandler(previous);
   }
-  if (!model) throw ModelError(source + ": not a valid URDF: " + (errors.messages.empty() ? "parse failed" : errors.messages));
+  if (!model || errors.failed) throw ModelError(source + ": not a valid URDF: " + (errors.messages.empty() ? "parse failed" : errors.messages));
   return model;
 }
 
@@ -117,7 +124,8 @@ Pose frozen_motion(const urdf::Joint& j, const std::string& at) {
   return Pose::identity();
 }
 
-std::optional<MassProperties> mass_of(const urdf::Link& link) {
+// The link's mass properties; ModelError at `at` (its line) for an inertia that is not physical.
+std::optional<MassProperties> mass_of(const urdf::Link& link, const std::string& at) {
   if (!link.inertial) return std::nullopt;
   const auto& in = *link.inertial;
   MassProperties mp;
@@ -128,6 +136,11 @@ std::optional<MassProperties> mass_of(const urdf::Link& link) {
   I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
   const Eigen::Matrix3d R = X_LI.rotation_matrix();
   mp.I_Com = R * I * R.transpose();
+  try {
+    mp.validate(at + ": link '" + link.name + "' <inertial>");
+  } catch (const InvalidArgument& e) {
+    throw ModelError(e.what());
+  }
   return mp;
 }
 
@@ -169,7 +182,7 @@ class ChainBuilder {
       if (!below) continue;
       const Pose X_LinkBelow = X_LinkFrom * to_pose(child->parent_to_joint_origin_transform) *
                                frozen_motion(*child, where(xml_, source_, "joint", child->name));
-      if (const auto mass = mass_of(*below); mass && weigh) add_mass(to.mass, *mass, X_LinkBelow);
+      if (const auto mass = mass_of(*below, where(xml_, source_, "link", below->name)); mass && weigh) add_mass(to.mass, *mass, X_LinkBelow);
       add(to, *below, X_LinkBelow, weigh);
     }
   }
@@ -288,12 +301,12 @@ RobotModel import_urdf(const std::string& xml, const UrdfImportOptions& options,
     if (j->type == urdf::Joint::FIXED) {
       pending = pending * X_origin;
       const bool moves = !m.joints.empty();  // below the first moving joint: not the base
-      if (const auto mass = mass_of(*child); mass && moves) add_mass(m.links.back().mass, *mass, pending);
+      if (const auto mass = mass_of(*child, where(xml, source, "link", child->name)); mass && moves) add_mass(m.links.back().mass, *mass, pending);
       links.add(m.links.back(), *child, pending, moves);
       continue;
     }
     m.joints.push_back(moving_joint(*j, pending * X_origin, where(xml, source, "joint", j->name)));
-    m.links.push_back({child->name, {}, mass_of(*child), {}});
+    m.links.push_back({child->name, {}, mass_of(*child, where(xml, source, "link", child->name)), {}});
     links.add(m.links.back(), *child, Pose::identity());
     pending = Pose::identity();
   }
@@ -312,14 +325,14 @@ RobotModel import_urdf(const std::string& xml, const UrdfImportOptions& options,
 }
 
 RobotModel import_urdf_file(const std::string& path, const UrdfImportOptions& options) {
+  const std::string why = why_not_a_regular_file(path);
+  if (!why.empty()) throw ModelError(path + ": cannot read the file: " + why);
   std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
-    throw ModelError(path + ": not a regular file (only regular files are read)");
-  if (std::filesystem::is_regular_file(status) && std::filesystem::file_size(path, ec) > kMaxUrdfFileBytes && !ec)
+  if (std::filesystem::file_size(path, ec) > kMaxUrdfFileBytes && !ec)
     throw ModelError(path + ": larger than the limit of " + std::to_string(kMaxUrdfFileBytes) + " bytes");
+  errno = 0;
   std::ifstream in(path);
-  if (!in) throw ModelError(path + ": cannot read the file");
+  if (!in) throw ModelError(path + ": cannot read the file: " + (errno ? std::strerror(errno) : "it cannot be opened"));
   std::stringstream text;
   text << in.rdbuf();
   return import_urdf(text.str(), options, path);
