@@ -14,6 +14,17 @@ namespace {
 // subtracts it from its own, so that every command counts only its own processing.
 thread_local double nested_execute_s = 0.0;
 
+std::string what_of(const std::exception_ptr& error) {
+  if (!error) return "failed";
+  try {
+    std::rethrow_exception(error);
+  } catch (const std::exception& e) {
+    return e.what();
+  } catch (...) {
+    return "unknown error";
+  }
+}
+
 }  // namespace
 
 const char* to_string(CommandStatus status) {
@@ -218,17 +229,17 @@ void Command::set_running() {
 void Command::succeed() { finish(CommandStatus::succeeded, nullptr, {}); }
 
 void Command::fail(std::exception_ptr error) {
-  std::string why = "failed";
-  if (error) {
-    try {
-      std::rethrow_exception(error);
-    } catch (const std::exception& e) {
-      why = e.what();
-    } catch (...) {
-      why = "unknown error";
-    }
-  }
+  std::string why = what_of(error);
   finish(CommandStatus::failed, std::move(error), std::move(why));
+}
+
+void Command::abort(std::exception_ptr error) {
+  {
+    std::lock_guard lock(mutex_);
+    if (is_final(status_) || abort_error_) return;
+    abort_error_ = error ? std::move(error) : std::make_exception_ptr(ExecutionFailed("aborted"));
+  }
+  cancel();  // whatever end it comes to, finish() makes it this failure
 }
 
 void Command::cancelled(const std::string& why) {
@@ -244,6 +255,11 @@ bool Command::finish(CommandStatus status, std::exception_ptr error, std::string
   {
     std::lock_guard lock(mutex_);
     if (is_final(status_)) return false;
+    if (abort_error_) {
+      status = CommandStatus::failed;
+      reason = what_of(abort_error_);
+      error = abort_error_;
+    }
     status_ = status;
     error_ = std::move(error);
     reason_ = std::move(reason);
@@ -270,7 +286,14 @@ void Command::notify() {
     observers = observers_;
   }
   changed_.notify_all();
-  for (const auto& o : observers) o(*this);
+  for (const auto& o : observers) {
+    try {
+      o(*this);
+    } catch (...) {
+      abort(std::current_exception());
+    }
+    if (done()) return;  // aborted: the rest heard the end from finish()
+  }
 }
 
 void Command::report_progress(double fraction) {

@@ -65,8 +65,15 @@ class Command : public std::enable_shared_from_this<Command> {
 
   /// Called on every status change and progress report from now on; at once (on the calling
   /// thread) if the command is final already. Observers must not wait for the command they
-  /// observe (it is settled only after they return).
+  /// observe (it is settled only after they return). An observer that throws when told of a
+  /// change before the end fails the command with what it threw (abort()); told of the end, it
+  /// must not throw.
   void observe(Observer observer);
+  /// Fails the command from outside (an observer that found it wrong, a check made every
+  /// control cycle): what runs is stopped as cancel() stops it, and the command ends as failed
+  /// with `error` whatever it would have ended as. The first call counts; no effect on a final
+  /// command. From any thread, also from an observer.
+  void abort(std::exception_ptr error);
   /// Whether execute() (or a cancel before it) has been called.
   bool started() const;
   /// Wall time [s] spent processing this command (strategies, selection, IK, trajectory
@@ -133,6 +140,7 @@ class Command : public std::enable_shared_from_this<Command> {
   bool started_ = false;
   bool settled_ = false;  // final, and the observers have run
   bool cancel_requested_ = false;
+  std::exception_ptr abort_error_;  // set by abort(): the end it comes to is a failure with it
   double planning_wall_s_ = 0.0;
   std::function<double()> progress_source_;
   std::function<void()> canceller_;
