@@ -7,6 +7,8 @@ pybind11_add_module(centric_python MODULE
   src/bind_world.cpp
   src/bind_robot.cpp
   src/bind_control.cpp
+  src/bind_physics.cpp
+  src/callbacks.cpp
   src/bind_cell.cpp
   src/bind_command.cpp
   src/bind_builders.cpp

@@ -1,57 +1,97 @@
-"""What the Python bindings cost, against the same work in C++ in one run:
-1000 small commands (WaitCommand of 0 s, executed and waited for) and the paper's Listing 4
-(building the cell included). Prints JSON; docs/python.md records the figures.
+"""What the Python bindings cost, against the same work in C++ in one run (the C++ side is
+centric._centric._bench, timed in C++ in the same process):
+  - 1000 small commands (WaitCommand of 0 s, executed and waited for);
+  - the paper's Listing 4 (building the cell included);
+  - the stacking scene (scenes/stacking.yaml): loaded and run as `centric run` runs it, the
+    outputs written (Scene.load(path).run(out)); and its task on the loaded cell
+    (Scene.load(path).task() executed and waited for).
+Rounds alternate Python and C++, so that a change of machine load hits both alike. Prints JSON
+(--summary: one line); bench/RESULTS.md records the figures.
 
-    PYTHONPATH=build/python python3 python/bench/overhead.py
+    PYTHONPATH=build/python python3 python/bench/overhead.py [--rounds N] [--summary]
 """
 
+import argparse
 import json
 import os
+import platform
 import statistics
 import sys
+import tempfile
 import time
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "examples", "python"))
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "examples", "python"))
 
 import centric  # noqa: E402
-from centric import WaitCommand, lin  # noqa: E402
+from centric import Scene, WaitCommand, lin  # noqa: E402
 from listing4 import paper_cell  # noqa: E402
 
 N = 1000
-ROUNDS = 11
+STACKING = os.path.normpath(os.path.join(HERE, "..", "..", "scenes", "stacking.yaml"))
+cpp = centric._centric._bench
 
 
-def python_wait_commands(cell, n):
+def timed(work):
     start = time.perf_counter()
-    for _ in range(n):
-        WaitCommand(cell, 0.0).execute().get()
+    work()
     return time.perf_counter() - start
+
+
+def python_wait_commands(cell):
+    for _ in range(N):
+        WaitCommand(cell, 0.0).execute().get()
 
 
 def python_listing4():
-    start = time.perf_counter()
     cell = paper_cell()
     cell.object("box1").frame("bottom").move(lin(cell.object("box2").frame("top")))
-    return time.perf_counter() - start
+
+
+def python_scene_run(out):
+    result = Scene.load(STACKING).run(out=out)
+    if not result.succeeded:
+        raise RuntimeError(f"{STACKING}: {result.error}")
+
+
+def python_scene_task():
+    Scene.load(STACKING).task().execute().get()
+
+
+def measure(rounds, out):
+    cell = paper_cell()
+    pairs = {
+        "command": (lambda: python_wait_commands(cell), lambda: cpp.wait_commands(cell, N)),
+        "listing4": (python_listing4, cpp.listing4),
+        "scene_run": (lambda: python_scene_run(os.path.join(out, "py")), lambda: cpp.scene_run(STACKING, os.path.join(out, "cpp"))),
+        "scene_task": (python_scene_task, lambda: cpp.scene_task(STACKING)),
+    }
+    times = {f"{name}_{side}": [] for name in pairs for side in ("py", "cpp")}
+    for _ in range(rounds):
+        for name, (py_work, cpp_work) in pairs.items():
+            times[f"{name}_py"].append(timed(py_work))
+            times[f"{name}_cpp"].append(cpp_work())  # timed in C++
+    return {k: statistics.median(v) for k, v in times.items()}
 
 
 def main():
-    cell = paper_cell()
-    # Rounds alternate Python and C++, so that a change of machine load hits both alike.
-    times = {"py_cmd": [], "cpp_cmd": [], "py_l4": [], "cpp_l4": []}
-    for _ in range(ROUNDS):
-        times["py_cmd"].append(python_wait_commands(cell, N))
-        times["cpp_cmd"].append(centric._centric._bench.wait_commands(cell, N))
-        times["py_l4"].append(python_listing4())
-        times["cpp_l4"].append(centric._centric._bench.listing4())
-    py_cmd, cpp_cmd, py_l4, cpp_l4 = (statistics.median(times[k]) for k in ("py_cmd", "cpp_cmd", "py_l4", "cpp_l4"))
-    print(json.dumps({
-        "commands": N, "rounds": ROUNDS,
-        "command_python_us": 1e6 * py_cmd / N, "command_cpp_us": 1e6 * cpp_cmd / N,
-        "binding_overhead_per_command_us": 1e6 * (py_cmd - cpp_cmd) / N,
-        "listing4_python_ms": 1e3 * py_l4, "listing4_cpp_ms": 1e3 * cpp_l4,
-        "listing4_extra_percent": 100.0 * (py_l4 - cpp_l4) / cpp_l4,
-    }, indent=2))
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--rounds", type=int, default=11)
+    parser.add_argument("--summary", action="store_true", help="one JSON line")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as out:
+        m = measure(args.rounds, out)
+    report = {
+        "machine": f"{platform.machine()}, {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.1f}",
+        "commands": N, "rounds": args.rounds,
+        "command_python_us": 1e6 * m["command_py"] / N, "command_cpp_us": 1e6 * m["command_cpp"] / N,
+        "binding_overhead_per_command_us": 1e6 * (m["command_py"] - m["command_cpp"]) / N,
+    }
+    for name in ("listing4", "scene_run", "scene_task"):
+        report[f"{name}_python_ms"] = 1e3 * m[f"{name}_py"]
+        report[f"{name}_cpp_ms"] = 1e3 * m[f"{name}_cpp"]
+        report[f"{name}_extra_percent"] = 100.0 * (m[f"{name}_py"] - m[f"{name}_cpp"]) / m[f"{name}_cpp"]
+    print(json.dumps(report, indent=None if args.summary else 2))
 
 
 if __name__ == "__main__":

@@ -33,6 +33,14 @@ class RunResult:
         return self._summary
 
     @property
+    def selection(self):
+        """The service directory's selection log: a line per piece picked, in the order of the
+        task's steps ("box1: selected ... rejected: right+right_cup: payload ..."), as summary.json's
+        commands have it."""
+        summary = self.summary or {}
+        return [line for c in summary.get("commands", []) for line in c.get("selection", [])]
+
+    @property
     def recording(self):
         """trace.csv as numpy arrays (a Recording: t, joints(robot), pose(body))."""
         if self._recording is None:

@@ -1,6 +1,7 @@
 // Commands as Python objects (PyCommand): status, wait, cancel, reason, trace; the command
 // builders; Sequence and Parallel; CommandHistory. Waiting releases the GIL.
 #include "bindings.hpp"
+#include "callbacks.hpp"
 
 #include "centric/command/cell.hpp"
 #include "centric/command/command_history.hpp"
@@ -40,19 +41,10 @@ py::list trace_list(const Command& c) {
   return steps;
 }
 
-// A Python callable held by a C++ observer, which the command may destroy on the control
-// thread: the reference is dropped with the GIL taken.
-struct GilFunction {
-  py::function f;
-  ~GilFunction() {
-    py::gil_scoped_acquire gil;
-    f = py::function();
-  }
-};
-
 // Observers run on the thread that changed the status (the control's, for motions), with the
 // GIL taken. They get the status and progress, not the command: a command held by its own
-// observer would never be freed. What one raises goes to sys.unraisablehook.
+// observer would never be freed. What one raises before the end fails the command (the C++
+// command aborts with it); told of the end, it can change nothing: sys.unraisablehook.
 void observe(const PyCommand& p, py::function callback) {
   auto fn = std::make_shared<GilFunction>();
   fn->f = std::move(callback);
@@ -60,13 +52,36 @@ void observe(const PyCommand& p, py::function callback) {
   p.command()->observe([fn](const Command& c) {
     const CommandStatus status = c.status();
     const double progress = c.progress();
-    py::gil_scoped_acquire gil;
-    try {
-      fn->f(status, progress);
-    } catch (py::error_already_set& e) {
-      e.discard_as_unraisable("a centric command observer");
+    std::exception_ptr failure;
+    {
+      py::gil_scoped_acquire gil;
+      try {
+        fn->f(status, progress);
+      } catch (py::error_already_set& e) {
+        if (is_final(status)) e.discard_as_unraisable("a centric command observer told of the end");
+        else failure = python_error(e, "a Python observer of '" + c.text() + "'");
+      }
     }
+    if (failure) std::rethrow_exception(failure);  // Command::notify aborts the command with it
   });
+}
+
+// How the manipulators of the pieces this command moved were chosen: the delegation steps of
+// the selection ("box1: selected ur10e+gripper ... rejected: ur5e+cup: payload ..."), a
+// macro's from its children in order.
+void add_selection(const Command& c, py::list& log) {
+  if (const auto* macro = dynamic_cast<const MacroCommand*>(&c)) {
+    for (const CommandPtr& child : macro->children()) add_selection(*child, log);
+    return;
+  }
+  for (const DelegationStep& s : c.trace().steps())
+    if (s.strategy == "Pick" || s.strategy == "Selection") log.append(s.object + ": " + s.action);
+}
+
+py::list selection_log(const Command& c) {
+  py::list log;
+  add_selection(c, log);
+  return log;
 }
 
 // A new Python command for a C++ one, keeping `owner` (and what it keeps) alive.
@@ -82,6 +97,8 @@ void bind_state(py::class_<PyCommand>& c) {
       .def_property_readonly("text", [](const PyCommand& p) { return p.command()->text(); })
       .def_property_readonly("trace", [](const PyCommand& p) { return trace_list(*p.command()); },
                              "The chain of responsibility: a dict per step (object, strategy, action, command).")
+      .def_property_readonly("selection", [](const PyCommand& p) { return selection_log(*p.command()); },
+                             "The service directory's selection log: a line per piece picked, who was chosen and why not the others.")
       .def_property_readonly("trace_text", [](const PyCommand& p) { return p.command()->trace().to_text(); })
       .def_property_readonly("planning_wall_s", [](const PyCommand& p) { return p.command()->planning_wall_s(); })
       .def("__repr__", [](const PyCommand& p) {

@@ -2,6 +2,7 @@
 // pybind11 tries translators from the last registered to the first, so every base is
 // registered before its subclasses: the most derived class matches first.
 #include "bindings.hpp"
+#include "callbacks.hpp"
 
 #include "centric/command/command_errors.hpp"
 #include "centric/control/robot_control.hpp"
@@ -44,6 +45,33 @@ void register_motion_error(py::module_& m, py::handle base) {
   });
 }
 
+// An exception_ptr as the Python exception it becomes (through every registered translator).
+py::object as_python(const std::exception_ptr& p) {
+  try {
+    py::cpp_function([p] { std::rethrow_exception(p); })();
+  } catch (py::error_already_set& e) {
+    return e.value();
+  }
+  return py::none();
+}
+
+// CommandFailed carries the child's own error as `cause` (and __cause__, so that a traceback
+// shows both): a NoHandlerError, a MotionError, what a Python observer raised.
+void register_command_failed(py::module_& m, py::handle base) {
+  static py::handle type = py::exception<CommandFailed>(m, "CommandFailed", base).release();
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const CommandFailed& e) {
+      py::object error = py::reinterpret_borrow<py::object>(type)(e.what());
+      const py::object cause = e.cause() ? as_python(e.cause()) : py::none();
+      error.attr("cause") = cause;
+      if (!cause.is_none()) error.attr("__cause__") = cause;
+      PyErr_SetObject(type.ptr(), error.ptr());
+    }
+  });
+}
+
 }  // namespace
 
 void bind_errors(py::module_& m) {
@@ -55,7 +83,7 @@ void bind_errors(py::module_& m) {
   add<NoHandlerError>(m, "NoHandlerError", error);
   add<CommandCancelled>(m, "CommandCancelled", error);
   add<ExecutionFailed>(m, "ExecutionFailed", error);
-  add<CommandFailed>(m, "CommandFailed", error);
+  register_command_failed(m, error);
   add<ControlError>(m, "ControlError", error);
   add<CollisionError>(m, "CollisionError", error);
   add<PathPlanningError>(m, "PathPlanningError", error);
@@ -71,6 +99,7 @@ void bind_errors(py::module_& m) {
   add<ExtrapolationError>(m, "ExtrapolationError", frame_error);
   add<InvalidFrameOperation>(m, "InvalidFrameOperation", frame_error);
   register_motion_error(m, error);
+  register_python_error(m);
 }
 
 }  // namespace centric::python

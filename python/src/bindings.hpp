@@ -20,6 +20,7 @@ void bind_pose(py::module_& m);
 void bind_world(py::module_& m);
 void bind_robot(py::module_& m);
 void bind_control(py::module_& m);
+void bind_physics(py::module_& m);
 void bind_cell(py::module_& m);
 void bind_command(py::module_& m);
 void bind_command_builders(py::module_& m);

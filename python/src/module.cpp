@@ -9,6 +9,7 @@ PYBIND11_MODULE(_centric, m) {
   centric::python::bind_world(m);
   centric::python::bind_robot(m);
   centric::python::bind_control(m);
+  centric::python::bind_physics(m);
   centric::python::bind_cell(m);
   centric::python::bind_command(m);
   centric::python::bind_command_builders(m);

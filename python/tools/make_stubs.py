@@ -10,6 +10,12 @@ import sys
 
 HEADER = '"""Type stubs of centric._centric, generated from its docstrings by python/tools/make_stubs.py."""\n\n' \
          "from typing import Any, Callable, ClassVar, Optional, overload\n\nimport numpy\n\n"
+# Attributes the exception translators (python/src/bind_errors.cpp) set on raised instances.
+EXCEPTION_FIELDS = {
+    "MotionError": ["failure_reason: str", "robot: str", "path_fraction: float", "joint: int", "value: float",
+                    "limit: float"],
+    "CommandFailed": ["cause: Optional[BaseException]"],
+}
 SIGNATURE = re.compile(r"^(?:\d+\. )?(\w*)\((.*)\)(?: -> (.+))?$")
 
 
@@ -17,6 +23,7 @@ def clean_type(text):
     text = text.replace("centric._centric.", "").replace("_centric.", "")
     # A type bound after the function that names it shows as C++ ("centric::CommandableObject").
     text = re.sub(r"(?:\w+::)+(\w+)", r"\1", text)
+    text = re.sub(r"\bPyCommand\b", "Command", text)  # the C++ class behind Command
     text = re.sub(r"\bfunction\b", "Callable[..., Any]", text)
     text = re.sub(r"numpy\.ndarray\[[^\]]*\]\]?", "numpy.ndarray", text)
     return text.strip()
@@ -76,7 +83,10 @@ def function_stub(name, obj, indent, static=False):
 
 def class_stub(name, cls):
     if issubclass(cls, BaseException):
-        return [f"class {name}({cls.__bases__[0].__name__}): ...", ""]
+        fields = EXCEPTION_FIELDS.get(name)
+        if not fields:
+            return [f"class {name}({cls.__bases__[0].__name__}): ...", ""]
+        return [f"class {name}({cls.__bases__[0].__name__}):"] + [f"    {f}" for f in fields] + [""]
     bases = [b.__name__ for b in cls.__bases__ if b.__module__.endswith("_centric")]
     lines = [f"class {name}({', '.join(bases)}):" if bases else f"class {name}:"]
     members = getattr(cls, "__members__", None)

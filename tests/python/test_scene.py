@@ -1,5 +1,6 @@
 """Scenes from Python: load, program the loaded cell, run as `centric run` does."""
 
+import csv
 import os
 
 import numpy as np
@@ -57,3 +58,40 @@ def test_run_on_physics_judges_the_pieces(tmp_path):
     assert physics["failures"] == []
     assert physics["final_pose_error_m"]["box1"] < 1e-3  # MuJoCo's contact settles box1 within a millimetre
     assert os.path.exists(tmp_path / "physics.xml")
+
+
+def test_a_scene_runs_recording_matches_trace_csv_and_the_world_at_every_cycle(tmp_path):
+    # The same task on the loaded cell, box1's world pose taken by a cycle observer at every cycle.
+    scene = Scene.load(STACKING)
+    box1 = scene.world.object("box1")
+    seen = {}
+    observer = scene.control.on_cycle(lambda t: seen.__setitem__(round(t, 9), scene.world.pose(box1).translation))
+    scene.task().execute().get()
+    scene.control.remove_cycle_observer(observer)
+    result = scene.run(out=tmp_path, trace_every=1)
+    assert result.succeeded, result.error
+    rec = result.recording
+    with open(tmp_path / "trace.csv", newline="", encoding="utf-8") as f:
+        rows = list(csv.reader(line for line in f if not line.startswith("#")))
+    header, rows = rows[0], rows[1:]
+    joints = header.index("body")
+    assert len(rows) > 1000 and len(rec.t) == len(rows)
+    np.testing.assert_array_equal(rec.t, [float(r[0]) for r in rows])
+    for j, name in enumerate(header[1:joints], start=1):
+        np.testing.assert_array_equal(rec.columns[name], [float(r[j]) for r in rows])
+    np.testing.assert_array_equal(rec.joints("ur10e"), [[float(v) for v in r[1:joints]] for r in rows])
+    pose = rec.pose("box1")
+    written = 0
+    for i, r in enumerate(rows):
+        groups = {r[g]: r[g + 1:g + 8] for g in range(joints, len(r), 9)}
+        if "box1" in groups:
+            written += 1
+            np.testing.assert_array_equal(pose[i], [float(v) for v in groups["box1"]])
+        elif i > 0:
+            np.testing.assert_array_equal(pose[i], pose[i - 1])  # a row leaves out what did not move
+    assert written > 100
+    # The run on its fresh cell moved box1 as the loaded cell did, cycle for cycle.
+    matched = [i for i, t in enumerate(rec.t) if round(t, 9) in seen]
+    assert len(matched) >= len(rec.t) - 2
+    for i in matched:
+        np.testing.assert_allclose(pose[i, :3], seen[round(rec.t[i], 9)], rtol=0, atol=1e-9)

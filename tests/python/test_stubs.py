@@ -27,3 +27,6 @@ def test_the_stubs_carry_types_and_bases():
     assert "    def wait(self, timeout: Optional[float] = ...) -> Optional[CommandStatus]: ..." in text
     assert "class SimControl(RobotControl):" in text
     assert "class CommandStateError(InvalidState): ..." in text
+    assert "class PhysicsControl(RobotControl):" in text
+    assert "    def on_cycle(self, callback: Callable[..., Any], command: Command = ...) -> int: ..." in text
+    assert "class CommandFailed(Error):\n    cause: Optional[BaseException]\n" in text
