@@ -5,7 +5,8 @@ centric._centric._bench, timed in C++ in the same process):
   - the stacking scene (scenes/stacking.yaml): loaded and run as `centric run` runs it, the
     outputs written (Scene.load(path).run(out)); and its task on the loaded cell
     (Scene.load(path).task() executed and waited for).
-Rounds alternate Python and C++, so that a change of machine load hits both alike. Prints JSON
+Rounds alternate Python and C++ (and which goes first), so that a change of machine load hits
+both alike. Prints JSON
 (--summary: one line); bench/RESULTS.md records the figures.
 
     PYTHONPATH=build/python python3 python/bench/overhead.py [--rounds N] [--summary]
@@ -67,11 +68,14 @@ def measure(rounds, out):
         "scene_task": (python_scene_task, lambda: cpp.scene_task(STACKING)),
     }
     times = {f"{name}_{side}": [] for name in pairs for side in ("py", "cpp")}
-    for _ in range(rounds):
+    for r in range(rounds):
         for name, (py_work, cpp_work) in pairs.items():
-            times[f"{name}_py"].append(timed(py_work))
-            times[f"{name}_cpp"].append(cpp_work())  # timed in C++
-    return {k: statistics.median(v) for k, v in times.items()}
+            # Which side goes first alternates too: the second of a pair finds warmer caches.
+            for side in (("py", "cpp") if r % 2 == 0 else ("cpp", "py")):
+                times[f"{name}_{side}"].append(timed(py_work) if side == "py" else cpp_work())  # C++ times itself
+    # The median, and the fastest round: on a shared machine the load comes and goes, and the
+    # fastest of many rounds is the least disturbed measurement of each side.
+    return ({k: statistics.median(v) for k, v in times.items()}, {k: min(v) for k, v in times.items()})
 
 
 def main():
@@ -79,18 +83,22 @@ def main():
     parser.add_argument("--rounds", type=int, default=11)
     parser.add_argument("--summary", action="store_true", help="one JSON line")
     args = parser.parse_args()
+    load_before = os.getloadavg()[0]
     with tempfile.TemporaryDirectory() as out:
-        m = measure(args.rounds, out)
+        medians, fastest = measure(args.rounds, out)
     report = {
-        "machine": f"{platform.machine()}, {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.1f}",
+        "machine": f"{platform.machine()}, {os.cpu_count()} CPUs",
+        "load_average": [round(load_before, 2), round(os.getloadavg()[0], 2)],  # before, after
         "commands": N, "rounds": args.rounds,
-        "command_python_us": 1e6 * m["command_py"] / N, "command_cpp_us": 1e6 * m["command_cpp"] / N,
-        "binding_overhead_per_command_us": 1e6 * (m["command_py"] - m["command_cpp"]) / N,
     }
-    for name in ("listing4", "scene_run", "scene_task"):
-        report[f"{name}_python_ms"] = 1e3 * m[f"{name}_py"]
-        report[f"{name}_cpp_ms"] = 1e3 * m[f"{name}_cpp"]
-        report[f"{name}_extra_percent"] = 100.0 * (m[f"{name}_py"] - m[f"{name}_cpp"]) / m[f"{name}_cpp"]
+    for label, m in (("median", medians), ("fastest", fastest)):
+        r = {"command_python_us": 1e6 * m["command_py"] / N, "command_cpp_us": 1e6 * m["command_cpp"] / N,
+             "binding_overhead_per_command_us": 1e6 * (m["command_py"] - m["command_cpp"]) / N}
+        for name in ("listing4", "scene_run", "scene_task"):
+            r[f"{name}_python_ms"] = 1e3 * m[f"{name}_py"]
+            r[f"{name}_cpp_ms"] = 1e3 * m[f"{name}_cpp"]
+            r[f"{name}_extra_percent"] = 100.0 * (m[f"{name}_py"] - m[f"{name}_cpp"]) / m[f"{name}_cpp"]
+        report[label] = {k: round(v, 3) for k, v in r.items()}
     print(json.dumps(report, indent=None if args.summary else 2))
 
 

@@ -32,8 +32,10 @@ double wait_commands(Cell& cell, int n) {
 // Listing 4 on a fresh paper cell, building the cell included.
 double listing4() {
   const auto start = std::chrono::steady_clock::now();
-  paper::Cell c;
-  c.cell.object("box1").frame("bottom").move(lin(c.cell.object("box2").frame("top")));
+  {
+    paper::Cell c;
+    c.cell.object("box1").frame("bottom").move(lin(c.cell.object("box2").frame("top")));
+  }  // freed inside the timing, as Python frees its cell
   return seconds_since(start);
 }
 
@@ -41,24 +43,28 @@ double listing4() {
 // as `centric run` runs it (a fresh cell, the outputs written).
 double scene_run(const std::string& path, const std::string& out) {
   const auto start = std::chrono::steady_clock::now();
-  const scene::SceneCell loaded(scene::load_scene(path));
-  app::RunOptions options;
-  options.scene = path;
-  options.out = out;
-  options.quiet = true;
-  std::ostringstream log, errors;
-  app::RunReport report;
-  if (app::run_scene(options, log, errors, &report) != app::exit_ok || !report.succeeded)
-    throw InternalError("bench: " + path + " did not succeed: " + report.error + errors.str());
+  {
+    const scene::SceneCell loaded(scene::load_scene(path));
+    app::RunOptions options;
+    options.scene = path;
+    options.out = out;
+    options.quiet = true;
+    std::ostringstream log, errors;
+    app::RunReport report;
+    if (app::run_scene(options, log, errors, &report) != app::exit_ok || !report.succeeded)
+      throw InternalError("bench: " + path + " did not succeed: " + report.error + errors.str());
+  }
   return seconds_since(start);
 }
 
 // What Scene.load(path).task() executed and waited for does: the scene's task on its cell.
 double scene_task(const std::string& path) {
   const auto start = std::chrono::steady_clock::now();
-  scene::SceneCell loaded(scene::load_scene(path));
-  const scene::Task task = loaded.make_task();
-  task.root->execute().get();
+  {
+    scene::SceneCell loaded(scene::load_scene(path));
+    const scene::Task task = loaded.make_task();
+    task.root->execute().get();
+  }
   return seconds_since(start);
 }
 
