@@ -90,7 +90,10 @@ int on_cycle(SimControl& control, py::function callback, const PyCommand* comman
   }
   const int id = control.on_cycle([o](double t) { (*o)(t); });
   o->id = id;
-  if (o->removed) control.remove_cycle_observer(id);  // it raised before the id was known
+  if (o->removed) {  // its command was gone at a cycle before the id was known
+    py::gil_scoped_release release;  // the removal waits for the cycle's observers
+    control.remove_cycle_observer(id);
+  }
   return id;
 }
 
