@@ -234,10 +234,11 @@ void Command::fail(std::exception_ptr error) {
 }
 
 void Command::abort(std::exception_ptr error) {
+  if (!error) error = std::make_exception_ptr(ExecutionFailed(internal::cat("'", text(), "' aborted")));
   {
     std::lock_guard lock(mutex_);
     if (is_final(status_) || abort_error_) return;
-    abort_error_ = error ? std::move(error) : std::make_exception_ptr(ExecutionFailed("aborted"));
+    abort_error_ = std::move(error);
   }
   cancel();  // whatever end it comes to, finish() makes it this failure
 }

@@ -96,6 +96,11 @@ TEST(Abort, OnlyTheFirstAbortCountsAndAFinalCommandStaysAsItEnded) {
   EXPECT_EQ(never_run->wait(), CommandStatus::failed);
   EXPECT_EQ(never_run->reason(), "first");
   EXPECT_THROW(never_run->execute(), CommandStateError);
+
+  auto no_error = WaitCommand::make(*c.cell, 0.1);
+  no_error->abort(nullptr);
+  EXPECT_EQ(no_error->wait(), CommandStatus::failed);
+  EXPECT_TRUE(throws<ExecutionFailed>([&] { no_error->get(); }, {"' aborted"}));
 }
 
 }  // namespace
