@@ -6,7 +6,9 @@ centric._centric._bench, timed in C++ in the same process):
     outputs written (Scene.load(path).run(out)); and its task on the loaded cell
     (Scene.load(path).task() executed and waited for).
 Rounds alternate Python and C++ (and which goes first), so that a change of machine load hits
-both alike. Prints JSON
+both alike. Each side is timed in wall time and in CPU time of the process (all threads, the
+control's included): on a shared, loaded machine the CPU time is the steadier measure of the
+work the bindings add. Prints JSON
 (--summary: one line); bench/RESULTS.md records the figures.
 
     PYTHONPATH=build/python python3 python/bench/overhead.py [--rounds N] [--summary]
@@ -34,9 +36,10 @@ cpp = centric._centric._bench
 
 
 def timed(work):
-    start = time.perf_counter()
+    """(wall time, CPU time of the process, all threads) [s], as the C++ side measures."""
+    wall, cpu = time.perf_counter(), time.process_time()
     work()
-    return time.perf_counter() - start
+    return time.perf_counter() - wall, time.process_time() - cpu
 
 
 def python_wait_commands(cell):
@@ -67,12 +70,14 @@ def measure(rounds, out):
         "scene_run": (lambda: python_scene_run(os.path.join(out, "py")), lambda: cpp.scene_run(STACKING, os.path.join(out, "cpp"))),
         "scene_task": (python_scene_task, lambda: cpp.scene_task(STACKING)),
     }
-    times = {f"{name}_{side}": [] for name in pairs for side in ("py", "cpp")}
+    times = {f"{name}_{side}_{clock}": [] for name in pairs for side in ("py", "cpp") for clock in ("wall", "cpu")}
     for r in range(rounds):
         for name, (py_work, cpp_work) in pairs.items():
             # Which side goes first alternates too: the second of a pair finds warmer caches.
             for side in (("py", "cpp") if r % 2 == 0 else ("cpp", "py")):
-                times[f"{name}_{side}"].append(timed(py_work) if side == "py" else cpp_work())  # C++ times itself
+                wall, cpu = timed(py_work) if side == "py" else cpp_work()  # C++ times itself
+                times[f"{name}_{side}_wall"].append(wall)
+                times[f"{name}_{side}_cpu"].append(cpu)
     # The median, and the fastest round: on a shared machine the load comes and goes, and the
     # fastest of many rounds is the least disturbed measurement of each side.
     return ({k: statistics.median(v) for k, v in times.items()}, {k: min(v) for k, v in times.items()})
@@ -91,14 +96,16 @@ def main():
         "load_average": [round(load_before, 2), round(os.getloadavg()[0], 2)],  # before, after
         "commands": N, "rounds": args.rounds,
     }
-    for label, m in (("median", medians), ("fastest", fastest)):
-        r = {"command_python_us": 1e6 * m["command_py"] / N, "command_cpp_us": 1e6 * m["command_cpp"] / N,
-             "binding_overhead_per_command_us": 1e6 * (m["command_py"] - m["command_cpp"]) / N}
-        for name in ("listing4", "scene_run", "scene_task"):
-            r[f"{name}_python_ms"] = 1e3 * m[f"{name}_py"]
-            r[f"{name}_cpp_ms"] = 1e3 * m[f"{name}_cpp"]
-            r[f"{name}_extra_percent"] = 100.0 * (m[f"{name}_py"] - m[f"{name}_cpp"]) / m[f"{name}_cpp"]
-        report[label] = {k: round(v, 3) for k, v in r.items()}
+    for label, all_clocks in (("median", medians), ("fastest", fastest)):
+        for clock in ("wall", "cpu"):
+            m = {k[:-len(clock) - 1]: v for k, v in all_clocks.items() if k.endswith("_" + clock)}
+            r = {"command_python_us": 1e6 * m["command_py"] / N, "command_cpp_us": 1e6 * m["command_cpp"] / N,
+                 "binding_overhead_per_command_us": 1e6 * (m["command_py"] - m["command_cpp"]) / N}
+            for name in ("listing4", "scene_run", "scene_task"):
+                r[f"{name}_python_ms"] = 1e3 * m[f"{name}_py"]
+                r[f"{name}_cpp_ms"] = 1e3 * m[f"{name}_cpp"]
+                r[f"{name}_extra_percent"] = 100.0 * (m[f"{name}_py"] - m[f"{name}_cpp"]) / m[f"{name}_cpp"]
+            report[f"{label}_{clock}"] = {k: round(v, 3) for k, v in r.items()}
     print(json.dumps(report, indent=None if args.summary else 2))
 
 
