@@ -5,42 +5,45 @@
 #pragma once
 
 #include "centric/robot/urdf_import.hpp"
+#include "centric/robot/urdf_limits.hpp"
 #include "centric/world/triangle_mesh.hpp"
 
 #include <cstdint>
 
 namespace centric::scene {
 
+// The bounds a robot description has too are the URDF's (urdf_limits.hpp): one value each.
+
 /// Every coordinate of a position (`xyz` of a pose or an offset) is within +-kMaxCoordinate m.
-inline constexpr double kMaxCoordinate = 1000.0;
+inline constexpr double kMaxCoordinate = centric::kMaxUrdfCoordinate;
 /// Every length (box sizes, radii, cylinder lengths) is > 0 and at most kMaxLength m.
-inline constexpr double kMaxLength = 1000.0;
+inline constexpr double kMaxLength = centric::kMaxUrdfLength;
 /// Waits, timeline times and actuation times: 0 to kMaxTime s (a day of control time).
 inline constexpr double kMaxTime = 86400.0;
 /// Masses (workpieces, tools) are > 0 and at most kMaxMass kg, payloads 0 to kMaxMass kg.
-inline constexpr double kMaxMass = 1e5;
+inline constexpr double kMaxMass = centric::kMaxUrdfMass;
 /// `collisions`: `max_move` from kMinMaxMove to kMaxMaxMove m (a smaller step would check a
 /// path for ever), `planning_time` > 0 and at most kMaxPlanningTime s of wall time per search.
 inline constexpr double kMinMaxMove = 1e-4;
 inline constexpr double kMaxMaxMove = 1.0;
 inline constexpr double kMaxPlanningTime = 600.0;
 /// Angles (`rpy`, `rpy_deg`) within +-kMaxAngle rad (+-kMaxAngleDeg deg): two turns either way.
-inline constexpr double kMaxAngle = 4.0 * 3.14159265358979323846;
+inline constexpr double kMaxAngle = centric::kMaxUrdfAngle;
 inline constexpr double kMaxAngleDeg = 720.0;
 /// A mesh's `scale` (per axis) is > 0 and at most kMaxScale (a part drawn in km, say).
-inline constexpr double kMaxScale = 1000.0;
+inline constexpr double kMaxScale = centric::kMaxUrdfScale;
 /// `following_error_limit` is > 0 and at most kMaxFollowingError rad or m (half a turn).
 inline constexpr double kMaxFollowingError = 3.14159265358979323846;
 /// A gripper's `grip_force` is 0 to kMaxForce N.
 inline constexpr double kMaxForce = 1e5;
 /// A robot's `limits:` per joint: velocity, acceleration and jerk > 0 and at most these (rad or m
 /// per s, s^2, s^3): far beyond any drive, so that only a mistake in the file is refused.
-inline constexpr double kMaxJointVelocity = 1e3;
+inline constexpr double kMaxJointVelocity = centric::kMaxUrdfJointVelocity;
 inline constexpr double kMaxJointAcceleration = 1e5;
 inline constexpr double kMaxJointJerk = 1e8;
-/// The control cycle: from kMinCycle (10 kHz) to kMaxCycle (10 Hz) seconds.
-// A motion's speed fraction: at 0.1 % a one-metre line takes about an hour.
+/// A motion's speed fraction is at least kMinSpeed: at 0.1 % a one-metre line takes about an hour.
 inline constexpr double kMinSpeed = 1e-3;
+/// The control cycle: from kMinCycle (10 kHz) to kMaxCycle (10 Hz) seconds.
 inline constexpr double kMinCycle = 1e-4;
 inline constexpr double kMaxCycle = 0.1;
 
