@@ -5,7 +5,7 @@
 //   centric frames scenes/stacking.yaml [--dot]
 //   centric export scenes/stacking.yaml --to urscript,krl,rapid [--robot NAME] [--out DIR] [--check]
 //   centric serve scenes/stacking.yaml [--robots NAMES] [--domain N]   (built with Cyclone DDS)
-//   centric run scenes/stacking.yaml --control dds [--domain N]
+//   centric run scenes/stacking.yaml --control dds [--domain N] [--state-timeout S]
 #include "centric/check_scene.hpp"
 #include "centric/export_scene.hpp"
 #include "centric/option_checks.hpp"
@@ -87,6 +87,11 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"sim", "dds"}));
   run_cmd->add_option("--domain", domain, "with --control dds: the DDS domain, 0 to 232 (default 0)")
       ->check(CLI::Range(0, 232));
+  double state_timeout = 0.1;
+  run_cmd->add_option("--state-timeout", state_timeout,
+                      "with --control dds: seconds without a robot's joint state before its motion fails and "
+                      "it is out of service, 0.01 to 60 (default 0.1)")
+      ->check(finite_in(0.01, 60.0, "from 0.01 to 60 s"));
 #ifdef CENTRIC_HAVE_DDS
   centric::app::ServeOptions serve;
   auto* serve_cmd = app.add_subcommand("serve", "host a scene's robots and grippers as controllers on a DDS domain");
@@ -142,7 +147,7 @@ int main(int argc, char** argv) {
       std::cerr << "centric: --physics runs in the controller; it cannot be combined with --control dds\n";
       return exit_bad_scene;
     }
-    run.control_factory = centric::dds::dds_factory({.domain = domain});
+    run.control_factory = centric::dds::dds_factory({.domain = domain, .state_timeout = state_timeout});
 #else
     std::cerr << "centric: --control dds needs a centric built with Cyclone DDS\n";
     return exit_bad_scene;

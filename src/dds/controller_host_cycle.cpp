@@ -31,27 +31,33 @@ void ControllerHost::Impl::on_cycle(double t) {
   if (cycles++ % publish_every == 0) publish(t);
 }
 
-// Every trajectory whose stamp has come starts now, those of one stamp in one execution.
+// Every trajectory whose stamp has come starts now, each in an execution of its own: started
+// from one observer call they all begin at the next cycle, and one robot's end or fault does not
+// hold another (a commander that moves robots together stops them together). A trajectory for a
+// robot whose execution has not ended waits for that end, and the others of its stamp with it:
+// the commander may send the next trajectory on a joint state at the goal, a cycle before the
+// execution here has ended.
 void ControllerHost::Impl::start_due(double t) {
-  while (true) {
-    const auto due = std::find_if(pending.begin(), pending.end(), [&](const Arrived& a) {
-      return a.trajectory.start_stamp <= t + 0.5 * control.cycle();
+  const auto busy = [&](std::size_t r) { return robots[r].running.valid() && !robots[r].running.done(); };
+  const auto startable = [&](const Arrived& a) {
+    if (a.trajectory.start_stamp > t + 0.5 * control.cycle()) return false;
+    if (a.trajectory.start_stamp == 0) return !busy(a.robot);  // alone, at once
+    return std::none_of(pending.begin(), pending.end(), [&](const Arrived& other) {
+      return other.trajectory.start_stamp == a.trajectory.start_stamp && busy(other.robot);
     });
-    if (due == pending.end()) return;
-    const double stamp = due->trajectory.start_stamp;
-    std::vector<RobotMotion> motions;
-    std::vector<std::size_t> which;
-    for (auto it = pending.begin(); it != pending.end();)
-      if (it->trajectory.start_stamp == stamp && (stamp != 0 || which.empty())) {
-        motions.push_back({robots[it->robot].robot, std::move(it->trajectory.trajectory)});
-        which.push_back(it->robot);
-        it = pending.erase(it);
-      } else {
-        ++it;
-      }
+  };
+  std::vector<Arrived> due;
+  for (auto it = pending.begin(); it != pending.end();)
+    if (startable(*it)) {
+      due.push_back(std::move(*it));
+      it = pending.erase(it);
+    } else {
+      ++it;
+    }
+  for (Arrived& a : due) {
+    RobotSlot& r = robots[a.robot];
     try {
-      const Execution e = control.execute(motions);
-      for (std::size_t r : which) robots[r].running = e;
+      r.running = control.execute(*r.robot, std::move(a.trajectory.trajectory));
     } catch (const ControlError& e) {
       log(std::string("trajectory refused: ") + e.what());
     }

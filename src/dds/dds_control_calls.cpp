@@ -142,8 +142,17 @@ RobotState DdsControl::state(const Robot& robot) const {
   s.time = im.clock.now();
   s.moving = r.busy != nullptr;
   const double silent = static_cast<double>(steady_ns() - r.received_ns) * 1e-9;
-  if (silent > im.options.state_timeout)
+  if (im.overdue(r, steady_ns())) {
     s.fault = cat("no joint state from '", robot.name(), "' for ") + std::to_string(std::lround(silent * 1e3)) + " ms";
+  } else if (!s.moving) {
+    // A controller that came back is heard before it may hear: a trajectory sent before its
+    // reader matched would be lost.
+    dds_publication_matched_status_t m{};
+    dds_get_publication_matched_status(r.trajectories.get(), &m);
+    if (m.current_count == 0)
+      s.fault = cat("the controller of '", robot.name(), "' does not take trajectories yet (nothing reads rt/",
+                    robot.name(), "/joint_trajectory)");
+  }
   return s;
 }
 

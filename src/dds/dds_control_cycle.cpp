@@ -15,18 +15,26 @@ using control_detail::cat;
 void DdsControl::Impl::take_joint_states(long long now_ns) {
   take_all<sensor_msgs_msg_dds__JointState_>(joint_states.get(), [&](const sensor_msgs_msg_dds__JointState_& msg) {
     const double stamp = from_time(msg.header.stamp);
+    // Each controller stamps its own robots: a message counts only for the robots it names.
+    for (RemoteRobot& r : robots) r.in_message = false;
     for (uint32_t k = 0; k < msg.name._length; ++k) {
       const auto it = joint_index.find(std::string_view(msg.name._buffer[k]));
       if (it == joint_index.end() || k >= msg.position._length) continue;
       RemoteRobot& r = robots[it->second.first];
-      if (stamp < r.stamp) continue;  // older than what is known (reordered)
+      if (!r.in_message) {
+        // Older than what is known: reordered on the way, dropped. After a silence beyond the
+        // state timeout it is a controller that started again, its clock from zero: heard anew.
+        const bool restarted = r.heard && static_cast<double>(now_ns - r.received_ns) * 1e-9 > options.state_timeout;
+        if (stamp < r.stamp && !restarted) continue;
+        r.in_message = true;
+      }
       r.q[it->second.second] = msg.position._buffer[k];
       r.qd[it->second.second] = k < msg.velocity._length ? msg.velocity._buffer[k] : 0.0;
       r.heard = r.changed = true;
       r.received_ns = now_ns;
     }
     for (RemoteRobot& r : robots)
-      if (r.received_ns == now_ns) r.stamp = stamp;
+      if (r.in_message) r.stamp = stamp;
   });
 }
 
@@ -80,23 +88,21 @@ std::vector<std::shared_ptr<ExecutionState>> DdsControl::Impl::on_cycle(double t
   return ended;
 }
 
-// Motions submitted together share a start stamp ahead of the controller's clock; one alone
-// starts at once (stamp 0).
+// Motions submitted together start at one moment a little ahead, each robot's stamp on its own
+// controller's clock (controllers started at different times count from different zeros); one
+// alone starts at once (stamp 0).
 void DdsControl::Impl::send(std::vector<Run*>& unsent, double t, long long now_ns) {
   std::size_t moving = 0;
-  double controller_now = 0;
-  for (const Run* r : unsent)
-    for (std::size_t i : r->robots) {
-      ++moving;
-      const RemoteRobot& rr = robots[i];
-      controller_now = std::max(controller_now, rr.stamp + static_cast<double>(now_ns - rr.received_ns) * 1e-9);
-    }
-  const double stamp = moving > 1 ? controller_now + options.start_delay : 0.0;
+  for (const Run* r : unsent) moving += r->robots.size();
+  const auto start_stamp = [&](const RemoteRobot& rr) {
+    if (moving <= 1) return 0.0;
+    return rr.stamp + static_cast<double>(now_ns - rr.received_ns) * 1e-9 + options.start_delay;
+  };
   for (Run* r : unsent) {
     if (r->motion) {
       for (std::size_t k = 0; k < r->robots.size(); ++k) {
         const RemoteRobot& rr = robots[r->robots[k]];
-        const TrajectoryMessage msg(rr.joints, &r->trajectories[k], clock.cycle(), stamp);
+        const TrajectoryMessage msg(rr.joints, &r->trajectories[k], clock.cycle(), start_stamp(rr));
         check(dds_write(rr.trajectories.get(), &msg.get()), cat("sending the trajectory of '", rr.robot->name(), "'"));
       }
     } else {
@@ -139,7 +145,7 @@ void DdsControl::Impl::judge(Run& run, double t, long long now_ns, std::vector<s
   bool goal = true, rest = true;
   for (std::size_t k = 0; k < run.robots.size(); ++k) {
     const RemoteRobot& r = robots[run.robots[k]];
-    if (static_cast<double>(now_ns - r.received_ns) * 1e-9 > options.state_timeout) {
+    if (overdue(r, now_ns)) {
       send_stop(run);  // a controller that still hears this side brings its robots to rest
       return finish(run, ExecutionStatus::failed,
                     cat("no joint state from '", r.robot->name(), "' for ") +

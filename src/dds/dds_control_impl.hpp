@@ -24,6 +24,7 @@ struct RemoteRobot {
   std::vector<JointLimits> limits;
   Entity trajectories;
   bool heard = false, changed = false;
+  bool in_message = false;       // named by the joint state being read
   JointVector q, qd;
   double stamp = 0;              // the controller's time of the last joint state [s]
   long long received_ns = 0;     // steady clock at its arrival
@@ -87,11 +88,21 @@ struct DdsControl::Impl {
   Execution keep_alive;  // a wait on the clock that keeps it cycling while runs are on their way
 
   void keep_cycling();  // starts keep_alive unless it runs
-  void refresh() { take_joint_states(steady_ns()); }
+  // The joint states that arrived, into the world model too: the clock cycles only while there
+  // is work, and a robot moved while none ran (a controller started again) must show there.
+  void refresh() {
+    take_joint_states(steady_ns());
+    write_world();
+  }
 
   Impl(World& w, SimControl& c, DdsControlOptions o) : world(w), clock(c), options(std::move(o)), participant(options.domain) {}
 
   std::size_t robot_index(const Robot& robot) const;  // ControlError if not ours
+  // No joint state from `r` within the state timeout, judged at cycles: overdue at the last cycle
+  // before the timeout would pass, so that a loss is reported within the timeout, not a cycle on.
+  bool overdue(const RemoteRobot& r, long long now_ns) const {
+    return static_cast<double>(now_ns - r.received_ns) * 1e-9 + clock.cycle() > options.state_timeout;
+  }
   void take_joint_states(long long now_ns);
   void write_world();
   void connect();

@@ -433,6 +433,13 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
     why->reason = internal::cat("not the robot asked for (with: ", request.hint, ")");
     return std::nullopt;
   }
+  // A robot its control reports faulted (a drive fault, a controller that went silent) is out
+  // of service until the fault clears: nothing is planned from joints that may be stale.
+  const RobotState state = control_->state(*m.robot);
+  if (!state.fault.empty()) {
+    why->reason = internal::cat("out of service: ", state.fault);
+    return std::nullopt;
+  }
   // What rests on the piece is lifted with it.
   const double carried = world_->carried_mass(piece), mass = carried / share;
   if (mass > m.payload()) {
@@ -474,7 +481,7 @@ std::optional<Candidate> ServiceDirectory::judge(const Manipulator& m, const Pic
                   manipulators_,
                   share,
                   X_WB.inverse(),
-                  continues ? request.q_continued : control_->state(*m.robot).q,
+                  continues ? request.q_continued : state.q,
                   Pose::from_translation(0, 0, -request.approach),
                   Pose::from_translation(0, 0, request.lift),
                   busy_with,

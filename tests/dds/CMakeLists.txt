@@ -1,9 +1,10 @@
 # The control over the network (label dds): DdsControl, ControllerHost and `centric serve` on
-# loopback, each test on a DDS domain of its own (61-79) so parallel tests do not hear each other.
+# loopback, each test on a DDS domain of its own (61-79, 100-119; bench/dds 90) so parallel
+# tests do not hear each other.
 set(CENTRIC_DDS_LOOPBACK
   "<CycloneDDS><Domain id=\"any\"><General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery></Domain></CycloneDDS>")
 
-add_executable(dds_tests dds_control_test.cpp controller_host_test.cpp)
+add_executable(dds_tests dds_control_test.cpp controller_host_test.cpp joint_state_order_test.cpp)
 target_link_libraries(dds_tests PRIVATE centric::dds centric_dds_msgs GTest::gtest GTest::gtest_main centric_warnings)
 target_include_directories(dds_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(dds_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -26,6 +27,29 @@ if(TARGET centric_cli)
     set_tests_properties(app.dds_stacking_${mode} PROPERTIES
       LABELS dds ENVIRONMENT "CYCLONEDDS_URI=${CENTRIC_DDS_LOOPBACK}" TIMEOUT 60)
   endforeach()
+
+  # Every other shipped scene remote as local (domains 100-113). Paced at wall time on both
+  # sides, each takes its control time (5 s to 2 min for palletizing): label wall_time, which the
+  # sanitizer stage of CI leaves out (the stacking tests above run the same code there).
+  set(domain 100)
+  foreach(scene cans crossing load_sharing mesh_fixture mesh_part obstacle own_arm palletizing runtime_obstacle
+          variations/base variations/moved variations/resized variations/heavy variations/two-robots)
+    string(REPLACE "/" "_" name ${scene})
+    add_test(NAME app.dds_${name}_same
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_and_run.sh $<TARGET_FILE:centric_cli>
+                     ${PROJECT_SOURCE_DIR}/scenes/${scene}.yaml ${domain} ${CMAKE_CURRENT_BINARY_DIR}/cli_${name} same)
+    set_tests_properties(app.dds_${name}_same PROPERTIES
+      LABELS "dds;wall_time" ENVIRONMENT "CYCLONEDDS_URI=${CENTRIC_DDS_LOOPBACK}" TIMEOUT 400)
+    math(EXPR domain "${domain} + 1")
+  endforeach()
+
+  # A controller process killed while its robot waits, and started again (domain 76): the
+  # pieces go to the robots whose controllers are there.
+  add_test(NAME app.dds_controller_comeback
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/controller_comeback.sh $<TARGET_FILE:centric_cli>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/scenes/two_controllers.yaml 76 ${CMAKE_CURRENT_BINARY_DIR}/cli_comeback)
+  set_tests_properties(app.dds_controller_comeback PROPERTIES
+    LABELS "dds;wall_time" ENVIRONMENT "CYCLONEDDS_URI=${CENTRIC_DDS_LOOPBACK}" TIMEOUT 120)
 endif()
 
 # A second DDS implementation on the same wire (domain 75): eProsima Fast DDS with types that

@@ -14,7 +14,7 @@ using namespace test_support;
 using std::chrono::steady_clock;
 
 // Each test its own domain: ctest runs them in parallel.
-constexpr int kMotionDomain = 61, kKilledDomain = 62, kAbsentDomain = 63, kStopDomain = 64;
+constexpr int kMotionDomain = 61, kKilledDomain = 62, kAbsentDomain = 63, kStopDomain = 64, kReleaseDomain = 69;
 
 TEST(DdsControl, RunsAMotionRemotelyAndTheWorldModelFollowsIt) {
   Controller controller(kMotionDomain);
@@ -35,8 +35,8 @@ TEST(DdsControl, RunsAMotionRemotelyAndTheWorldModelFollowsIt) {
 }
 
 TEST(DdsControl, ReleasesRemotelyAndTheLocalGripperLetsGoToo) {
-  Controller controller(kMotionDomain + 10);
-  Commander commander(kMotionDomain + 10);
+  Controller controller(kReleaseDomain);
+  Commander commander(kReleaseDomain);
   Gripper& gripper = *commander.cell.grippers().front();
   ASSERT_TRUE(gripper.holding());
   const Execution e = commander.control().actuate(gripper, GripperAction::release);

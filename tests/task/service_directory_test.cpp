@@ -135,6 +135,27 @@ TEST(ServiceDirectory, AHintKeepsOnlyThatRobot) {
   EXPECT_EQ(s.rejected[0].reason, "not the robot asked for (with: b)");
 }
 
+TEST(ServiceDirectory, AFaultedRobotIsOutOfServiceUntilTheFaultClears) {
+  TwoRobotCell c;
+  const PickRequest request = c.request(c.box1, Pose::from_translation(1.0, -0.5, 0.1));
+  c.control->inject_drive_fault(c.a, 0.0);
+  ASSERT_EQ(c.control->wait(0.01).wait(), ExecutionStatus::succeeded);
+  const std::string fault = c.control->state(c.a).fault;
+  ASSERT_FALSE(fault.empty());
+  const Selection faulted = c.directory->select(request);
+  ASSERT_EQ(faulted.ranked.size(), 1u) << faulted.describe();
+  EXPECT_EQ(faulted.ranked[0].manipulator.robot, &c.b);
+  ASSERT_EQ(faulted.rejected.size(), 1u);
+  EXPECT_EQ(faulted.rejected[0].manipulator, "a+ga");
+  EXPECT_EQ(faulted.rejected[0].reason, "out of service: " + fault);
+  EXPECT_FALSE(faulted.rejected[0].busy);  // not worth waiting for: nobody knows when it clears
+  // Cleared, it is offered as before.
+  c.control->reset_faults();
+  const Selection cleared = c.directory->select(request);
+  EXPECT_EQ(cleared.ranked.size(), 2u) << cleared.describe();
+  EXPECT_TRUE(cleared.rejected.empty());
+}
+
 TEST(ServiceDirectory, ReservationsKeepOneRobotPerPieceAndOnePiecePerRobot) {
   TwoRobotCell c;
   const auto& [ma, mb] = std::pair(c.directory->manipulators()[0], c.directory->manipulators()[1]);

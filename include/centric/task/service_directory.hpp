@@ -25,7 +25,8 @@ class World;
 
 class ServiceDirectory {
  public:
-  /// `control` gives the robots' current joints (the start of every estimate).
+  /// `control` gives the robots' current joints (the start of every estimate) and their faults:
+  /// a robot whose RobotState::fault is set is rejected as out of service while it lasts.
   ServiceDirectory(World& world, RobotControl& control);
 
   /// Offers `robot` with `gripper` (mounted on its flange; InvalidArgument otherwise).
