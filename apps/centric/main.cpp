@@ -4,7 +4,7 @@
 //   centric check scenes/stacking.yaml
 //   centric frames scenes/stacking.yaml [--dot]
 //   centric export scenes/stacking.yaml --to urscript,krl,rapid [--robot NAME] [--out DIR] [--check]
-//   centric serve scenes/stacking.yaml [--robots NAMES] [--domain N]   (built with Cyclone DDS)
+//   centric serve scenes/stacking.yaml [--robots NAMES] [--domain N] [--physics]   (built with Cyclone DDS)
 //   centric run scenes/stacking.yaml --control dds [--domain N] [--state-timeout S]
 #include "centric/check_scene.hpp"
 #include "centric/export_scene.hpp"
@@ -103,6 +103,8 @@ int main(int argc, char** argv) {
   serve_cmd->add_option("--commander-timeout", serve.commander_timeout,
                         "seconds without the commander's heartbeat before moving robots stop (default 0.25)")
       ->check(CLI::Range(0.01, 60.0));
+  serve_cmd->add_flag("--physics", serve.physics,
+                      "drive the robots in MuJoCo (PhysicsControl) instead of kinematically; its report on exit");
   serve_cmd->add_flag("--quiet", serve.quiet, "no output but errors");
 #endif
 

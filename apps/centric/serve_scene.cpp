@@ -2,14 +2,17 @@
 
 #include "centric/dds/controller_host.hpp"
 #include "centric/run_scene.hpp"
+#include "centric/scene/physics_factory.hpp"
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_error.hpp"
 #include "centric/scene/scene_parser.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <memory>
 #include <mutex>
+#include <sstream>
 #include <thread>
 
 namespace centric::app {
@@ -32,12 +35,24 @@ std::string join_names(const std::vector<const Robot*>& robots) {
   return s;
 }
 
+// What physics saw while serving, on one line, then each failure.
+std::string physics_summary(const PhysicsReport& r) {
+  std::ostringstream s;
+  s << "physics: " << r.simulated_time << " s simulated, tracking error at most " << r.max_tracking_error << " rad"
+    << (r.worst_axis.empty() ? "" : " (" + r.worst_axis + ")") << ", torque at most "
+    << std::lround(100.0 * r.max_torque_ratio) << " % of the efforts, " << r.failures.size() << " failure(s)";
+  for (const std::string& f : r.failures) s << "\nphysics failure: " << f;
+  return s.str();
+}
+
 }  // namespace
 
 int serve_scene(const ServeOptions& options, std::ostream& out, std::ostream& err) {
+  PhysicsControl* physics = nullptr;
   std::unique_ptr<scene::SceneCell> cell;
   try {
-    cell = std::make_unique<scene::SceneCell>(scene::load_scene(options.scene), Pacing::wall_time);
+    cell = std::make_unique<scene::SceneCell>(scene::load_scene(options.scene), Pacing::wall_time,
+                                              options.physics ? scene::physics_factory(physics) : scene::ControlFactory{});
   } catch (const scene::SceneError& e) {
     err << e.what() << '\n';
     return exit_bad_scene;
@@ -63,12 +78,14 @@ int serve_scene(const ServeOptions& options, std::ostream& out, std::ostream& er
                                   err << "centric serve: " << text << std::endl;
                                 }};
   try {
-    const dds::ControllerHost host(cell->world(), cell->control(), robots, grippers, host_options);
+    const dds::ControllerHost host(cell->world(), cell->control(), cell->robot_control(), robots, grippers,
+                                   host_options);
     if (!options.quiet)
       out << "serving " << join_names(robots) << " of " << options.scene << " on DDS domain " << options.domain
-          << std::endl;
+          << (physics ? " under physics" : "") << std::endl;
     while (!options.interrupt || options.interrupt->load() == 0)
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (physics && !options.quiet) out << physics_summary(physics->report()) << std::endl;
   } catch (const Error& e) {
     err << "centric serve: " << e.what() << '\n';
     return exit_io;

@@ -16,6 +16,7 @@ struct ServeOptions {
   int domain = 0;
   double joint_state_rate = 500.0;   // [Hz]
   double commander_timeout = 0.25;   // [s]
+  bool physics = false;              // the robots driven in MuJoCo (PhysicsControl)
   bool quiet = false;
   /// Set to a signal number by the caller's handler: the host stops and the command returns.
   const std::atomic<int>* interrupt = nullptr;

@@ -51,12 +51,16 @@ void ControllerHost::Impl::receive() {
 
 ControllerHost::ControllerHost(World& world, SimControl& control, std::vector<const Robot*> robots,
                                std::vector<Gripper*> grippers, HostOptions options)
-    : impl_(std::make_unique<Impl>(world, control, std::move(options))) {
+    : ControllerHost(world, control, control, std::move(robots), std::move(grippers), std::move(options)) {}
+
+ControllerHost::ControllerHost(World& world, SimControl& clock, RobotControl& control, std::vector<const Robot*> robots,
+                               std::vector<Gripper*> grippers, HostOptions options)
+    : impl_(std::make_unique<Impl>(world, clock, control, std::move(options))) {
   Impl& im = *impl_;
   const Participant& p = im.participant;
   if (!(im.options.joint_state_rate > 0))
     throw ControlError("joint state rate must be > 0 Hz, got " + std::to_string(im.options.joint_state_rate));
-  im.publish_every = std::max(1, static_cast<int>(std::lround(1.0 / (im.options.joint_state_rate * control.cycle()))));
+  im.publish_every = std::max(1, static_cast<int>(std::lround(1.0 / (im.options.joint_state_rate * clock.cycle()))));
   im.joint_states = p.writer("rt/joint_states", sensor_msgs_msg_dds__JointState__desc, QosProfile::reliable);
   {
     using ListenerPtr = std::unique_ptr<dds_listener_t, decltype(&dds_delete_listener)>;
@@ -86,15 +90,15 @@ ControllerHost::ControllerHost(World& world, SimControl& control, std::vector<co
     attach(im.grippers.back().commands.get());
   }
   im.receiver = std::thread([&im] { im.receive(); });
-  im.observer = control.on_cycle([&im](double t) { im.on_cycle(t); });
+  im.observer = clock.on_cycle([&im](double t) { im.on_cycle(t); });
   // A controller publishes its state all the time; SimControl cycles only while it has work.
-  im.keep_alive = control.wait(kForever);
+  im.keep_alive = clock.wait(kForever);
 }
 
 ControllerHost::~ControllerHost() {
   impl_->heartbeats = Entity();  // no heartbeat callback after this
-  impl_->control.remove_cycle_observer(impl_->observer);
-  impl_->control.cancel(impl_->keep_alive);
+  impl_->clock.remove_cycle_observer(impl_->observer);
+  impl_->clock.cancel(impl_->keep_alive);
   impl_->quit.store(true);
   dds_waitset_set_trigger(impl_->waitset.get(), true);
   impl_->receiver.join();

@@ -40,7 +40,7 @@ void ControllerHost::Impl::on_cycle(double t) {
 void ControllerHost::Impl::start_due(double t) {
   const auto busy = [&](std::size_t r) { return robots[r].running.valid() && !robots[r].running.done(); };
   const auto startable = [&](const Arrived& a) {
-    if (a.trajectory.start_stamp > t + 0.5 * control.cycle()) return false;
+    if (a.trajectory.start_stamp > t + 0.5 * clock.cycle()) return false;
     if (a.trajectory.start_stamp == 0) return !busy(a.robot);  // alone, at once
     return std::none_of(pending.begin(), pending.end(), [&](const Arrived& other) {
       return other.trajectory.start_stamp == a.trajectory.start_stamp && busy(other.robot);

@@ -50,7 +50,8 @@ struct Arrived {
 
 struct ControllerHost::Impl {
   World& world;
-  SimControl& control;
+  SimControl& clock;     // cycles, observers, the keep-alive wait
+  RobotControl& control; // motions, stops, grippers, states: clock or a backend around it
   HostOptions options;
   Participant participant;
   std::vector<RobotSlot> robots;
@@ -72,7 +73,8 @@ struct ControllerHost::Impl {
   Entity waitset;
   std::thread receiver;
 
-  Impl(World& w, SimControl& c, HostOptions o) : world(w), control(c), options(std::move(o)), participant(options.domain) {}
+  Impl(World& w, SimControl& k, RobotControl& c, HostOptions o)
+      : world(w), clock(k), control(c), options(std::move(o)), participant(options.domain) {}
   void log(const std::string& text) const;
   void receive();
   void on_cycle(double t);

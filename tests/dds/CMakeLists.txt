@@ -13,13 +13,14 @@ gtest_discover_tests(dds_tests DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS dds ENVIRONMENT "CYCLONEDDS_URI=${CENTRIC_DDS_LOOPBACK}" TIMEOUT 60)
 
 # The two commands as processes: the stacking scene remote as local, a killed controller, a
-# killed commander (domains 71-73). Named app.* as the command's other tests: sanitizer runs
+# killed commander, remote as local with the controller under physics (domains 71-74). Named app.* as the command's other tests: sanitizer runs
 # that do not build the command leave them out.
 if(TARGET centric_cli)
   set(mode_domain_same 71)
   set(mode_domain_killed 72)
   set(mode_domain_silent 73)
-  foreach(mode same killed silent)
+  set(mode_domain_physics 74)
+  foreach(mode same killed silent physics)
     add_test(NAME app.dds_stacking_${mode}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_and_run.sh $<TARGET_FILE:centric_cli>
                      ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml ${mode_domain_${mode}}

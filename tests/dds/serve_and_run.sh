@@ -7,11 +7,15 @@
 #   killed  serve is killed (SIGKILL) mid-run: the run fails naming the robot whose joint state
 #           stopped, within 100 ms of the last one
 #   silent  the run is killed (SIGKILL) mid-motion: serve stops its robots and says why
+#   physics as same, with `serve --physics`: the robots driven in MuJoCo, no physics failure
 set -u
 centric=$1 scene=$2 domain=$3 out=$4 mode=$5
 rm -rf "$out" && mkdir -p "$out"
 fail() { echo "FAIL: $1"; for f in "$out"/*.txt; do echo "--- $f"; cat "$f"; done; exit 1; }
-"$centric" serve "$scene" --domain "$domain" >"$out/serve.txt" 2>&1 &
+serve_args=""
+[ "$mode" = physics ] && serve_args="--physics"
+# shellcheck disable=SC2086  # serve_args is empty or one word
+"$centric" serve "$scene" --domain "$domain" $serve_args >"$out/serve.txt" 2>&1 &
 serve=$!
 trap 'kill -KILL $serve 2>/dev/null' EXIT
 "$centric" run "$scene" --control dds --domain "$domain" --out "$out/remote" >"$out/run.txt" 2>&1 &
@@ -23,7 +27,7 @@ mid_motion() {
   sleep 2
 }
 case $mode in
-same)
+same | physics)
   wait $run || fail "the remote run failed"
   kill -TERM $serve
   wait $serve || fail "serve did not end with exit code 0 on SIGTERM"
@@ -39,6 +43,10 @@ print(f"{len(local['final_poses'])} objects, largest difference {worst:.3g}; con
       f"{local['sim_duration_s']:.3f} s, remote {remote['sim_duration_s']:.3f} s")
 sys.exit(0 if worst <= 1e-4 and remote["status"] == "succeeded" else 1)
 PY
+  if [ "$mode" = physics ]; then
+    grep -q "^physics: .* 0 failure(s)$" "$out/serve.txt" || fail "serve's physics saw a failure"
+    grep "^physics: " "$out/serve.txt"
+  fi
   ;;
 killed)
   mid_motion

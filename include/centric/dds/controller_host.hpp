@@ -37,6 +37,10 @@ class ControllerHost {
   /// them until a trajectory arrives. ControlError if DDS refuses the domain.
   ControllerHost(World& world, SimControl& control, std::vector<const Robot*> robots, std::vector<Gripper*> grippers,
                  HostOptions options);
+  /// The same with the motions, stops, grippers and states of `control`, a backend built around
+  /// `clock` (PhysicsControl: the robots driven in MuJoCo), whose cycles the host works in.
+  ControllerHost(World& world, SimControl& clock, RobotControl& control, std::vector<const Robot*> robots,
+                 std::vector<Gripper*> grippers, HostOptions options);
   ~ControllerHost();
   ControllerHost(const ControllerHost&) = delete;
   ControllerHost& operator=(const ControllerHost&) = delete;
