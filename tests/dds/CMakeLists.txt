@@ -51,6 +51,14 @@ if(TARGET centric_cli)
                    ${CMAKE_CURRENT_SOURCE_DIR}/scenes/two_controllers.yaml 76 ${CMAKE_CURRENT_BINARY_DIR}/cli_comeback)
   set_tests_properties(app.dds_controller_comeback PROPERTIES
     LABELS "dds;wall_time" ENVIRONMENT "CYCLONEDDS_URI=${CENTRIC_DDS_LOOPBACK}" TIMEOUT 120)
+
+  # Two machines: network namespaces joined by a veth pair, a controller on each, load sharing
+  # across both (domain 77; each side's DDS configured in the script). Needs root: skipped (77)
+  # where namespaces cannot be made.
+  add_test(NAME app.dds_two_hosts
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_hosts.sh $<TARGET_FILE:centric_cli>
+                   ${PROJECT_SOURCE_DIR}/scenes/load_sharing.yaml 77 ${CMAKE_CURRENT_BINARY_DIR}/cli_two_hosts)
+  set_tests_properties(app.dds_two_hosts PROPERTIES LABELS "dds;wall_time" SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 
 # A second DDS implementation on the same wire (domain 75): eProsima Fast DDS with types that
