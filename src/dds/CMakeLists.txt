@@ -9,6 +9,7 @@ set(centric_dds_idl
   ${CMAKE_CURRENT_SOURCE_DIR}/idl/sensor_msgs.idl
   ${CMAKE_CURRENT_SOURCE_DIR}/idl/trajectory_msgs.idl
   ${CMAKE_CURRENT_SOURCE_DIR}/idl/control_msgs.idl
+  ${CMAKE_CURRENT_SOURCE_DIR}/idl/tf2_msgs.idl
   ${CMAKE_CURRENT_SOURCE_DIR}/idl/centric_msgs.idl)
 idlc_generate(TARGET centric_dds_types FILES ${centric_dds_idl} INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/idl)
 # The generated C, compiled on its own (centric's C++ warnings do not apply to it).
@@ -25,6 +26,7 @@ add_library(centric_dds
   dds_control.cpp
   dds_control_calls.cpp
   dds_control_cycle.cpp
+  transform_publisher.cpp
   dds_factory.cpp)
 add_library(centric::dds ALIAS centric_dds)
 target_link_libraries(centric_dds PUBLIC centric PRIVATE centric_dds_msgs $<BUILD_INTERFACE:centric_warnings>)

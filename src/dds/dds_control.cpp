@@ -43,6 +43,8 @@ DdsControl::DdsControl(World& world, SimControl& clock, std::vector<const Robot*
     for (const auto& s : ended) ExecutionState::notify(s);
   });
   im.beats = std::thread([&im] { im.beat(); });
+  if (im.options.tf_rate > 0)
+    im.transforms = std::make_unique<TransformPublisher>(p, world, [&im] { return im.clock.now(); }, im.options.tf_rate);
 }
 
 // Waits for every robot's first joint state (discovery takes a few hundred ms on loopback) and
@@ -78,6 +80,7 @@ void DdsControl::Impl::connect() {
 
 DdsControl::~DdsControl() {
   Impl& im = *impl_;
+  im.transforms.reset();  // its thread reads the world
   {
     const std::lock_guard lock(im.beat_mutex);
     im.beat_stop = true;

@@ -8,6 +8,7 @@
 #include "centric/robot/model_limits.hpp"
 
 #include "dds/participant.hpp"
+#include "dds/transform_publisher.hpp"
 #include "dds/wire.hpp"
 
 #include <condition_variable>
@@ -85,6 +86,7 @@ struct DdsControl::Impl {
   bool beat_stop = false;
   std::thread beats;
   int observer = -1;
+  std::unique_ptr<TransformPublisher> transforms;  // null with tf_rate 0
   Execution keep_alive;  // a wait on the clock that keeps it cycling while runs are on their way
 
   void keep_cycling();  // starts keep_alive unless it runs

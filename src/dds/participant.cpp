@@ -69,10 +69,15 @@ using QosPtr = std::unique_ptr<dds_qos_t, decltype(&dds_delete_qos)>;
 
 QosPtr make_qos(QosProfile profile) {
   QosPtr q(dds_create_qos(), &dds_delete_qos);
-  const bool reliable = profile == QosProfile::reliable;
+  const bool reliable = profile != QosProfile::sensor_data;
+  const int depth = profile == QosProfile::reliable      ? 10
+                    : profile == QosProfile::sensor_data ? 5
+                    : profile == QosProfile::transforms  ? 100
+                                                         : 1;
   dds_qset_reliability(q.get(), reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, DDS_MSECS(100));
-  dds_qset_durability(q.get(), DDS_DURABILITY_VOLATILE);
-  dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, reliable ? 10 : 5);
+  dds_qset_durability(q.get(), profile == QosProfile::static_transforms ? DDS_DURABILITY_TRANSIENT_LOCAL
+                                                                         : DDS_DURABILITY_VOLATILE);
+  dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, depth);
   const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
   dds_qset_data_representation(q.get(), 1, &xcdr1);
   return q;

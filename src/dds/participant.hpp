@@ -18,6 +18,8 @@ std::string loopback_config();
 enum class QosProfile {
   reliable,     // rmw's default: reliable, volatile, keep last 10
   sensor_data,  // best effort, volatile, keep last 5 (joint states, controller states)
+  transforms,         // tf2_ros's /tf: reliable, volatile, keep last 100
+  static_transforms,  // tf2_ros's /tf_static: reliable, transient local, keep last 1
 };
 
 /// Owns a dds_entity_t (a participant, reader or writer) and deletes it.

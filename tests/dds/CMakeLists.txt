@@ -4,7 +4,7 @@
 set(CENTRIC_DDS_LOOPBACK
   "<CycloneDDS><Domain id=\"any\"><General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces><AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery></Domain></CycloneDDS>")
 
-add_executable(dds_tests dds_control_test.cpp controller_host_test.cpp joint_state_order_test.cpp)
+add_executable(dds_tests dds_control_test.cpp controller_host_test.cpp joint_state_order_test.cpp transforms_test.cpp)
 target_link_libraries(dds_tests PRIVATE centric::dds centric_dds_msgs GTest::gtest GTest::gtest_main centric_warnings)
 target_include_directories(dds_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(dds_tests PRIVATE CENTRIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -21,6 +21,7 @@
 //     execution ends once the robots' joint states show them at rest;
 //   - a gripper action is sent on rt/<gripper>/command; when the controller reports success the
 //     local Gripper grips or releases too, so the world model holds what the remote one holds.
+// The world model's frames go out on /tf and /tf_static (tf2_msgs/TFMessage: docs/ros2.md).
 // A thread of its own sends a heartbeat every 20 ms while the control lives, by which the
 // controller stops its robots when this side goes silent (killed, or the network gone).
 // state() is the last joint state (qdd 0: joint states carry none); a robot whose joint state is
@@ -42,6 +43,9 @@ struct DdsControlOptions {
   double start_delay = 0.02;     // [s] ahead of the controller's clock for a common start
   double end_allowance = 1.0;    // [s] after the planned end before a motion fails
   std::string name = "centric";  // the commander's name in its heartbeats
+  /// [1/s of wall time] the cell's moving frames on /tf (its fixed ones on /tf_static, sent
+  /// again when they change); 0: neither.
+  double tf_rate = 50.0;
 };
 
 class DdsControl final : public RobotControl {
