@@ -77,6 +77,8 @@ int serve_scene(const ServeOptions& options, std::ostream& out, std::ostream& er
                                   const std::lock_guard lock(log_mutex);
                                   err << "centric serve: " << text << std::endl;
                                 }};
+  for (const Robot* r : robots)
+    if (!cell->joint_names(*r).empty()) host_options.joint_names[r->name()] = cell->joint_names(*r);
   try {
     const dds::ControllerHost host(cell->world(), cell->control(), cell->robot_control(), robots, grippers,
                                    host_options);

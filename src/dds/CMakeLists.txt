@@ -27,6 +27,7 @@ add_library(centric_dds
   dds_control_calls.cpp
   dds_control_cycle.cpp
   transform_publisher.cpp
+  joint_names.cpp
   dds_factory.cpp)
 add_library(centric::dds ALIAS centric_dds)
 target_link_libraries(centric_dds PUBLIC centric PRIVATE centric_dds_msgs $<BUILD_INTERFACE:centric_warnings>)

@@ -76,7 +76,7 @@ ControllerHost::ControllerHost(World& world, SimControl& clock, RobotControl& co
   };
   for (const Robot* r : robots) {
     const std::string prefix = "rt/" + r->name();
-    im.robots.push_back({r, wire_joint_names(*r),
+    im.robots.push_back({r, wire_joint_names(*r, im.options.joint_names),
                          p.reader(prefix + "/joint_trajectory", trajectory_msgs_msg_dds__JointTrajectory__desc, QosProfile::reliable),
                          p.writer(prefix + "/controller_state", control_msgs_msg_dds__JointTrajectoryControllerState__desc,
                                   QosProfile::reliable),
@@ -102,12 +102,6 @@ ControllerHost::~ControllerHost() {
   impl_->quit.store(true);
   dds_waitset_set_trigger(impl_->waitset.get(), true);
   impl_->receiver.join();
-}
-
-std::vector<std::string> ControllerHost::wire_joint_names(const Robot& robot) {
-  std::vector<std::string> names;
-  for (const auto& j : robot.model().joints) names.push_back(robot.name() + "_" + j.name);
-  return names;
 }
 
 }  // namespace centric::dds

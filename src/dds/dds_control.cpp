@@ -22,7 +22,7 @@ DdsControl::DdsControl(World& world, SimControl& clock, std::vector<const Robot*
   im.joint_states = p.reader("rt/joint_states", sensor_msgs_msg_dds__JointState__desc, QosProfile::reliable);
   im.heartbeats = p.writer("rt/centric/commander", centric_msgs_msg_dds__Heartbeat__desc, QosProfile::reliable);
   for (const Robot* r : robots) {
-    RemoteRobot rr{r, ControllerHost::wire_joint_names(*r), joint_limits(r->model()),
+    RemoteRobot rr{r, wire_joint_names(*r, im.options.joint_names), joint_limits(r->model()),
                    p.writer("rt/" + r->name() + "/joint_trajectory", trajectory_msgs_msg_dds__JointTrajectory__desc,
                             QosProfile::reliable)};
     rr.q = r->joint_positions();

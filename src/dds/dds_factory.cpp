@@ -5,10 +5,14 @@ namespace centric::dds {
 scene::ControlFactory dds_factory(DdsControlOptions options) {
   return [options](scene::SceneCell& cell) -> std::unique_ptr<RobotControl> {
     std::vector<const Robot*> robots;
-    for (const auto& r : cell.robots()) robots.push_back(r.get());
+    DdsControlOptions o = options;
+    for (const auto& r : cell.robots()) {
+      robots.push_back(r.get());
+      if (!cell.joint_names(*r).empty()) o.joint_names[r->name()] = cell.joint_names(*r);
+    }
     std::vector<Gripper*> grippers;
     for (const auto& g : cell.grippers()) grippers.push_back(g.get());
-    return std::make_unique<DdsControl>(cell.world(), cell.control(), std::move(robots), std::move(grippers), options);
+    return std::make_unique<DdsControl>(cell.world(), cell.control(), std::move(robots), std::move(grippers), o);
   };
 }
 

@@ -139,6 +139,7 @@ struct SceneCell::Builder {
   }
 
   void add_robot(const RobotDescription& r);
+  void check_joint_names(const RobotDescription& r, const Robot& robot);
   void add_gripper(const GripperDescription& g);
   void add_workpiece(const WorkpieceDescription& w);
   void hold(PhysicalObject& object, const WorkpieceDescription& w);
@@ -170,9 +171,26 @@ void SceneCell::Builder::add_robot(const RobotDescription& r) {
         }
       }
     }
+    check_joint_names(r, *robot);
     cell.objects_.push_back({&robot->object(), SceneObjectRole::robot, robot->object().name()});
     cell.robots_.push_back(std::move(robot));
   });
+}
+
+// A driver's joint names: one per joint, none that another robot's names use too.
+void SceneCell::Builder::check_joint_names(const RobotDescription& r, const Robot& robot) {
+  if (r.joint_names.empty()) return;
+  if (static_cast<int>(r.joint_names.size()) != robot.dof())
+    problems.add(r.joint_names_where, internal::cat("robot '", r.name, "' has ", std::to_string(robot.dof()),
+                                                    " joints, 'joint_names' gives ", std::to_string(r.joint_names.size()),
+                                                    " names"));
+  for (const RobotDescription& other : cell.description_.robots) {
+    if (other.name == r.name) break;  // the robots before this one in the file
+    for (const std::string& name : r.joint_names)
+      if (std::find(other.joint_names.begin(), other.joint_names.end(), name) != other.joint_names.end())
+        problems.add(r.joint_names_where,
+                     internal::cat("joint name '", name, "' of robot '", r.name, "' is robot '", other.name, "'s too"));
+  }
 }
 
 void SceneCell::Builder::add_gripper(const GripperDescription& g) {
@@ -364,6 +382,12 @@ SourceLocation SceneCell::where_written(const std::string& object) const {
   for (const auto& f : description_.fixtures)
     if (f.name == object) return f.where;
   return {description_.file, 0, 0};
+}
+
+const std::vector<std::string>& SceneCell::joint_names(const Robot& robot) const {
+  for (const RobotDescription& r : description_.robots)
+    if (r.name == robot.name()) return r.joint_names;
+  throw InvalidArgument("scene '" + description_.name + "' has no robot '" + robot.name() + "'");
 }
 
 std::vector<TimelineRecord> SceneCell::timeline_log() const { return timeline_->log(); }

@@ -4,6 +4,7 @@
 
 #include "internal/concat.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -80,13 +81,45 @@ LimitOverrides read_limits(ElementContext& c, const MapReader& robot) {
   return l;
 }
 
+// `joint_names: [a, b, ...]`: names a driver gives the joints, as they go on the wire. Each a
+// plain word (no spaces or control characters: ROS names are letters, digits, '_' and '/'),
+// none twice; their count is the model's, checked when the robot is built.
+std::vector<std::string> read_joint_names(ElementContext& c, const MapReader& m) {
+  std::vector<std::string> names;
+  const auto items = m.list("joint_names");
+  if (!items) return names;
+  for (const YAML::Node& item : *items) {
+    const SourceLocation where = c.diagnostics.at(item);
+    if (!item.IsScalar() || item.Scalar().empty()) {
+      c.diagnostics.error(where, cat("each of 'joint_names' of ", m.what(), " must be a non-empty name"));
+      continue;
+    }
+    const std::string& name = item.Scalar();
+    const auto bad = std::find_if(name.begin(), name.end(), [](char ch) {
+      const auto u = static_cast<unsigned char>(ch);
+      return u <= 0x20 || u == 0x7f;
+    });
+    if (bad != name.end()) {
+      char code[8];
+      std::snprintf(code, sizeof code, "\\x%02x", static_cast<unsigned>(static_cast<unsigned char>(*bad)));
+      c.diagnostics.error(where, cat("joint name of ", m.what(), " holds a space or control character (",
+                                     *bad == ' ' ? std::string("a space") : std::string(code), ")"));
+      continue;
+    }
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      c.diagnostics.error(where, cat("joint name '", name, "' of ", m.what(), " is given twice"));
+    names.push_back(name);
+  }
+  return names;
+}
+
 }  // namespace
 
 RobotDescription read_robot(ElementContext& c, const YAML::Node& node, std::size_t index) {
   RobotDescription r;
   r.where = c.diagnostics.at(node);
   const MapReader m(c.diagnostics, node, r.where, element_label(node, "robot", index),
-                    {"name", "model", "urdf", "base", "joints", "limits", "payload"});
+                    {"name", "model", "urdf", "base", "joints", "limits", "payload", "joint_names"});
   if (!m.is_map()) return r;
   read_and_register_name(m, c.names, r.name);
   if (m.exclusive("model", "urdf") && !m.has("model") && !m.has("urdf"))
@@ -104,6 +137,8 @@ RobotDescription read_robot(ElementContext& c, const YAML::Node& node, std::size
   r.limits_where = m.value_where("limits");
   r.payload = m.number("payload", Range::mass);  // > 0: a robot that carries nothing picks nothing
   r.payload_where = m.value_where("payload");
+  r.joint_names = read_joint_names(c, m);
+  r.joint_names_where = m.value_where("joint_names");
   return r;
 }
 

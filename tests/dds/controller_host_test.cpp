@@ -42,7 +42,7 @@ struct Node {
     return a.current_count > 0 && b.current_count > 0;
   }
   void send(const Robot& robot, const Trajectory* tr) {
-    const dds::TrajectoryMessage msg(dds::ControllerHost::wire_joint_names(robot), tr, 1e-3, 0.0);
+    const dds::TrajectoryMessage msg(dds::wire_joint_names(robot), tr, 1e-3, 0.0);
     ASSERT_GE(dds_write(trajectories.get(), &msg.get()), 0);
   }
   void heartbeat() {
@@ -125,7 +125,7 @@ TEST(TrajectoryMessage, CarriesEveryCycleOfTheTrajectoryAndItsEnd) {
   const scene::SceneCell cell(scene::load_scene(stacking_scene()));
   const Robot& robot = *cell.robots().front();
   const Trajectory move = turn_first_axis(robot, robot.joint_positions(), 0.3);
-  const std::vector<std::string> names = dds::ControllerHost::wire_joint_names(robot);
+  const std::vector<std::string> names = dds::wire_joint_names(robot);
   EXPECT_EQ(names.front(), "ur10e_shoulder_pan");
   const dds::TrajectoryMessage msg(names, &move, 1e-3, 2.5);
   const auto& m = msg.get();

@@ -30,12 +30,13 @@ struct Controller {
   std::vector<std::string> log;
   std::unique_ptr<dds::ControllerHost> host;
 
-  explicit Controller(int domain, double commander_timeout = 0.25)
-      : cell(scene::load_scene(stacking_scene()), Pacing::wall_time) {
+  explicit Controller(int domain, double commander_timeout = 0.25, const std::string& scene = stacking_scene())
+      : cell(scene::load_scene(scene), Pacing::wall_time) {
     dds::HostOptions o{domain, 500.0, commander_timeout, [this](const std::string& text) {
                          const std::lock_guard lock(mutex);
                          log.push_back(text);
-                       }};
+                       }, {}};
+    if (!cell.joint_names(robot()).empty()) o.joint_names[robot().name()] = cell.joint_names(robot());
     host = std::make_unique<dds::ControllerHost>(cell.world(), cell.control(), std::vector<const Robot*>{&robot()},
                                                  std::vector<Gripper*>{cell.grippers().front().get()}, o);
   }
@@ -50,8 +51,9 @@ struct Controller {
 /// 0.5 s for a joint state, so that a loaded machine does not fail them.
 struct Commander {
   scene::SceneCell cell;
-  explicit Commander(int domain, double state_timeout = 0.5, double connect_timeout = 5.0)
-      : cell(scene::load_scene(stacking_scene()), Pacing::wall_time,
+  explicit Commander(int domain, double state_timeout = 0.5, double connect_timeout = 5.0,
+                     const std::string& scene = stacking_scene())
+      : cell(scene::load_scene(scene), Pacing::wall_time,
              dds::dds_factory({.domain = domain, .state_timeout = state_timeout, .connect_timeout = connect_timeout})) {}
   const Robot& robot() const { return *cell.robots().front(); }
   RobotControl& control() { return cell.robot_control(); }

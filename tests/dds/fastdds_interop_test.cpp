@@ -49,7 +49,7 @@ TEST(FastDdsInterop, DecodesJointStatesAndSendsATrajectoryTheHostExecutes) {
   // 500 Hz for 200 ms; fewer on a loaded machine (the rate is bench/dds's to measure).
   ASSERT_GE(states.size(), 10u);
   const Robot& robot = controller.robot();
-  const std::vector<std::string> names = dds::ControllerHost::wire_joint_names(robot);
+  const std::vector<std::string> names = dds::wire_joint_names(robot);
   const JointVector q0 = controller.cell.control().state(robot).q;
   for (const PeerJointState& s : states) {
     ASSERT_EQ(s.names, names);

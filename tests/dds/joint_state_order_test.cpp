@@ -1,9 +1,10 @@
 // Joint states as a network delivers them: duplicated, reordered, and from a controller that
-// started again with its clock from zero. A stand-in controller on the domain publishes exactly
+// started again with its clock from zero; and under a driver's joint names. A stand-in controller on the domain publishes exactly
 // the samples each test needs (no ControllerHost publishing in between), so what the commander
 // keeps is determined by the samples alone.
 #include "dds_cell.hpp"
 #include "dds/participant.hpp"
+#include "dds/reader.hpp"
 #include "dds/wire.hpp"
 
 #include "centric_msgs.h"
@@ -17,12 +18,12 @@ namespace {
 
 using namespace test_support;
 
-constexpr int kOrderDomain = 67, kComebackDomain = 68;
+constexpr int kOrderDomain = 67, kComebackDomain = 68, kDriverNamesDomain = 78;
 
 // stacking.yaml's robot: its wire names and its joints as the scene declares them.
 std::vector<std::string> stacking_joint_names() {
   const scene::SceneCell cell(scene::load_scene(stacking_scene()));
-  return dds::ControllerHost::wire_joint_names(*cell.robots().front());
+  return dds::wire_joint_names(*cell.robots().front());
 }
 
 // What the commander needs to connect: readers of the robot's trajectories and the gripper's
@@ -124,6 +125,35 @@ TEST(JointStateOrder, AControllerThatStartsAgainIsHeardWithItsClockFromZero) {
   ASSERT_TRUE(wait_for_first_joint(*commander, 0.7, 2.0));
   controller.send(0.015, 1.1);
   EXPECT_DOUBLE_EQ(first_joint_after(*commander, 0.05), 0.7);
+}
+
+// A driver's joint names (the scene's `joint_names`) are the names on the wire both ways: the
+// joint states carry them, and a trajectory in them moves the robot.
+TEST(JointNames, ADriversNamesAreTheNamesOnTheWire) {
+  const std::string scene = std::string(CENTRIC_SOURCE_DIR) + "/tests/dds/scenes/ur_driver_names.yaml";
+  Controller controller(kDriverNamesDomain, 0.25, scene);
+  Commander commander(kDriverNamesDomain, 0.5, 5.0, scene);
+  const std::vector<std::string> expected = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                                             "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
+  EXPECT_EQ(dds::wire_joint_names(commander.robot(), {{"ur10e", commander.cell.joint_names(commander.robot())}}),
+            expected);
+  const dds::Participant listener(kDriverNamesDomain);
+  const dds::Entity states =
+      listener.reader("rt/joint_states", sensor_msgs_msg_dds__JointState__desc, dds::QosProfile::reliable);
+  std::vector<std::string> heard;
+  const auto start = std::chrono::steady_clock::now();
+  while (heard.empty() && seconds_since(start) < 5.0) {
+    dds::take_all<sensor_msgs_msg_dds__JointState_>(states.get(), [&](const sensor_msgs_msg_dds__JointState_& m) {
+      heard = dds::read(m).names;
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_EQ(heard, expected);
+  const Robot& robot = commander.robot();
+  const JointTrajectory move = turn_first_axis(robot, commander.control().state(robot).q, 0.2);
+  const Execution e = commander.control().execute(robot, move);
+  ASSERT_EQ(e.wait(), ExecutionStatus::succeeded) << e.reason();
+  EXPECT_LE((controller.cell.control().state(controller.robot()).q - move.goal()).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 }  // namespace

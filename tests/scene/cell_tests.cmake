@@ -26,3 +26,5 @@ centric_test(blocked_place_tests ${CMAKE_CURRENT_SOURCE_DIR}/blocked_place_test.
 target_link_libraries(blocked_place_tests PRIVATE GTest::gmock)
 centric_test(declared_grips_tests ${CMAKE_CURRENT_SOURCE_DIR}/declared_grips_test.cpp)
 target_link_libraries(declared_grips_tests PRIVATE GTest::gmock)
+centric_test(scene_joint_names_tests ${CMAKE_CURRENT_SOURCE_DIR}/joint_names_test.cpp)
+target_link_libraries(scene_joint_names_tests PRIVATE GTest::gmock)

@@ -13,6 +13,7 @@
 #pragma once
 
 #include "centric/control/sim_control.hpp"
+#include "centric/dds/joint_names.hpp"
 
 #include <functional>
 #include <memory>
@@ -29,6 +30,8 @@ struct HostOptions {
   double commander_timeout = 0.25;
   /// Told what the host refused or did on its own (a bad trajectory, a stop); any thread.
   std::function<void(const std::string&)> log;
+  /// A driver's joint names per robot (the scene's `joint_names`); others "<robot>_<joint>".
+  JointNameMap joint_names;
 };
 
 class ControllerHost {
@@ -44,9 +47,6 @@ class ControllerHost {
   ~ControllerHost();
   ControllerHost(const ControllerHost&) = delete;
   ControllerHost& operator=(const ControllerHost&) = delete;
-
-  /// The names of a robot's joints on the wire: "<robot>_<joint>".
-  static std::vector<std::string> wire_joint_names(const Robot& robot);
 
   struct Impl;
 

@@ -29,6 +29,7 @@
 #pragma once
 
 #include "centric/control/sim_control.hpp"
+#include "centric/dds/joint_names.hpp"
 
 #include <memory>
 #include <string>
@@ -46,6 +47,8 @@ struct DdsControlOptions {
   /// [1/s of wall time] the cell's moving frames on /tf (its fixed ones on /tf_static, sent
   /// again when they change); 0: neither.
   double tf_rate = 50.0;
+  /// A driver's joint names per robot (the scene's `joint_names`); others "<robot>_<joint>".
+  JointNameMap joint_names;
 };
 
 class DdsControl final : public RobotControl {

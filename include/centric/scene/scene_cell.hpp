@@ -95,6 +95,9 @@ class SceneCell {
   ServiceDirectory& directory() { return *directory_; }
 
   const std::vector<std::unique_ptr<Robot>>& robots() const { return robots_; }
+  /// The robot's joints as a driver names them (the scene's `joint_names`, one per joint); empty
+  /// if the scene names none (InvalidArgument for a robot not of this cell).
+  const std::vector<std::string>& joint_names(const Robot& robot) const;
   const std::vector<std::unique_ptr<Gripper>>& grippers() const { return grippers_; }
   /// Every object of the scene with its role, in the order they were built.
   /// `object` is valid while the object is in the world: an obstacle the timeline removes is

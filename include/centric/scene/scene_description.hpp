@@ -54,7 +54,9 @@ struct RobotDescription {
   std::optional<std::vector<double>> joints;  // initial positions [rad or m]; default: home
   LimitOverrides limits;                      // over the model's own (limit_defaults.hpp)
   std::optional<double> payload;              // rated payload [kg] over the model's own
-  SourceLocation where, model_where, joints_where, limits_where, payload_where;
+  /// The joints' names on the wire (a driver's, one per joint); empty: "<robot>_<joint>".
+  std::vector<std::string> joint_names;
+  SourceLocation where, model_where, joints_where, limits_where, payload_where, joint_names_where;
 };
 
 /// `mesh: {file, scale}` of a workpiece, a fixture's or obstacle's shape, or a gripper.
