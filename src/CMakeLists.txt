@@ -37,6 +37,7 @@ add_library(centric
   robot/robot_model.cpp
   robot/urdf_import.cpp
   robot/urdf_joint_tree.cpp
+  robot/urdf_shape_line.cpp
   robot/urdf_values.cpp
   robot/urdf_xml_check.cpp
   motion/axis_profile.cpp

@@ -1,6 +1,7 @@
 #include "centric/joints_svg.hpp"
 
 #include "centric/error.hpp"
+#include "centric/name_text.hpp"
 #include "centric/number_text.hpp"
 #include "centric/output_file.hpp"
 #include "centric/plot_decimation.hpp"
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string_view>
 #include <vector>
@@ -66,15 +68,23 @@ std::string joint_colour(std::size_t index) {
   return colour;
 }
 
-void append_escaped(std::string& svg, std::string_view text) {
-  for (char c : text) {
+// Text XML can hold whatever the name: control characters and bytes that are not UTF-8 as
+// printable() writes them (XML 1.0 has no way to hold them), U+FFFE and U+FFFF (not characters
+// in XML) as U+FFFE, and the markup characters as entities.
+void append_escaped(std::string& svg, std::string_view raw) {
+  const std::string text = printable(raw);
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t at = i;
+    const std::int32_t c = next_code_point(text, i);
     switch (c) {
       case '&': svg += "&amp;"; break;
       case '<': svg += "&lt;"; break;
       case '>': svg += "&gt;"; break;
       case '"': svg += "&quot;"; break;
       case '\'': svg += "&apos;"; break;
-      default: svg += c;
+      case 0xfffe: svg += "U+FFFE"; break;
+      case 0xffff: svg += "U+FFFF"; break;
+      default: svg.append(text, at, i - at);
     }
   }
 }

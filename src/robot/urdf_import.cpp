@@ -5,6 +5,9 @@
 #include "centric/robot/resource_path.hpp"
 #include "centric/robot/robot_errors.hpp"
 #include "centric/world/mesh_cache.hpp"
+#include "centric/world/triangle_mesh.hpp"
+#include "planning/convex_hull.hpp"
+#include "robot/urdf_shape_line.hpp"
 #include "robot/urdf_xml_check.hpp"
 
 #include <console_bridge/console.h>
@@ -107,6 +110,23 @@ Shape to_shape(const urdf::Geometry& g, const ResourceLookup& lookup, const std:
   throw ModelError(link_where + ": a collision geometry of unknown type");
 }
 
+// A collision mesh must bound a volume, as the collision checks use it (its convex hull): a flat
+// one is refused at its <mesh> element's line, naming the link (`at` when the line is not found).
+void require_solid(const Shape& shape, const urdf::Geometry& g, const std::string& xml, const std::string& source,
+                   const urdf::Link& link, std::size_t index, const std::string& at) {
+  const auto* mesh = std::get_if<Mesh>(&shape);
+  if (!mesh) return;
+  std::string why;
+  try {
+    if (collision_detail::try_convex_hull(load_mesh(*mesh).vertices, why)) return;
+  } catch (const MeshFileError& e) {
+    why = e.reason();
+  }
+  const int line = detail::urdf_shape_line(xml, link.name, "collision", index);
+  throw ModelError((line > 0 ? source + ":" + std::to_string(line) : at) + ": link '" + link.name + "' <collision> mesh '" +
+                   static_cast<const urdf::Mesh&>(g).filename + "' (" + mesh->path + "): " + why);
+}
+
 // One link's motion at the position a branch off the chain is frozen in: 0, or the limit
 // nearest to it. A moving joint's zero axis is refused at `at` (it would turn by NaN).
 Pose frozen_motion(const urdf::Joint& j, const std::string& at) {
@@ -167,8 +187,13 @@ class ChainBuilder {
     if (all.empty() && link.collision) all.push_back(link.collision);
     const std::string at = where(xml_, source_, "link", link.name);
     const std::size_t first = to.collision.size();
-    for (const auto& c : all)
-      if (c && c->geometry) to.collision.push_back({to_shape(*c->geometry, lookup_, at), X_LinkFrom * to_pose(c->origin)});
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      const auto& c = all[i];
+      if (!c || !c->geometry) continue;
+      Shape shape = to_shape(*c->geometry, lookup_, at);
+      require_solid(shape, *c->geometry, xml_, source_, link, i, at);
+      to.collision.push_back({std::move(shape), X_LinkFrom * to_pose(c->origin)});
+    }
     // Drawn: the link's visual shapes, or its collision shapes where it has none.
     std::vector<urdf::VisualSharedPtr> seen = link.visual_array;
     if (seen.empty() && link.visual) seen.push_back(link.visual);

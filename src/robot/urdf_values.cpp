@@ -16,12 +16,16 @@ namespace centric::detail {
 
 namespace {
 
-// A documented range: [lo, hi], or (lo, hi] when `open_below`.
+// A documented range: [lo, hi], or (lo, hi] when `open_below`; with `or_zero`, 0 (not given)
+// besides.
 struct Range {
   double lo, hi;
   bool open_below;
   const char* unit;
-  bool contains(double v) const { return (open_below ? v > lo : v >= lo) && v <= hi; }  // false for NaN
+  bool or_zero = false;
+  bool contains(double v) const {
+    return (or_zero && v == 0.0) || ((open_below ? v > lo : v >= lo) && v <= hi);  // false for NaN
+  }
 };
 
 constexpr Range kCoordinate{-kMaxUrdfCoordinate, kMaxUrdfCoordinate, false, " m"};
@@ -32,8 +36,8 @@ constexpr Range kMass{0.0, kMaxUrdfMass, false, " kg"};
 constexpr Range kInertia{-kMaxUrdfInertia, kMaxUrdfInertia, false, " kg m^2"};
 constexpr Range kAxis{-kMaxUrdfAxis, kMaxUrdfAxis, false, ""};
 constexpr Range kPosition{-kMaxUrdfJointPosition, kMaxUrdfJointPosition, false, " (rad or m)"};
-constexpr Range kVelocity{0.0, kMaxUrdfJointVelocity, false, " (rad/s or m/s)"};
-constexpr Range kEffort{0.0, kMaxUrdfEffort, false, " (N m or N)"};
+constexpr Range kVelocity{kMinUrdfJointVelocity, kMaxUrdfJointVelocity, false, " (rad/s or m/s)", true};
+constexpr Range kEffort{kMinUrdfEffort, kMaxUrdfEffort, false, " (N m or N)", true};
 
 std::string number(double v) {
   char text[32];
@@ -42,6 +46,7 @@ std::string number(double v) {
 }
 
 std::string describe(const Range& r) {
+  if (r.or_zero) return "0 (not given) or within [" + number(r.lo) + ", " + number(r.hi) + "]" + r.unit;
   if (r.open_below) return "> " + number(r.lo) + " and at most " + number(r.hi) + r.unit;
   return "within [" + number(r.lo) + ", " + number(r.hi) + "]" + r.unit;
 }

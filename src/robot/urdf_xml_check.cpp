@@ -2,6 +2,7 @@
 
 #include "centric/robot/robot_errors.hpp"
 #include "centric/robot/urdf_limits.hpp"
+#include "centric/name_text.hpp"
 #include "robot/urdf_joint_tree.hpp"
 #include "robot/urdf_values.hpp"
 
@@ -46,6 +47,26 @@ const tinyxml2::XMLElement& only_robot(const tinyxml2::XMLDocument& doc, const s
   return *root;
 }
 
+// "source:line: <element> name \"..\" contains ...": the names of the robot, its links and
+// joints, and the links a joint names, are printable text (centric/name_text.hpp).
+void check_name(const tinyxml2::XMLElement& e, const char* key, const std::string& source) {
+  const char* name = e.Attribute(key);
+  if (!name) return;
+  if (auto why = name_text_problem(name))
+    throw ModelError(source + ":" + std::to_string(e.GetLineNum()) + ": <" + e.Name() + "> " + key + " \"" +
+                     printable(name) + "\" " + *why);
+}
+
+void check_names(const tinyxml2::XMLElement& robot, const std::string& source) {
+  check_name(robot, "name", source);
+  for (auto* link = robot.FirstChildElement("link"); link; link = link->NextSiblingElement("link")) check_name(*link, "name", source);
+  for (auto* joint = robot.FirstChildElement("joint"); joint; joint = joint->NextSiblingElement("joint")) {
+    check_name(*joint, "name", source);
+    for (const char* end : {"parent", "child"})
+      if (const tinyxml2::XMLElement* e = joint->FirstChildElement(end)) check_name(*e, "link", source);
+  }
+}
+
 }  // namespace
 
 void check_urdf_xml(const std::string& xml, const std::string& source) {
@@ -55,6 +76,7 @@ void check_urdf_xml(const std::string& xml, const std::string& source) {
     throw ModelError(source + line + ": not a valid URDF: " + reason(e));
   }
   const tinyxml2::XMLElement& robot = only_robot(doc, source);
+  check_names(robot, source);
   check_joint_tree(robot, source);
   check_urdf_values(robot, source);
 }

@@ -3,6 +3,7 @@
 #include "scene/scene_pose_reader.hpp"
 
 #include "internal/concat.hpp"
+#include "centric/name_text.hpp"
 
 #include <optional>
 
@@ -131,10 +132,19 @@ class TaskReader {
     return s;
   }
 
+  // A step's object given as the value itself: a name, printable text as MapReader's strings.
+  std::string scalar_name(const YAML::Node& value, const SourceLocation& where, const std::string& what) {
+    if (auto why = name_text_problem(value.Scalar())) {
+      d_.error(where, cat(what, " ", quoted(value.Scalar()), " ", *why));
+      return {};
+    }
+    return value.Scalar();
+  }
+
   GripStep grip(const YAML::Node& value, const SourceLocation& where, const std::string& path) {
     GripStep s;
     if (value.IsScalar()) {  // grip: box1
-      s.object = value.Scalar();
+      s.object = scalar_name(value, where, cat("'grip' at ", path));
       s.object_where = where;
       return s;
     }
@@ -153,7 +163,7 @@ class TaskReader {
   ReleaseStep release(const YAML::Node& value, const SourceLocation& where, const std::string& path) {
     ReleaseStep s;
     if (value.IsScalar()) {  // release: box1
-      s.object = value.Scalar();
+      s.object = scalar_name(value, where, cat("'release' at ", path));
       s.object_where = where;
       return s;
     }

@@ -2,6 +2,7 @@
 
 #include "centric/scene/scene_limits.hpp"
 #include "internal/concat.hpp"
+#include "centric/name_text.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -48,7 +49,7 @@ Bounded bounds_of(Range range) {
     case Range::scale: return {0, kMaxScale, true, nullptr, nullptr};
     case Range::following_error: return {0, kMaxFollowingError, true, nullptr, "rad or m", nullptr, "pi"};
     case Range::force: return {0, kMaxForce, false, "N", nullptr};
-    case Range::joint_velocity: return {0, kMaxJointVelocity, true, nullptr, "rad or m per s"};
+    case Range::joint_velocity: return {kMinJointVelocity, kMaxJointVelocity, false, nullptr, "rad or m per s"};
     case Range::joint_acceleration: return {0, kMaxJointAcceleration, true, nullptr, "rad or m per s^2"};
     case Range::joint_jerk: return {0, kMaxJointJerk, true, nullptr, "rad or m per s^3"};
     case Range::speed: return {kMinSpeed, 1, false, nullptr, "a fraction of the robot's limits, 0.1 % to 100 %"};
@@ -143,7 +144,7 @@ std::string describe(const YAML::Node& node) {
   return "?";
 }
 
-std::string quoted(std::string_view name) { return cat("'", name, "'"); }
+std::string quoted(std::string_view name) { return cat("'", printable(name), "'"); }
 
 std::string join(const std::vector<std::string_view>& words) {
   std::string s;
@@ -254,6 +255,13 @@ std::optional<std::string> MapReader::string(std::string_view key) const {
   if (!value) return std::nullopt;
   if (!value->IsScalar()) {
     diagnostics_->error(value_where(key), cat(subject(key), " must be a string, got ", describe(*value)));
+    return std::nullopt;
+  }
+  // Names, references and paths are read by a person in messages and outputs: printable text.
+  if (auto why = name_text_problem(value->Scalar(), key == "description")) {
+    // A mapping's `name` is in its subject already ("'name' of robot 'r\t1'").
+    const std::string shown = key == "name" ? "" : cat(" ", quoted(shortened(value->Scalar())));
+    diagnostics_->error(value_where(key), cat(subject(key), shown, " ", *why));
     return std::nullopt;
   }
   return value->Scalar();

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -184,6 +185,42 @@ TEST(JointsSvg, NamesAreEscaped) {
   EXPECT_NE(svg.find("arm&quot;1&quot;"), std::string::npos);
   EXPECT_NE(svg.find("&lt;ur5e&gt;"), std::string::npos);
   EXPECT_EQ(svg.find("a<b&c"), std::string::npos);
+}
+
+// Empty when every byte sequence of `xml` is a UTF-8 character XML 1.0 allows (tab, newline,
+// carriage return, U+0020 to U+D7FF, U+E000 to U+FFFD, U+10000 up); else the first offending byte.
+std::string xml_characters_problem(const std::string& xml) {
+  for (std::size_t i = 0; i < xml.size();) {
+    const auto b = static_cast<unsigned char>(xml[i]);
+    const std::size_t n = b < 0x80 ? 1 : b >= 0xf0 && b < 0xf5 ? 4 : b >= 0xe0 ? 3 : b >= 0xc2 && b < 0xe0 ? 2 : 0;
+    if (n == 0 || i + n > xml.size()) return "byte " + std::to_string(b) + " at " + std::to_string(i);
+    std::uint32_t c = n == 1 ? b : b & (0xffu >> (n + 1));
+    for (std::size_t k = 1; k < n; ++k) {
+      const auto cont = static_cast<unsigned char>(xml[i + k]);
+      if ((cont & 0xc0) != 0x80) return "byte " + std::to_string(cont) + " at " + std::to_string(i + k);
+      c = (c << 6) | (cont & 0x3fu);
+    }
+    const bool allowed = c == 0x9 || c == 0xa || c == 0xd || (c >= 0x20 && c <= 0xd7ff) || (c >= 0xe000 && c <= 0xfffd) ||
+                         (c >= 0x10000 && c <= 0x10ffff);
+    if (!allowed) return "U+" + std::to_string(c) + " at " + std::to_string(i);
+    i += n;
+  }
+  return "";
+}
+
+// Names a URDF or a scene could not give any more (refused at import) still make a file that
+// parses: control characters, bytes that are not UTF-8 and non-characters are written as text.
+TEST(JointsSvg, NamesXmlCannotHoldAreWrittenAsPrintableText) {
+  Recording recording = synthetic_recording(10);
+  recording.scene = std::string("cell\x1b[31m\0", 10);
+  recording.robots[0].name = "arm\xff\xfe";
+  recording.robots[0].joints[0].name = "j\t1\xef\xbf\xbe";  // a tab, U+FFFE
+  const std::string svg = joints_svg(recording);
+  EXPECT_EQ(xml_problem(svg), "");
+  EXPECT_EQ(xml_characters_problem(svg), "");
+  EXPECT_NE(svg.find(">j\\t1U+FFFE</text>"), std::string::npos);
+  EXPECT_NE(svg.find("arm\\xff\\xfe"), std::string::npos);
+  EXPECT_NE(svg.find("cell\\x1b[31mU+0000"), std::string::npos);
 }
 
 // One joint at rest but for one sample that touches its upper position limit.

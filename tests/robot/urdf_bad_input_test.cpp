@@ -93,7 +93,7 @@ TEST(UrdfBadInput, NumbersOutOfTheirRangeAreRefusedAtTheirLine) {
   EXPECT_TRUE(refused(a, {"arm.urdf:3: link 'l' <origin> xyz is \"1e300 0 0\"; each must be within [-1000, 1000] m"}));
   a = Arm{};
   a.velocity = "1e300";
-  EXPECT_TRUE(refused(a, {"arm.urdf:4: joint 'j' <limit> velocity is \"1e300\"; it must be within [0, 1000] (rad/s or m/s)"}));
+  EXPECT_TRUE(refused(a, {"arm.urdf:4: joint 'j' <limit> velocity is \"1e300\"; it must be 0 (not given) or within [0.001, 1000] (rad/s or m/s)"}));
   a = Arm{};
   a.lower = "-1e300";
   EXPECT_TRUE(refused(a, {"arm.urdf:4: joint 'j' <limit> lower is \"-1e300\"; it must be within [-1000, 1000] (rad or m)"}));
@@ -102,7 +102,7 @@ TEST(UrdfBadInput, NumbersOutOfTheirRangeAreRefusedAtTheirLine) {
   EXPECT_TRUE(refused(a, {"arm.urdf:4: joint 'j' <limit> upper is \"1e300\"", "[-1000, 1000]"}));
   a = Arm{};
   a.effort = "1e7";
-  EXPECT_TRUE(refused(a, {"arm.urdf:4: joint 'j' <limit> effort is \"1e7\"; it must be within [0, 1e+06] (N m or N)"}));
+  EXPECT_TRUE(refused(a, {"arm.urdf:4: joint 'j' <limit> effort is \"1e7\"; it must be 0 (not given) or within [0.001, 1e+06] (N m or N)"}));
   a = Arm{};
   a.mass = "200000";
   EXPECT_TRUE(refused(a, {"arm.urdf:3: link 'l' <mass> value is \"200000\"", "[0, 100000] kg"}));
@@ -118,10 +118,62 @@ TEST(UrdfBadInput, NumbersOutOfTheirRangeAreRefusedAtTheirLine) {
   EXPECT_DOUBLE_EQ(import_urdf(a.text(), options, "arm.urdf").joints.at(0).limits.velocity, 1000.0);
 }
 
+// A velocity of 1e-9 rad/s was accepted and failed only when a motion was planned (it would
+// take years); an effort of 1e-9 N m holds nothing. 0 stays "not given", as an absent attribute.
+TEST(UrdfBadInput, LimitsTooSmallForAnyMotionAreRefusedAtTheJointsLine) {
+  Arm a;
+  a.velocity = "1e-9";
+  EXPECT_TRUE(refused(a, {"arm.urdf:4: joint 'j' <limit> velocity is \"1e-9\"; it must be 0 (not given) or within "
+                          "[0.001, 1000] (rad/s or m/s)"}));
+  a = Arm{};
+  a.effort = "1e-9";
+  EXPECT_TRUE(refused(a, {"arm.urdf:4: joint 'j' <limit> effort is \"1e-9\"; it must be 0 (not given) or within "
+                          "[0.001, 1e+06] (N m or N)"}));
+  a = Arm{};
+  a.velocity = "-0.5";
+  EXPECT_TRUE(refused(a, {"arm.urdf:4: joint 'j' <limit> velocity is \"-0.5\""}));
+  // The smallest values are read as they are.
+  a = Arm{};
+  a.velocity = "0.001";
+  a.effort = "0.001";
+  UrdfImportOptions options;
+  options.tip_link = "l";
+  options.default_limits = false;
+  const RobotModel m = import_urdf(a.text(), options, "arm.urdf");
+  EXPECT_DOUBLE_EQ(m.joints.at(0).limits.velocity, kMinUrdfJointVelocity);
+  EXPECT_DOUBLE_EQ(m.joints.at(0).limits.effort, kMinUrdfEffort);
+  // 0: not given. Nothing to derive acceleration and jerk from: refused naming the joint.
+  a = Arm{};
+  a.velocity = "0";
+  EXPECT_DOUBLE_EQ(import_urdf(a.text(), options, "arm.urdf").joints.at(0).limits.velocity, 0.0);
+  EXPECT_TRUE(refused(a, {"joint 'j' of 'arm' has no velocity limit"}));
+}
+
+// Link and joint names with control characters or bytes that are not UTF-8 went into messages,
+// summary.json and joints.svg raw (the SVG then did not parse): refused at their line.
+TEST(UrdfBadInput, NamesThatAreNotPrintableTextAreRefusedAtTheirLine) {
+  const auto urdf = [](const std::string& link, const std::string& joint) {
+    return "<robot name='arm'>\n<link name='base'/>\n<link name='" + link + "'/>\n<joint name='" + joint +
+           "' type='revolute'><parent link='base'/><child link='" + link +
+           "'/><axis xyz='0 0 1'/><limit lower='-1' upper='1' velocity='1' effort='1'/></joint>\n</robot>";
+  };
+  const auto refused_text = [](const std::string& text, std::initializer_list<std::string_view> parts) {
+    return throws<ModelError>([&] { (void)import_urdf(text, {}, "arm.urdf"); }, parts);
+  };
+  EXPECT_TRUE(refused_text(urdf("l\x1b[2J", "j"), {"arm.urdf:3: <link> name \"l\\x1b[2J\" contains the control character "
+                                                   "\\x1b at character 2 (names are printable text)"}));
+  EXPECT_TRUE(refused_text(urdf("l", "j\xff"), {"arm.urdf:4: <joint> name \"j\\xff\" is not valid UTF-8 (byte \\xff at "
+                                                "character 2)"}));
+  EXPECT_TRUE(refused_text(urdf("l", "j\t1"), {"arm.urdf:4: <joint> name \"j\\t1\" contains the control character \\t"}));
+  // A character reference is the character: refused as one.
+  EXPECT_TRUE(refused_text(urdf("l", "j&#27;"), {"arm.urdf:4: <joint> name \"j\\x1b\" contains the control character \\x1b"}));
+  EXPECT_NO_THROW((void)import_urdf(urdf("Glied-\xc3\xa4", "Gelenk \xcf\x80"), {}, "arm.urdf"));
+}
+
 // An inertia that no body has was refused without the URDF's line.
 TEST(UrdfBadInput, AnInertiaThatIsNotPhysicalIsRefusedAtItsLink) {
   Arm a;
-  a.ixx = "1";  // 1 > 0.01 + 0.01: violates the triangle inequality
+  a.ixx = std::string("1");  // (not from a literal: GCC 12 warns falsely) 1 > 0.01 + 0.01: violates the triangle inequality
   EXPECT_TRUE(refused(a, {"arm.urdf:3: link 'l' <inertial>: inertia with principal moments", "is not physical"}));
 }
 

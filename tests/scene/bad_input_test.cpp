@@ -264,8 +264,12 @@ frames:
   - {name: f, rpy_deg: [0, 0, 721]}
 )");
   EXPECT_THAT(e, HasSubstr("t.yaml:1:34: error: 'following_error_limit' of 'control' must be in (0, pi] (rad or m), got 7"));
-  EXPECT_THAT(e, HasSubstr("t.yaml:3:47: error: 'velocity' of 'limits' of robot 'r' must be in (0, 1000] (rad or m "
+  EXPECT_THAT(e, HasSubstr("t.yaml:3:47: error: 'velocity' of 'limits' of robot 'r' must be in [0.001, 1000] (rad or m "
                            "per s), got 1e300"));
+  // As slow as a URDF's velocity may be, no slower (1e-9 rad/s: a degree in half a year).
+  EXPECT_THAT(errors_of("robots:\n  - {name: r, model: ur5e, limits: {velocity: [1, 1, 1, 1, 1, 1e-9]}}\n"),
+              HasSubstr("t.yaml:2:63: error: 'velocity[5]' of 'limits' of robot 'r' must be in [0.001, 1000] (rad or m "
+                        "per s), got 1e-9"));
   EXPECT_THAT(e, HasSubstr("error: 'acceleration[5]' of 'limits' of robot 'r' must be in (0, 100000] (rad or m per "
                            "s^2), got 1e6"));
   EXPECT_THAT(e, HasSubstr("error: 'jerk' of 'limits' of robot 'r' must be in (0, 100000000] (rad or m per s^3), got 0"));
@@ -352,6 +356,50 @@ TEST(SceneRanges, TheSceneNameIsANameNotAPath) {
   EXPECT_EQ(errors_of("scene: ..\n"), cat("t.yaml:1:8: ", rule, "'..'"));
   EXPECT_EQ(errors_of("scene: \"\"\n"), cat("t.yaml:1:8: ", rule, "''"));
   EXPECT_NO_THROW(parse_scene("scene: cell 1 (night shift)\n", "t.yaml"));
+}
+
+// Names with control characters were echoed raw into messages and outputs (an ESC recoloured
+// the terminal); names that are not UTF-8 were accepted. Every name a scene declares or refers
+// to is refused at its value, saying which character.
+TEST(SceneNames, ControlCharactersAndBytesThatAreNotUtf8AreRefusedAtTheName) {
+  const std::string e = errors_of(std::string(R"(robots:
+  - {name: "r\t1", model: ur5e}
+grippers:
+  - {name: "g\e[31m", mount: r}
+workpieces:
+  - {name: "w\0", size: [0.1, 0.1, 0.1], mass: 1, pose: {}, grips: [{name: "top\n", xyz: [0, 0, 0.05]}]}
+fixtures:
+  - {name: "f\u0085", pose: {}, shapes: [{box: [1, 1, 1]}]}
+obstacles:
+  - {name: "o)") + "\xff" + R"(", pose: {}, shapes: [{box: [1, 1, 1]}]}
+frames:
+  - {name: "place\x01", parent: "w\x7f"}
+task:
+  - move: {frame: "w/bottom\t", onto: place}
+  - release: {object: w, onto: "f\e"}
+  - grip: "w\n"
+)");
+  EXPECT_THAT(e, HasSubstr("t.yaml:2:12: error: 'name' of robot 'r\\t1' contains the control character \\t at character 2 "
+                           "(names are printable text)"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:4:12: error: 'name' of gripper 'g\\x1b[31m' contains the control character \\x1b at "
+                           "character 2"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:6:12: error: 'name' of workpiece 'wU+0000' contains the control character U+0000"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:6:76: error: 'name' of grip 'top\\n' of workpiece 'wU+0000' contains the control character \\n "
+                           "at character 4"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:8:12: error: 'name' of fixture 'fU+0085' contains the control character U+0085"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:10:12: error: 'name' of obstacle 'o\\xff' is not valid UTF-8 (byte \\xff at character 2)"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:12:12: error: 'name' of frame 'place\\x01' contains the control character \\x01"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:12:33: error: 'parent' of frame 'place\\x01' 'w\\x7f' contains the control character \\x7f"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:14:19: error: 'frame' of move at task[0] 'w/bottom\\t' contains the control character \\t "
+                           "at character 9"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:15:32: error: 'onto' of release at task[1] 'f\\x1b' contains the control character \\x1b"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:16:11: error: 'grip' at task[2] 'w\\n' contains the control character \\n"));
+  for (const char raw : {'\t', '\x1b', '\0', '\n'}) EXPECT_EQ(e.find(std::string("w") + raw + "'"), std::string::npos);
+  EXPECT_EQ(e.find('\x1b'), std::string::npos);
+  EXPECT_EQ(e.find('\xff'), std::string::npos);
+  // A description is free text: tabs and line breaks are fine there, and names of any script.
+  EXPECT_NO_THROW(parse_scene("description: \"two lines,\\n\\tindented\"\nrobots:\n  - {name: \"Roboter-\u00e4\u03c0\", model: ur5e}\n",
+                              "t.yaml"));
 }
 
 TEST(SceneRanges, AnEmptyTaskFileOrUrdfNamesNothingAndIsRefused) {

@@ -139,18 +139,24 @@ TEST_F(UrdfCell, AMissingMeshNamesTheUrdfLineAndThePathsTried) {
   EXPECT_THAT(what, HasSubstr((root_ / "src" / "demo_arm_description" / "meshes" / "hand.stl").string()));
 }
 
-// A link whose collision mesh is flat (a square in z = 0) is refused at the robot's `urdf` key,
-// naming the file and the moving link it is part of (the hand is fixed to wrist_3_link), in the
-// collision checks' terms.
-TEST_F(UrdfCell, AFlatCollisionMeshIsRefusedNamingTheLink) {
+// A link whose collision mesh is flat (a square in z = 0) is refused at the URDF's line of its
+// <mesh> element, naming the link (the hand, fixed to wrist_3_link), in the collision checks'
+// terms; the robot's `urdf` key comes first, as context (before: only that key, and the moving
+// link the mesh had been folded into).
+TEST_F(UrdfCell, AFlatCollisionMeshIsRefusedAtItsUrdfLineNamingTheLink) {
   const fs::path hand = urdf_.parent_path().parent_path() / "meshes" / "hand.stl";
   TriangleMesh square;
   square.vertices = {{0, 0, 0}, {0.05, 0, 0}, {0.05, 0.05, 0}, {0, 0.05, 0}};
   square.triangles = {{0, 1, 2}, {0, 2, 3}};
   test_support::write_stl_ascii(hand.string(), square);
+  const std::string urdf = test_support::demo_arm_urdf();
+  const std::size_t at = urdf.find("<collision>", urdf.find("<link name=\"hand\">"));
+  const auto line = 1 + std::count(urdf.begin(), urdf.begin() + static_cast<std::ptrdiff_t>(at), '\n');
   EXPECT_EQ(problems_of((scene("{file: " + urdf_.string() + ", tip_link: tool0}"))),
-            (root_ / "cell.yaml").string() + ":4:11: error: robot 'arm': collision mesh '" + hand.lexically_normal().string() +
-                "' of link 'wrist_3_link': has no volume (a collision shape needs one): its 4 vertices lie in a plane");
+            (root_ / "cell.yaml").string() + ":4:11: error: robot 'arm': " + urdf_.string() + ":" + std::to_string(line) +
+                ": link 'hand' <collision> mesh 'package://demo_arm_description/meshes/hand.stl' (" +
+                hand.lexically_normal().string() +
+                "): has no volume (a collision shape needs one): its 4 vertices lie in a plane");
 }
 
 TEST_F(UrdfCell, PackagePathsFindAPackageOutsideTheUrdfsFolder) {

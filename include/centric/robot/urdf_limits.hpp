@@ -23,10 +23,16 @@ inline constexpr double kMaxUrdfInertia = 1e11;
 inline constexpr double kMaxUrdfAxis = 1000.0;
 /// A joint's `<limit lower upper>` is within +-kMaxUrdfJointPosition rad or m, lower <= upper.
 inline constexpr double kMaxUrdfJointPosition = 1000.0;
-/// A joint's `<limit velocity>`: 0 (not given) to kMaxUrdfJointVelocity rad/s or m/s, the
-/// scene's bound on a joint velocity.
+/// A joint's `<limit velocity>`: 0 (not given: the scene's `limits: velocity` must give it, as
+/// for an absent attribute, which urdfdom reads as 0), or from kMinUrdfJointVelocity to
+/// kMaxUrdfJointVelocity rad/s or m/s, the scene's bounds on a joint velocity. Below the
+/// minimum a joint is all but still (1e-9 rad/s turns a degree in half a year): its motions
+/// cannot be planned within a day.
+inline constexpr double kMinUrdfJointVelocity = 1e-3;
 inline constexpr double kMaxUrdfJointVelocity = 1e3;
-/// A joint's `<limit effort>`: 0 (not given) to kMaxUrdfEffort N m or N.
+/// A joint's `<limit effort>`: 0 (not given: its torque is not checked), or from kMinUrdfEffort
+/// to kMaxUrdfEffort N m or N. A drive of less than a milli-newton-metre holds nothing.
+inline constexpr double kMinUrdfEffort = 1e-3;
 inline constexpr double kMaxUrdfEffort = 1e6;
 /// Elements nested deeper than this are refused before urdfdom's recursive parser reads them
 /// (tinyxml2's own limit; a URDF is rarely deeper than 6).

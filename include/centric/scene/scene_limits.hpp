@@ -41,6 +41,7 @@ inline constexpr double kMaxIoChannel = 65535;
 inline constexpr double kMaxForce = 1e5;
 /// A robot's `limits:` per joint: velocity, acceleration and jerk > 0 and at most these (rad or m
 /// per s, s^2, s^3): far beyond any drive, so that only a mistake in the file is refused.
+inline constexpr double kMinJointVelocity = centric::kMinUrdfJointVelocity;  // slower: no motion within a day
 inline constexpr double kMaxJointVelocity = centric::kMaxUrdfJointVelocity;
 inline constexpr double kMaxJointAcceleration = 1e5;
 inline constexpr double kMaxJointJerk = 1e8;
