@@ -78,6 +78,7 @@ add_library(centric
   command/delegation_trace.cpp
   command/device_commands.cpp
   command/gripper_strategy.cpp
+  command/release_contact.cpp
   command/hand_over.cpp
   command/load_sharing_strategy.cpp
   command/drive_limits.cpp

@@ -112,6 +112,7 @@ void Command::cancel() {
   }
   if (never_started) {
     cancelled("cancelled before it started");
+    cancelled_unstarted();
     return;
   }
   if (canceller) canceller();

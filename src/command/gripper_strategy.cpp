@@ -7,6 +7,7 @@
 #include "centric/robot/carrying_capacity.hpp"
 #include "command_reporter.hpp"
 #include "delegation.hpp"
+#include "release_contact.hpp"
 #include "internal/concat.hpp"
 #include "internal/quantity_text.hpp"
 
@@ -71,6 +72,7 @@ void GripperStrategy::process(const CommandableObject& object, Command& command)
   }
   if (auto* release = dynamic_cast<ReleaseCommand*>(&command)) {
     if (!g->holding()) refuse(object, *this, command, "holds nothing");
+    if (auto why = release_contact_problem(cell.world(), *g->held(), release->onto())) refuse(object, *this, command, *why);
     GripRecord& record = release->record();
     record.gripper = g->name();
     record.object = g->held()->name();

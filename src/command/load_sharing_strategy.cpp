@@ -13,6 +13,7 @@
 #include "command_reporter.hpp"
 #include "delegation.hpp"
 #include "guarded_submit.hpp"
+#include "release_contact.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -234,6 +235,8 @@ void LoadSharingStrategy::process(const CommandableObject& object, Command& comm
     return;
   }
   if (auto* release = dynamic_cast<ReleaseCommand*>(&command)) {
+    // Checked once for all holders, before any of them lets go.
+    if (auto why = release_contact_problem(cell.world(), object.object(), release->onto())) refuse(object, *this, command, *why);
     release_by_all(object, *release, hold, *this);
     return;
   }

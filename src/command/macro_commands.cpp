@@ -19,6 +19,11 @@ MacroCommand::MacroCommand(std::vector<CommandPtr> children) : children_(std::mo
   }
 }
 
+void MacroCommand::cancelled_unstarted() {
+  for (const CommandPtr& c : children_)
+    if (!c->started()) c->cancel();  // nested blocks pass it on in turn
+}
+
 Cell* MacroCommand::cell() const {
   for (const auto& c : children_)
     if (Cell* cell = c->cell()) return cell;

@@ -176,7 +176,8 @@ void SceneCell::Builder::add_robot(const RobotDescription& r) {
 }
 
 void SceneCell::Builder::add_gripper(const GripperDescription& g) {
-  order.add(g.name, owner_of(g.mount), g.mount_where, [this, g] {
+  // `world` is the world frame, as for any placement: a tool standing in the cell (a clamp).
+  order.add(g.name, is_world(g.mount) ? "" : owner_of(g.mount), g.mount_where, [this, g] {
     // A robot's name mounts on its flange; anything else is a frame.
     std::optional<FrameId> mount;
     for (const auto& r : cell.robots_)

@@ -82,6 +82,11 @@ void PickStrategy::process(const CommandableObject& object, Command& command) {
   }
   auto* motion = dynamic_cast<MotionCommand*>(&command);
   if (!motion) refuse(object, *this, command, internal::cat("resting; it accepts ", accepts(), ", not '", command.text(), "'"));
+  // Not a piece without grip sites: fixtures (and obstacles) are the cell's structure.
+  if (object.object().kind() == ObjectKind::Fixture)
+    refuse(object, *this, command,
+           internal::cat(object.object().name(), " is a fixture, and a fixture does not move (declare it a workpiece "
+                                                 "to have it carried)"));
   pick(object, *motion);
 }
 

@@ -14,6 +14,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <sstream>
 #include <string>
@@ -48,6 +49,36 @@ TEST(CentricRunMessages, StepsThatFailOrAreCancelledBeforeTheyRunHaveTheirHeader
   EXPECT_THAT(progress.str(), HasSubstr("  [2/2] move box3/bottom onto box4/top (lin)  (" + task +
                                         ":8:9)\n        cancelled at 0.000 s (0.000 s): cancelled before it started"));
   EXPECT_THAT(progress.str(), HasSubstr("parallel of 2  (" + task + ":6:5)\n      failed at 0.000 s (0.000 s): parallel"));
+}
+
+// A block cancelled before it started cancels its steps too (none of them will start): each is
+// "cancelled" in summary.json, none is left "created", and the steps by status add up.
+TEST(CentricRunMessages, StepsOfABlockCancelledBeforeItStartedAreCancelledInTheSummary) {
+  const fs::path dir = fresh_dir("cancelled_block");
+  // The first step is out of reach: it fails, and the root cancels the block before it starts.
+  std::ofstream(dir / "fail.yaml")
+      << "scene: fail\nrobots:\n  - {name: ur10e, model: ur10e}\n"
+         "workpieces:\n  - {name: box, size: [0.2, 0.2, 0.2], mass: 1, pose: {xyz: [0.7, 0, 0.1]}}\ntask:\n"
+         "  - move: {frame: ur10e/flange, to: box/top, offset: {xyz: [0, 0, -5]}}\n"
+         "  - sequence:\n    - wait: 1\n    - parallel:\n      - wait: 2\n      - wait: 3\n";
+  RunOptions options;
+  options.scene = (dir / "fail.yaml").string();
+  options.out = (dir / "out").string();
+  std::ostringstream progress, errors;
+  EXPECT_EQ(run_scene(options, progress, errors), exit_task_failed);
+  std::ifstream in(dir / "out" / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  std::map<std::string, int> by_status;
+  for (const auto& c : s.at("commands")) ++by_status[c.at("status").get<std::string>()];
+  EXPECT_EQ(by_status["failed"], 1);
+  EXPECT_EQ(by_status["cancelled"], 5);  // the sequence, its wait, the parallel and its two waits
+  EXPECT_EQ(by_status.count("created"), 0u);
+  EXPECT_EQ(by_status["failed"] + by_status["cancelled"], static_cast<int>(s.at("commands").size()));
+  for (const auto& c : s.at("commands")) {
+    if (c.at("status") != "cancelled") continue;
+    EXPECT_EQ(c.at("reason"), "cancelled before it started") << c.at("text");
+  }
+  EXPECT_THAT(progress.str(), HasSubstr("[4/4] wait 3 s"));
 }
 
 TEST(CentricRunMessages, ATaskThatNoRobotExecutedSaysSo) {

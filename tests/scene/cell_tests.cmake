@@ -26,3 +26,6 @@ centric_test(blocked_place_tests ${CMAKE_CURRENT_SOURCE_DIR}/blocked_place_test.
 target_link_libraries(blocked_place_tests PRIVATE GTest::gmock)
 centric_test(declared_grips_tests ${CMAKE_CURRENT_SOURCE_DIR}/declared_grips_test.cpp)
 target_link_libraries(declared_grips_tests PRIVATE GTest::gmock)
+centric_test(world_mount_tests ${CMAKE_CURRENT_SOURCE_DIR}/world_mount_test.cpp)
+centric_test(misplaced_steps_tests ${CMAKE_CURRENT_SOURCE_DIR}/misplaced_steps_test.cpp)
+target_link_libraries(misplaced_steps_tests PRIVATE GTest::gmock)

@@ -109,6 +109,10 @@ class Command : public std::enable_shared_from_this<Command> {
   /// Stops what is running (called by cancel() on a running command). The default marks the
   /// command cancelled at once.
   virtual void cancel_running();
+  /// Called by cancel() once a command that never started is cancelled. A macro cancels its
+  /// children that have not started either: they never will, and would otherwise stay created
+  /// (and their waiters wait) for ever.
+  virtual void cancelled_unstarted() {}
 
   /// For subclasses: report the lifecycle. Only the first final report counts.
   void set_running();

@@ -25,6 +25,7 @@ class MacroCommand : public Command {
 
  protected:
   explicit MacroCommand(std::vector<CommandPtr> children);
+  void cancelled_unstarted() override;
   /// Fails this macro naming child i, unless it is final already.
   void fail_with_child(std::size_t i, const Command& child);
   /// False (and this macro failed, naming the child) if a child was started before or appears
