@@ -249,6 +249,24 @@ TEST(Macros, ParallelFailureStopsTheRunningSiblingWithinLimits) {
   EXPECT_LT(s.qd.cwiseAbs().maxCoeff(), 1e-9);
 }
 
+// A block cancelled before it started left its children created for ever: a waiter on one
+// waited for ever, and summaries listed them as never decided. They are cancelled with it,
+// nested blocks too.
+TEST(Macros, ABlockCancelledBeforeItStartedCancelsItsChildren) {
+  StackingCell c;
+  auto wait = WaitCommand::make(*c.cell, 1.0);
+  auto inner = WaitCommand::make(*c.cell, 2.0);
+  auto nested = Parallel::make({inner});
+  auto seq = Sequence::make({wait, nested});
+  seq->cancel();
+  EXPECT_EQ(seq->status(), CommandStatus::cancelled);
+  for (const CommandPtr& child : {CommandPtr(wait), CommandPtr(nested), CommandPtr(inner)}) {
+    ASSERT_TRUE(child->wait_for(1.0)) << child->text();
+    EXPECT_EQ(child->status(), CommandStatus::cancelled) << child->text();
+    EXPECT_EQ(child->reason(), "cancelled before it started");
+  }
+}
+
 TEST(Macros, ReusedOrRepeatedChildrenFailAtOnceNamingThem) {
   StackingCell c;
   auto w = WaitCommand::make(*c.cell, 0.01);
