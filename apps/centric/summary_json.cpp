@@ -119,7 +119,9 @@ nlohmann::json summary_json(const RunReport& r) {
 }
 
 void write_summary_json(const RunReport& report, const std::string& path) {
-  const std::string text = summary_json(report).dump(2);
+  // A path that is not UTF-8 (a file the command line named) cannot be JSON text: its stray
+  // bytes become U+FFFD rather than ending the program (nlohmann's default throws).
+  const std::string text = summary_json(report).dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
   write_output_file(path, "summary.json", [&](std::ostream& out) { out << text << '\n'; });
 }
 

@@ -81,6 +81,23 @@ TEST(CentricRunMessages, StepsOfABlockCancelledBeforeItStartedAreCancelledInTheS
   EXPECT_THAT(progress.str(), HasSubstr("[4/4] wait 3 s"));
 }
 
+// A scene whose path is not UTF-8 (a valid file name) ended the program when summary.json was
+// written (the JSON library threw): the stray byte is written as U+FFFD.
+TEST(CentricRunMessages, AScenePathThatIsNotUtf8StillGetsItsSummary) {
+  const fs::path dir = fresh_dir("not_utf8") / "cell\xff";
+  fs::create_directories(dir);
+  std::ofstream(dir / "wait.yaml") << "scene: wait\ntask:\n  - wait: 0.1\n";
+  RunOptions options;
+  options.scene = (dir / "wait.yaml").string();
+  options.out = (dir.parent_path() / "out").string();
+  std::ostringstream progress, errors;
+  EXPECT_EQ(run_scene(options, progress, errors), exit_ok) << errors.str();
+  std::ifstream in(dir.parent_path() / "out" / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_EQ(s.at("status"), "succeeded");
+  EXPECT_THAT(s.at("file").get<std::string>(), HasSubstr("cell\xef\xbf\xbd/wait.yaml"));
+}
+
 TEST(CentricRunMessages, ATaskThatNoRobotExecutedSaysSo) {
   const fs::path dir = fresh_dir("no_robot");
   std::ofstream(dir / "wait.yaml") << "scene: wait\ntask:\n  - wait: 0.5\n";
