@@ -98,17 +98,19 @@ fuzz scene_parser_fuzz "$root/fuzz/scene.dict" "$root/fuzz/corpus" "-lyaml-cpp -
 # The URDF importer, up to its model. (urdfdom keeps a loop of links allocated for ever: the
 # importer refuses a joint tree with a loop before urdfdom reads it, so leaks are reported.)
 echo "== urdf_import_fuzz"
-fuzz urdf_import_fuzz "" "$root/fuzz/urdf_corpus" "-lurdfdom_model -lconsole_bridge -ltinyxml2 -lassimp -lyaml-cpp" \
+fuzz urdf_import_fuzz "" "$root/fuzz/urdf_corpus" "-lurdfdom_model -lconsole_bridge -ltinyxml2 -lassimp -lyaml-cpp -lqhull_r" \
   yes \
   "$root/fuzz/urdf_import_fuzz.cpp" \
   "$root/src/robot/urdf_import.cpp" \
   "$root/src/robot/urdf_joint_tree.cpp" \
+  "$root/src/robot/urdf_shape_line.cpp" \
   "$root/src/robot/urdf_values.cpp" \
   "$root/src/robot/urdf_xml_check.cpp" \
   "$root/src/robot/robot_model.cpp" \
   "$root/src/robot/limit_defaults.cpp" \
   "$root/src/robot/resource_path.cpp" \
   "$root/src/robot/model_file.cpp" \
+  "$root/src/planning/convex_hull.cpp" \
   "$root/src/math/pose.cpp" \
   "$root/src/world/geometry.cpp" \
   "$root/src/world/mass_properties.cpp" \
