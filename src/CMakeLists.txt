@@ -37,6 +37,7 @@ add_library(centric
   robot/robot_model.cpp
   robot/urdf_import.cpp
   robot/urdf_joint_tree.cpp
+  robot/urdf_shape_line.cpp
   robot/urdf_values.cpp
   robot/urdf_xml_check.cpp
   motion/axis_profile.cpp
@@ -77,6 +78,7 @@ add_library(centric
   command/delegation_trace.cpp
   command/device_commands.cpp
   command/gripper_strategy.cpp
+  command/release_contact.cpp
   command/hand_over.cpp
   command/load_sharing_strategy.cpp
   command/drive_limits.cpp
