@@ -2,6 +2,7 @@
 #include "scene/scene_element_readers.hpp"
 #include "scene/scene_pose_reader.hpp"
 
+#include "centric/name_text.hpp"
 #include "internal/concat.hpp"
 
 #include <algorithm>
@@ -81,9 +82,9 @@ LimitOverrides read_limits(ElementContext& c, const MapReader& robot) {
   return l;
 }
 
-// `joint_names: [a, b, ...]`: names a driver gives the joints, as they go on the wire. Each a
-// plain word (no spaces or control characters: ROS names are letters, digits, '_' and '/'),
-// none twice; their count is the model's, checked when the robot is built.
+// `joint_names: [a, b, ...]`: names a driver gives the joints, as they go on the wire. Each
+// printable text without spaces (ROS names are letters, digits, '_' and '/'), none twice; their
+// count is the model's, checked when the robot is built.
 std::vector<std::string> read_joint_names(ElementContext& c, const MapReader& m) {
   std::vector<std::string> names;
   const auto items = m.list("joint_names");
@@ -95,15 +96,12 @@ std::vector<std::string> read_joint_names(ElementContext& c, const MapReader& m)
       continue;
     }
     const std::string& name = item.Scalar();
-    const auto bad = std::find_if(name.begin(), name.end(), [](char ch) {
-      const auto u = static_cast<unsigned char>(ch);
-      return u <= 0x20 || u == 0x7f;
-    });
-    if (bad != name.end()) {
-      char code[8];
-      std::snprintf(code, sizeof code, "\\x%02x", static_cast<unsigned>(static_cast<unsigned char>(*bad)));
-      c.diagnostics.error(where, cat("joint name of ", m.what(), " holds a space or control character (",
-                                     *bad == ' ' ? std::string("a space") : std::string(code), ")"));
+    if (const auto problem = name_text_problem(name)) {
+      c.diagnostics.error(where, cat("joint name of ", m.what(), " ", *problem, " (names are printable text)"));
+      continue;
+    }
+    if (name.find(' ') != std::string::npos) {
+      c.diagnostics.error(where, cat("joint name '", name, "' of ", m.what(), " holds a space (ROS names have none)"));
       continue;
     }
     if (std::find(names.begin(), names.end(), name) != names.end())

@@ -54,9 +54,11 @@ TEST(JointNames, NoneTwiceInARobotOrInTheCell) {
 
 TEST(JointNames, PlainWordsOnly) {
   EXPECT_THAT(build_error(robots("[a1, \"a 2\", a3, a4, a5, a6]", "[b1, b2, b3, b4, b5, b6]")),
-              HasSubstr("t.yaml:2:49: error: joint name of robot 'left' holds a space or control character (a space)"));
+              HasSubstr("t.yaml:2:49: error: joint name 'a 2' of robot 'left' holds a space (ROS names have none)"));
   EXPECT_THAT(build_error(robots("[a1, \"a\\t2\", a3, a4, a5, a6]", "[b1, b2, b3, b4, b5, b6]")),
-              HasSubstr("holds a space or control character (\\x09)"));
+              HasSubstr("t.yaml:2:49: error: joint name of robot 'left' contains the control character \\t at character 2"));
+  EXPECT_THAT(build_error(robots("[a1, a\xff, a3, a4, a5, a6]", "[b1, b2, b3, b4, b5, b6]")),
+              HasSubstr("joint name of robot 'left' is not valid UTF-8"));
   EXPECT_THAT(build_error(robots("[a1, [x], a3, a4, a5, a6]", "[b1, b2, b3, b4, b5, b6]")),
               HasSubstr("t.yaml:2:49: error: each of 'joint_names' of robot 'left' must be a non-empty name"));
   EXPECT_THAT(build_error(robots("a1", "[b1, b2, b3, b4, b5, b6]")), HasSubstr("'joint_names' of robot 'left' must be a list"));
