@@ -373,11 +373,20 @@ void Recorder::read_poses() {
     if (pose_source_ && workpieces_[b] != nullptr) X = pose_source_(*workpieces_[b]);
     poses_[b] = sample_of(X ? *X : frames.world_pose(body_frames_[b]));
   }
-  for (const auto& [b, name] : passing_) {
-    const PhysicalObject* object = scene_->world().find_object(name);
+  passing_now_.resize(passing_.size());
+  for (std::size_t p = 0; p < passing_.size(); ++p) {
+    const auto& [b, name] = passing_[p];
+    auto& [object, rests] = passing_now_[p];
+    if (changed) {
+      object = scene_->world().find_object(name);
+      rests = object != nullptr;
+      for (FrameId f = object ? object->base() : FrameId{}; rests && frames.parent(f).valid(); f = frames.parent(f))
+        rests = frames.relation_kind(f) == RelationKind::Fixed;
+    }
     present_[b] = object != nullptr;
     // Before it first appears the pose the timeline puts it at, after it went the last it had.
-    poses_[b] = object ? sample_of(frames.world_pose(object->base())) : kept_[b];
+    if (!object) poses_[b] = kept_[b];
+    else if (changed || !rests) poses_[b] = sample_of(frames.world_pose(object->base()));
   }
 }
 

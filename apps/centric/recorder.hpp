@@ -108,6 +108,9 @@ class Recorder {
   std::vector<const PhysicalObject*> workpieces_;  // per body: the workpiece it shows, or null
   PoseSource pose_source_;
   std::vector<std::pair<std::size_t, std::string>> passing_;  // those: body index, object name
+  // Per entry of passing_, read again when the frame tree changed: the object (null while it is
+  // not in the cell) and whether it rests (a chain of fixed relations to the world).
+  std::vector<std::pair<const PhysicalObject*, bool>> passing_now_;
   std::vector<RobotState> states_;  // of the cycle being recorded, one per robot
   std::size_t violation_count_ = 0;
   std::vector<LimitViolation> violations_;

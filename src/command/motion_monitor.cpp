@@ -79,13 +79,16 @@ bool shares_robot(const Watched& w, std::span<const Robot* const> busy) {
                      [&](const Robot* r) { return std::find(busy.begin(), busy.end(), r) != busy.end(); });
 }
 
-// The first collision of `ours` (of `robots`) moving together with the others' tails, counted.
+// The first collision of `ours` (of `robots`) moving together with the others' tails, counted;
+// with `involving`, among the pairs with one of those bodies only.
 std::optional<CollisionWorld::TrajectoryCollision> hit_with(detail::GuardedWorld& g, std::span<const Robot* const> robots,
-                                                            std::vector<Trajectory> ours, const Tails& others) {
+                                                            std::vector<Trajectory> ours, const Tails& others,
+                                                            const std::span<const std::string>* involving = nullptr) {
   std::vector<const Robot*> all(robots.begin(), robots.end());
   all.insert(all.end(), others.robots.begin(), others.robots.end());
   ours.insert(ours.end(), others.trajectories.begin(), others.trajectories.end());
   ++g.totals.checked;
+  if (involving) return g.world->first_collision_involving(all, ours, *involving, g.options.max_move, g.options.cycle);
   return g.world->first_collision_within(all, ours, g.options.max_move, g.options.cycle);
 }
 
@@ -173,7 +176,8 @@ MotionMonitor::WatchId MotionMonitor::watch(std::span<const Robot* const> robots
   return running_->watched.back()->id;
 }
 
-int MotionMonitor::world_changed(std::span<const std::string> new_obstacles) {
+int MotionMonitor::world_changed(std::span<const std::string> new_obstacles,
+                                 std::optional<std::span<const std::string>> changed) {
   detail::GuardedWorld& g = *guarded_;
   if (g.off()) return 0;
   std::lock_guard lock(g.mutex);
@@ -185,6 +189,8 @@ int MotionMonitor::world_changed(std::span<const std::string> new_obstacles) {
   g.world->update();
   running_->prune();
   int stopped = 0;
+  if (changed && changed->empty()) return 0;  // only removed: nothing new in anyone's way
+  const std::span<const std::string>* involving = changed ? &*changed : nullptr;
   for (const auto& w : running_->watched) {
     if (w->stopping || w->execution.done()) continue;
     const double cycle = w->control->cycle();
@@ -193,7 +199,7 @@ int MotionMonitor::world_changed(std::span<const std::string> new_obstacles) {
     const Tails others = running_->tails(next, w.get(), w->robots, g.options.cycle);
     std::vector<Trajectory> rest;
     for (const Trajectory& t : w->trajectories) rest.emplace_back(remaining(t, std::max(tau, 0.0), cycle));
-    const auto hit = hit_with(g, w->robots, std::move(rest), others);
+    const auto hit = hit_with(g, w->robots, std::move(rest), others, involving);
     if (!hit) continue;
     std::vector<Trajectory> stop = predicted_stop(*w, tau, cycle);
     const bool unavoidable = hit_with(g, w->robots, stop, others).has_value();

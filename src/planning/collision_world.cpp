@@ -11,12 +11,16 @@
 #include "internal/concat.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <limits>
 #include <span>
 #include <type_traits>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
 #include <variant>
 
 namespace centric {
@@ -26,8 +30,8 @@ namespace {
 using namespace collision_detail;
 
 // A shape's kind and dimensions, for telling whether an object's geometry changed.
-std::vector<double> signature(const std::vector<Geometry>& geometry) {
-  std::vector<double> out;
+void signature(const std::vector<Geometry>& geometry, std::vector<double>& out) {
+  out.clear();
   for (const Geometry& g : geometry) {
     out.push_back(static_cast<double>(g.shape.index()));
     std::visit(
@@ -45,11 +49,25 @@ std::vector<double> signature(const std::vector<Geometry>& geometry) {
     const auto& q = g.X_BG.rotation();
     out.insert(out.end(), {t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z()});
   }
+}
+
+std::vector<double> signature(const std::vector<Geometry>& geometry) {
+  std::vector<double> out;
+  signature(geometry, out);
   return out;
+}
+
+bool contains(const std::vector<std::uint32_t>& ids, std::uint32_t id) {
+  return std::find(ids.begin(), ids.end(), id) != ids.end();
 }
 
 struct Body {
   std::string name;
+  std::uint32_t id = 0;  // never reused: a pair list may name a body removed since
+  // The bodies this one may touch, by id: allowed (standing rules, overlaps as built, allow()),
+  // and held (a piece and its gripper, now). Short lists, not a table of every pair: a cell
+  // with thousands of obstacles would refill that at every update().
+  std::vector<std::uint32_t> allowed, held;
   FrameId frame;
   const Robot* robot = nullptr;  // for a link: its robot
   int link = -1;                 // 0 base .. dof, -1 for objects
@@ -106,25 +124,29 @@ struct CollisionWorld::Impl {
   std::vector<Body> bodies;
   std::vector<std::vector<Placed>> placed;  // per body, at the current poses
   std::vector<Bounds> bounds;               // per body, at the current poses
-  std::vector<std::uint8_t> allowed;        // bodies x bodies
-  std::vector<std::uint8_t> held;           // bodies x bodies: a piece and its gripper, now
   std::vector<std::string> skipped;
   std::vector<const Gripper*> grippers;
+  std::uint32_t next_id = 0;
+  mutable std::atomic<long> pairs_listed{0}, pairs_looked_at{0};  // CollisionWorld::counts()
 
   std::size_t n() const { return bodies.size(); }
   // Allowed, held, or the floor under what no robot moves (a piece resting there, a fixture).
   bool may_touch(std::size_t i, std::size_t j) const {
-    return allowed[i * n() + j] || held[i * n() + j] || (bodies[i].floor && !bodies[j].carrier) ||
-           (bodies[j].floor && !bodies[i].carrier);
+    const Body& a = bodies[i];
+    const Body& b = bodies[j];
+    return contains(a.allowed, b.id) || contains(a.held, b.id) || (a.floor && !b.carrier) || (b.floor && !a.carrier);
   }
   void allow_pair(std::size_t i, std::size_t j) {
-    allowed[i * n() + j] = allowed[j * n() + i] = 1;
+    if (!contains(bodies[i].allowed, bodies[j].id)) bodies[i].allowed.push_back(bodies[j].id);
+    if (!contains(bodies[j].allowed, bodies[i].id)) bodies[j].allowed.push_back(bodies[i].id);
   }
-
-  const Body* find(std::string_view name) const {
-    for (const Body& b : bodies)
-      if (b.name == name) return &b;
-    return nullptr;
+  void hold_pair(std::size_t i, std::size_t j) {
+    if (!contains(bodies[i].held, bodies[j].id)) bodies[i].held.push_back(bodies[j].id);
+    if (!contains(bodies[j].held, bodies[i].id)) bodies[j].held.push_back(bodies[i].id);
+  }
+  void push_body(Body b) {
+    b.id = next_id++;
+    bodies.push_back(std::move(b));
   }
 
   // Appends the shapes of `owner`'s geometry; a mesh file that cannot be used is an error that
@@ -161,10 +183,12 @@ struct CollisionWorld::Impl {
 
   void add_bodies() {
     const FrameGraph& frames = world->frames();
+    std::unordered_set<std::string_view> known;
+    for (const Body& b : bodies) known.insert(b.name);
     for (const Robot* r : robots) {
       const auto& links = r->model().links;
       for (int i = 0; i <= r->dof(); ++i) {
-        if (find(frames.name(r->link(i)))) continue;
+        if (known.count(frames.name(r->link(i)))) continue;
         Body b;
         b.name = frames.name(r->link(i));
         b.frame = r->link(i);
@@ -174,11 +198,11 @@ struct CollisionWorld::Impl {
         b.carrier_link = i;
         add_shapes(b.shapes, links[static_cast<std::size_t>(i)].collision, b.name);
         if (b.shapes.empty()) skipped.push_back(b.name);
-        bodies.push_back(std::move(b));
+        push_body(std::move(b));
       }
     }
     for (const PhysicalObject* o : world->objects()) {
-      if (o->kind() == ObjectKind::Robot || find(o->name())) continue;
+      if (o->kind() == ObjectKind::Robot || known.count(o->name())) continue;
       Body b;
       b.name = o->name();
       b.frame = o->base();
@@ -187,7 +211,7 @@ struct CollisionWorld::Impl {
       b.signature = signature(o->geometry());
       add_shapes(b.shapes, o->geometry(), b.name);
       if (b.shapes.empty()) continue;  // shapeless frames are not bodies
-      bodies.push_back(std::move(b));
+      push_body(std::move(b));
     }
   }
 
@@ -213,36 +237,43 @@ struct CollisionWorld::Impl {
     const Geometry slab{Box{{hi.x() - lo.x(), hi.y() - lo.y(), thickness}},
                         Pose::from_translation(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), top - 0.5 * thickness)};
     add_shapes(b.shapes, {slab}, b.name);
-    bodies.push_back(std::move(b));
+    push_body(std::move(b));
   }
 
   // New shapes for objects whose geometry changed (a box measured again: World::resize_box).
-  void reshape() {
+  // Returns whether a body a robot carries changed (its joint radii change).
+  bool reshape() {
+    bool carried = false;
+    std::vector<double> now;
     for (Body& b : bodies) {
       if (!b.object) continue;
-      std::vector<double> now = signature(b.object->geometry());
+      signature(b.object->geometry(), now);
       if (now == b.signature) continue;
-      b.signature = std::move(now);
+      b.signature = now;
       b.shapes.clear();
       add_shapes(b.shapes, b.object->geometry(), b.name);
+      carried = carried || b.carrier;
     }
+    return carried;
   }
 
-  // Forgets the bodies of objects removed from the world (their frames are gone).
-  void drop_removed() {
+  // Forgets the bodies of objects removed from the world (their frames are gone); returns per
+  // old index the new one (-1: removed), empty if none was.
+  std::vector<std::int64_t> drop_removed() {
     const FrameGraph& frames = world->frames();
-    std::vector<std::size_t> keep;
-    for (std::size_t i = 0; i < n(); ++i)
-      if (frames.contains(bodies[i].frame)) keep.push_back(i);
-    if (keep.size() == n()) return;
+    std::vector<std::int64_t> index(n(), -1);
     std::vector<Body> kept;
-    std::vector<std::uint8_t> kept_allowed(keep.size() * keep.size(), 0);
-    for (std::size_t a = 0; a < keep.size(); ++a) {
-      kept.push_back(std::move(bodies[keep[a]]));
-      for (std::size_t b = 0; b < keep.size(); ++b) kept_allowed[a * keep.size() + b] = allowed[keep[a] * n() + keep[b]];
+    for (std::size_t i = 0; i < n(); ++i)
+      if (frames.contains(bodies[i].frame)) {
+        index[i] = static_cast<std::int64_t>(kept.size());
+        kept.push_back(std::move(bodies[i]));
+      }
+    if (kept.size() == n()) {
+      for (std::size_t i = 0; i < kept.size(); ++i) bodies[i] = std::move(kept[i]);
+      return {};
     }
     bodies = std::move(kept);
-    allowed = std::move(kept_allowed);
+    return index;
   }
 
   // Which robot link (or flange) the body hangs from rigidly, walking up its frames.
@@ -268,25 +299,36 @@ struct CollisionWorld::Impl {
     }
   }
 
-  void read_poses() {
+  // Reads every body's pose, carrier and holder again; returns whether a carrier or a holder
+  // changed (the pairs to look at change with them).
+  bool read_poses() {
     const FrameGraph& frames = world->frames();
-    placed.assign(n(), {});
-    held.assign(n() * n(), 0);
+    placed.resize(n());
+    bool changed = false;
     for (std::size_t i = 0; i < n(); ++i) {
       Body& b = bodies[i];
+      const Robot* carrier = b.carrier;
+      const int link = b.carrier_link;
+      const Pose X_LB = b.X_LB;
       find_carrier(b);
+      changed = changed || carrier != b.carrier || link != b.carrier_link ||
+                (b.carrier && !b.robot && (X_LB.translation() != b.X_LB.translation() || X_LB.rotation_matrix() != b.X_LB.rotation_matrix()));
       const Pose X_WB = frames.world_pose(b.frame);
+      placed[i].clear();
       for (const ShapeEntry& s : b.shapes) placed[i].push_back(place(s, X_WB));
     }
-    bounds.assign(n(), {});
+    bounds.resize(n());
     for (std::size_t i = 0; i < n(); ++i) bounds[i] = bounds_of(placed[i]);
+    std::vector<std::vector<std::uint32_t>> before(n());
+    for (std::size_t i = 0; i < n(); ++i) before[i] = std::exchange(bodies[i].held, {});
     // A piece hanging from a tool is held by it, and so is one a tracked gripper holds as a
     // constraint: they touch by design.
+    std::unordered_map<const PhysicalObject*, std::size_t> body;
+    for (std::size_t i = 0; i < n(); ++i)
+      if (bodies[i].object) body.emplace(bodies[i].object, i);
     const auto hold = [&](const PhysicalObject* piece, const PhysicalObject* tool) {
-      for (std::size_t i = 0; i < n(); ++i)
-        if (bodies[i].object == piece)
-          for (std::size_t j = 0; j < n(); ++j)
-            if (bodies[j].object == tool) held[i * n() + j] = held[j * n() + i] = 1;
+      const auto a = body.find(piece), b = body.find(tool);
+      if (a != body.end() && b != body.end()) hold_pair(a->second, b->second);
     };
     for (std::size_t i = 0; i < n(); ++i) {
       const PhysicalObject* o = bodies[i].object;
@@ -296,10 +338,17 @@ struct CollisionWorld::Impl {
     }
     for (const Gripper* g : grippers)
       if (g->held()) hold(g->held(), &g->object());
+    for (std::size_t i = 0; i < n() && !changed; ++i) {
+      std::sort(before[i].begin(), before[i].end());
+      std::vector<std::uint32_t> now = bodies[i].held;
+      std::sort(now.begin(), now.end());
+      changed = before[i] != now;
+    }
+    return changed;
   }
 
   void build_allowed() {
-    allowed.assign(n() * n(), 0);
+    for (Body& b : bodies) b.allowed.clear();
     apply_rules(0);
     // What overlaps as built: a robot's own links (the cover overlaps at the joints) and its
     // base on what it stands on.
@@ -345,7 +394,10 @@ struct CollisionWorld::Impl {
   }
 
   void let_go(std::size_t i) {
-    for (std::size_t j = 0; j < n(); ++j) held[i * n() + j] = held[j * n() + i] = 0;
+    for (const std::uint32_t other : bodies[i].held)
+      for (Body& b : bodies)
+        if (b.id == other) std::erase(b.held, bodies[i].id);
+    bodies[i].held.clear();
   }
 
   // `visit(j, X_PB)` for the piece's body and every object body resting on it (its frames below
@@ -380,7 +432,7 @@ struct CollisionWorld::Impl {
       let_go(j);
       place_at(j, X_WT * h.X_TP * X_PB);
     });
-    if (const auto i = body_of(h.piece)) held[*i * n() + *t] = held[*t * n() + *i] = 1;
+    if (const auto i = body_of(h.piece)) hold_pair(*i, *t);
   }
 
   void assume_place(const AssumedPlace& p) {
@@ -414,6 +466,7 @@ struct CollisionWorld::Impl {
   std::vector<std::pair<std::string, std::string>> apart_pairs;
 
   bool never_touch(std::size_t i, std::size_t j) const {
+    if (!bodies[i].robot || bodies[i].robot != bodies[j].robot) return false;
     for (const auto& [a, b] : apart_pairs)
       if ((bodies[i].name == a && bodies[j].name == b) || (bodies[i].name == b && bodies[j].name == a)) return true;
     return false;
@@ -435,45 +488,56 @@ struct CollisionWorld::Impl {
       }
   }
 
-  // A pair to look at for robots at some configuration: moving body k (its index in Posed::
-  // moving) and body j, itself moving (its index there: other >= 0) or where update() read it.
+  // A pair to look at for robots at some configuration: moving body k (its index in
+  // PairPlan::moving) and body j, itself moving (its index there: other >= 0) or where update()
+  // read it.
   struct Candidate {
     std::uint32_t k, j;
     std::int32_t other;
     bool clear;  // the pair keeps the clearance (keeps_clear)
     bool apart;  // no configuration brings them together (never_touch)
   };
+  // The pairs to look at while robots move: per moving body (the robots' in their order, each
+  // robot's in body order), its pairs with the bodies after it that may not touch it, in body
+  // order (a body added later is appended where a new plan would put it).
+  struct PairPlan {
+    std::vector<std::size_t> moving;
+    std::vector<std::uint32_t> robot_of;        // per moving body: its robot's index among the movers
+    std::vector<int> slot;                      // per body: its index in `moving`, or -1
+    std::vector<std::vector<Candidate>> pairs;  // per moving body
+  };
+  // Each robot's plan: made when the bodies, their carriers or the allowed pairs change, pairs
+  // added for bodies added since.
+  std::vector<std::pair<const Robot*, PairPlan>> robot_pairs;
   // The robots' bodies placed at a configuration (per thread: reused, no allocation once warm).
   struct Posed {
     std::vector<Eigen::Isometry3d> X_BL;
-    std::vector<std::size_t> moving;
-    std::vector<int> slot;                // per body: its index in `moving`, or -1
     std::vector<std::vector<Placed>> at;  // per moving body
     std::vector<Bounds> at_bounds;
-    std::vector<Candidate> own;          // the pairs of robots that have none planned
-    std::span<const Candidate> pairs;    // the pairs to look at (planned, or `own`)
   };
-  // Per robot, the pairs of its bodies with everything else that may not touch, in the order
-  // first_for meets them: made when the bodies, their carriers or the allowed pairs change.
-  struct RobotPairs {
-    const Robot* robot;
-    std::vector<Candidate> pairs;
-  };
-  std::vector<RobotPairs> robot_pairs;
 
-  void candidates(std::span<const int> slot, std::span<const std::size_t> moving, std::vector<Candidate>& out) const {
-    out.clear();
-    for (std::size_t k = 0; k < moving.size(); ++k) {
-      const std::size_t i = moving[k];
-      for (std::size_t j = 0; j < n(); ++j) {
-        if (j == i) continue;
-        const int other = slot[j];
-        if (other >= 0 && j < i) continue;  // that pair is met from j's side
-        if (may_touch(i, j)) continue;
-        out.push_back({static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(j), other, keeps_clear(i, j),
-                       never_touch(i, j)});
+  // Appends the pairs of plan.moving with the bodies from `from` on; with `involving` (sorted
+  // body indices) only the pairs with one of those in them.
+  void list_pairs(PairPlan& plan, std::size_t from, const std::vector<std::size_t>* involving) const {
+    plan.pairs.resize(plan.moving.size());
+    long considered = 0;
+    const auto consider = [&](std::size_t k, std::size_t i, std::size_t j) {
+      ++considered;
+      const int other = plan.slot[j];
+      if (j == i || (other >= 0 && j < i) || may_touch(i, j)) return;  // a moving pair is met from its first
+      plan.pairs[k].push_back({static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(j), other, keeps_clear(i, j),
+                               never_touch(i, j)});
+    };
+    for (std::size_t k = 0; k < plan.moving.size(); ++k) {
+      const std::size_t i = plan.moving[k];
+      if (!involving || std::binary_search(involving->begin(), involving->end(), i)) {
+        for (std::size_t j = from; j < n(); ++j) consider(k, i, j);
+      } else {
+        for (const std::size_t j : *involving)
+          if (j >= from) consider(k, i, j);
       }
     }
+    pairs_listed += considered;
   }
 
   void joint_radii() {
@@ -482,104 +546,144 @@ struct CollisionWorld::Impl {
                           : std::vector<std::vector<double>>{};
   }
 
+  // The bodies `robot` carries, in body order, into `plan` (as robot `r` of the movers).
+  void add_movers(const Robot* robot, std::uint32_t r, PairPlan& plan) const {
+    for (std::size_t i = 0; i < n(); ++i)
+      if (bodies[i].carrier == robot) {
+        plan.slot[i] = static_cast<int>(plan.moving.size());
+        plan.moving.push_back(i);
+        plan.robot_of.push_back(r);
+      }
+  }
+
   void plan_pairs() {
     joint_radii();
     robot_pairs.clear();
     for (const Robot* r : robots) {
-      std::vector<int> slot(n(), -1);
-      std::vector<std::size_t> moving;
-      for (std::size_t i = 0; i < n(); ++i)
-        if (bodies[i].carrier == r) {
-          slot[i] = static_cast<int>(moving.size());
-          moving.push_back(i);
-        }
-      RobotPairs p{r, {}};
-      candidates(slot, moving, p.pairs);
-      robot_pairs.push_back(std::move(p));
+      PairPlan p;
+      p.slot.assign(n(), -1);
+      add_movers(r, 0, p);
+      list_pairs(p, 0, nullptr);
+      robot_pairs.emplace_back(r, std::move(p));
     }
   }
 
-  // Places robots[r]'s bodies at qs[r] and lists the pairs to look at.
-  Posed& pose_movers(std::span<const Robot* const> movers, std::span<const JointVector> qs) const {
-    thread_local Posed p;
-    p.moving.clear();
-    p.slot.assign(n(), -1);
-    for (std::size_t r = 0; r < movers.size(); ++r) {
-      const Robot& robot = *movers[r];
-      p.X_BL.resize(static_cast<std::size_t>(robot.dof() + 2));
-      robot.kinematics().forward(qs[r], p.X_BL);
-      const Pose X_WR = world->frames().world_pose(robot.base());
-      Eigen::Isometry3d T_WR = Eigen::Isometry3d::Identity();
-      T_WR.linear() = X_WR.rotation_matrix();
-      T_WR.translation() = X_WR.translation();
-      for (std::size_t i = 0; i < n(); ++i) {
-        const Body& b = bodies[i];
-        if (b.carrier != &robot) continue;
-        p.slot[i] = static_cast<int>(p.moving.size());
-        p.moving.push_back(i);
-        const Eigen::Isometry3d& X_RL = p.X_BL[static_cast<std::size_t>(b.carrier_link)];
-        Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-        X_WB.linear().noalias() = T_WR.linear() * X_RL.linear();
-        X_WB.translation().noalias() = T_WR.linear() * X_RL.translation();
-        X_WB.translation() += T_WR.translation();
-        if (!b.robot) {
-          X_WB.translation() += X_WB.linear() * b.T_LB.translation();
-          X_WB.linear() = X_WB.linear() * b.T_LB.linear();
+  // After update() found only bodies no robot carries added from `from` on (and removed:
+  // `index`, per old body its new index or -1): the plans kept, their indices moved, pairs added.
+  void amend_pairs(const std::vector<std::int64_t>& index, std::size_t from) {
+    for (auto& [robot, plan] : robot_pairs) {
+      if (!index.empty()) {
+        for (std::size_t& i : plan.moving) i = static_cast<std::size_t>(index[i]);
+        for (std::vector<Candidate>& list : plan.pairs) {
+          std::erase_if(list, [&](const Candidate& c) { return index[c.j] < 0; });
+          for (Candidate& c : list) c.j = static_cast<std::uint32_t>(index[c.j]);
         }
-        p.at.resize(p.moving.size());
-        p.at_bounds.resize(p.moving.size());
-        p.at.back().clear();
-        for (const ShapeEntry& s : b.shapes) p.at.back().push_back(place(s, X_WB));
-        p.at_bounds.back() = bounds_of(p.at.back());
       }
+      plan.slot.assign(n(), -1);
+      for (std::size_t k = 0; k < plan.moving.size(); ++k) plan.slot[plan.moving[k]] = static_cast<int>(k);
+      list_pairs(plan, from, nullptr);
     }
-    const RobotPairs* planned = nullptr;
-    if (movers.size() == 1)
-      for (const RobotPairs& rp : robot_pairs)
-        if (rp.robot == movers[0]) planned = &rp;
-    if (planned) {
-      p.pairs = planned->pairs;
-    } else {
-      candidates(p.slot, p.moving, p.own);
-      p.pairs = p.own;
+  }
+
+  // The pairs for `movers` moving at once: a robot's own plan, or one made for them into `own`
+  // (only pairs with a body of `involving`, sorted body indices, if given).
+  const PairPlan& plan_for(std::span<const Robot* const> movers, const std::vector<std::size_t>* involving,
+                           PairPlan& own) const {
+    if (movers.size() == 1 && !involving)
+      for (const auto& [robot, plan] : robot_pairs)
+        if (robot == movers[0]) return plan;
+    own = PairPlan{};
+    own.slot.assign(n(), -1);
+    for (std::size_t r = 0; r < movers.size(); ++r) add_movers(movers[r], static_cast<std::uint32_t>(r), own);
+    list_pairs(own, 0, involving);
+    return own;
+  }
+
+  // Places the moving bodies of `plan` with robots movers[r] at qs[r].
+  const Posed& pose_movers(const PairPlan& plan, std::span<const Robot* const> movers,
+                           std::span<const JointVector> qs) const {
+    thread_local Posed p;
+    thread_local std::vector<Eigen::Isometry3d> T_WR;
+    T_WR.resize(movers.size());
+    p.X_BL.resize(0);
+    for (std::size_t r = 0; r < movers.size(); ++r) {
+      const Pose X_WR = world->frames().world_pose(movers[r]->base());
+      T_WR[r].setIdentity();
+      T_WR[r].linear() = X_WR.rotation_matrix();
+      T_WR[r].translation() = X_WR.translation();
+    }
+    p.at.resize(plan.moving.size());
+    p.at_bounds.resize(plan.moving.size());
+    thread_local std::vector<Eigen::Isometry3d> X_BL;
+    std::size_t posed_robot = movers.size();
+    for (std::size_t k = 0; k < plan.moving.size(); ++k) {
+      const std::size_t r = plan.robot_of[k];
+      if (r != posed_robot) {
+        X_BL.resize(static_cast<std::size_t>(movers[r]->dof() + 2));
+        movers[r]->kinematics().forward(qs[r], X_BL);
+        posed_robot = r;
+      }
+      const Body& b = bodies[plan.moving[k]];
+      const Eigen::Isometry3d& X_RL = X_BL[static_cast<std::size_t>(b.carrier_link)];
+      Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+      X_WB.linear().noalias() = T_WR[r].linear() * X_RL.linear();
+      X_WB.translation().noalias() = T_WR[r].linear() * X_RL.translation();
+      X_WB.translation() += T_WR[r].translation();
+      if (!b.robot) {
+        X_WB.translation() += X_WB.linear() * b.T_LB.translation();
+        X_WB.linear() = X_WB.linear() * b.T_LB.linear();
+      }
+      p.at[k].clear();
+      for (const ShapeEntry& s : b.shapes) p.at[k].push_back(place(s, X_WB));
+      p.at_bounds[k] = bounds_of(p.at[k]);
     }
     return p;
   }
 
+  // Adds what it counted to a total when it goes (a query may return from anywhere).
+  struct Tally {
+    std::atomic<long>& total;
+    long count = 0;
+    ~Tally() { total += count; }
+  };
+
   // The first pair for robots[r] at qs[r] (all of them at once): their links and what they
-  // carry placed from their kinematics, everything else as read by update().
+  // carry placed from their kinematics, everything else as read by update(); the pairs `plan`'s.
   // `report`: name the pair and its depth (else an empty pair says only that one collides).
   // `padded`: pairs that keep the clearance (keeps_clear) must also stay that far apart (a pair
   // closer than that is returned with distance 0: not measured).
   // `all`: every colliding pair goes there (and the search goes on).
-  std::optional<CollisionPair> first_for(std::span<const Robot* const> movers, std::span<const JointVector> qs,
-                                         bool report, bool padded = false,
+  std::optional<CollisionPair> first_for(const PairPlan& plan, std::span<const Robot* const> movers,
+                                         std::span<const JointVector> qs, bool report, bool padded = false,
                                          std::vector<CollisionPair>* all = nullptr) const {
     const double pad = padded ? options.clearance : 0.0;
-    const Posed& p = pose_movers(movers, qs);
-    for (const Candidate& c : p.pairs) {
-      const std::size_t i = p.moving[c.k];
-      const bool clear = pad > 0.0 && c.clear;
-      Bounds near = p.at_bounds[c.k];
-      if (clear) {
-        near.lo.array() -= pad;
-        near.hi.array() += pad;
-      }
-      const auto o = static_cast<std::size_t>(c.other);
-      if (!near.overlaps(c.other >= 0 ? p.at_bounds[o] : bounds[c.j])) continue;
-      const std::vector<Placed>& with = c.other >= 0 ? p.at[o] : placed[c.j];
-      if (clear && too_close(p.at[c.k], with, pad)) return CollisionPair{bodies[i].name, bodies[c.j].name, 0.0};
-      if (touch(p.at[c.k], with)) {
-        if (!report) return CollisionPair{};
-        // Cores that overlap penetrate by at least about the tolerance, whatever depth says.
-        const double d = std::max(deepest(p.at[c.k], with).value_or(0.0), options.contact_tolerance);
-        if (all) {
-          all->push_back(CollisionPair{bodies[i].name, bodies[c.j].name, -d});
-          continue;
+    const Posed& p = pose_movers(plan, movers, qs);
+    Tally looked{pairs_looked_at};
+    for (const std::vector<Candidate>& list : plan.pairs)
+      for (const Candidate& c : list) {
+        ++looked.count;
+        const std::size_t i = plan.moving[c.k];
+        const bool clear = pad > 0.0 && c.clear;
+        Bounds near = p.at_bounds[c.k];
+        if (clear) {
+          near.lo.array() -= pad;
+          near.hi.array() += pad;
         }
-        return CollisionPair{bodies[i].name, bodies[c.j].name, -d};
+        const auto o = static_cast<std::size_t>(c.other);
+        if (!near.overlaps(c.other >= 0 ? p.at_bounds[o] : bounds[c.j])) continue;
+        const std::vector<Placed>& with = c.other >= 0 ? p.at[o] : placed[c.j];
+        if (clear && too_close(p.at[c.k], with, pad)) return CollisionPair{bodies[i].name, bodies[c.j].name, 0.0};
+        if (touch(p.at[c.k], with)) {
+          if (!report) return CollisionPair{};
+          // Cores that overlap penetrate by at least about the tolerance, whatever depth says.
+          const double d = std::max(deepest(p.at[c.k], with).value_or(0.0), options.contact_tolerance);
+          if (all) {
+            all->push_back(CollisionPair{bodies[i].name, bodies[c.j].name, -d});
+            continue;
+          }
+          return CollisionPair{bodies[i].name, bodies[c.j].name, -d};
+        }
       }
-    }
     return std::nullopt;
   }
   // free_motion and free_span: the smallest of gap / (speed of one + speed of the other) over
@@ -590,13 +694,15 @@ struct CollisionWorld::Impl {
   double advance(const Robot& robot, const JointVector& q, double up_to, bool padded, Speed speed) const {
     const double pad = padded ? options.clearance : 0.0;
     const Robot* const one[] = {&robot};
-    const Posed& p = pose_movers(one, std::span<const JointVector>(&q, 1));
+    thread_local PairPlan own;
+    const PairPlan& plan = plan_for(one, nullptr, own);
+    const Posed& p = pose_movers(plan, one, std::span<const JointVector>(&q, 1));
     thread_local std::vector<std::vector<double>> v;  // per moving body, per shape
     thread_local std::vector<double> fastest;         // per moving body
-    v.resize(p.moving.size());
-    fastest.assign(p.moving.size(), 0.0);
-    for (std::size_t k = 0; k < p.moving.size(); ++k) {
-      const Body& b = bodies[p.moving[k]];
+    v.resize(plan.moving.size());
+    fastest.assign(plan.moving.size(), 0.0);
+    for (std::size_t k = 0; k < plan.moving.size(); ++k) {
+      const Body& b = bodies[plan.moving[k]];
       v[k].resize(b.shapes.size());
       for (std::size_t x = 0; x < b.shapes.size(); ++x) fastest[k] = std::max(fastest[k], v[k][x] = speed(b, x));
     }
@@ -605,29 +711,32 @@ struct CollisionWorld::Impl {
     // Whether bounds `apart` [m] apart can bound less than `best` at closing speed `closing`.
     const auto far = [](double gap_lo, double closing, double so_far) { return gap_lo > 0.0 && gap_lo >= so_far * closing; };
     double best = up_to;
-    for (const Candidate& c : p.pairs) {
-      if (c.apart) continue;
-      const bool clear = pad > 0.0 && c.clear;
-      const double grow = clear ? reach : 0.0;
-      const auto o = static_cast<std::size_t>(c.other);
-      const Bounds& a = p.at_bounds[c.k];
-      const Bounds& b = c.other >= 0 ? p.at_bounds[o] : bounds[c.j];
-      const double closing = fastest[c.k] + (c.other >= 0 ? fastest[o] : 0.0);
-      if (far((a.lo - b.hi).cwiseMax(b.lo - a.hi).cwiseMax(0.0).norm() - grow, closing, best)) continue;
-      const std::vector<Placed>& with = c.other >= 0 ? p.at[o] : placed[c.j];
-      for (std::size_t xi = 0; xi < p.at[c.k].size(); ++xi) {
-        const Placed& x = p.at[c.k][xi];
-        for (std::size_t yi = 0; yi < with.size(); ++yi) {
-          const Placed& y = with[yi];
-          const double pair_closing = v[c.k][xi] + (c.other >= 0 ? v[o][yi] : 0.0);
-          const double apart = ((x.centre - y.centre).cwiseAbs() - x.half - y.half).cwiseMax(0.0).norm() - grow;
-          if (far(apart, pair_closing, best)) continue;
-          const double g = gap(x, y, clear ? pad : 0.0);
-          if (g < 0.0) return g;
-          if (pair_closing > 0.0) best = std::min(best, g / pair_closing);
+    Tally looked{pairs_looked_at};
+    for (const std::vector<Candidate>& list : plan.pairs)
+      for (const Candidate& c : list) {
+        ++looked.count;
+        if (c.apart) continue;
+        const bool clear = pad > 0.0 && c.clear;
+        const double grow = clear ? reach : 0.0;
+        const auto o = static_cast<std::size_t>(c.other);
+        const Bounds& a = p.at_bounds[c.k];
+        const Bounds& b = c.other >= 0 ? p.at_bounds[o] : bounds[c.j];
+        const double closing = fastest[c.k] + (c.other >= 0 ? fastest[o] : 0.0);
+        if (far((a.lo - b.hi).cwiseMax(b.lo - a.hi).cwiseMax(0.0).norm() - grow, closing, best)) continue;
+        const std::vector<Placed>& with = c.other >= 0 ? p.at[o] : placed[c.j];
+        for (std::size_t xi = 0; xi < p.at[c.k].size(); ++xi) {
+          const Placed& x = p.at[c.k][xi];
+          for (std::size_t yi = 0; yi < with.size(); ++yi) {
+            const Placed& y = with[yi];
+            const double pair_closing = v[c.k][xi] + (c.other >= 0 ? v[o][yi] : 0.0);
+            const double apart = ((x.centre - y.centre).cwiseAbs() - x.half - y.half).cwiseMax(0.0).norm() - grow;
+            if (far(apart, pair_closing, best)) continue;
+            const double g = gap(x, y, clear ? pad : 0.0);
+            if (g < 0.0) return g;
+            if (pair_closing > 0.0) best = std::min(best, g / pair_closing);
+          }
         }
       }
-    }
     return best;
   }
 
@@ -648,10 +757,12 @@ struct CollisionWorld::Impl {
     });
   }
 
-  std::optional<CollisionPair> first_for(const Robot& robot, const JointVector& q, bool report,
-                                         bool padded = false) const {
+  std::optional<CollisionPair> first_for(const Robot& robot, const JointVector& q, bool report, bool padded = false,
+                                         std::vector<CollisionPair>* all = nullptr) const {
     const Robot* const one[] = {&robot};
-    return first_for(one, std::span<const JointVector>(&q, 1), report, padded);
+    thread_local PairPlan own;
+    const PairPlan& plan = plan_for(one, nullptr, own);
+    return first_for(plan, one, std::span<const JointVector>(&q, 1), report, padded, all);
   }
   static bool too_close(const std::vector<Placed>& a, const std::vector<Placed>& b, double pad) {
     for (const Placed& x : a)
@@ -697,10 +808,8 @@ CollisionWorld::CollisionWorld(const World& world, std::vector<const Robot*> rob
   impl_->robots = std::move(robots);
   impl_->options = options;
   impl_->add_bodies();
-  impl_->allowed.assign(impl_->n() * impl_->n(), 0);
   impl_->read_poses();
   impl_->add_floor();
-  impl_->allowed.assign(impl_->n() * impl_->n(), 0);
   impl_->read_poses();
   impl_->build_allowed();
   impl_->find_apart();
@@ -710,21 +819,25 @@ CollisionWorld::CollisionWorld(const World& world, std::vector<const Robot*> rob
 CollisionWorld::~CollisionWorld() = default;
 
 void CollisionWorld::update() {
-  impl_->drop_removed();
-  impl_->reshape();
-  const std::size_t before = impl_->n();
-  impl_->add_bodies();
-  if (impl_->n() != before) {
-    // Keep what was allowed; new bodies get the standing rules (a tool on its link), not the
-    // overlaps of the first build.
-    std::vector<std::uint8_t> old = std::move(impl_->allowed);
-    impl_->allowed.assign(impl_->n() * impl_->n(), 0);
-    for (std::size_t i = 0; i < before; ++i)
-      for (std::size_t j = 0; j < before; ++j) impl_->allowed[i * impl_->n() + j] = old[i * before + j];
-  }
-  impl_->read_poses();
-  if (impl_->n() != before) impl_->apply_rules(before);  // needs the carriers read_poses() found
-  impl_->plan_pairs();
+  Impl& m = *impl_;
+  const std::size_t old_size = m.n();
+  bool carried = false;  // a body a robot carries went, or changed
+  const std::vector<std::int64_t> index = m.drop_removed();
+  if (!index.empty())
+    for (const auto& [robot, plan] : m.robot_pairs)
+      for (const std::size_t i : plan.moving) carried = carried || index[i] < 0;
+  carried = m.reshape() || carried;
+  const std::size_t before = m.n();
+  // New bodies get the standing rules (a tool on its link), not the overlaps of the first build.
+  m.add_bodies();
+  const bool moved_on = m.read_poses();  // a carrier or holder changed
+  if (m.n() != before) m.apply_rules(before);  // needs the carriers read_poses() found
+  for (std::size_t i = before; i < m.n(); ++i) carried = carried || m.bodies[i].carrier;
+  // What only added or removed bodies no robot carries (a timeline's obstacles) leaves the
+  // plans as they were, but for those bodies' pairs: the cost of an update is not that of a
+  // new plan for every pair.
+  if (carried || moved_on) m.plan_pairs();
+  else if (m.n() != old_size || !index.empty()) m.amend_pairs(index, before);
 }
 
 std::vector<CollisionPair> CollisionWorld::collisions() const {
@@ -758,8 +871,7 @@ void CollisionWorld::set_obstacles(std::vector<std::string> names) {
 
 std::vector<CollisionPair> CollisionWorld::collisions_at(const Robot& robot, const JointVector& q) const {
   std::vector<CollisionPair> all;
-  const Robot* const one[] = {&robot};
-  impl_->first_for(one, std::span<const JointVector>(&q, 1), true, false, &all);
+  impl_->first_for(robot, q, true, false, &all);
   return all;
 }
 
@@ -838,6 +950,23 @@ std::optional<CollisionWorld::TrajectoryCollision> CollisionWorld::first_collisi
 std::optional<CollisionWorld::TrajectoryCollision> CollisionWorld::first_collision_within(
     std::span<const Robot* const> robots, std::span<const Trajectory> trajectories, double max_move,
     double cycle) const {
+  return first_collision_of(robots, trajectories, max_move, cycle, nullptr);
+}
+
+std::optional<CollisionWorld::TrajectoryCollision> CollisionWorld::first_collision_involving(
+    std::span<const Robot* const> robots, std::span<const Trajectory> trajectories,
+    std::span<const std::string> involving, double max_move, double cycle) const {
+  std::vector<std::size_t> bodies;
+  for (std::size_t i = 0; i < impl_->n(); ++i)
+    if (std::find(involving.begin(), involving.end(), impl_->bodies[i].name) != involving.end()) bodies.push_back(i);
+  return first_collision_of(robots, trajectories, max_move, cycle, &bodies);
+}
+
+CollisionWorld::Counts CollisionWorld::counts() const { return {impl_->pairs_listed, impl_->pairs_looked_at}; }
+
+std::optional<CollisionWorld::TrajectoryCollision> CollisionWorld::first_collision_of(
+    std::span<const Robot* const> robots, std::span<const Trajectory> trajectories, double max_move, double cycle,
+    const std::vector<std::size_t>* involving) const {
   if (!(max_move > 0.0) || !(cycle > 0.0))
     throw InvalidArgument("CollisionWorld: the largest move between checks and the cycle must be > 0");
   if (robots.size() != trajectories.size() || robots.empty())
@@ -864,10 +993,15 @@ std::optional<CollisionWorld::TrajectoryCollision> CollisionWorld::first_collisi
       trajectories[r].sample(t, out[r], qd, qdd);
     }
   };
+  // The pairs are the same at every check: listed once.
+  Impl::PairPlan listed;
+  const Impl::PairPlan& plan = impl_->plan_for(robots, involving, listed);
+  if (involving && std::all_of(plan.pairs.begin(), plan.pairs.end(), [](const auto& l) { return l.empty(); }))
+    return std::nullopt;
   std::optional<TrajectoryCollision> hit;
   const auto check = [&](double t) {
     sample(t, at);
-    if (auto pair = impl_->first_for(robots, at, true)) hit = TrajectoryCollision{*pair, t};
+    if (auto pair = impl_->first_for(plan, robots, at, true)) hit = TrajectoryCollision{*pair, t};
     return hit.has_value();
   };
   if (check(0.0)) return hit;

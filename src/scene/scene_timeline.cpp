@@ -111,16 +111,20 @@ std::vector<TimelineRecord> Timeline::log() const {
 
 void Timeline::on_cycle(double t) {
   bool changed = false;
+  std::vector<std::string> in_the_way;  // obstacles put down or moved: only their pairs are new
   std::vector<TimelineRecord> done;
   // Half a cycle early counts: control times are sums of cycles and carry rounding.
   while (next_ < events_.size() && t0_ + events_[next_].description.at <= t + 0.5 * control_.cycle()) {
+    const TimelineEvent& d = events_[next_].description;
     done.push_back(apply(events_[next_], t));
     changed = changed || done.back().error.empty();
+    if (done.back().error.empty() && d.kind != TimelineEvent::Kind::remove_obstacle) in_the_way.push_back(d.name);
     ++next_;
   }
   if (done.empty()) return;
   // The monitor checks the running motions once for everything that changed at this cycle.
-  if (changed) done.back().stopped = cell_.motion_guard().monitor().world_changed();
+  if (changed)
+    done.back().stopped = cell_.motion_guard().monitor().world_changed({}, std::span<const std::string>(in_the_way));
   std::lock_guard lock(mutex_);
   log_.insert(log_.end(), done.begin(), done.end());
 }

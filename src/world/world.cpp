@@ -60,15 +60,15 @@ PhysicalObject& World::add_object(ObjectDescription description, FrameId parent,
   }
   objects_.push_back(std::unique_ptr<PhysicalObject>(new PhysicalObject(std::move(description), base, frames)));
   PhysicalObject& object = *objects_.back();
+  by_name_.emplace(object.name(), &object);
   owners_[base] = &object;
   for (FrameId f : frames) owners_[f] = &object;
   return object;
 }
 
 PhysicalObject* World::find_object(std::string_view name) {
-  for (auto& o : objects_)
-    if (o->name() == name) return o.get();
-  return nullptr;
+  const auto it = by_name_.find(name);
+  return it == by_name_.end() ? nullptr : it->second;
 }
 
 const PhysicalObject* World::find_object(std::string_view name) const {
@@ -135,6 +135,7 @@ void World::remove_object(std::string_view name) {
   owners_.erase(victim.base());
   for (const std::string& f : victim.frame_names()) owners_.erase(victim.frame(f));
   frames_.remove(victim.base(), RemoveMode::WithSubtree);
+  by_name_.erase(by_name_.find(victim.name()));
   objects_.erase(std::find_if(objects_.begin(), objects_.end(), [&](const auto& o) { return o.get() == &victim; }));
 }
 

@@ -68,7 +68,12 @@ class MotionMonitor {
   /// world and the other running motions in time; one that is now blocked is stopped (stops
   /// the way its control stops it; a stop that cannot keep clear is still made, marked
   /// unavoidable). Returns how many it stopped.
-  int world_changed(std::span<const std::string> new_obstacles = {});
+  /// `changed`: the bodies that appeared or moved, if the caller knows them: only the pairs with
+  /// one of them are checked again (what else was free stays free, and a change costs what its
+  /// bodies' pairs cost, however many bodies the cell has); empty: only bodies went, nothing is
+  /// checked.
+  int world_changed(std::span<const std::string> new_obstacles = {},
+                    std::optional<std::span<const std::string>> changed = std::nullopt);
 
   /// Why the monitor stopped the watched motion `id`, told once (none: it did not).
   std::optional<MotionBlock> take_block(WatchId id);

@@ -134,6 +134,24 @@ class CollisionWorld {
                                                             std::span<const Trajectory> trajectories, double max_move,
                                                             double cycle = 1e-3) const;
 
+  /// The same, looking only at the pairs with one of the bodies named `involving` in them: after
+  /// a change to those bodies alone (an obstacle put down or moved), what else was free stays
+  /// free, and a check costs what those bodies' pairs cost, however many others there are.
+  /// Names of no body are none.
+  std::optional<TrajectoryCollision> first_collision_involving(std::span<const Robot* const> robots,
+                                                               std::span<const Trajectory> trajectories,
+                                                               std::span<const std::string> involving, double max_move,
+                                                               double cycle = 1e-3) const;
+
+  /// The work done so far, counted: pairs of bodies considered when listing the pairs a query
+  /// looks at (update(), a query for several robots), and pairs looked at by the queries (at
+  /// each configuration). What an update or a check costs, without a clock.
+  struct Counts {
+    long pairs_listed = 0;
+    long pairs_looked_at = 0;
+  };
+  Counts counts() const;
+
   /// The cell's grippers: a piece counts as held by every one of them that holds it (a second
   /// holder of a shared piece holds it as a constraint, which the frame graph does not show).
   /// Read at every update().
@@ -158,6 +176,9 @@ class CollisionWorld {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  std::optional<TrajectoryCollision> first_collision_of(std::span<const Robot* const> robots,
+                                                        std::span<const Trajectory> trajectories, double max_move,
+                                                        double cycle, const std::vector<std::size_t>* involving) const;
 };
 
 }  // namespace centric

@@ -10,6 +10,7 @@
 #include "centric/world/frame_graph.hpp"
 #include "centric/world/physical_object.hpp"
 
+#include <map>
 #include <memory>
 #include <string_view>
 #include <unordered_map>
@@ -84,6 +85,7 @@ class World {
   std::shared_ptr<Clock> clock_;
   FrameGraph frames_;
   std::vector<std::unique_ptr<PhysicalObject>> objects_;
+  std::map<std::string, PhysicalObject*, std::less<>> by_name_;  // a cell of thousands finds one at once
   std::unordered_map<FrameId, const PhysicalObject*> owners_;
 };
 
