@@ -53,6 +53,7 @@ struct RunReport {
   std::string collision_policy = "off";
   std::optional<GuardTotals> guard;
   std::vector<scene::TimelineRecord> timeline;  // what the scene's timeline did
+  std::vector<scene::TimelineRecord> timeline_not_reached;  // its events after the task's end
   std::optional<PhysicsReport> physics;         // with --physics
 };
 

@@ -17,6 +17,7 @@
 #include "centric/trace_csv.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cmath>
@@ -24,6 +25,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <thread>
 
 namespace centric::app {
 namespace {
@@ -101,7 +103,6 @@ EarlyEnd run_task(scene::SceneCell& scene, scene::Task& task, const RunOptions& 
   };
   EarlyEnd end;
   const SimTimeLimit limit(scene.control(), *task.root, options.max_sim_time);
-  task.root->execute();
   // A signal is looked at every 50 ms of wall time: then the task is cancelled and the loop
   // goes on until its robots are at rest.
   const auto interrupted = [&] {
@@ -110,6 +111,19 @@ EarlyEnd run_task(scene::SceneCell& scene, scene::Task& task, const RunOptions& 
     end.signal_at = scene.control().now() - t0;
     task.root->cancel();
   };
+  {
+    // execute() plans the first motions on this thread (a search may take up to
+    // `planning_time`): meanwhile another looks at the signal, and its cancel ends the search.
+    std::atomic<bool> executing = true;
+    std::thread watch([&] {
+      while (executing && !(options.interrupt && options.interrupt->load() != 0))
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      if (executing) interrupted();
+    });
+    task.root->execute();
+    executing = false;
+    watch.join();
+  }
   interrupted();
   while (!task.root->wait_for(0.05)) {
     const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
@@ -189,6 +203,7 @@ RunReport make_report(scene::SceneCell& scene, const scene::Task& task, const St
   report.collision_policy = to_string(d.collisions.policy);
   if (const MotionGuard& guard = scene.cell().motion_guard(); guard.checks()) report.guard = guard.totals();
   report.timeline = scene.timeline_log();
+  report.timeline_not_reached = scene.timeline_not_reached();
   if (physics) judge_physics(report, *physics);
   for (const auto& e : scene.objects()) {
     const PhysicalObject* o = scene.world().find_object(e.name);  // the timeline may have removed it
@@ -319,6 +334,10 @@ int run_scene(const RunOptions& options, std::ostream& out, std::ostream& err, R
   explain_early_end(report, early, options);
   report.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   progress.finish();
+  // An event the task ended before did not happen: said, not passed over.
+  for (const scene::TimelineRecord& e : report.timeline_not_reached)
+    err << e.where << ": warning: timeline event " << e.kind << " '" << e.name << "' at " << format("%g", e.at)
+        << " s not reached: the task ended at " << format("%.3f", report.sim_duration_s) << " s\n";
   const int code = write_outputs(report, recorder, *trace, physics, out_dir, err);
   if (!options.quiet) {
     if (report.succeeded)

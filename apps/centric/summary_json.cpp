@@ -55,14 +55,20 @@ nlohmann::json summary_json(const RunReport& r) {
     guard["wall_s"] = r.guard->wall_s;
   }
   j["collision_guard"] = std::move(guard);
-  if (!r.timeline.empty()) {
-    nlohmann::json events = nlohmann::json::array();
+  if (!r.timeline.empty() || !r.timeline_not_reached.empty()) {
+    const auto event = [](const scene::TimelineRecord& e) {
+      return nlohmann::json{{"name", e.name}, {"kind", e.kind}, {"at_s", e.at}, {"where", e.where}};
+    };
+    nlohmann::json events = nlohmann::json::array(), not_reached = nlohmann::json::array();
     for (const scene::TimelineRecord& e : r.timeline) {
-      nlohmann::json x{{"t_s", e.t}, {"event", e.what}, {"stopped_motions", e.stopped}};
+      nlohmann::json x = event(e);
+      x.update({{"t_s", e.t}, {"event", e.what}, {"stopped_motions", e.stopped}});
       if (!e.error.empty()) x["error"] = e.error;
       events.push_back(std::move(x));
     }
+    for (const scene::TimelineRecord& e : r.timeline_not_reached) not_reached.push_back(event(e));
     j["timeline"] = std::move(events);
+    j["timeline_not_reached"] = std::move(not_reached);
   }
   if (r.physics) {
     const PhysicsReport& p = *r.physics;

@@ -1,6 +1,7 @@
 #include "centric/command/command.hpp"
 
 #include "centric/command/cell.hpp"
+#include "cancel_scope.hpp"
 
 #include <chrono>
 #include <utility>
@@ -59,6 +60,7 @@ Command& Command::execute() {
   const std::shared_ptr<PlanningTally> tally = c ? c->planning_tally() : nullptr;
   add_planning(own_wall_s([this] {
                  try {
+                   const detail::CancelScope scope([this] { return cancel_requested(); });
                    start();
                  } catch (...) {
                    fail(std::current_exception());
@@ -119,6 +121,23 @@ void Command::cancel() {
 }
 
 void Command::cancel_running() { cancelled("cancelled"); }
+
+namespace detail {
+namespace {
+thread_local std::vector<const std::function<bool()>*> starting;
+}  // namespace
+
+CancelScope::CancelScope(std::function<bool()> cancelled) : cancelled_(std::move(cancelled)) {
+  starting.push_back(&cancelled_);
+}
+CancelScope::~CancelScope() { starting.pop_back(); }
+
+bool cancelled_here() {
+  for (const std::function<bool()>* cancelled : starting)
+    if ((*cancelled)()) return true;
+  return false;
+}
+}  // namespace detail
 
 bool Command::cancel_requested() const {
   std::lock_guard lock(mutex_);

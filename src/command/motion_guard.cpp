@@ -3,6 +3,7 @@
 #include "centric/command/motion_monitor.hpp"
 #include "centric/planning/plan_around.hpp"
 #include "centric/robot/robot.hpp"
+#include "cancel_scope.hpp"
 #include "guarded_world.hpp"
 #include "internal/concat.hpp"
 #include "wall_time.hpp"
@@ -17,6 +18,7 @@ Trajectory counted_plan(detail::GuardedWorld& g, const Robot& robot, const Joint
                         std::span<const JointLimits> limits, std::string_view what) {
   PathPlanningOptions planning = g.options.planning;
   planning.seed = g.options.planning.seed + g.searches++;
+  planning.stop = [] { return detail::cancelled_here(); };  // a cancelled task plans no further
   try {
     Trajectory timed = plan_around(*g.world, robot, q0, q1, limits, what, g.check(), planning);
     ++g.totals.checked;

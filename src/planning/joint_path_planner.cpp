@@ -274,9 +274,20 @@ JointPath plan_joint_path(const CollisionWorld& world, const Robot& robot, const
   setup.setPlanner(rrt);
   setup.setup();
   const long budget = options.max_checks;
+  bool stopped = false;
   const ob::PlannerStatus status = setup.solve(ob::plannerOrTerminationCondition(
       ob::timedPlannerTerminationCondition(options.time_limit),
-      ob::PlannerTerminationCondition([&checks, budget] { return budget > 0 && checks >= budget; })));
+      ob::PlannerTerminationCondition([&] {
+        stopped = stopped || (options.stop && options.stop());
+        return stopped || (budget > 0 && checks >= budget);
+      })));
+  if (stopped) {
+    char after[32];
+    std::snprintf(after, sizeof after, "%.3f", elapsed());
+    throw PathPlanningError(internal::cat("no path searched to the end: the search was stopped after ", after,
+                                          " s (the task was cancelled)"),
+                            PathPlanningError::Reason::stopped, std::nullopt);
+  }
   if (status != ob::PlannerStatus::EXACT_SOLUTION)
     refuse_no_path(world, robot, radii, start, goal, options.max_move, checks, elapsed());
   og::PathGeometric& solution = setup.getSolutionPath();

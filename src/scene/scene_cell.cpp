@@ -368,6 +368,8 @@ SourceLocation SceneCell::where_written(const std::string& object) const {
 
 std::vector<TimelineRecord> SceneCell::timeline_log() const { return timeline_->log(); }
 
+std::vector<TimelineRecord> SceneCell::timeline_not_reached() const { return timeline_->not_reached(); }
+
 std::vector<std::string> SceneCell::timeline_obstacles() const { return timeline_->added_obstacles(); }
 
 }  // namespace centric::scene

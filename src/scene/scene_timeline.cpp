@@ -17,6 +17,15 @@ using internal::cat;
 
 namespace {
 
+const char* key(TimelineEvent::Kind kind) {
+  switch (kind) {
+    case TimelineEvent::Kind::add_obstacle: return "add_obstacle";
+    case TimelineEvent::Kind::move_obstacle: return "move_obstacle";
+    case TimelineEvent::Kind::remove_obstacle: return "remove_obstacle";
+  }
+  return "?";
+}
+
 const char* verb(TimelineEvent::Kind kind) {
   switch (kind) {
     case TimelineEvent::Kind::add_obstacle: return "added";
@@ -109,31 +118,50 @@ std::vector<TimelineRecord> Timeline::log() const {
   return log_;
 }
 
+std::vector<TimelineRecord> Timeline::not_reached() const {
+  std::lock_guard lock(mutex_);
+  std::vector<TimelineRecord> out;
+  for (std::size_t i = next_; i < events_.size(); ++i) out.push_back(record_of(events_[i]));
+  return out;
+}
+
+TimelineRecord Timeline::record_of(const Event& e) const {
+  const TimelineEvent& d = e.description;
+  TimelineRecord record;
+  record.what = cat(d.name, " ", verb(d.kind));
+  record.name = d.name;
+  record.kind = key(d.kind);
+  record.at = d.at;
+  record.where = d.where.to_string();
+  return record;
+}
+
 void Timeline::on_cycle(double t) {
   bool changed = false;
+  std::size_t next = next_;
   std::vector<std::string> in_the_way;  // obstacles put down or moved: only their pairs are new
   std::vector<TimelineRecord> done;
   // Half a cycle early counts: control times are sums of cycles and carry rounding.
-  while (next_ < events_.size() && t0_ + events_[next_].description.at <= t + 0.5 * control_.cycle()) {
-    const TimelineEvent& d = events_[next_].description;
-    done.push_back(apply(events_[next_], t));
+  while (next < events_.size() && t0_ + events_[next].description.at <= t + 0.5 * control_.cycle()) {
+    const TimelineEvent& d = events_[next].description;
+    done.push_back(apply(events_[next], t));
     changed = changed || done.back().error.empty();
     if (done.back().error.empty() && d.kind != TimelineEvent::Kind::remove_obstacle) in_the_way.push_back(d.name);
-    ++next_;
+    ++next;
   }
   if (done.empty()) return;
   // The monitor checks the running motions once for everything that changed at this cycle.
   if (changed)
     done.back().stopped = cell_.motion_guard().monitor().world_changed({}, std::span<const std::string>(in_the_way));
   std::lock_guard lock(mutex_);
+  next_ = next;
   log_.insert(log_.end(), done.begin(), done.end());
 }
 
 TimelineRecord Timeline::apply(const Event& e, double t) {
   const TimelineEvent& d = e.description;
-  TimelineRecord record;
+  TimelineRecord record = record_of(e);
   record.t = t - t0_;
-  record.what = cat(d.name, " ", verb(d.kind));
   try {
     switch (d.kind) {
       case TimelineEvent::Kind::add_obstacle: world_.add_object(static_object(d.obstacle), e.parent, d.obstacle.pose.pose); break;

@@ -40,17 +40,19 @@ class Timeline {
   /// The names of the obstacles it adds (the guard and monitors keep clear of them).
   std::vector<std::string> added_obstacles() const;
   std::vector<TimelineRecord> log() const;
+  std::vector<TimelineRecord> not_reached() const;
 
  private:
   void on_cycle(double t);
   TimelineRecord apply(const Event& e, double t);
+  TimelineRecord record_of(const Event& e) const;
 
   World& world_;
   SimControl& control_;
   const Cell& cell_;
   std::vector<Event> events_;
   double t0_;
-  std::size_t next_ = 0;  // control thread only
+  std::size_t next_ = 0;  // written on the control thread, under mutex_
   int observer_ = -1;
   mutable std::mutex mutex_;
   std::vector<TimelineRecord> log_;

@@ -43,6 +43,13 @@ foreach(sig INT TERM)
   set_tests_properties(app.cli_run_interrupted_${sig} PROPERTIES TIMEOUT 30)
 endforeach()
 
+# SIGTERM while the first motion is planned by a search that cannot succeed (box1 held in a
+# cage it cannot leave, `planning_time: 60`): the cancel ends the search, exit code 130 within 2 s.
+add_test(NAME app.cli_run_interrupted_search
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_search.sh $<TARGET_FILE:centric_cli>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/caged_search.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_interrupted_search)
+set_tests_properties(app.cli_run_interrupted_search PROPERTIES TIMEOUT 30)
+
 # A disk that fills while the outputs are written (files limited to 1 MiB; the stacking run's
 # trace.csv of every cycle is about 2.5 MB, written as the task runs): exit code 3 naming the
 # file, nothing half-written left.

@@ -16,6 +16,7 @@
 #include "centric/error.hpp"
 #include "centric/planning/collision_world.hpp"
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -37,6 +38,9 @@ struct PathPlanningOptions {
   // spans at its ends cover needs no check; a piece of at most max_move none either); false: a
   // check at every max_move.
   bool conservative_advancement = true;
+  // Asked while searching (from the searching thread): true ends the search at once, refused
+  // as `stopped` (the task it plans for was cancelled). None: the search runs its course.
+  std::function<bool()> stop;
 };
 
 struct JointPath {
@@ -52,7 +56,7 @@ struct JointPath {
 /// or (no path found in the time) the first one on the straight segment.
 class PathPlanningError : public Error {
  public:
-  enum class Reason { start_in_collision, goal_in_collision, outside_limits, no_path };
+  enum class Reason { start_in_collision, goal_in_collision, outside_limits, no_path, stopped };
   PathPlanningError(const std::string& message, Reason reason, std::optional<CollisionPair> blocking)
       : Error(message), reason_(reason), blocking_(std::move(blocking)) {}
   Reason reason() const { return reason_; }

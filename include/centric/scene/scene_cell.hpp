@@ -56,6 +56,11 @@ struct TimelineRecord {
   std::string what;   // "crate added", "crate moved", "crate removed"
   std::string error;  // why the world refused it (then nothing changed); empty if done
   int stopped = 0;    // running motions the motion guard stopped because of it
+  // The event as the scene has it: its obstacle, its key, its time and where it is written.
+  std::string name;
+  std::string kind;   // "add_obstacle", "move_obstacle", "remove_obstacle"
+  double at = 0.0;    // [s] after the task started
+  std::string where;  // file:line:col
 };
 
 class Problems;
@@ -112,6 +117,9 @@ class SceneCell {
 
   /// What the timeline did so far (from any thread).
   std::vector<TimelineRecord> timeline_log() const;
+  /// The timeline's events not reached so far (their time had not come), in time order: of a
+  /// task that has ended, those it ended before (t 0, `what` as it would have been).
+  std::vector<TimelineRecord> timeline_not_reached() const;
   /// The obstacles the timeline puts down while the task runs (they are not in objects()).
   std::vector<std::string> timeline_obstacles() const;
 
