@@ -50,6 +50,40 @@ TEST(CentricRunMessages, StepsThatFailOrAreCancelledBeforeTheyRunHaveTheirHeader
   EXPECT_THAT(progress.str(), HasSubstr("parallel of 2  (" + task + ":6:5)\n      failed at 0.000 s (0.000 s): parallel"));
 }
 
+TEST(CentricRunMessages, TimelineEventsAfterTheTaskEndedAreToldAsNotReached) {
+  const fs::path dir = fresh_dir("late_timeline");
+  std::ofstream(dir / "late.yaml") << "scene: late\n"
+                                      "task:\n"
+                                      "  - wait: 0.5\n"
+                                      "timeline:\n"
+                                      "  - {at: 0.1, add_obstacle: {name: crate, shapes: [{box: [0.1, 0.1, 0.1]}]}}\n"
+                                      "  - {at: 60, remove_obstacle: crate}\n"
+                                      "  - {at: 50, move_obstacle: {name: crate, pose: {xyz: [1, 0, 0]}}}\n";
+  RunOptions options;
+  options.scene = (dir / "late.yaml").string();
+  options.out = (dir / "out").string();
+  std::ostringstream progress, errors;
+  EXPECT_EQ(run_scene(options, progress, errors), exit_ok);
+  // One warning per event not reached, in time order, at the event's place.
+  EXPECT_EQ(errors.str(), options.scene + ":7:5: warning: timeline event move_obstacle 'crate' at 50 s not reached: "
+                                          "the task ended at 0.501 s\n" +
+                              options.scene + ":6:5: warning: timeline event remove_obstacle 'crate' at 60 s not "
+                                              "reached: the task ended at 0.501 s\n");
+  std::ifstream in(dir / "out" / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  ASSERT_EQ(s["timeline"].size(), 1u);
+  EXPECT_EQ(s["timeline"][0]["name"], "crate");
+  EXPECT_EQ(s["timeline"][0]["kind"], "add_obstacle");
+  EXPECT_EQ(s["timeline"][0]["at_s"], 0.1);
+  EXPECT_EQ(s["timeline"][0]["where"], options.scene + ":5:5");
+  EXPECT_EQ(s["timeline"][0]["event"], "crate added");
+  ASSERT_EQ(s["timeline_not_reached"].size(), 2u);
+  EXPECT_EQ(s["timeline_not_reached"][0],
+            (nlohmann::json{{"name", "crate"}, {"kind", "move_obstacle"}, {"at_s", 50.0}, {"where", options.scene + ":7:5"}}));
+  EXPECT_EQ(s["timeline_not_reached"][1],
+            (nlohmann::json{{"name", "crate"}, {"kind", "remove_obstacle"}, {"at_s", 60.0}, {"where", options.scene + ":6:5"}}));
+}
+
 TEST(CentricRunMessages, ATaskThatNoRobotExecutedSaysSo) {
   const fs::path dir = fresh_dir("no_robot");
   std::ofstream(dir / "wait.yaml") << "scene: wait\ntask:\n  - wait: 0.5\n";
