@@ -113,6 +113,7 @@ add_library(centric
   scene/yaml_reader.cpp
   scene/scene_task.cpp
   scene/scene_timeline.cpp
+  scene/scene_timeline_overlap.cpp
   scene/static_object.cpp
   scene/mesh_shape_check.cpp
   task/manipulator.cpp

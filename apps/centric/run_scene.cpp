@@ -80,6 +80,7 @@ std::optional<int> load(const RunOptions& options, std::ostream& err, std::uniqu
 // for a signal.
 struct EarlyEnd {
   std::optional<double> limit_at;
+  std::optional<std::string> timeline_failure;  // the timeline's, which cancelled the task
   int signal = 0;
   double signal_at = 0;
 };
@@ -103,6 +104,15 @@ EarlyEnd run_task(scene::SceneCell& scene, scene::Task& task, const RunOptions& 
   };
   EarlyEnd end;
   const SimTimeLimit limit(scene.control(), *task.root, options.max_sim_time);
+  // An obstacle the timeline would have put down inside a robot, tool or piece fails the run:
+  // the task is cancelled at that cycle (its robots stop within their limits).
+  std::atomic<bool> timeline_failed = false;
+  const int timeline_watch = scene.control().on_cycle([&](double) {
+    if (!timeline_failed.load() && scene.timeline_failure()) {
+      timeline_failed.store(true);
+      task.root->cancel();
+    }
+  });
   // A signal is looked at every 50 ms of wall time: then the task is cancelled and the loop
   // goes on until its robots are at rest.
   const auto interrupted = [&] {
@@ -135,7 +145,9 @@ EarlyEnd run_task(scene::SceneCell& scene, scene::Task& task, const RunOptions& 
   if (physics && task.root->status() == CommandStatus::succeeded && options.physics_settle > 0)
     physics->wait(options.physics_settle).wait();
   tell_events();
+  scene.control().remove_cycle_observer(timeline_watch);
   if (const std::optional<double> reached = limit.reached_at()) end.limit_at = *reached - t0;
+  end.timeline_failure = scene.timeline_failure();
   return end;
 }
 
@@ -220,6 +232,9 @@ void explain_early_end(RunReport& report, const EarlyEnd& early, const RunOption
     report.interrupted = true;
     report.error = std::string("interrupted by ") + (early.signal == SIGTERM ? "SIGTERM" : "SIGINT") +
                    format(": cancelled at %.3f s", early.signal_at) + at_rest;
+  } else if (early.timeline_failure) {
+    report.succeeded = false;
+    report.error = *early.timeline_failure + ": the task was cancelled" + at_rest;
   } else if (early.limit_at) {
     report.succeeded = false;
     report.error = "the task ran longer than --max-sim-time " + format("%g s of control time", options.max_sim_time) +

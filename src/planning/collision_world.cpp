@@ -852,6 +852,20 @@ std::vector<CollisionPair> CollisionWorld::collisions() const {
   return out;
 }
 
+std::vector<CollisionPair> CollisionWorld::collisions_with(std::string_view name) const {
+  const Impl& m = *impl_;
+  std::vector<CollisionPair> out;
+  for (std::size_t i = 0; i < m.n(); ++i) {
+    if (m.bodies[i].name != name) continue;
+    for (std::size_t j = 0; j < m.n(); ++j) {
+      if (j == i || m.may_touch(i, j)) continue;
+      if (auto d = m.deepest(m.placed[i], m.placed[j]))
+        out.push_back({m.bodies[i].name, m.bodies[j].name, -std::max(*d, m.options.contact_tolerance)});
+    }
+  }
+  return out;
+}
+
 std::optional<CollisionPair> CollisionWorld::min_distance(double within) const {
   return impl_->closest_pair(within, [](std::size_t, std::size_t) { return true; });
 }

@@ -15,6 +15,7 @@
 #include "scene/robot_model_loader.hpp"
 #include "scene/scene_problems.hpp"
 #include "scene/scene_timeline.hpp"
+#include "scene/scene_timeline_overlap.hpp"
 #include "scene/static_object.hpp"
 
 #include <optional>
@@ -334,9 +335,22 @@ void SceneCell::build() {
   b.problems.throw_if_any();
   std::vector<detail::Timeline::Event> events = detail::Timeline::check(description_, world_, b.problems);
   b.problems.throw_if_any();
+  {
+    std::vector<const Robot*> robots;
+    for (const auto& r : robots_) robots.push_back(r.get());
+    std::vector<const Gripper*> grippers;
+    for (const auto& g : grippers_) grippers.push_back(g.get());
+    detail::check_timeline_placements(events, description_, world_, std::move(robots), std::move(grippers), b.problems);
+  }
+  b.problems.throw_if_any();
   b.make_control_and_cell();
   b.make_guard(events);
-  timeline_ = std::make_unique<detail::Timeline>(world_, *control_, *cell_, std::move(events));
+  std::vector<const Robot*> robots;
+  for (const auto& r : robots_) robots.push_back(r.get());
+  std::vector<const Gripper*> grippers;
+  for (const auto& g : grippers_) grippers.push_back(g.get());
+  timeline_ = std::make_unique<detail::Timeline>(world_, *control_, *cell_, std::move(events), std::move(robots),
+                                                 std::move(grippers));
 }
 
 // A cell whose bodies interpenetrate as built cannot exist: each such pair is a problem, at the
@@ -369,6 +383,8 @@ SourceLocation SceneCell::where_written(const std::string& object) const {
 std::vector<TimelineRecord> SceneCell::timeline_log() const { return timeline_->log(); }
 
 std::vector<TimelineRecord> SceneCell::timeline_not_reached() const { return timeline_->not_reached(); }
+
+std::optional<std::string> SceneCell::timeline_failure() const { return timeline_->failure(); }
 
 std::vector<std::string> SceneCell::timeline_obstacles() const { return timeline_->added_obstacles(); }
 

@@ -5,6 +5,7 @@
 #include "centric/command/motion_monitor.hpp"
 #include "centric/world/frame_errors.hpp"
 #include "internal/concat.hpp"
+#include "scene/scene_timeline_overlap.hpp"
 #include "scene/static_object.hpp"
 
 #include <algorithm>
@@ -97,9 +98,30 @@ std::vector<Timeline::Event> Timeline::check(const SceneDescription& scene, cons
   return events;
 }
 
-Timeline::Timeline(World& world, SimControl& control, const Cell& cell, std::vector<Event> events)
+Timeline::Timeline(World& world, SimControl& control, const Cell& cell, std::vector<Event> events,
+                   std::vector<const Robot*> robots, std::vector<const Gripper*> grippers)
     : world_(world), control_(control), cell_(cell), events_(std::move(events)), t0_(control.now()) {
-  if (!events_.empty()) observer_ = control_.on_cycle([this](double t) { on_cycle(t); });
+  if (events_.empty()) return;
+  collisions_ = std::make_unique<CollisionWorld>(world_, std::move(robots));
+  collisions_->track_grippers(std::move(grippers));
+  observer_ = control_.on_cycle([this](double t) { on_cycle(t); });
+}
+
+std::optional<std::string> Timeline::failure() const {
+  std::lock_guard lock(mutex_);
+  return failure_;
+}
+
+std::optional<std::string> Timeline::inside(const TimelineEvent& d, double t) {
+  collisions_->update();
+  // A robot's link is a body but no object; the floor is neither robot, tool nor piece.
+  const auto moves = [&](const std::string& body) {
+    const PhysicalObject* o = world_.find_object(body);
+    return o ? o->kind() == ObjectKind::Tool || o->kind() == ObjectKind::Workpiece : body != "the floor";
+  };
+  const auto pair = deepest_inside(*collisions_, d.name, moves);
+  if (!pair) return std::nullopt;
+  return cat(d.where.to_string(), ": ", inside_message(d, *pair, t - t0_, CollisionOptions{}.contact_tolerance));
 }
 
 Timeline::~Timeline() {
@@ -164,9 +186,30 @@ TimelineRecord Timeline::apply(const Event& e, double t) {
   record.t = t - t0_;
   try {
     switch (d.kind) {
-      case TimelineEvent::Kind::add_obstacle: world_.add_object(static_object(d.obstacle), e.parent, d.obstacle.pose.pose); break;
-      case TimelineEvent::Kind::move_obstacle: world_.place(world_.object(d.name), e.parent, d.pose.pose); break;
+      case TimelineEvent::Kind::add_obstacle:
+        world_.add_object(static_object(d.obstacle), e.parent, d.obstacle.pose.pose);
+        if (auto why = inside(d, t)) {
+          world_.remove_object(d.name);  // refused: the world as it was
+          record.error = *why;
+        }
+        break;
+      case TimelineEvent::Kind::move_obstacle: {
+        const PhysicalObject& o = world_.object(d.name);
+        const FrameGraph& frames = world_.frames();
+        const FrameId parent = frames.parent(o.base());
+        const Pose was = frames.lookup(parent, o.base());
+        world_.place(o, e.parent, d.pose.pose);
+        if (auto why = inside(d, t)) {
+          world_.place(o, parent, was);
+          record.error = *why;
+        }
+        break;
+      }
       case TimelineEvent::Kind::remove_obstacle: world_.remove_object(d.name); break;
+    }
+    if (!record.error.empty()) {
+      std::lock_guard lock(mutex_);
+      if (!failure_) failure_ = record.error;
     }
   } catch (const Error& error) {
     record.error = cat(d.where.to_string(), ": ", error.what());

@@ -8,11 +8,16 @@
 #include "centric/scene/scene_cell.hpp"
 #include "scene/scene_problems.hpp"
 
+#include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 namespace centric {
 class Cell;
+class CollisionWorld;
+class Gripper;
+class Robot;
 }
 
 namespace centric::scene::detail {
@@ -31,8 +36,11 @@ class Timeline {
   /// start. What is wrong goes to `problems`.
   static std::vector<Event> check(const SceneDescription& scene, const World& world, Problems& problems);
 
-  /// `cell`: whose guard's monitor is told what changed.
-  Timeline(World& world, SimControl& control, const Cell& cell, std::vector<Event> events);
+  /// `cell`: whose guard's monitor is told what changed. An obstacle that would appear inside
+  /// one of `robots`, a tool or a piece is not put down (or moved): the event is refused and
+  /// the timeline has failed (failure()).
+  Timeline(World& world, SimControl& control, const Cell& cell, std::vector<Event> events,
+           std::vector<const Robot*> robots, std::vector<const Gripper*> grippers);
   ~Timeline();
   Timeline(const Timeline&) = delete;
   Timeline& operator=(const Timeline&) = delete;
@@ -41,11 +49,15 @@ class Timeline {
   std::vector<std::string> added_obstacles() const;
   std::vector<TimelineRecord> log() const;
   std::vector<TimelineRecord> not_reached() const;
+  /// Why the timeline failed (an obstacle inside a robot, tool or piece; the first), if it did.
+  std::optional<std::string> failure() const;
 
  private:
   void on_cycle(double t);
   TimelineRecord apply(const Event& e, double t);
   TimelineRecord record_of(const Event& e) const;
+  // Why the obstacle `d` just put down or moved is inside a robot, tool or piece, if it is.
+  std::optional<std::string> inside(const TimelineEvent& d, double t);
 
   World& world_;
   SimControl& control_;
@@ -56,6 +68,8 @@ class Timeline {
   int observer_ = -1;
   mutable std::mutex mutex_;
   std::vector<TimelineRecord> log_;
+  std::optional<std::string> failure_;
+  std::unique_ptr<CollisionWorld> collisions_;  // the control thread's, for inside()
 };
 
 }  // namespace centric::scene::detail

@@ -21,6 +21,9 @@ bad_input_test(cli_run_task_dev_zero 2
 bad_input_test(cli_run_wait_forever 2
   "wait_forever.yaml:4:11: error: 'wait' at task\\[0\\] must be in \\[0, 86400\\] s \\(a day of control time\\), got 1e300"
   run ${bad_input_dir}/wait_forever.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_wait_forever)
+bad_input_test(cli_run_obstacle_in_box 1
+  "obstacle_in_box.yaml:[0-9]+:5: timeline obstacle 'post' \\(add_obstacle at 0.3 s\\) would be [0-9.]+ mm deep inside box1 at 0.300 s \\(touching is up to 0.1 mm\\): the task was cancelled, at rest at"
+  run ${bad_input_dir}/obstacle_in_box.yaml --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_obstacle_in_box)
 bad_input_test(cli_run_rate_too_high 2 "centric: --rate must be in \\[10, 10000\\] Hz, got 1e\\+09"
   run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --rate 1e9 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_rate_too_high)
 

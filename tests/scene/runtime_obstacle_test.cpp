@@ -203,6 +203,59 @@ TEST(RuntimeObstacle, MovesAndRemovalsApplyInTimeOrder) {
   EXPECT_EQ(log[1].stopped, 0);
 }
 
+// The wall of scenes/runtime_obstacle.yaml as a cube of `size` put down at `xyz` at time `at`.
+SceneDescription with_post(double at, const Eigen::Vector3d& xyz, double size) {
+  SceneDescription d = load_scene(kRuntime);
+  TimelineEvent& e = d.timeline[0];
+  e.at = at;
+  e.name = e.obstacle.name = "post";
+  e.obstacle.pose.pose = Pose::from_translation(xyz.x(), xyz.y(), xyz.z());
+  e.obstacle.shapes = {e.obstacle.shapes[0]};
+  e.obstacle.shapes[0].size = Eigen::Vector3d::Constant(size);
+  e.where = {"t.yaml", 41, 5};
+  return d;
+}
+
+std::string build_error(const SceneDescription& d) {
+  try {
+    SceneCell scene(d);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const Eigen::Vector3d kBox1AtStart(-0.4196, -0.3121, 0.4239);  // box1's centre as the robot holds it
+
+TEST(RuntimeObstacle, AnObstacleThatWouldAppearInsideWhatStandsStillIsRefusedWhenTheCellIsBuilt) {
+  // In the robot's base (which never moves) at 0.3 s; in the held box1 at 0 s, before anything moved.
+  EXPECT_EQ(build_error(with_post(0.3, {0, 0, 0.05}, 0.05)),
+            "t.yaml:41:5: error: timeline obstacle 'post' (add_obstacle at 0.3 s) would be 7.6 mm deep inside ur10e "
+            "at 0.300 s (touching is up to 0.1 mm)");
+  EXPECT_EQ(build_error(with_post(0.0, kBox1AtStart, 0.05)),
+            "t.yaml:41:5: error: timeline obstacle 'post' (add_obstacle at 0 s) would be 125.0 mm deep inside box1 "
+            "at 0.000 s (touching is up to 0.1 mm)");
+  // Beside the base, touching it is not inside it: built.
+  EXPECT_EQ(build_error(with_post(0.3, {3, 3, 0.3}, 0.05)), "");
+}
+
+TEST(RuntimeObstacle, AnObstacleThatWouldAppearInsideTheHeldBoxIsRefusedAndFailsTheTimeline) {
+  // At 0.3 s box1 has moved a few centimetres from its start: the 20 cm cube put down around
+  // where it was is inside it then (not known when the cell is built).
+  SceneCell scene(with_post(0.3, kBox1AtStart, 0.2));
+  Task task = scene.make_task();
+  run(scene, task);
+  const std::vector<TimelineRecord> log = scene.timeline_log();
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_THAT(log[0].error, HasSubstr("t.yaml:41:5: timeline obstacle 'post' (add_obstacle at 0.3 s) would be "));
+  EXPECT_THAT(log[0].error, HasSubstr(" mm deep inside box1 at 0.300 s (touching is up to 0.1 mm)"));
+  ASSERT_TRUE(scene.timeline_failure().has_value());
+  EXPECT_EQ(*scene.timeline_failure(), log[0].error);
+  EXPECT_EQ(log[0].stopped, 0);
+  // Refused: the world as it was, no post in it.
+  EXPECT_EQ(scene.world().find_object("post"), nullptr);
+}
+
 TEST(RuntimeObstacle, TimelineMistakesAreNamedWhereTheyAreWritten) {
   SceneDescription d = load_scene(kRuntime);
   TimelineEvent move;

@@ -67,6 +67,8 @@ class CollisionWorld {
 
   /// Pairs that penetrate deeper than the tolerance now (allowed pairs excluded).
   std::vector<CollisionPair> collisions() const;
+  /// The same, of body `name` only (none if it is no body).
+  std::vector<CollisionPair> collisions_with(std::string_view name) const;
   /// The closest pair that may not touch, with its distance (negative if they penetrate);
   /// only pairs whose bounds come within `within` [m] of each other are measured (none: nullopt).
   std::optional<CollisionPair> min_distance(double within = std::numeric_limits<double>::infinity()) const;

@@ -29,6 +29,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -120,6 +121,9 @@ class SceneCell {
   /// The timeline's events not reached so far (their time had not come), in time order: of a
   /// task that has ended, those it ended before (t 0, `what` as it would have been).
   std::vector<TimelineRecord> timeline_not_reached() const;
+  /// Why the timeline failed, if it did: an obstacle that would have appeared inside a robot,
+  /// a tool or a piece (the event was refused; a run fails with this, file:line:col first).
+  std::optional<std::string> timeline_failure() const;
   /// The obstacles the timeline puts down while the task runs (they are not in objects()).
   std::vector<std::string> timeline_obstacles() const;
 
