@@ -275,6 +275,50 @@ TEST(CollisionWorld, APtpIsCheckedDenselyAndTheFirstCollisionIsTimed) {
   EXPECT_TRUE(test_support::throws<InvalidArgument>([&] { cw.first_collision_within(c.robot, into_wall, 0.0); }, {"> 0"}));
 }
 
+// A cell that gains obstacles one by one (a timeline of thousands of events): an update after
+// each costs the pairs of what was added, a check of what one of them blocks costs its pairs,
+// however many obstacles there already are (counted, not timed: the work a return to a table
+// of every pair per update, or to checking every pair per event, would show at once).
+TEST(CollisionWorld, AddingAnObstacleOrCheckingItCostsItsPairsNotThoseOfTheWholeCell) {
+  ArmCell c;
+  CollisionWorld cw(c.world, {&c.robot});
+  const std::vector<JointLimits> limits = joint_limits(c.robot.model());
+  const JointVector home = c.robot.joint_positions();
+  JointVector aside = home;
+  aside[0] = 0.5;
+  const Trajectory turn(plan_ptp(home, aside, limits));
+  const std::size_t moving = 7 + 2;  // the arm's links with a base, the cup and the held box
+  std::vector<long> listed, looked;  // per obstacle added: what its update and its check cost
+  for (int i = 0; i < 400; ++i) {
+    const std::string name = "crate" + std::to_string(i);
+    c.world.add_object(block(name, {0.05, 0.05, 0.05}), Pose::from_translation(3.0 + 0.1 * (i % 20), 0.1 * (i / 20), 0.5));
+    const CollisionWorld::Counts before = cw.counts();
+    cw.update();
+    const std::string names[] = {name};
+    const Robot* const robots[] = {&c.robot};
+    EXPECT_FALSE(cw.first_collision_involving(robots, std::span<const Trajectory>(&turn, 1), names, 1e-3));
+    listed.push_back(cw.counts().pairs_listed - before.pairs_listed);
+    looked.push_back(cw.counts().pairs_looked_at - before.pairs_looked_at);
+  }
+  ASSERT_EQ(cw.bodies().size(), moving + 2 + 400);  // and the wall, the floor
+  // The same at the 400th as at the 10th: the moving bodies against the new one, once to
+  // amend the plan and once to list the check's pairs, and the check's configurations.
+  EXPECT_EQ(listed[9], static_cast<long>(2 * moving));
+  EXPECT_EQ(listed[399], listed[9]);
+  EXPECT_GT(looked[9], 0);
+  EXPECT_EQ(looked[399], looked[9]);
+  // Removing one costs no new pairs; a full check still sees every obstacle.
+  c.world.remove_object("crate0");
+  const long before_remove = cw.counts().pairs_listed;
+  cw.update();
+  EXPECT_EQ(cw.counts().pairs_listed, before_remove);
+  c.world.add_object(block("crate0", {0.05, 0.05, 0.05}), c.world.pose(*c.box));  // in the held box
+  cw.update();
+  const auto hit = cw.first_collision_within(c.robot, turn, 1e-3);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->pair.b, "crate0");
+}
+
 TEST(CollisionWorld, TwoRobotsReachingIntoEachOther) {
   World world;
   Robot left{world, "left", RobotModel::builtin("ur10e"), Pose::identity()};
