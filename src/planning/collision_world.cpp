@@ -262,17 +262,13 @@ struct CollisionWorld::Impl {
   std::vector<std::int64_t> drop_removed() {
     const FrameGraph& frames = world->frames();
     std::vector<std::int64_t> index(n(), -1);
-    std::vector<Body> kept;
+    std::size_t kept = 0;
     for (std::size_t i = 0; i < n(); ++i)
-      if (frames.contains(bodies[i].frame)) {
-        index[i] = static_cast<std::int64_t>(kept.size());
-        kept.push_back(std::move(bodies[i]));
-      }
-    if (kept.size() == n()) {
-      for (std::size_t i = 0; i < kept.size(); ++i) bodies[i] = std::move(kept[i]);
-      return {};
-    }
-    bodies = std::move(kept);
+      if (frames.contains(bodies[i].frame)) index[i] = static_cast<std::int64_t>(kept++);
+    if (kept == n()) return {};
+    for (std::size_t i = 0; i < index.size(); ++i)
+      if (index[i] >= 0 && static_cast<std::size_t>(index[i]) != i) bodies[static_cast<std::size_t>(index[i])] = std::move(bodies[i]);
+    bodies.resize(kept);
     return index;
   }
 
