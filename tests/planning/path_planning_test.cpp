@@ -137,6 +137,28 @@ TEST(PlanJointPath, GoesAroundAPostAndEveryPartOfThePathIsFree) {
   EXPECT_LT((timed.goal() - c.goal).norm(), 1e-12);
 }
 
+TEST(PlanJointPath, ASearchAskedToStopEndsAtOnceRefusedAsStopped) {
+  // The post's search, with no budget of checks and a minute of time: asked to stop at its
+  // 5th question (a task cancelled meanwhile), it ends then.
+  PostCell c;
+  CollisionWorld cw(c.world, {&c.robot});
+  PathPlanningOptions o;
+  o.time_limit = 60.0;
+  o.max_checks = 0;
+  int asked = 0;
+  o.stop = [&asked] { return ++asked >= 5; };
+  try {
+    plan_joint_path(cw, c.robot, c.home, c.goal, o);
+    ADD_FAILURE() << "no error";
+  } catch (const PathPlanningError& e) {
+    EXPECT_EQ(e.reason(), PathPlanningError::Reason::stopped);
+    const std::string what = e.what();
+    EXPECT_NE(what.find("no path searched to the end: the search was stopped after "), std::string::npos) << what;
+    EXPECT_NE(what.find(" s (the task was cancelled)"), std::string::npos) << what;
+  }
+  EXPECT_EQ(asked, 5);
+}
+
 TEST(PlanJointPath, EverySearchFindsAFreePathAndAFreeLineNeedsNoSearch) {
   PostCell c;
   CollisionWorld cw(c.world, {&c.robot});
