@@ -21,6 +21,9 @@ bad_input_test(cli_run_task_dev_zero 2
 bad_input_test(cli_run_wait_forever 2
   "wait_forever.yaml:4:11: error: 'wait' at task\\[0\\] must be in \\[0, 86400\\] s \\(a day of control time\\), got 1e300"
   run ${bad_input_dir}/wait_forever.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/cli_wait_forever)
+bad_input_test(cli_run_obstacle_in_box 1
+  "obstacle_in_box.yaml:[0-9]+:5: timeline obstacle 'post' \\(add_obstacle at 0.3 s\\) would be [0-9.]+ mm deep inside box1 at 0.300 s \\(touching is up to 0.1 mm\\): the task was cancelled, at rest at"
+  run ${bad_input_dir}/obstacle_in_box.yaml --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_obstacle_in_box)
 bad_input_test(cli_run_rate_too_high 2 "centric: --rate must be in \\[10, 10000\\] Hz, got 1e\\+09"
   run ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml --rate 1e9 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_rate_too_high)
 
@@ -42,6 +45,13 @@ foreach(sig INT TERM)
                    ${PROJECT_SOURCE_DIR}/scenes/stacking.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_interrupted_${sig} ${sig})
   set_tests_properties(app.cli_run_interrupted_${sig} PROPERTIES TIMEOUT 30)
 endforeach()
+
+# SIGTERM while the first motion is planned by a search that cannot succeed (box1 held in a
+# cage it cannot leave, `planning_time: 60`): the cancel ends the search, exit code 130 within 2 s.
+add_test(NAME app.cli_run_interrupted_search
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_search.sh $<TARGET_FILE:centric_cli>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/caged_search.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_interrupted_search)
+set_tests_properties(app.cli_run_interrupted_search PROPERTIES TIMEOUT 30)
 
 # A disk that fills while the outputs are written (files limited to 1 MiB; the stacking run's
 # trace.csv of every cycle is about 2.5 MB, written as the task runs): exit code 3 naming the

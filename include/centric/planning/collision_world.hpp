@@ -67,6 +67,8 @@ class CollisionWorld {
 
   /// Pairs that penetrate deeper than the tolerance now (allowed pairs excluded).
   std::vector<CollisionPair> collisions() const;
+  /// The same, of body `name` only (none if it is no body).
+  std::vector<CollisionPair> collisions_with(std::string_view name) const;
   /// The closest pair that may not touch, with its distance (negative if they penetrate);
   /// only pairs whose bounds come within `within` [m] of each other are measured (none: nullopt).
   std::optional<CollisionPair> min_distance(double within = std::numeric_limits<double>::infinity()) const;
@@ -134,6 +136,24 @@ class CollisionWorld {
                                                             std::span<const Trajectory> trajectories, double max_move,
                                                             double cycle = 1e-3) const;
 
+  /// The same, looking only at the pairs with one of the bodies named `involving` in them: after
+  /// a change to those bodies alone (an obstacle put down or moved), what else was free stays
+  /// free, and a check costs what those bodies' pairs cost, however many others there are.
+  /// Names of no body are none.
+  std::optional<TrajectoryCollision> first_collision_involving(std::span<const Robot* const> robots,
+                                                               std::span<const Trajectory> trajectories,
+                                                               std::span<const std::string> involving, double max_move,
+                                                               double cycle = 1e-3) const;
+
+  /// The work done so far, counted: pairs of bodies considered when listing the pairs a query
+  /// looks at (update(), a query for several robots), and pairs looked at by the queries (at
+  /// each configuration). What an update or a check costs, without a clock.
+  struct Counts {
+    long pairs_listed = 0;
+    long pairs_looked_at = 0;
+  };
+  Counts counts() const;
+
   /// The cell's grippers: a piece counts as held by every one of them that holds it (a second
   /// holder of a shared piece holds it as a constraint, which the frame graph does not show).
   /// Read at every update().
@@ -158,6 +178,9 @@ class CollisionWorld {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  std::optional<TrajectoryCollision> first_collision_of(std::span<const Robot* const> robots,
+                                                        std::span<const Trajectory> trajectories, double max_move,
+                                                        double cycle, const std::vector<std::size_t>* involving) const;
 };
 
 }  // namespace centric
