@@ -140,7 +140,7 @@ TEST(CentricRun, UnderPhysicsTheTraceShowsAPieceFallingWhereTheWorldModelHasItHa
   const std::string task_line = "task_file: tasks/stacking.yaml";
   yaml.replace(yaml.find(task_line), task_line.size(),
                "task:\n  - move: {frame: box1/bottom, onto: box2/top, offset: {xyz: [0, 0, 0.1]}}\n"
-               "  - release: {object: box1, onto: box2}\n");
+               "  - release: {object: box1}\n");  // dropped where it is: onto box2 it would be refused
   std::ofstream(dir / "drop.yaml") << yaml;
   RunOptions options;
   options.scene = (dir / "drop.yaml").string();

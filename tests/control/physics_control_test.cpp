@@ -64,12 +64,14 @@ std::string stacking_text() {
 }
 
 /// The stacking scene with its task written in: box1's bottom onto box2's top + offset, released.
-scene::SceneDescription stacking_released_at(const std::string& offset) {
+// box1's bottom onto box2's top at `offset`, then let go: onto box2, or where it is (a release
+// onto box2 is refused unless box1 touches it).
+scene::SceneDescription stacking_released_at(const std::string& offset, const std::string& release = "onto: box2") {
   std::string s = stacking_text();
   const std::string task_line = "task_file: tasks/stacking.yaml";
   s.replace(s.find(task_line), task_line.size(),
             "task:\n  - move: {frame: box1/bottom, onto: box2/top, offset: {xyz: " + offset +
-                "}}\n  - release: {object: box1, onto: box2}\n");
+                "}}\n  - release: {object: box1" + (release.empty() ? "" : ", " + release) + "}\n");
   return scene::parse_scene(s, kScenes + "stacking_test.yaml");
 }
 
@@ -109,7 +111,7 @@ TEST(PhysicsControl, StackedBoxRestsOnTheOtherWhereTheKinematicModelPutItAndStay
 }
 
 TEST(PhysicsControl, BoxLetGoTenCentimetresAboveItsTargetFailsTheReleaseAndTheWorldShowsWhereItFell) {
-  PhysicsCell cell(stacking_released_at("[0, 0, 0.1]"));
+  PhysicsCell cell(stacking_released_at("[0, 0, 0.1]", ""));  // dropped where it is
   EXPECT_EQ(cell.run(), CommandStatus::failed);
   EXPECT_THAT(cell.reason, HasSubstr("box1 did not stay where it was placed"));
   const PhysicalObject& box1 = cell.scene->world().object("box1");

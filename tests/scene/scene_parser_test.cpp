@@ -995,7 +995,7 @@ task:
   EXPECT_EQ(d[0].to_string(), "t.yaml:5:11: error: 'mass' of workpiece 'box1' must be in (0, 100000] kg, got -2");
   EXPECT_EQ(d[1].to_string(),
             "t.yaml:10:5: error: unknown key 'colour' in robot 'r' (expected one of: name, model, urdf, base, joints, "
-            "limits, payload)");
+            "limits, payload, joint_names)");
   EXPECT_EQ(d[2].to_string(), "t.yaml:12:41: error: 'speed' of move at task[0] must be in [0.001, 1] (a fraction of the robot's limits, 0.1 % to 100 %), got 2");
   try {
     parse_scene(text, "t.yaml");
