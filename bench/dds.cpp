@@ -7,8 +7,9 @@
 //   joint_state_hz            joint states a plain reader receives per second (3 s)
 //   state_latency_p50/p99_us  one way: the controller's cycle starting to publish to the
 //                             sample's arrival at the reader, over those 3 s
-//   loss_detected_ms          the controller's host destroyed mid-motion to the motion failing,
-//                             the worst of 3
+//   loss_detected_ms          the controller's host destroyed mid-motion: from its last joint
+//                             state (as a plain reader hears it) to the motion failing, the worst
+//                             of 3; loss_detected_from_kill_ms from the destruction's start
 //   remote_vs_local_duration  the stacking task's control time with --control dds over a local
 //                             run's
 //
@@ -25,6 +26,7 @@
 #include <cstring>
 #include <filesystem>
 #include <sstream>
+#include <atomic>
 #include <thread>
 #include <unordered_map>
 
@@ -110,19 +112,41 @@ StateFigures joint_states(Host& host, double seconds) {
   return f;
 }
 
-double loss_detected_ms() {
-  double worst = 0;
+struct LossFigures {
+  double from_last_state_ms = 0, from_kill_ms = 0;  // the worst of the trials
+};
+
+// A controller destroyed mid-motion, three times: from its last joint state (as a plain reader
+// on the commander's machine hears it) and from the kill to the motion failing. Destroying the
+// host takes a while (its readers, its thread), during which it may still publish.
+LossFigures loss_detected() {
+  LossFigures worst;
   for (int trial = 0; trial < 3; ++trial) {
     auto host = std::make_unique<Host>();
     Commander commander(kDomain, 0.1);
+    const dds::Participant p(kDomain);
+    const dds::Entity reader = p.reader("rt/joint_states", sensor_msgs_msg_dds__JointState__desc, dds::QosProfile::reliable);
+    std::atomic<long long> last_ns{0};
+    std::atomic<bool> done{false};
+    std::thread listen([&] {
+      while (!done) {
+        if (dds::take_all<sensor_msgs_msg_dds__JointState_>(reader.get(), [](const auto&) {}) > 0)
+          last_ns = dds::steady_ns();
+        std::this_thread::sleep_for(std::chrono::microseconds(50));
+      }
+    });
     const Robot& robot = commander.robot();
     const Execution e =
         commander.control().execute(robot, test_support::turn_first_axis(robot, commander.control().state(robot).q, 1.5));
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    const auto killed = Steady::now();
+    const long long killed = dds::steady_ns();
     host->host.reset();
     e.wait_for(2.0);
-    worst = std::max(worst, 1e3 * seconds_since(killed));
+    const long long detected = dds::steady_ns();
+    done = true;
+    listen.join();
+    worst.from_last_state_ms = std::max(worst.from_last_state_ms, 1e-6 * static_cast<double>(detected - last_ns.load()));
+    worst.from_kill_ms = std::max(worst.from_kill_ms, 1e-6 * static_cast<double>(detected - killed));
   }
   return worst;
 }
@@ -164,16 +188,19 @@ int main(int argc, char** argv) {
     to_motion = trajectory_to_motion_ms(commander);
     states = joint_states(host, 3.0);
   }
-  const double loss = loss_detected_ms();
+  const LossFigures loss = loss_detected();
   const double local = stacking_control_time(false), remote = stacking_control_time(true);
   if (summary) {
     std::printf("{\"trajectory_to_motion_ms\": %.2f, \"joint_state_hz\": %.1f, \"state_latency_p50_us\": %.1f, "
-                "\"state_latency_p99_us\": %.1f, \"loss_detected_ms\": %.1f, \"remote_vs_local_duration\": %.4f}\n",
-                to_motion, states.hz, states.p50_us, states.p99_us, loss, remote / local);
+                "\"state_latency_p99_us\": %.1f, \"loss_detected_ms\": %.1f, \"loss_detected_from_kill_ms\": %.1f, "
+                "\"remote_vs_local_duration\": %.4f}\n",
+                to_motion, states.hz, states.p50_us, states.p99_us, loss.from_last_state_ms, loss.from_kill_ms,
+                remote / local);
   } else {
     std::printf("trajectory to motion: %.2f ms (median of 10)\n", to_motion);
     std::printf("joint states: %.1f per second; latency p50 %.1f us, p99 %.1f us\n", states.hz, states.p50_us, states.p99_us);
-    std::printf("a killed controller detected after %.1f ms (worst of 3)\n", loss);
+    std::printf("a killed controller detected %.1f ms after its last joint state, %.1f ms after the kill (worst of 3)\n",
+                loss.from_last_state_ms, loss.from_kill_ms);
     std::printf("stacking: %.3f s of control time remote, %.3f s local (x %.4f)\n", remote, local, remote / local);
   }
   return 0;

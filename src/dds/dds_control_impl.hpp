@@ -100,10 +100,12 @@ struct DdsControl::Impl {
   Impl(World& w, SimControl& c, DdsControlOptions o) : world(w), clock(c), options(std::move(o)), participant(options.domain) {}
 
   std::size_t robot_index(const Robot& robot) const;  // ControlError if not ours
-  // No joint state from `r` within the state timeout, judged at cycles: overdue at the last cycle
-  // before the timeout would pass, so that a loss is reported within the timeout, not a cycle on.
+  // No joint state from `r` within the state timeout, judged at cycles: the silence counts from
+  // the cycle that took the last state (up to a cycle after it arrived), and it is overdue at the
+  // last cycle before the timeout would pass, so a loss is reported within the timeout of the last
+  // state's arrival, not up to two cycles on.
   bool overdue(const RemoteRobot& r, long long now_ns) const {
-    return static_cast<double>(now_ns - r.received_ns) * 1e-9 + clock.cycle() > options.state_timeout;
+    return static_cast<double>(now_ns - r.received_ns) * 1e-9 + 2.0 * clock.cycle() > options.state_timeout;
   }
   void take_joint_states(long long now_ns);
   void write_world();
