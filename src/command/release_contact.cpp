@@ -41,7 +41,18 @@ std::string metres(double d) {
 std::optional<std::string> release_contact_problem(const World& world, const PhysicalObject& piece, FrameId onto) {
   if (!onto.valid()) return std::nullopt;
   const PhysicalObject* support = world.owner(onto);
-  if (!support || support == &piece || support->geometry().empty() || piece.geometry().empty()) return std::nullopt;
+  if (!support) return std::nullopt;
+  // What moves with a robot would carry the piece along unheld (the world model's claim, not
+  // what a let-go piece does), and a piece cannot rest on itself.
+  if (support == &piece)
+    return internal::cat(piece.name(), " is released onto ", world.frames().name(onto),
+                         ", a frame of its own: release it onto what it stands on, or without 'onto'");
+  if (support->kind() == ObjectKind::Robot || support->kind() == ObjectKind::Tool)
+    return internal::cat(piece.name(), " is released onto ", world.frames().name(onto), ", which belongs to ",
+                         to_string(support->kind()), " ", support->name(),
+                         ": a let-go piece does not ride along; release it onto a workpiece, a fixture or a frame of "
+                         "the cell, or without 'onto'");
+  if (support->geometry().empty() || piece.geometry().empty()) return std::nullopt;
   const double tolerance = CollisionOptions{}.contact_tolerance;
   const double d = gap_between(world, piece, *support);
   if (d <= tolerance) return std::nullopt;

@@ -65,11 +65,14 @@ std::vector<TaskStep> load_task_file(const SceneDescription& scene, const Chain&
       diagnostics[0] = {scene.task_file_where, cat(named, ": ", diagnostics[0].message)};
     throw SceneError(std::move(diagnostics));
   }
-  const bool only_task = tasks.robots.empty() && tasks.grippers.empty() && tasks.workpieces.empty() &&
-                         tasks.fixtures.empty() && tasks.frames.empty() && tasks.timeline.empty();
-  if (!only_task)
-    throw error_at(scene.task_file_where, cat(named, " must hold only 'task' or 'task_file' (and 'description'), "
-                                                     "not a cell"));
+  // Anything else would be dropped without a word: the cell and its settings are the scene's.
+  std::vector<Diagnostic> extra;
+  for (const auto& [key, where] : tasks.top_level_keys)
+    if (key != "task" && key != "task_file" && key != "description")
+      extra.push_back({where, cat("'", key, "' in a task file (", named, " of ", scene.file,
+                                  "): a task file holds only 'task' or 'task_file' (and 'description'); '", key,
+                                  "' belongs in the scene")});
+  if (!extra.empty()) throw SceneError(std::move(extra));
   return tasks.task;
 }
 

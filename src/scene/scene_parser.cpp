@@ -200,7 +200,9 @@ void read_scene(Diagnostics& d, std::string_view text, const std::string& file, 
             "a second YAML document or stray text after the first (a scene file holds one document)");
   }
   const MapReader top(d, document.root, d.at(document.root), "the scene", kTopLevelKeys);
-  if (top.is_map()) read_top_level(top, file, scene);
+  if (!top.is_map()) return;
+  for (std::string_view key : top.keys()) scene.top_level_keys.emplace_back(std::string(key), top.value_where(key));
+  read_top_level(top, file, scene);
 }
 
 }  // namespace

@@ -11,7 +11,10 @@
 #include "scene/scene_problems.hpp"
 #include "world/closest_name.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <type_traits>
+#include <variant>
 
 namespace centric::scene {
 namespace {
@@ -161,7 +164,50 @@ class TaskBuilder {
     entries[me].is_block = true;
     entries[me].text = internal::cat("parallel of ", std::to_string(p.steps.size()));
     auto children = build_all(p.steps, entries, me);
+    if (children && !check_pieces_apart(p)) return nullptr;
     return children ? Parallel::make(std::move(*children)) : nullptr;
+  }
+
+  // The workpieces a step names as what it moves, grips or releases (a block's: its steps').
+  void pieces_named(const TaskStep& step, std::vector<std::string>& out) const {
+    const auto add = [&](const std::string& name) {
+      const std::string owner = name.substr(0, name.find('/'));
+      const PhysicalObject* o = scene_.world().find_object(owner);
+      if (o && o->kind() == ObjectKind::Workpiece && std::find(out.begin(), out.end(), owner) == out.end())
+        out.push_back(owner);
+    };
+    std::visit(
+        [&](const auto& s) {
+          using S = std::decay_t<decltype(s)>;
+          if constexpr (std::is_same_v<S, MoveStep>) add(s.frame);
+          if constexpr (std::is_same_v<S, GripStep> || std::is_same_v<S, ReleaseStep>) add(s.object);
+          if constexpr (std::is_same_v<S, SequenceStep> || std::is_same_v<S, ParallelStep>)
+            for (const TaskStep& inner : s.steps) pieces_named(inner, out);
+        },
+        step.step);
+  }
+
+  // Two steps of one parallel block that act on the same piece would run at once (a release
+  // while a move carries it, two moves of it): refused at the later one, naming both.
+  bool check_pieces_apart(const ParallelStep& p) {
+    bool ok = true;
+    std::vector<std::pair<std::string, const TaskStep*>> seen;
+    for (const TaskStep& step : p.steps) {
+      std::vector<std::string> names;
+      pieces_named(step, names);
+      for (const std::string& name : names) {
+        const auto earlier = std::find_if(seen.begin(), seen.end(), [&](const auto& e) { return e.first == name; });
+        if (earlier != seen.end()) {
+          problems_.add(step.where, internal::cat("this step and the one at line ", std::to_string(earlier->second->where.line),
+                                                  " of one parallel block both act on ", name,
+                                                  ": they would run at once; put them in a sequence"));
+          ok = false;
+        } else {
+          seen.emplace_back(name, &step);
+        }
+      }
+    }
+    return ok;
   }
 
   std::optional<std::vector<CommandPtr>> build_all(const std::vector<TaskStep>& steps, std::vector<TaskEntry>& entries,

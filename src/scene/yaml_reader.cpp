@@ -48,7 +48,7 @@ Bounded bounds_of(Range range) {
     case Range::angle_deg: return {-kMaxAngleDeg, kMaxAngleDeg, false, "deg", "two turns either way"};
     case Range::scale: return {0, kMaxScale, true, nullptr, nullptr};
     case Range::following_error: return {0, kMaxFollowingError, true, nullptr, "rad or m", nullptr, "pi"};
-    case Range::force: return {0, kMaxForce, false, "N", nullptr};
+    case Range::force: return {0, kMaxForce, true, "N", nullptr};  // 0 N holds nothing
     case Range::joint_velocity: return {kMinJointVelocity, kMaxJointVelocity, false, nullptr, "rad or m per s"};
     case Range::joint_acceleration: return {0, kMaxJointAcceleration, true, nullptr, "rad or m per s^2"};
     case Range::joint_jerk: return {0, kMaxJointJerk, true, nullptr, "rad or m per s^3"};

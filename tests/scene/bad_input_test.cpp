@@ -93,6 +93,24 @@ fs::path task_file_chain(const fs::path& dir, int depth) {
   return write(dir, "scene.yaml", "scene: s\ntask_file: t1.yaml\n");
 }
 
+// A task file's cell keys and settings would be dropped without a word: each is refused at its
+// place in the task file, also when empty.
+TEST(SceneIncludes, ATaskFileHoldsOnlyATask) {
+  const fs::path dir = test_dir();
+  write(dir, "t.yaml", "scene: other\ncontrol: {cycle: 0.01}\nrobots: []\ntask:\n  - wait: 1\n");
+  const fs::path scene = write(dir, "s.yaml", "scene: s\ntask_file: t.yaml\n");
+  const std::string e = load_error(scene);
+  const std::string t = (dir / "t.yaml").string();
+  EXPECT_THAT(e, HasSubstr(cat(t, ":1:8: error: 'scene' in a task file (task_file 't.yaml' of ", scene.string(),
+                               "): a task file holds only 'task' or 'task_file' (and 'description'); 'scene' belongs "
+                               "in the scene")));
+  EXPECT_THAT(e, HasSubstr(cat(t, ":2:10: error: 'control' in a task file")));
+  EXPECT_THAT(e, HasSubstr(cat(t, ":3:9: error: 'robots' in a task file")));
+  // What a task file may hold loads.
+  write(dir, "u.yaml", "description: a wait\ntask:\n  - wait: 1\n");
+  EXPECT_EQ(load_scene(write(dir, "v.yaml", "scene: v\ntask_file: u.yaml\n").string()).task.size(), 1u);
+}
+
 TEST(SceneIncludes, TaskFilesNestUpToTheLimit) {
   const SceneDescription d = load_scene(task_file_chain(test_dir(), kMaxTaskFileDepth).string());
   ASSERT_EQ(d.task.size(), 1u);
@@ -273,7 +291,7 @@ frames:
   EXPECT_THAT(e, HasSubstr("error: 'acceleration[5]' of 'limits' of robot 'r' must be in (0, 100000] (rad or m per "
                            "s^2), got 1e6"));
   EXPECT_THAT(e, HasSubstr("error: 'jerk' of 'limits' of robot 'r' must be in (0, 100000000] (rad or m per s^3), got 0"));
-  EXPECT_THAT(e, HasSubstr("error: 'grip_force' of gripper 'g' must be in [0, 100000] N, got 1e9"));
+  EXPECT_THAT(e, HasSubstr("error: 'grip_force' of gripper 'g' must be in (0, 100000] N, got 1e9"));
   EXPECT_THAT(e, HasSubstr("error: 'stroke' of gripper 'g' must be in [0, 1000] m (a cell's plausible size), got 1e4"));
   EXPECT_THAT(e, HasSubstr("error: 'scale' of 'mesh' of workpiece 'w' must be in (0, 1000], got 1e5"));
   EXPECT_THAT(e, HasSubstr("error: 'rpy[1]' of 'pose' of workpiece 'w' must be within [-4 pi, 4 pi] rad (two turns "

@@ -1,7 +1,8 @@
 // Steps that ask for what the cell cannot do: moving a fixture, releasing a piece onto an object
-// it does not touch. Each fails at its step with a message naming the objects (and the gap), and
+// it does not touch or onto what moves with a robot, two steps on one piece at once. Each fails at its step with a message naming the objects (and the gap), and
 // the world model is as it was before the step.
 #include "centric/scene/scene_cell.hpp"
+#include "centric/scene/scene_error.hpp"
 #include "centric/scene/scene_parser.hpp"
 
 #include <gmock/gmock.h>
@@ -62,6 +63,46 @@ TEST(MisplacedSteps, ReleaseOntoAnObjectThePieceDoesNotTouchFailsAndChangesNothi
   EXPECT_EQ(world.frames().parent(box1.base()), gripper.tcp());
   const Pose gap = world.frames().lookup(world.object("box2").frame("top"), box1.frame("bottom"));
   EXPECT_NEAR(gap.translation().z(), 0.05, 1e-6);
+}
+
+// Released onto the tool that held it, the robot or the piece itself, the world model would
+// have the piece ride along unheld (a real one drops): refused, the piece still held.
+TEST(MisplacedSteps, ReleaseOntoARobotAToolOrThePieceItselfFailsAndChangesNothing) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"gripper", "box1 is released onto gripper, which belongs to tool gripper: a let-go piece does not ride along"},
+      {"ur10e/link6", "box1 is released onto ur10e/link6, which belongs to robot ur10e"},
+      {"ur10e", "box1 is released onto ur10e, which belongs to robot ur10e"},
+      {"box1/top", "box1 is released onto box1/top, a frame of its own"}};
+  for (const auto& [onto, message] : cases) {
+    SceneCell cell(parse_scene(cell_with("  - release: {object: box1, onto: " + onto + "}\n"), "t.yaml"));
+    const Task task = cell.make_task();
+    task.root->execute();
+    EXPECT_EQ(task.root->wait(), CommandStatus::failed) << onto;
+    EXPECT_THAT(task.steps[0].command->reason(), HasSubstr(message)) << onto;
+    EXPECT_EQ(cell.grippers()[0]->held(), &cell.world().object("box1")) << onto;
+  }
+}
+
+// A release and a move of one piece side by side, or two moves of it: both would run at once
+// (the move carried nothing, and both "succeeded"). Refused when the cell is built, naming both.
+TEST(MisplacedSteps, TwoStepsOfAParallelBlockOnOnePieceAreRefused) {
+  const auto error = [](const std::string& task) -> std::string {
+    try {
+      SceneCell cell(parse_scene(cell_with(task), "t.yaml"));
+    } catch (const SceneError& e) {
+      return e.what();
+    }
+    return "built";
+  };
+  EXPECT_THAT(error("  - parallel:\n      - release: box1\n      - move: {frame: box1/bottom, onto: box2/top}\n"),
+              HasSubstr("t.yaml:13:9: error: this step and the one at line 12 of one parallel block both act on box1: "
+                        "they would run at once; put them in a sequence"));
+  EXPECT_THAT(error("  - parallel:\n      - move: {frame: box1/bottom, onto: box2/top}\n"
+                    "      - sequence:\n          - wait: 1\n          - move: {frame: box1/bottom, to: table/top}\n"),
+              HasSubstr("t.yaml:13:9: error: this step and the one at line 12 of one parallel block both act on box1"));
+  // Different pieces side by side, or the same one in a sequence, are fine.
+  EXPECT_EQ(error("  - parallel:\n      - move: {frame: box1/bottom, onto: box2/top}\n      - wait: 1\n"), "built");
+  EXPECT_EQ(error("  - move: {frame: box1/bottom, onto: box2/top}\n  - release: box1\n"), "built");
 }
 
 TEST(MisplacedSteps, ReleaseOntoAnObjectThePieceTouchesRestsItThere) {

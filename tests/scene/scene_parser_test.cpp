@@ -554,7 +554,7 @@ TEST(SceneParserErrors, GripperValuesOutOfRange) {
   EXPECT_THAT(e, HasSubstr("t.yaml:4:11: error: 'mass' of gripper 'g' must be in (0, 100000] kg, got 0"));
   EXPECT_THAT(e, HasSubstr("t.yaml:5:17: error: 'size[1]' of gripper 'g' must be in (0, 1000] m (a cell's plausible size), got 0"));
   EXPECT_THAT(e, HasSubstr("t.yaml:6:18: error: 'max_payload' of gripper 'g' must be in [0, 100000] kg, got -1"));
-  EXPECT_THAT(e, HasSubstr("t.yaml:7:17: error: 'grip_force' of gripper 'g' must be in [0, 100000] N, got -2"));
+  EXPECT_THAT(e, HasSubstr("t.yaml:7:17: error: 'grip_force' of gripper 'g' must be in (0, 100000] N, got -2"));
   EXPECT_THAT(e, HasSubstr("t.yaml:8:13: error: 'stroke' of gripper 'g' must be in [0, 1000] m (a cell's plausible size), got -0.1"));
   EXPECT_THAT(e, HasSubstr("t.yaml:9:21: error: 'actuation_time' of gripper 'g' must be in [0, 86400] s (a day of control time), got -0.5"));
   EXPECT_NO_THROW(
@@ -1063,7 +1063,10 @@ TEST(SceneTaskFile, ATaskFileWithACellInItIsRefused) {
     load_scene(scene.string());
     FAIL() << "expected a SceneError";
   } catch (const SceneError& e) {
-    EXPECT_THAT(e.what(), HasSubstr(":2:12: error: task_file 'not_a_task.yaml' must hold only 'task'"));
+    // At the key in the task file, naming the scene that asked for it.
+    EXPECT_THAT(e.what(), HasSubstr("not_a_task.yaml:2:3: error: 'robots' in a task file (task_file 'not_a_task.yaml' "
+                                    "of "));
+    EXPECT_THAT(e.what(), HasSubstr("cell3.yaml): a task file holds only 'task' or 'task_file' (and 'description')"));
   }
 }
 

@@ -261,6 +261,9 @@ struct SceneDescription {
   /// reads it into `task`.
   std::string task_file, task_file_resolved;
   SourceLocation task_file_where;
+  /// The file's top-level keys as written, with where their values are (a task file may hold
+  /// only some of them).
+  std::vector<std::pair<std::string, SourceLocation>> top_level_keys;
 };
 
 }  // namespace centric::scene
