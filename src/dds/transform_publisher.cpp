@@ -17,6 +17,12 @@ TransformPublisher::TransformPublisher(const Participant& participant, const Wor
       now_(std::move(now)),
       static_writer_(participant.writer("rt/tf_static", tf2_msgs_msg_dds__TFMessage__desc, QosProfile::static_transforms)),
       dynamic_writer_(participant.writer("rt/tf", tf2_msgs_msg_dds__TFMessage__desc, QosProfile::transforms)) {
+  // The object registry is read here only, on the thread that built the cell: the publishing
+  // thread reads the frame graph alone (it is the part of the world that is safe to read while
+  // the control writes it). Workpieces and fixtures are picked, placed, moved by a timeline.
+  for (const PhysicalObject* o : world_.objects())
+    if (o->kind() == ObjectKind::Workpiece || o->kind() == ObjectKind::Fixture) moving_bases_.push_back(o->base());
+  known_at_start_ = world_.frames().frames();
   publish();
   const auto period = std::chrono::duration<double>(1.0 / rate);
   thread_ = std::thread([this, period] {
@@ -41,19 +47,24 @@ TransformPublisher::~TransformPublisher() {
 bool TransformPublisher::moves(FrameId f) const {
   const FrameGraph& frames = world_.frames();
   if (frames.relation_kind(f) != RelationKind::Fixed) return true;
-  return std::find(moving_bases_.begin(), moving_bases_.end(), f) != moving_bases_.end();
+  if (std::find(moving_bases_.begin(), moving_bases_.end(), f) != moving_bases_.end()) return true;
+  // Added since (a timeline's obstacle): its base hangs from the world and may be moved.
+  const bool known = std::find(known_at_start_.begin(), known_at_start_.end(), f) != known_at_start_.end();
+  const FrameId parent = frames.parent(f);
+  return !known && frames.root(parent) == parent;
 }
 
 void TransformPublisher::classify() {
   const FrameGraph& frames = world_.frames();
-  moving_bases_.clear();
-  for (const PhysicalObject* o : world_.objects())
-    if (o->kind() == ObjectKind::Workpiece || o->kind() == ObjectKind::Fixture) moving_bases_.push_back(o->base());
   static_frames_.clear();
   dynamic_frames_.clear();
   for (FrameId f : frames.frames()) {
-    if (frames.root(f) == f) continue;  // the world (and other roots) have no parent
-    (moves(f) ? dynamic_frames_ : static_frames_).push_back(f);
+    try {
+      if (frames.root(f) == f) continue;  // the world (and other roots) have no parent
+      (moves(f) ? dynamic_frames_ : static_frames_).push_back(f);
+    } catch (const Error&) {
+      // removed while the tree was read: the next change of the tree classifies again
+    }
   }
 }
 

@@ -8,7 +8,8 @@
 //                 frames that move: joints (robot links), the bases of workpieces and fixtures
 //                 (picked, placed, moved by a timeline) in their current parent.
 // Frame ids are centric's frame names ("ur10e/link3", "box1/grip_top"); stamps the control time
-// of `now`. A thread of its own: the commander's clock cycles only while something runs.
+// of `now`. A thread of its own: the commander's clock cycles only while something runs. It reads
+// the world's frame graph only (safe while the control writes it), the objects once when made.
 #pragma once
 
 #include "centric/world/world.hpp"
@@ -46,7 +47,8 @@ class TransformPublisher {
   Entity static_writer_, dynamic_writer_;
   std::uint64_t revision_ = ~std::uint64_t{0};
   std::vector<FrameId> static_frames_, dynamic_frames_;
-  std::vector<FrameId> moving_bases_;  // workpieces' and fixtures' base frames
+  std::vector<FrameId> moving_bases_;    // workpieces' and fixtures' base frames
+  std::vector<FrameId> known_at_start_;  // every frame when it was made
   std::vector<Link> sent_static_;
   std::mutex publishing_;  // one round at a time
   std::mutex mutex_;       // stop_
