@@ -13,13 +13,28 @@
 
 namespace centric {
 
+namespace {
+
+// How far the moved point's start and end lie apart [m]: a blend radius beyond half of it would
+// leave the motion before its middle, or at once, and pass its corner far off (KUKA's
+// approximation distance is bounded the same way).
+double straight_length(const Trajectory& trajectory, const Kinematics& kinematics, const Pose& X_FP) {
+  return ((kinematics.flange_pose(trajectory.goal()) * X_FP).translation() -
+          (kinematics.flange_pose(trajectory.start()) * X_FP).translation())
+      .norm();
+}
+
+}  // namespace
+
 void offer_running_motion(Cell& cell, const MotionCommand& motion, const Robot& robot, const Pose& X_FP,
                           const Execution& execution, const Trajectory& trajectory) {
   const std::shared_ptr<HandOver>& next = motion.hands_over_to();
-  const double radius = motion.goal().blend;
-  if (!next || !(radius > 0.0)) return;
+  const double asked = motion.goal().blend;
+  if (!next || !(asked > 0.0)) return;
+  const double radius = std::min(asked, 0.5 * straight_length(trajectory, robot.kinematics(), X_FP));
+  if (!(radius > 0.0)) return;  // a motion that does not move the point: its corner is exact
   RobotControl& control = cell.control();
-  next->offer({&robot, execution, trajectory, X_FP, radius});
+  next->offer({&robot, execution, trajectory, X_FP, radius, asked});
   const double entry = radius_entry_time(trajectory, robot.kinematics(), X_FP, radius, control.cycle());
   // Started under the motion's hold: it ends at the cycle the point is within the radius.
   control.wait(entry).on_done([next](const Execution& e) {
@@ -83,10 +98,18 @@ std::optional<BlendedStart> blend_from_offer(const Cell& cell, const Robot& robo
   options.cycle = c;
   options.earliest_leave = tau;
   const std::string what = internal::cat(second->how, " to ", motion.goal().target.name(), " blended at the corner");
-  // A blend that would collide tries a smaller radius (the path nearer the programmed corner)
-  // before the exact stop.
+  // At most half of the next motion too; a blend that would collide tries a smaller radius
+  // (the path nearer the programmed corner) before the exact stop.
+  const double largest = std::min(offer.radius, 0.5 * straight_length(second->trajectory, robot.kinematics(), X_FP));
+  if (!(largest > 0.0)) {
+    why = "the next motion does not move the point";
+    return std::nullopt;
+  }
+  char reduced[96] = "";
+  if (largest < offer.asked)
+    std::snprintf(reduced, sizeof reduced, "; the radius asked, %.3g m, is more than half of a motion", offer.asked);
   for (const double share : {1.0, 0.5, 0.25}) {
-    const double radius = share * offer.radius;
+    const double radius = share * largest;
     const BlendedMotion b = blended(offer, *second, robot.kinematics(), radius, options);
     if (!(b.transition > 0.0)) {
       if (why.empty()) why = "no transition within the radius keeps the limits";
@@ -103,7 +126,7 @@ std::optional<BlendedStart> blend_from_offer(const Cell& cell, const Robot& robo
     std::snprintf(note, sizeof note, " blended from the motion before (within %.3g m of the corner, %.3f s saved", radius,
                   b.saved);
     out.deviation_share = deviation_share(from_here, b, tau, second->direct_ptp, offer, robot.kinematics(), radius, c);
-    out.planned = {std::move(from_here), internal::cat(second->how, note, why.empty() ? "" : "; ", why, ")"), false,
+    out.planned = {std::move(from_here), internal::cat(second->how, note, reduced, why.empty() ? "" : "; ", why, ")"), false,
                    second->intent};
     out.planned.intent.blended_within = radius;
     out.saved = b.saved;

@@ -296,18 +296,40 @@ TEST(Blends, ABlendThatWouldCollideIsRefusedAndTheRunKeepsClear) {
   const double e = 0.15 * std::sqrt(2.0);  // box1's half footprint, whatever its yaw
   const Eigen::Vector3d post_size(0.1, 0.3, 0.2);
   c.world.add_object(Workpiece::box("post", post_size, 5.0),
-                     Pose::from_translation(p1.x() - e - 0.02 - 0.05, p1.y(), p1.z() - 0.03 - 0.1));
+                     Pose::from_translation(p1.x() - e - 0.01 - 0.05, p1.y(), p1.z() - 0.015 - 0.1));
   guard(c);
-  auto seq = corner_sequence(c, k, MotionKind::lin, MotionKind::lin, 0.15);
+  // The corner's second line is 0.2 m long: the radius is at most its half.
+  auto seq = corner_sequence(c, k, MotionKind::lin, MotionKind::lin, 0.1);
   seq->execute();
   ASSERT_EQ(seq->wait(), CommandStatus::succeeded) << seq->reason();
   c.control->wait_idle();
   const std::string trace = seq->children()[1]->trace().to_text();
-  EXPECT_NE(trace.find("the blend would collide (within 0.15 m: box1 and post"), std::string::npos) << trace;
-  EXPECT_EQ(trace.find("blended from the motion before (within 0.15 m"), std::string::npos) << trace;
+  EXPECT_NE(trace.find("the blend would collide (within 0.1 m: box1 and post"), std::string::npos) << trace;
+  EXPECT_EQ(trace.find("blended from the motion before (within 0.1 m"), std::string::npos) << trace;
   EXPECT_TRUE(poses_near(c.world.frames().world_pose(c.box1->frame("bottom")), k.p2, 1e-6));
   const GuardTotals totals = c.cell->motion_guard().totals();
   EXPECT_EQ(totals.refused, 0);  // a refused blend is not a refused motion
+}
+
+// A radius beyond half of either motion would leave the first one at once and pass its corner
+// far off: it is cut to half the shorter line (0.25 m then 0.2 m here: 0.1 m), and the trace says
+// so; the point then passes the corner within that.
+TEST(Blends, ARadiusBeyondHalfAMotionIsCutToItAndSaysSo) {
+  StackingCell c;
+  const Corner k(c);
+  guard(c);
+  Recording run(c);
+  auto seq = corner_sequence(c, k, MotionKind::lin, MotionKind::lin, 1000.0);
+  seq->execute();
+  ASSERT_EQ(seq->wait(), CommandStatus::succeeded) << seq->reason();
+  c.control->wait_idle();
+  const std::string trace = seq->children()[1]->trace().to_text();
+  EXPECT_NE(trace.find("blended from the motion before (within 0.1 m of the corner"), std::string::npos) << trace;
+  EXPECT_NE(trace.find("the radius asked, 1e+03 m, is more than half of a motion"), std::string::npos) << trace;
+  double closest = 1e9;
+  for (const Recording::Sample& x : run.samples) closest = std::min(closest, (x.point - k.p1.translation()).norm());
+  EXPECT_LE(closest, 0.1);
+  EXPECT_TRUE(poses_near(c.world.frames().world_pose(c.box1->frame("bottom")), k.p2, 1e-6));
 }
 
 // An obstacle that appears in the blended motion's way (where box1 is to end) has the monitor

@@ -31,7 +31,9 @@ class HandOver {
     Execution execution;    // the running motion (one robot)
     Trajectory trajectory;  // what it runs, time 0 at execution.start_time()
     Pose X_FP;              // the moved point on the flange
-    double radius = 0.0;    // [m] the blend radius at the corner (the trajectory's end)
+    double radius = 0.0;    // [m] the blend radius at the corner (the trajectory's end), at most
+                            // half the motion's straight length
+    double asked = 0.0;     // [m] the radius the motion asked for
   };
 
   /// The Sequence: how to start the next command early (run at most once, by entered()).
