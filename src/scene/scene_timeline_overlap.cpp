@@ -1,5 +1,7 @@
 #include "scene/scene_timeline_overlap.hpp"
 
+#include "centric/error.hpp"
+
 #include "centric/robot/robot.hpp"
 #include "centric/world/world.hpp"
 #include "internal/concat.hpp"
@@ -59,7 +61,13 @@ void check_timeline_placements(const std::vector<Timeline::Event>& events, const
     const Placement& at = d.kind == TimelineEvent::Kind::add_obstacle ? d.obstacle.pose : d.pose;
     FixtureDescription placed = *shapes;
     placed.name = d.name;
-    world.add_object(static_object(placed), e.parent, at.pose);
+    try {
+      world.add_object(static_object(placed), e.parent, at.pose);
+    } catch (const Error& error) {
+      // What the world refuses (a name it cannot hold) is said at the event; nothing was added.
+      problems.add(d.where, internal::cat("timeline obstacle '", d.name, "': ", error.what()));
+      continue;
+    }
     collisions.update();
     const auto stands_still = [&](const std::string& body) {
       if (d.at == 0.0) return true;  // nothing has moved yet

@@ -111,6 +111,22 @@ TEST(SceneIncludes, ATaskFileHoldsOnlyATask) {
   EXPECT_EQ(load_scene(write(dir, "v.yaml", "scene: v\ntask_file: u.yaml\n").string()).task.size(), 1u);
 }
 
+// A timeline obstacle whose name the world cannot hold (a quote) ended the program when the
+// cell was built (found by fuzzing): refused at the event, as a scene obstacle's would be.
+TEST(SceneTimeline, AnObstacleNameTheWorldRefusesIsAnErrorAtItsEvent) {
+  const fs::path scene = write(test_dir(), "quote.yaml",
+                               "scene: q\nrobots:\n  - {name: r, model: ur5e}\ntask:\n  - wait: 1\ntimeline:\n"
+                               "  - at: 0.3\n    add_obstacle: {name: \"wa'll\", shapes: [{box: [0.1, 0.1, 0.1]}], "
+                               "pose: {xyz: [2, 0, 0.05]}}\n");
+  try {
+    SceneCell cell(load_scene(scene.string()));
+    ADD_FAILURE() << "built";
+  } catch (const SceneError& e) {
+    EXPECT_THAT(e.what(), HasSubstr(cat(scene.string(), ":7:5: error: timeline obstacle 'wa'll': ")));
+    EXPECT_THAT(e.what(), HasSubstr("quote"));
+  }
+}
+
 TEST(SceneIncludes, TaskFilesNestUpToTheLimit) {
   const SceneDescription d = load_scene(task_file_chain(test_dir(), kMaxTaskFileDepth).string());
   ASSERT_EQ(d.task.size(), 1u);
