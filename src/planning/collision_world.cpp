@@ -183,7 +183,7 @@ struct CollisionWorld::Impl {
 
   void add_bodies() {
     const FrameGraph& frames = world->frames();
-    std::unordered_set<std::string_view> known;
+    std::unordered_set<std::string> known;  // copies: push_body may move the bodies
     for (const Body& b : bodies) known.insert(b.name);
     for (const Robot* r : robots) {
       const auto& links = r->model().links;
