@@ -12,13 +12,9 @@
 #include <cstdio>
 #include <set>
 
-namespace centric::scene::detail {
+namespace centric::scene {
 
-using internal::cat;
-
-namespace {
-
-const char* key(TimelineEvent::Kind kind) {
+const char* to_string(TimelineEvent::Kind kind) {
   switch (kind) {
     case TimelineEvent::Kind::add_obstacle: return "add_obstacle";
     case TimelineEvent::Kind::move_obstacle: return "move_obstacle";
@@ -26,6 +22,14 @@ const char* key(TimelineEvent::Kind kind) {
   }
   return "?";
 }
+
+}  // namespace centric::scene
+
+namespace centric::scene::detail {
+
+using internal::cat;
+
+namespace {
 
 const char* verb(TimelineEvent::Kind kind) {
   switch (kind) {
@@ -152,7 +156,7 @@ TimelineRecord Timeline::record_of(const Event& e) const {
   TimelineRecord record;
   record.what = cat(d.name, " ", verb(d.kind));
   record.name = d.name;
-  record.kind = key(d.kind);
+  record.kind = to_string(d.kind);
   record.at = d.at;
   record.where = d.where.to_string();
   return record;

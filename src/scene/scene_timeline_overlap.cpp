@@ -14,10 +14,6 @@ namespace centric::scene::detail {
 
 namespace {
 
-const char* key(TimelineEvent::Kind kind) {
-  return kind == TimelineEvent::Kind::add_obstacle ? "add_obstacle" : "move_obstacle";
-}
-
 // The shapes an event's obstacle has: its own (add), or those of the obstacle it moves.
 const FixtureDescription* shapes_of(const TimelineEvent& e, const SceneDescription& scene,
                                     const std::vector<Timeline::Event>& events) {
@@ -40,7 +36,7 @@ std::string inside_message(const TimelineEvent& e, const CollisionPair& pair, do
   std::snprintf(numbers, sizeof numbers, " at %g s) would be %.1f mm deep inside ", e.at, -1e3 * pair.distance);
   char when[64];
   std::snprintf(when, sizeof when, " at %.3f s (touching is up to %.1f mm)", t, 1e3 * tolerance);
-  return internal::cat("timeline obstacle '", e.name, "' (", key(e.kind), numbers, pair.b, when);
+  return internal::cat("timeline obstacle '", e.name, "' (", to_string(e.kind), numbers, pair.b, when);
 }
 
 void check_timeline_placements(const std::vector<Timeline::Event>& events, const SceneDescription& scene,

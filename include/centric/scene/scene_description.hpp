@@ -243,6 +243,9 @@ struct TimelineEvent {
   SourceLocation where, name_where;
 };
 
+/// The event's key in a scene file: "add_obstacle", "move_obstacle", "remove_obstacle".
+const char* to_string(TimelineEvent::Kind kind);
+
 struct SceneDescription {
   std::string name;         // `scene:`; default: the file's stem
   std::string description;  // free text
