@@ -3,6 +3,7 @@
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_error.hpp"
 #include "centric/scene/scene_parser.hpp"
+#include "support/scene_errors.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -14,15 +15,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-// The SceneError's message for building `yaml` (file "t.yaml"), or "" if it builds.
-std::string build_error(const std::string& yaml) {
-  try {
-    SceneCell cell(parse_scene(yaml, "t.yaml"));
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string build_error(const std::string& yaml) { return test::build_errors_of(yaml); }
 
 std::string robots(const std::string& left_names, const std::string& right_names) {
   return "robots:\n"
