@@ -3,7 +3,7 @@
 #include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_error.hpp"
 #include "centric/scene/scene_parser.hpp"
-#include "support/scene_errors.hpp"
+#include "support/scene_build_errors.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -14,8 +14,7 @@ namespace centric::scene {
 namespace {
 
 using ::testing::HasSubstr;
-
-std::string build_error(const std::string& yaml) { return test::build_errors_of(yaml); }
+using test::build_errors_of;
 
 std::string robots(const std::string& left_names, const std::string& right_names) {
   return "robots:\n"
@@ -34,27 +33,27 @@ TEST(JointNames, AreKeptPerRobotInTheirOrder) {
 }
 
 TEST(JointNames, OnePerJoint) {
-  EXPECT_THAT(build_error(robots("[a1, a2, a3]", "[b1, b2, b3, b4, b5, b6]")),
+  EXPECT_THAT(build_errors_of(robots("[a1, a2, a3]", "[b1, b2, b3, b4, b5, b6]")),
               HasSubstr("t.yaml:2:44: error: robot 'left' has 6 joints, 'joint_names' gives 3 names"));
 }
 
 TEST(JointNames, NoneTwiceInARobotOrInTheCell) {
-  EXPECT_THAT(build_error(robots("[a1, a2, a3, a4, a5, a1]", "[b1, b2, b3, b4, b5, b6]")),
+  EXPECT_THAT(build_errors_of(robots("[a1, a2, a3, a4, a5, a1]", "[b1, b2, b3, b4, b5, b6]")),
               HasSubstr("t.yaml:2:65: error: joint name 'a1' of robot 'left' is given twice"));
-  EXPECT_THAT(build_error(robots(kSix, "[b1, b2, a3, b4, b5, b6]")),
+  EXPECT_THAT(build_errors_of(robots(kSix, "[b1, b2, a3, b4, b5, b6]")),
               HasSubstr("t.yaml:3:69: error: joint name 'a3' of robot 'right' is robot 'left's too"));
 }
 
 TEST(JointNames, PlainWordsOnly) {
-  EXPECT_THAT(build_error(robots("[a1, \"a 2\", a3, a4, a5, a6]", "[b1, b2, b3, b4, b5, b6]")),
+  EXPECT_THAT(build_errors_of(robots("[a1, \"a 2\", a3, a4, a5, a6]", "[b1, b2, b3, b4, b5, b6]")),
               HasSubstr("t.yaml:2:49: error: joint name 'a 2' of robot 'left' holds a space (ROS names have none)"));
-  EXPECT_THAT(build_error(robots("[a1, \"a\\t2\", a3, a4, a5, a6]", "[b1, b2, b3, b4, b5, b6]")),
+  EXPECT_THAT(build_errors_of(robots("[a1, \"a\\t2\", a3, a4, a5, a6]", "[b1, b2, b3, b4, b5, b6]")),
               HasSubstr("t.yaml:2:49: error: joint name of robot 'left' contains the control character \\t at character 2"));
-  EXPECT_THAT(build_error(robots("[a1, a\xff, a3, a4, a5, a6]", "[b1, b2, b3, b4, b5, b6]")),
+  EXPECT_THAT(build_errors_of(robots("[a1, a\xff, a3, a4, a5, a6]", "[b1, b2, b3, b4, b5, b6]")),
               HasSubstr("joint name of robot 'left' is not valid UTF-8"));
-  EXPECT_THAT(build_error(robots("[a1, [x], a3, a4, a5, a6]", "[b1, b2, b3, b4, b5, b6]")),
+  EXPECT_THAT(build_errors_of(robots("[a1, [x], a3, a4, a5, a6]", "[b1, b2, b3, b4, b5, b6]")),
               HasSubstr("t.yaml:2:49: error: each of 'joint_names' of robot 'left' must be a non-empty name"));
-  EXPECT_THAT(build_error(robots("a1", "[b1, b2, b3, b4, b5, b6]")), HasSubstr("'joint_names' of robot 'left' must be a list"));
+  EXPECT_THAT(build_errors_of(robots("a1", "[b1, b2, b3, b4, b5, b6]")), HasSubstr("'joint_names' of robot 'left' must be a list"));
 }
 
 }  // namespace

@@ -1,8 +1,6 @@
-// what() of the SceneError that parsing (or building the cell of) `text` as "t.yaml" throws; a
-// test failure when it parses (builds).
+// what() of the SceneError that parsing `text` as "t.yaml" throws; a test failure when it parses.
 #pragma once
 
-#include "centric/scene/scene_cell.hpp"
 #include "centric/scene/scene_error.hpp"
 #include "centric/scene/scene_parser.hpp"
 
@@ -20,16 +18,6 @@ inline std::string errors_of(std::string_view text) {
     return e.what();
   }
   ADD_FAILURE() << "parsed without error:\n" << text;
-  return {};
-}
-
-inline std::string build_errors_of(std::string_view text) {
-  try {
-    const scene::SceneCell cell(scene::parse_scene(text, "t.yaml"));
-  } catch (const scene::SceneError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "built without error:\n" << text;
   return {};
 }
 
